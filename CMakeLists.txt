@@ -1,0 +1,77 @@
+# SpringBlend: one configure builds the VTK-free solver, the VTK module SpringBlend::Filters
+# with its Python package `springblend`, the ParaView plugin, the viewer and the tests.
+cmake_minimum_required(VERSION 3.16)
+project(SpringBlend VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif ()
+
+option(BUILD_SHARED_LIBS "Build shared libraries (the ParaView plugin must be a loadable .so)" ON)
+option(BUILD_TESTING "Build the tests" ON)
+option(SPRINGBLEND_ENABLE_SANITIZERS "Build with AddressSanitizer and UBSan" OFF)
+
+if (SPRINGBLEND_ENABLE_SANITIZERS)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif ()
+
+# ParaView's CMake package needs MPI's C component found first, and GNUInstallDirs before
+# vtk_module_build (its destinations must be relative).
+find_package(MPI COMPONENTS C)
+# Only the components SpringBlend uses: asking for all of ParaView would require the
+# development packages of every third-party library ParaView's VTK was built with (HDF5, ...).
+find_package(ParaView REQUIRED COMPONENTS RemotingCore RemotingServerManager)
+find_package(VTK REQUIRED COMPONENTS
+  CommonCore CommonDataModel CommonExecutionModel CommonMisc
+  Python PythonInterpreter WrapPython)
+include(GNUInstallDirs)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(TetGen REQUIRED)
+find_package(CHOLMOD REQUIRED)
+
+if (BUILD_TESTING)
+  enable_testing()
+  find_package(GTest REQUIRED)
+endif ()
+
+# Layer 1: the numerical core, no VTK.
+add_subdirectory(solver)
+
+# Layer 2: the VTK module and its Python wrapping.
+vtk_module_scan(
+  MODULE_FILES     "${CMAKE_CURRENT_SOURCE_DIR}/filters/vtk.module"
+  REQUEST_MODULES  SpringBlend::Filters
+  PROVIDES_MODULES springblend_modules
+  ENABLE_TESTS     OFF)
+vtk_module_build(
+  MODULES             ${springblend_modules}
+  INSTALL_EXPORT      SpringBlend
+  CMAKE_DESTINATION   "${CMAKE_INSTALL_LIBDIR}/cmake/SpringBlend"
+  HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/springblend"
+  VERSION             "${PROJECT_VERSION}")
+
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+# Debian's layout, so that /usr/bin/python3 finds an installed package under the prefix.
+set(SPRINGBLEND_PYTHON_DESTINATION "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages")
+vtk_module_wrap_python(
+  MODULES             ${springblend_modules}
+  PYTHON_PACKAGE      springblend
+  MODULE_DESTINATION  "${SPRINGBLEND_PYTHON_DESTINATION}"
+  LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+  INSTALL_HEADERS     OFF
+  BUILD_STATIC        OFF
+  TARGET              SpringBlend::Python)
+add_subdirectory(python)
+
+if (BUILD_TESTING)
+  add_subdirectory(tests)
+endif ()

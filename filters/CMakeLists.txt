@@ -1,0 +1,6 @@
+vtk_module_add_module(SpringBlend::Filters
+  CLASSES
+    vtkSpringBlendFilter
+  PRIVATE_CLASSES
+    vtkSpringBlendConversion)
+vtk_module_link(SpringBlend::Filters PRIVATE SpringBlend::Solver)

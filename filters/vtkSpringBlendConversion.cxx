@@ -1,0 +1,99 @@
+#include "vtkSpringBlendConversion.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkDataArray.h"
+#include "vtkIdList.h"
+#include "vtkNew.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+
+#include <vector>
+
+namespace springblend_vtk
+{
+
+std::string ExtractPoints(vtkPolyData* input, const std::string& name, springblend::Points& points)
+{
+  const vtkIdType count = input ? input->GetNumberOfPoints() : 0;
+  if (count == 0)
+  {
+    return name + " is empty (no points)";
+  }
+  points.resize(count, 3);
+  for (vtkIdType i = 0; i < count; ++i)
+  {
+    double p[3];
+    input->GetPoint(i, p);
+    points.row(i) << p[0], p[1], p[2];
+  }
+  return std::string();
+}
+
+std::string ExtractTriangles(vtkPolyData* input, const std::string& name, springblend::Triangles& triangles)
+{
+  const vtkIdType others =
+    input->GetNumberOfVerts() + input->GetNumberOfLines() + input->GetNumberOfStrips();
+  if (others > 0)
+  {
+    return name + " has " + std::to_string(others) +
+      " vertex, line or strip cells: only polygons can be blended";
+  }
+  vtkCellArray* polys = input->GetPolys();
+  if (!polys || polys->GetNumberOfCells() == 0)
+  {
+    return name + " has no polygons";
+  }
+  std::vector<int> corners;
+  corners.reserve(3 * polys->GetNumberOfCells());
+  auto iter = vtk::TakeSmartPointer(polys->NewIterator());
+  vtkIdType cell = 0;
+  for (iter->GoToFirstCell(); !iter->IsDoneWithTraversal(); iter->GoToNextCell(), ++cell)
+  {
+    vtkIdType size;
+    const vtkIdType* ids;
+    iter->GetCurrentCell(size, ids);
+    if (size < 3)
+    {
+      return name + " has a polygon with fewer than 3 points (cell " + std::to_string(cell) + ")";
+    }
+    for (vtkIdType c = 1; c + 1 < size; ++c)
+    {
+      corners.push_back(static_cast<int>(ids[0]));
+      corners.push_back(static_cast<int>(ids[c]));
+      corners.push_back(static_cast<int>(ids[c + 1]));
+    }
+  }
+  triangles.resize(static_cast<Eigen::Index>(corners.size() / 3), 3);
+  std::copy(corners.begin(), corners.end(), triangles.data());
+  return std::string();
+}
+
+bool SamePolygons(vtkPolyData* a, vtkPolyData* b)
+{
+  vtkCellArray* pa = a->GetPolys();
+  vtkCellArray* pb = b->GetPolys();
+  if (pa->GetNumberOfCells() != pb->GetNumberOfCells() ||
+    pa->GetNumberOfConnectivityIds() != pb->GetNumberOfConnectivityIds())
+  {
+    return false;
+  }
+  auto ia = vtk::TakeSmartPointer(pa->NewIterator());
+  auto ib = vtk::TakeSmartPointer(pb->NewIterator());
+  for (ia->GoToFirstCell(), ib->GoToFirstCell(); !ia->IsDoneWithTraversal();
+       ia->GoToNextCell(), ib->GoToNextCell())
+  {
+    vtkIdType na, nb;
+    const vtkIdType* ida;
+    const vtkIdType* idb;
+    ia->GetCurrentCell(na, ida);
+    ib->GetCurrentCell(nb, idb);
+    if (na != nb || !std::equal(ida, ida + na, idb))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+} // namespace springblend_vtk

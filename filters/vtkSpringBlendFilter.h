@@ -1,0 +1,200 @@
+/**
+ * @class   vtkSpringBlendFilter
+ * @brief   blend corresponding shapes as the equilibrium of a volumetric mass-spring network
+ *
+ * vtkSpringBlendFilter implements the blendshape model of Ma, Wang, Fyffe, Barbič, Chen and
+ * Debevec ("A Blendshape Model that Incorporates Physical Interaction", SIGGRAPH Asia 2011
+ * poster; Computer Animation and Virtual Worlds 2012). Linear blendshapes lose volume and
+ * collapse where the shapes rotate; this blend does not. The source surface is filled with
+ * tetrahedra (TetGen, interior points added), structure springs sit on every tet edge and
+ * bending springs across every interior tet face and every surface edge. The network is
+ * embedded in every target, the spring rest lengths are interpolated by the weights, and the
+ * output is the static equilibrium (Newton's method with a sparse Cholesky factorization),
+ * rigidly aligned to the linear blend.
+ *
+ * Ports:
+ * - input 0 (vtkPolyData, required): the source surface. Polygons only; quads and polygons are
+ *   triangulated as fans without reordering points.
+ * - input 1 (vtkPolyData, required, repeatable): the target surfaces, in weight order, with the
+ *   source's point count and cells.
+ * - output 0 (vtkUnstructuredGrid): the equilibrium tet mesh (triangles for a surface network).
+ *   Points 0..n-1 are the source's points in input order, interior points follow. Cell data
+ *   `VolumeError` (V_tet / V*_tet - 1, V* the weighted reference volume) and `Inverted`; point
+ *   data `Strain` (largest |strain| of the springs at the point), `Displacement` (position
+ *   minus the linear blend's) and `Contact`.
+ * - output 1 (vtkUnstructuredGrid): the springs as VTK_LINE cells over the same points, with
+ *   cell data `Strain`, `RestLength`, `Length`, `SpringType` (0 structure, 1 bending) and
+ *   `Stiffness`.
+ * - output 2 (vtkPolyData): the blended surface with exactly the source's cells.
+ *
+ * Outputs 0 and 2 carry field data `Alpha`, `Weights`, `Converged`, `Iterations`, `Residual`,
+ * `Energy`, `VolumeError`, `AreaError`, `TriangleAreaDistortionMean`,
+ * `TriangleAreaDistortionMax`, `MaxPenetration`, `SolveSeconds`, `InvertedTets`, and the
+ * linear blend's `LinearVolumeError`, `LinearAreaError`, `LinearTriangleAreaDistortionMean`
+ * and `LinearTriangleAreaDistortionMax` for comparison.
+ *
+ * Changing only Alpha or Weights re-solves from the nearest equilibrium already solved; the
+ * network (tetrahedralization, embedding) is rebuilt only when an input or a network property
+ * (mode, stiffness, TetGen quality) changes.
+ *
+ * @warning TetGen is licensed under the AGPL-3.0; a program linking this module is bound by it.
+ * @warning A source surface that is not closed gets a surface network (no interior points)
+ * in the Auto mode, with a warning; the Volumetric mode refuses it.
+ */
+#ifndef vtkSpringBlendFilter_h
+#define vtkSpringBlendFilter_h
+
+#include "SpringBlendFiltersModule.h" // for export macro
+#include "vtkUnstructuredGridAlgorithm.h"
+
+#include <memory> // for std::unique_ptr
+#include <vector> // for std::vector
+
+class vtkDoubleArray;
+class vtkPolyData;
+
+class SPRINGBLENDFILTERS_EXPORT vtkSpringBlendFilter : public vtkUnstructuredGridAlgorithm
+{
+public:
+  static vtkSpringBlendFilter* New();
+  vtkTypeMacro(vtkSpringBlendFilter, vtkUnstructuredGridAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum NetworkModes
+  {
+    NETWORK_AUTO = 0,
+    NETWORK_VOLUMETRIC = 1,
+    NETWORK_SURFACE = 2
+  };
+
+  ///@{
+  /// Convenience for the inputs: the source on port 0, targets on port 1 (Set replaces all
+  /// targets, Add appends one).
+  void SetSourceData(vtkPolyData* source);
+  void SetSourceConnection(vtkAlgorithmOutput* output);
+  void SetTargetData(vtkPolyData* target);
+  void SetTargetConnection(vtkAlgorithmOutput* output);
+  void AddTargetData(vtkPolyData* target);
+  void AddTargetConnection(vtkAlgorithmOutput* output);
+  int GetNumberOfTargets();
+  ///@}
+
+  ///@{
+  /// Blend parameter for one target: the weights are (1 - Alpha, Alpha). Default 0.5. Values
+  /// outside [0, 1] extrapolate (rest lengths are kept positive).
+  vtkSetMacro(Alpha, double);
+  vtkGetMacro(Alpha, double);
+  ///@}
+
+  ///@{
+  /// One weight per shape, source first; when set, overrides Alpha. They must sum to 1 (an
+  /// error otherwise); negative weights extrapolate. Empty by default (use Alpha).
+  void SetWeights(const std::vector<double>& weights);
+  void SetWeights(vtkDoubleArray* weights);
+  std::vector<double> GetWeights() const;
+  void SetNumberOfWeights(int count);
+  void SetWeight(int index, double weight);
+  int GetNumberOfWeights() const;
+  void RemoveAllWeights();
+  ///@}
+
+  ///@{
+  /// Stiffness of the structure springs (tet edges), default 1.0, > 0, and of the bending
+  /// springs (across faces and surface edges), default 0.1, >= 0 (0 drops them).
+  vtkSetClampMacro(StructureStiffness, double, 1e-12, VTK_DOUBLE_MAX);
+  vtkGetMacro(StructureStiffness, double);
+  vtkSetClampMacro(BendingStiffness, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(BendingStiffness, double);
+  ///@}
+
+  ///@{
+  /// Which network to build: Auto (default; volumetric for a closed manifold source, surface
+  /// network with a warning otherwise), Volumetric (an error on an open source) or Surface.
+  vtkSetClampMacro(NetworkMode, int, NETWORK_AUTO, NETWORK_SURFACE);
+  vtkGetMacro(NetworkMode, int);
+  void SetNetworkModeToAuto() { this->SetNetworkMode(NETWORK_AUTO); }
+  void SetNetworkModeToVolumetric() { this->SetNetworkMode(NETWORK_VOLUMETRIC); }
+  void SetNetworkModeToSurface() { this->SetNetworkMode(NETWORK_SURFACE); }
+  ///@}
+
+  ///@{
+  /// TetGen's radius-edge quality bound (-q), default 1.414, in [1, 10]: smaller gives more
+  /// and rounder tets. MaxTetVolume bounds the tet volume as a fraction of the enclosed
+  /// volume (-a), default 0 (no bound), in [0, 1].
+  vtkSetClampMacro(TetGenRadiusEdgeRatio, double, 1.0, 10.0);
+  vtkGetMacro(TetGenRadiusEdgeRatio, double);
+  vtkSetClampMacro(MaxTetVolume, double, 0.0, 1.0);
+  vtkGetMacro(MaxTetVolume, double);
+  ///@}
+
+  ///@{
+  /// Convergence: the largest Newton step below Tolerance x bounding-box diagonal (default
+  /// 1e-6, in [1e-12, 1e-1]) and the gradient below Tolerance x the spring force scale.
+  vtkSetClampMacro(Tolerance, double, 1e-12, 1e-1);
+  vtkGetMacro(Tolerance, double);
+  ///@}
+
+  ///@{
+  /// Newton iterations at most per update, default 100, in [1, 100000]. A solve that does not
+  /// converge outputs its best iterate with `Converged` = 0 and a warning.
+  vtkSetClampMacro(MaxIterations, int, 1, 100000);
+  vtkGetMacro(MaxIterations, int);
+  ///@}
+
+  ///@{
+  /// Use the exact Hessian where it is positive definite (default on: quadratic convergence),
+  /// the per-spring projected one otherwise. Off: always the projected one.
+  vtkSetMacro(UseExactHessian, bool);
+  vtkGetMacro(UseExactHessian, bool);
+  vtkBooleanMacro(UseExactHessian, bool);
+  ///@}
+
+  ///@{
+  /// Advertise NumberOfTimeSteps time steps over [0, 1] and take the requested time as Alpha,
+  /// so that an animation plays the blend. Default off; NumberOfTimeSteps default 11, in
+  /// [2, 10000].
+  vtkSetMacro(UseTimeAsAlpha, bool);
+  vtkGetMacro(UseTimeAsAlpha, bool);
+  vtkBooleanMacro(UseTimeAsAlpha, bool);
+  vtkSetClampMacro(NumberOfTimeSteps, int, 2, 10000);
+  vtkGetMacro(NumberOfTimeSteps, int);
+  ///@}
+
+  /// Surface and interior point counts, springs and tets of the last network built.
+  vtkIdType GetNumberOfNetworkPoints();
+  vtkIdType GetNumberOfSprings();
+  vtkIdType GetNumberOfTets();
+  /// How many times the network has been built (tetrahedralized and embedded).
+  vtkGetMacro(NetworkBuildCount, int);
+
+protected:
+  vtkSpringBlendFilter();
+  ~vtkSpringBlendFilter() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double Alpha = 0.5;
+  double StructureStiffness = 1.0;
+  double BendingStiffness = 0.1;
+  int NetworkMode = NETWORK_AUTO;
+  double TetGenRadiusEdgeRatio = 1.414;
+  double MaxTetVolume = 0.0;
+  double Tolerance = 1e-6;
+  int MaxIterations = 100;
+  bool UseExactHessian = true;
+  bool UseTimeAsAlpha = false;
+  int NumberOfTimeSteps = 11;
+  int NetworkBuildCount = 0;
+
+private:
+  vtkSpringBlendFilter(const vtkSpringBlendFilter&) = delete;
+  void operator=(const vtkSpringBlendFilter&) = delete;
+
+  struct Internals;
+  std::unique_ptr<Internals> Impl;
+};
+
+#endif

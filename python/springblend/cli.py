@@ -1,0 +1,193 @@
+"""The SpringBlend command-line tool.
+
+    python3 -m springblend blend SOURCE TARGET [--steps N | --alpha A] -o DIR
+    python3 -m springblend demo [-o DIR] [--steps N]
+
+`blend` writes one .vtu per step with a .pvd collection (ParaView opens it as an animation),
+the blended surface of each step in the source's format (same points and cells), and
+report.csv with the global metrics of the spring blend and of the linear blend per step.
+"""
+import argparse
+import csv
+import os
+import sys
+import time
+
+from vtkmodules.vtkCommonCore import vtkCommand
+from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridWriter
+
+from . import meshio
+from .SpringBlendFilters import vtkSpringBlendFilter
+
+REPORT_COLUMNS = ["step", "alpha", "method", "converged", "iterations", "seconds",
+                  "volume_error", "area_error", "tri_area_mean", "tri_area_max", "inverted_tets"]
+
+
+def _field(data, name):
+    array = data.GetFieldData().GetArray(name)
+    return array.GetValue(0) if array is not None else float("nan")
+
+
+class _ErrorCollector:
+    """Collects the filter's error and warning messages instead of letting VTK print them."""
+
+    def __init__(self, algorithm):
+        self.errors, self.warnings = [], []
+        algorithm.AddObserver(vtkCommand.ErrorEvent, self._on_error)
+        algorithm.AddObserver(vtkCommand.WarningEvent, self._on_warning)
+
+    def _on_error(self, obj, event, message=None):
+        self.errors.append(str(message or "").strip())
+
+    _on_error.CallDataType = 8  # VTK_STRING: the observer receives the message
+
+    def _on_warning(self, obj, event, message=None):
+        self.warnings.append(str(message or "").strip())
+
+    _on_warning.CallDataType = 8
+
+
+def _short(message):
+    """The message without VTK's 'ERROR: In file, line N ... vtkClass (0x..): ' prefix."""
+    return message.strip().splitlines()[-1].split("): ", 1)[-1] if message else message
+
+
+def _alphas(args):
+    if args.alpha is not None:
+        return [args.alpha]
+    return [i / args.steps for i in range(args.steps + 1)]
+
+
+def _write_pvd(path, entries):
+    with open(path, "w", encoding="utf-8") as stream:
+        stream.write('<?xml version="1.0"?>\n<VTKFile type="Collection" version="0.1">\n'
+                     "  <Collection>\n")
+        for alpha, name in entries:
+            stream.write(f'    <DataSet timestep="{alpha:.6g}" part="0" file="{name}"/>\n')
+        stream.write("  </Collection>\n</VTKFile>\n")
+
+
+def run_blend(source_path, target_path, out_dir, alphas, options, stream=sys.stderr):
+    """Blend SOURCE into TARGET at each alpha; returns the report rows."""
+    source = meshio.read_surface(source_path)
+    target = meshio.read_surface(target_path)
+    os.makedirs(out_dir, exist_ok=True)
+    blend = vtkSpringBlendFilter()
+    blend.SetSourceData(source)
+    blend.SetTargetData(target)
+    blend.SetTolerance(options.tolerance)
+    blend.SetMaxIterations(options.max_iterations)
+    blend.SetBendingStiffness(options.bending_stiffness)
+    messages = _ErrorCollector(blend)
+    ext = os.path.splitext(source_path)[1].lower()
+    rows, entries = [], []
+    writer = vtkXMLUnstructuredGridWriter()
+    start = time.perf_counter()
+    for step, alpha in enumerate(alphas):
+        blend.SetAlpha(alpha)
+        blend.Update()
+        if messages.errors:
+            raise RuntimeError(_short(messages.errors[-1]))
+        mesh = blend.GetOutput(0)
+        surface = blend.GetOutput(2)
+        name = f"blend_{step:03d}.vtu"
+        writer.SetFileName(os.path.join(out_dir, name))
+        writer.SetInputData(mesh)
+        writer.Write()
+        entries.append((alpha, name))
+        meshio.write_surface(os.path.join(out_dir, f"surface_{step:03d}{ext}"), surface)
+        common = dict(step=step, alpha=f"{alpha:.6g}")
+        rows.append(dict(common, method="spring", converged=int(_field(mesh, "Converged")),
+                         iterations=int(_field(mesh, "Iterations")),
+                         seconds=f"{_field(mesh, 'SolveSeconds'):.4f}",
+                         volume_error=f"{_field(mesh, 'VolumeError'):.6e}",
+                         area_error=f"{_field(mesh, 'AreaError'):.6e}",
+                         tri_area_mean=f"{_field(mesh, 'TriangleAreaDistortionMean'):.6e}",
+                         tri_area_max=f"{_field(mesh, 'TriangleAreaDistortionMax'):.6e}",
+                         inverted_tets=int(_field(mesh, "InvertedTets"))))
+        rows.append(dict(common, method="linear", converged=1, iterations=0, seconds="0",
+                         volume_error=f"{_field(mesh, 'LinearVolumeError'):.6e}",
+                         area_error=f"{_field(mesh, 'LinearAreaError'):.6e}",
+                         tri_area_mean=f"{_field(mesh, 'LinearTriangleAreaDistortionMean'):.6e}",
+                         tri_area_max=f"{_field(mesh, 'LinearTriangleAreaDistortionMax'):.6e}",
+                         inverted_tets=0))
+        stream.write(
+            f"\r[{step + 1:3d}/{len(alphas)}] alpha {alpha:6.3f}  "
+            f"{int(_field(mesh, 'Iterations')):3d} it  {1000 * _field(mesh, 'SolveSeconds'):7.1f} ms  "
+            f"volume error: spring {100 * _field(mesh, 'VolumeError'):+7.3f} %  "
+            f"linear {100 * _field(mesh, 'LinearVolumeError'):+7.3f} %")
+        stream.flush()
+    stream.write(f"\n{blend.GetNumberOfNetworkPoints()} points "
+                 f"({source.GetNumberOfPoints()} on the surface), {blend.GetNumberOfTets()} tets, "
+                 f"{blend.GetNumberOfSprings()} springs; {len(alphas)} steps in "
+                 f"{time.perf_counter() - start:.2f} s\n")
+    for warning in dict.fromkeys(messages.warnings):
+        stream.write(f"warning: {_short(warning)}\n")
+    _write_pvd(os.path.join(out_dir, "blend.pvd"), entries)
+    with open(os.path.join(out_dir, "report.csv"), "w", newline="", encoding="utf-8") as f:
+        w = csv.DictWriter(f, fieldnames=REPORT_COLUMNS)
+        w.writeheader()
+        w.writerows(rows)
+    return rows
+
+
+def _summary(rows, stream):
+    worst = {}
+    for row in rows:
+        m = row["method"]
+        worst[m] = max(worst.get(m, 0.0), abs(float(row["volume_error"])))
+    stream.write("largest |volume error| over the steps: " +
+                 ", ".join(f"{m} {100 * v:.3f} %" for m, v in worst.items()) + "\n")
+
+
+def demo_data_dir():
+    """The bundled finger pair: installed share/ folder or the source tree."""
+    from . import _paths
+    for folder in _paths.DATA_DIRS:
+        if os.path.isfile(os.path.join(folder, "finger0.ply")):
+            return folder
+    raise FileNotFoundError("the bundled example shapes were not found in "
+                            + ", ".join(_paths.DATA_DIRS))
+
+
+def _add_solver_options(parser):
+    parser.add_argument("--tolerance", type=float, default=1e-6,
+                        help="convergence tolerance relative to the diagonal (default 1e-6)")
+    parser.add_argument("--max-iterations", type=int, default=100,
+                        help="Newton iterations at most per step (default 100)")
+    parser.add_argument("--bending-stiffness", type=float, default=0.1,
+                        help="bending spring stiffness, structure springs have 1 (default 0.1)")
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(prog="springblend", description=__doc__.split("\n\n")[0])
+    commands = parser.add_subparsers(dest="command", required=True)
+    blend = commands.add_parser("blend", help="blend a source shape into a target shape")
+    blend.add_argument("source", help="source surface (.ply, .obj, .vtp, .vtk)")
+    blend.add_argument("target", help="target surface with the source's points and cells")
+    group = blend.add_mutually_exclusive_group()
+    group.add_argument("--steps", type=int, default=10, help="steps from alpha 0 to 1 (default 10)")
+    group.add_argument("--alpha", type=float, help="one blend at this alpha")
+    blend.add_argument("-o", "--output", required=True, help="output folder")
+    _add_solver_options(blend)
+    demo = commands.add_parser("demo", help="blend the bundled finger pair")
+    demo.add_argument("--steps", type=int, default=10, help="steps from alpha 0 to 1 (default 10)")
+    demo.add_argument("-o", "--output", default="springblend-demo", help="output folder")
+    _add_solver_options(demo)
+    args = parser.parse_args(argv)
+    if getattr(args, "steps", 1) is not None and getattr(args, "steps", 1) < 1:
+        parser.error("--steps must be at least 1")
+    if args.command == "demo":
+        folder = demo_data_dir()
+        args.source = os.path.join(folder, "finger0.ply")
+        args.target = os.path.join(folder, "finger1.ply")
+        args.alpha = None
+    try:
+        rows = run_blend(args.source, args.target, args.output, _alphas(args), args)
+    except (meshio.MeshIOError, RuntimeError, FileNotFoundError) as error:
+        sys.stderr.write(f"springblend: error: {error}\n")
+        return 1
+    _summary(rows, sys.stdout)
+    print(f"wrote {args.output}/blend.pvd (open it in ParaView), the blended surfaces and "
+          f"{args.output}/report.csv")
+    return 0

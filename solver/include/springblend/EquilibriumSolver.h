@@ -1,0 +1,88 @@
+// SpringBlend solver: the static equilibrium of a spring network for given rest lengths.
+//
+// Newton's method on SpringEnergy with a sparse Cholesky factorization (CHOLMOD, supernodal)
+// whose symbolic analysis is done once per network and set of fixed points. The Hessian is the
+// exact one where it is positive definite (quadratic convergence) and the per-spring projected
+// one where it is not (always definite, linear convergence). A backtracking line search never
+// lets the energy increase. The rigid-motion null space of a network without fixed points is
+// made well posed by a tiny diagonal shift: the gradient of a rigidly invariant energy has no
+// component along rigid motions, so the shift changes the steps, not the equilibrium.
+#pragma once
+
+#include "springblend/SpringNetwork.h"
+
+#include <Eigen/Core>
+
+#include <functional>
+#include <memory>
+#include <vector>
+
+namespace springblend
+{
+
+enum class HessianMode : int
+{
+  /// Per-spring projection: always positive definite, converges linearly.
+  Projected = 0,
+  /// The exact Hessian where its factorization succeeds and its step descends, the projected
+  /// one otherwise.
+  ExactWhereDefinite = 1,
+};
+
+struct EquilibriumOptions
+{
+  /// Converged when the largest point step is below Tolerance x bounding-box diagonal ...
+  double Tolerance = 1e-6;
+  /// ... and the largest gradient entry is below GradientTolerance x (largest stiffness x mean
+  /// rest length), the scale of the spring forces.
+  double GradientTolerance = 1e-6;
+  /// Newton iterations at most.
+  int MaxIterations = 100;
+  /// Which Hessian the Newton steps use.
+  HessianMode Hessian = HessianMode::ExactWhereDefinite;
+  /// Diagonal shift relative to the mean stiffness (keeps the rigid modes well posed).
+  double Regularization = 1e-9;
+  /// Keep the energy after every iteration in the report.
+  bool RecordEnergies = false;
+};
+
+struct EquilibriumReport
+{
+  bool Converged = false;
+  int Iterations = 0;           ///< Newton steps taken
+  int Factorizations = 0;       ///< numeric factorizations, including failed ones
+  int ProjectedFallbacks = 0;   ///< iterations where the exact Hessian was not used
+  double InitialEnergy = 0.0;
+  double Energy = 0.0;          ///< at the returned configuration
+  double Step = 0.0;            ///< the last step's largest point move / diagonal
+  double Residual = 0.0;        ///< the last gradient's largest entry / force scale
+  bool Aborted = false;         ///< the progress callback asked to stop
+  std::vector<double> Energies; ///< after each iteration (RecordEnergies), first is initial
+};
+
+/// Called once per Newton iteration with the iteration number and energy; return false to stop.
+using IterationCallback = std::function<bool(int iteration, double energy)>;
+
+class EquilibriumSolver
+{
+public:
+  /// Prepare the solve over `network`; `fixedPoints` (empty, or one flag per point) marks the
+  /// points held where they are. Does the symbolic analysis of the Hessian.
+  EquilibriumSolver(const SpringNetwork& network, std::vector<bool> fixedPoints = {});
+  ~EquilibriumSolver();
+  EquilibriumSolver(const EquilibriumSolver&) = delete;
+  EquilibriumSolver& operator=(const EquilibriumSolver&) = delete;
+
+  /// Minimize the energy for `restLengths`, starting from and writing into `points`. Fixed
+  /// points keep their rows of `points`. Returns the best iterate when it does not converge.
+  EquilibriumReport Solve(const Eigen::VectorXd& restLengths, Points& points,
+    const EquilibriumOptions& options = {}, const IterationCallback& callback = {});
+
+  int NumberOfFreeDegreesOfFreedom() const;
+
+private:
+  struct Internals;
+  std::unique_ptr<Internals> Impl;
+};
+
+} // namespace springblend

@@ -1,0 +1,74 @@
+// SpringBlend solver: the geometric measures and metrics used everywhere (filter, analysis,
+// tests, benchmarks). DESIGN.md defines each metric once; this header is that definition.
+#pragma once
+
+#include "springblend/Types.h"
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace springblend
+{
+
+/// Axis-aligned bounding-box diagonal of the points.
+double BoundingBoxDiagonal(const Points& points);
+
+/// Signed volume enclosed by a closed triangle surface (divergence theorem), positive for
+/// outward-facing (counter-clockwise seen from outside) triangles.
+double SignedVolume(const Points& points, const Triangles& triangles);
+
+/// #F areas of the triangles.
+Eigen::VectorXd TriangleAreas(const Points& points, const Triangles& triangles);
+
+/// Total area of the triangles.
+double SurfaceArea(const Points& points, const Triangles& triangles);
+
+/// #T signed volumes of the tetrahedra (positive for the orientation (b-a).((c-a)x(d-a)) > 0).
+Eigen::VectorXd TetrahedronVolumes(const Points& points, const Tetrahedra& tets);
+
+/// Number of tets whose signed volume has the opposite sign of (or is zero against) the
+/// reference volume of the same tet.
+int CountInvertedTetrahedra(const Eigen::VectorXd& volumes, const Eigen::VectorXd& reference);
+
+/// Weighted sum of per-shape values: sum_k w_k values[k]. All vectors have the same size.
+Eigen::VectorXd WeightedSum(const std::vector<Eigen::VectorXd>& values, const std::vector<double>& w);
+
+/// Linear blend of point sets: sum_k w_k P_k.
+Points LinearBlend(const std::vector<const Points*>& shapes, const std::vector<double>& weights);
+
+/// The global distortion metrics of DESIGN.md for one blended surface against the
+/// weighted references.
+struct DistortionMetrics
+{
+  double VolumeError = 0.0;               ///< V(x) / V* - 1
+  double AreaError = 0.0;                 ///< A(x) / A* - 1
+  double TriangleAreaDistortionMean = 0.0; ///< mean |A_f(x) / A*_f - 1|
+  double TriangleAreaDistortionMax = 0.0;  ///< max |A_f(x) / A*_f - 1|
+};
+
+/// Metrics of `surface` against references: V* = sum_k w_k V_k, A* = sum_k w_k A_k and
+/// A*_f = sum_k w_k A_f,k. `references` are the shapes' surface points (same triangles).
+DistortionMetrics ComputeDistortion(const Points& surface, const Triangles& triangles,
+  const std::vector<const Points*>& references, const std::vector<double>& weights);
+
+/// Per-triangle area distortion |A_f(x) / A*_f - 1|.
+Eigen::VectorXd TriangleAreaDistortion(const Points& surface, const Triangles& triangles,
+  const std::vector<const Points*>& references, const std::vector<double>& weights);
+
+/// Least-squares rigid transform (rotation R, translation t, no scaling) taking the first
+/// `count` rows of `from` onto the first `count` rows of `to` (Kabsch): to ~ R from + t.
+struct RigidTransform
+{
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d t = Eigen::Vector3d::Zero();
+  /// Apply to every row of the points, in place.
+  void Apply(Points& points) const;
+};
+RigidTransform FitRigidTransform(const Points& from, const Points& to, Eigen::Index count);
+
+/// Largest distance between corresponding rows (first `count` rows), after the best rigid
+/// alignment of `a` to `b`.
+double RigidDeviation(const Points& a, const Points& b, Eigen::Index count);
+
+} // namespace springblend

@@ -1,0 +1,91 @@
+// SpringBlend solver: the whole method of Ma et al. on plain arrays.
+//
+// Build() makes the network once for a set of corresponding shapes (tetrahedralizes the source,
+// embeds its interior in every target, measures every shape's rest lengths); Blend() then
+// interpolates the rest lengths by weights and solves the equilibrium, warm-started from the
+// nearest blend already solved. This is the object a slider talks to.
+#pragma once
+
+#include "springblend/EquilibriumSolver.h"
+#include "springblend/SpringNetwork.h"
+#include "springblend/Tetrahedralize.h"
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace springblend
+{
+
+enum class NetworkMode : int
+{
+  Auto = 0,       ///< volumetric for a closed manifold surface, surface network otherwise
+  Volumetric = 1, ///< tet network; an error on a surface that is not closed
+  Surface = 2,    ///< structure and bending springs on the surface only
+};
+
+struct BuildOptions
+{
+  NetworkMode Mode = NetworkMode::Auto;
+  StiffnessOptions Stiffness;
+  TetrahedralizeOptions Tetrahedralization;
+  /// The equilibrium that embeds the interior points in every target.
+  EquilibriumOptions Embedding;
+};
+
+struct BuildReport
+{
+  bool Volumetric = false;
+  std::vector<int> InvertedTets;      ///< per shape (source first: always 0)
+  std::vector<std::string> Warnings;  ///< things the user should hear about
+  double TetrahedralizeSeconds = 0.0;
+  double EmbedSeconds = 0.0;
+};
+
+struct BlendResult
+{
+  Points Coordinates;          ///< all network points at the equilibrium, rigidly aligned
+  Points LinearCoordinates;    ///< the linear blend of the shapes' (embedded) coordinates
+  Eigen::VectorXd RestLengths; ///< the blended rest lengths
+  int ClampedRestLengths = 0;
+  EquilibriumReport Report;    ///< the final solve (sums over warm-up substeps below)
+  int TotalIterations = 0;     ///< including substeps towards a distant first blend
+  double Seconds = 0.0;
+};
+
+/// Called with a fraction in [0, 1] of the current stage; return false to abort.
+using ProgressCallback = std::function<bool(double fraction)>;
+
+class SpringBlender
+{
+public:
+  SpringBlender();
+  ~SpringBlender();
+
+  /// `shapes[0]` is the source surface, the rest the targets: same point count, one shared
+  /// triangle list. Throws Error on input it cannot use.
+  BuildReport Build(const std::vector<Points>& shapes, const Triangles& triangles,
+    const BuildOptions& options = {}, const ProgressCallback& progress = {});
+
+  bool IsBuilt() const;
+
+  /// Blend with one weight per shape (source first). Throws Error on wrong weights.
+  BlendResult Blend(const std::vector<double>& weights, const EquilibriumOptions& options = {},
+    const ProgressCallback& progress = {});
+
+  /// Forget solved blends (they are the warm starts of later ones).
+  void ClearWarmStarts();
+
+  const SpringNetwork& Network() const;
+  /// All network points of each shape, the interior embedded (source first).
+  const std::vector<Points>& ShapeCoordinates() const;
+  /// Rest lengths of each shape.
+  const std::vector<Eigen::VectorXd>& ShapeRestLengths() const;
+
+private:
+  struct Internals;
+  std::unique_ptr<Internals> Impl;
+};
+
+} // namespace springblend

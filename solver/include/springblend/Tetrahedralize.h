@@ -1,0 +1,46 @@
+// SpringBlend solver: the TetGen adapter that fills a closed surface with tetrahedra.
+#pragma once
+
+#include "springblend/Types.h"
+
+#include <string>
+
+namespace springblend
+{
+
+struct TetrahedralizeOptions
+{
+  /// TetGen's radius-edge quality bound (-q), >= 1.0; smaller makes more, rounder tets.
+  double RadiusEdgeRatio = 1.414;
+  /// Largest tet volume (-a) as a fraction of the enclosed volume; 0 means no bound.
+  double MaxVolumeFraction = 0.0;
+};
+
+/// The surface intersects itself: TetGen's constrained mode cannot fill it.
+class SelfIntersectionError : public Error
+{
+public:
+  explicit SelfIntersectionError(int faces)
+    : Error("the surface intersects itself (" + std::to_string(faces) +
+        " triangles cross others): TetGen cannot fill it")
+    , Faces(faces)
+  {
+  }
+  int Faces; ///< triangles that intersect others
+};
+
+struct TetMesh
+{
+  Points Coordinates; ///< surface points first, in input order, then TetGen's interior points
+  Tetrahedra Tets;    ///< positively oriented
+};
+
+/// Constrained quality tetrahedralization of a closed, manifold, non-self-intersecting
+/// triangle surface with TetGen (-pqY: surface points kept, interior Steiner points added).
+/// Throws SelfIntersectionError for a self-intersecting surface (found by TetGen's detection
+/// mode first, because its constrained mode crashes on them) and Error when TetGen refuses
+/// the surface otherwise.
+TetMesh Tetrahedralize(
+  const Points& surface, const Triangles& triangles, const TetrahedralizeOptions& options = {});
+
+} // namespace springblend

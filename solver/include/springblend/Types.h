@@ -1,0 +1,30 @@
+// SpringBlend solver: basic types shared by every unit of the VTK-free core.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <stdexcept>
+#include <string>
+
+namespace springblend
+{
+
+/// #P by 3 point positions, one row per point.
+using Points = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
+/// #F by 3 triangle corner indices into a Points array.
+using Triangles = Eigen::Matrix<int, Eigen::Dynamic, 3, Eigen::RowMajor>;
+/// #T by 4 tetrahedron corner indices into a Points array.
+using Tetrahedra = Eigen::Matrix<int, Eigen::Dynamic, 4, Eigen::RowMajor>;
+
+/// Thrown by the core on input it cannot work with; the message names the fault so that a
+/// caller (the VTK filter) can report it as is.
+class Error : public std::runtime_error
+{
+public:
+  explicit Error(const std::string& what)
+    : std::runtime_error(what)
+  {
+  }
+};
+
+} // namespace springblend

@@ -1,0 +1,91 @@
+#include "springblend/Embedding.h"
+
+#include "springblend/Geometry.h"
+
+#include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
+
+namespace springblend
+{
+
+namespace
+{
+
+/// Interior positions: source positions plus the harmonic extension (uniform graph Laplacian
+/// over the structure springs) of the surface displacement.
+Points HarmonicGuess(const SpringNetwork& network, const Points& source, const Points& targetSurface)
+{
+  const int surfaceCount = network.NumberOfSurfacePoints;
+  const int interiorCount = network.NumberOfPoints - surfaceCount;
+  Points guess(network.NumberOfPoints, 3);
+  guess.topRows(surfaceCount) = targetSurface;
+  if (interiorCount == 0)
+  {
+    return guess;
+  }
+  const Points displacement = targetSurface - source.topRows(surfaceCount);
+  std::vector<Eigen::Triplet<double>> triplets;
+  Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(interiorCount, 3);
+  for (Eigen::Index s = 0; s < network.NumberOfSprings(); ++s)
+  {
+    if (network.Types[s] != SpringType::Structure)
+    {
+      continue;
+    }
+    const int ends[2] = { network.Ends(s, 0), network.Ends(s, 1) };
+    for (int e = 0; e < 2; ++e)
+    {
+      const int a = ends[e];
+      const int b = ends[1 - e];
+      if (a < surfaceCount)
+      {
+        continue;
+      }
+      triplets.emplace_back(a - surfaceCount, a - surfaceCount, 1.0);
+      if (b < surfaceCount)
+      {
+        rhs.row(a - surfaceCount) += displacement.row(b);
+      }
+      else
+      {
+        triplets.emplace_back(a - surfaceCount, b - surfaceCount, -1.0);
+      }
+    }
+  }
+  Eigen::SparseMatrix<double> laplacian(interiorCount, interiorCount);
+  laplacian.setFromTriplets(triplets.begin(), triplets.end());
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(laplacian);
+  if (solver.info() != Eigen::Success)
+  {
+    throw Error("the interior of the network is not connected to its surface");
+  }
+  const Eigen::MatrixXd interiorDisplacement = solver.solve(rhs);
+  guess.bottomRows(interiorCount) = source.bottomRows(interiorCount) + interiorDisplacement;
+  return guess;
+}
+
+} // namespace
+
+EmbeddingResult EmbedInterior(const SpringNetwork& network, const Points& source,
+  const Points& targetSurface, const EquilibriumOptions& options)
+{
+  EmbeddingResult result;
+  result.Coordinates = HarmonicGuess(network, source, targetSurface);
+  if (network.NumberOfPoints == network.NumberOfSurfacePoints)
+  {
+    result.Report.Converged = true;
+    return result;
+  }
+  const Eigen::VectorXd sourceVolumes = TetrahedronVolumes(source, network.Tets);
+  result.HarmonicInvertedTets =
+    CountInvertedTetrahedra(TetrahedronVolumes(result.Coordinates, network.Tets), sourceVolumes);
+  std::vector<bool> fixed(network.NumberOfPoints, false);
+  std::fill(fixed.begin(), fixed.begin() + network.NumberOfSurfacePoints, true);
+  EquilibriumSolver solver(network, fixed);
+  result.Report = solver.Solve(network.Lengths(source), result.Coordinates, options);
+  result.InvertedTets =
+    CountInvertedTetrahedra(TetrahedronVolumes(result.Coordinates, network.Tets), sourceVolumes);
+  return result;
+}
+
+} // namespace springblend

@@ -1,0 +1,357 @@
+#include "springblend/EquilibriumSolver.h"
+
+#include "springblend/Geometry.h"
+#include "springblend/SpringEnergy.h"
+
+#include <Eigen/CholmodSupport>
+#include <Eigen/Sparse>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace springblend
+{
+
+namespace
+{
+using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
+constexpr int NotStored = -1;
+} // namespace
+
+struct EquilibriumSolver::Internals
+{
+  const SpringNetwork& Network;
+  std::vector<int> FreeIndex; ///< per point: its index among the free points, or -1
+  int FreePoints = 0;
+  /// Lower triangle of the free-DOF Hessian, pattern fixed at construction.
+  SparseMatrix Hessian;
+  /// Per spring, where its 21 lower-triangle entries go in Hessian's values: 6 for (i,i), 6 for
+  /// (j,j), 9 for the off-diagonal block; NotStored where a point is fixed.
+  std::vector<std::array<int, 21>> Slots;
+  std::vector<int> DiagonalSlots; ///< per free DOF
+  Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> Factorization;
+
+  Internals(const SpringNetwork& network, const std::vector<bool>& fixed)
+    : Network(network)
+  {
+    FreeIndex.assign(network.NumberOfPoints, -1);
+    for (int p = 0; p < network.NumberOfPoints; ++p)
+    {
+      if (fixed.empty() || !fixed[p])
+      {
+        FreeIndex[p] = FreePoints++;
+      }
+    }
+    BuildPattern();
+    Factorization.cholmod().print = 0; // failures are expected (indefinite exact Hessians)
+    Factorization.analyzePattern(Hessian);
+  }
+
+  /// Lower-triangle entries of a diagonal 3x3 block: (r, c) with r >= c.
+  static constexpr int DiagonalEntries[6][2] = { { 0, 0 }, { 1, 0 }, { 2, 0 }, { 1, 1 },
+    { 2, 1 }, { 2, 2 } };
+
+  void BuildPattern()
+  {
+    const int n = 3 * FreePoints;
+    std::vector<Eigen::Triplet<double, int>> triplets;
+    triplets.reserve(static_cast<size_t>(Network.NumberOfSprings()) * 21 + n);
+    auto addBlockPattern = [&](int a, int b)
+    {
+      if (a == b)
+      {
+        for (const auto& e : DiagonalEntries)
+        {
+          triplets.emplace_back(3 * a + e[0], 3 * a + e[1], 0.0);
+        }
+      }
+      else
+      {
+        const int row = std::max(a, b);
+        const int col = std::min(a, b);
+        for (int r = 0; r < 3; ++r)
+        {
+          for (int c = 0; c < 3; ++c)
+          {
+            triplets.emplace_back(3 * row + r, 3 * col + c, 0.0);
+          }
+        }
+      }
+    };
+    for (int d = 0; d < n; ++d)
+    {
+      triplets.emplace_back(d, d, 0.0);
+    }
+    for (Eigen::Index s = 0; s < Network.NumberOfSprings(); ++s)
+    {
+      const int a = FreeIndex[Network.Ends(s, 0)];
+      const int b = FreeIndex[Network.Ends(s, 1)];
+      if (a >= 0)
+      {
+        addBlockPattern(a, a);
+      }
+      if (b >= 0)
+      {
+        addBlockPattern(b, b);
+      }
+      if (a >= 0 && b >= 0)
+      {
+        addBlockPattern(a, b);
+      }
+    }
+    Hessian.resize(n, n);
+    Hessian.setFromTriplets(triplets.begin(), triplets.end());
+    Hessian.makeCompressed();
+
+    auto slot = [&](int row, int col) -> int
+    {
+      const int* begin = Hessian.innerIndexPtr() + Hessian.outerIndexPtr()[col];
+      const int* end = Hessian.innerIndexPtr() + Hessian.outerIndexPtr()[col + 1];
+      return static_cast<int>(std::lower_bound(begin, end, row) - Hessian.innerIndexPtr());
+    };
+    DiagonalSlots.resize(n);
+    for (int d = 0; d < n; ++d)
+    {
+      DiagonalSlots[d] = slot(d, d);
+    }
+    Slots.resize(Network.NumberOfSprings());
+    for (Eigen::Index s = 0; s < Network.NumberOfSprings(); ++s)
+    {
+      std::array<int, 21>& slots = Slots[s];
+      slots.fill(NotStored);
+      const int a = FreeIndex[Network.Ends(s, 0)];
+      const int b = FreeIndex[Network.Ends(s, 1)];
+      for (int e = 0; e < 6; ++e)
+      {
+        const int r = DiagonalEntries[e][0];
+        const int c = DiagonalEntries[e][1];
+        if (a >= 0)
+        {
+          slots[e] = slot(3 * a + r, 3 * a + c);
+        }
+        if (b >= 0)
+        {
+          slots[6 + e] = slot(3 * b + r, 3 * b + c);
+        }
+      }
+      if (a >= 0 && b >= 0)
+      {
+        const int row = std::max(a, b);
+        const int col = std::min(a, b);
+        for (int r = 0; r < 3; ++r)
+        {
+          for (int c = 0; c < 3; ++c)
+          {
+            slots[12 + 3 * r + c] = slot(3 * row + r, 3 * col + c);
+          }
+        }
+      }
+    }
+  }
+
+  void Assemble(const Eigen::VectorXd& rest, const Points& x, bool project, double shift)
+  {
+    double* values = Hessian.valuePtr();
+    std::fill(values, values + Hessian.nonZeros(), 0.0);
+    for (Eigen::Index s = 0; s < Network.NumberOfSprings(); ++s)
+    {
+      const Eigen::Vector3d d = x.row(Network.Ends(s, 0)) - x.row(Network.Ends(s, 1));
+      const Eigen::Matrix3d K = SpringHessianBlock(d, rest[s], Network.Stiffness[s], project);
+      const std::array<int, 21>& slots = Slots[s];
+      for (int e = 0; e < 6; ++e)
+      {
+        const double v = K(DiagonalEntries[e][0], DiagonalEntries[e][1]);
+        if (slots[e] != NotStored)
+        {
+          values[slots[e]] += v;
+        }
+        if (slots[6 + e] != NotStored)
+        {
+          values[slots[6 + e]] += v;
+        }
+      }
+      if (slots[12] != NotStored)
+      {
+        for (int e = 0; e < 9; ++e)
+        {
+          values[slots[12 + e]] -= K(e / 3, e % 3);
+        }
+      }
+    }
+    for (int slot : DiagonalSlots)
+    {
+      values[slot] += shift;
+    }
+  }
+
+  /// The free entries of a full 3#P vector.
+  Eigen::VectorXd Restrict(const Eigen::VectorXd& full) const
+  {
+    Eigen::VectorXd free(3 * FreePoints);
+    for (int p = 0; p < Network.NumberOfPoints; ++p)
+    {
+      if (FreeIndex[p] >= 0)
+      {
+        free.segment<3>(3 * FreeIndex[p]) = full.segment<3>(3 * p);
+      }
+    }
+    return free;
+  }
+
+  void AddStep(Points& x, const Points& from, const Eigen::VectorXd& step, double t) const
+  {
+    for (int p = 0; p < Network.NumberOfPoints; ++p)
+    {
+      const int f = FreeIndex[p];
+      if (f >= 0)
+      {
+        x.row(p) = from.row(p) + t * step.segment<3>(3 * f).transpose();
+      }
+    }
+  }
+};
+
+EquilibriumSolver::EquilibriumSolver(const SpringNetwork& network, std::vector<bool> fixedPoints)
+  : Impl(new Internals(network, fixedPoints))
+{
+}
+
+EquilibriumSolver::~EquilibriumSolver() = default;
+
+int EquilibriumSolver::NumberOfFreeDegreesOfFreedom() const
+{
+  return 3 * this->Impl->FreePoints;
+}
+
+EquilibriumReport EquilibriumSolver::Solve(const Eigen::VectorXd& restLengths, Points& points,
+  const EquilibriumOptions& options, const IterationCallback& callback)
+{
+  Internals& impl = *this->Impl;
+  const SpringNetwork& network = impl.Network;
+  EquilibriumReport report;
+  const double diagonal = std::max(BoundingBoxDiagonal(points), 1e-300);
+  const double forceScale = std::max(
+    network.Stiffness.maxCoeff() * (restLengths.size() ? restLengths.mean() : 1.0), 1e-300);
+  const double shift = options.Regularization * network.Stiffness.mean();
+
+  Eigen::VectorXd gradient;
+  double energy = SpringEnergy(network, restLengths, points, &gradient);
+  report.InitialEnergy = energy;
+  if (options.RecordEnergies)
+  {
+    report.Energies.push_back(energy);
+  }
+  if (impl.FreePoints == 0)
+  {
+    report.Converged = true;
+    report.Energy = energy;
+    return report;
+  }
+
+  Points trial = points;
+  Eigen::VectorXd trialGradient;
+  for (int iteration = 0; iteration < options.MaxIterations; ++iteration)
+  {
+    const Eigen::VectorXd g = impl.Restrict(gradient);
+    report.Residual = g.lpNorm<Eigen::Infinity>() / forceScale;
+    if (report.Residual == 0.0)
+    {
+      report.Converged = true; // exactly at an equilibrium (a network at rest)
+      break;
+    }
+
+    // Newton direction: exact Hessian where definite, projected otherwise.
+    Eigen::VectorXd step;
+    bool exact = options.Hessian == HessianMode::ExactWhereDefinite;
+    for (int attempt = 0; attempt < 2; ++attempt)
+    {
+      impl.Assemble(restLengths, points, !exact, shift);
+      impl.Factorization.factorize(impl.Hessian);
+      ++report.Factorizations;
+      if (impl.Factorization.info() == Eigen::Success)
+      {
+        step = impl.Factorization.solve(-g);
+        if (step.allFinite() && step.dot(g) < 0.0)
+        {
+          break;
+        }
+      }
+      step.resize(0);
+      if (!exact)
+      {
+        break;
+      }
+      exact = false;
+    }
+    if (!exact)
+    {
+      ++report.ProjectedFallbacks;
+    }
+    if (step.size() == 0)
+    {
+      break; // even the projected Hessian failed: nothing sound to do
+    }
+    double largestMove = 0.0;
+    for (Eigen::Index p = 0; p < step.size() / 3; ++p)
+    {
+      largestMove = std::max(largestMove, step.segment<3>(3 * p).norm());
+    }
+    const bool small = largestMove / diagonal < options.Tolerance &&
+      report.Residual < options.GradientTolerance;
+
+    // Backtracking line search (Armijo); the energy never increases.
+    const double slope = step.dot(g);
+    double t = 1.0;
+    bool accepted = false;
+    double trialEnergy = energy;
+    for (int halving = 0; halving < 40; ++halving, t *= 0.5)
+    {
+      impl.AddStep(trial, points, step, t);
+      trialEnergy = SpringEnergy(network, restLengths, trial, &trialGradient);
+      if (trialEnergy <= energy + 1e-4 * t * slope || (small && trialEnergy <= energy))
+      {
+        accepted = true;
+        break;
+      }
+    }
+    report.Iterations = iteration + 1;
+    if (accepted)
+    {
+      points.swap(trial);
+      trial = points;
+      gradient.swap(trialGradient);
+      energy = trialEnergy;
+      report.Step = t * largestMove / diagonal;
+    }
+    else
+    {
+      report.Step = 0.0;
+    }
+    if (options.RecordEnergies)
+    {
+      report.Energies.push_back(energy);
+    }
+    if (small)
+    {
+      report.Converged = true;
+      break;
+    }
+    if (!accepted)
+    {
+      // No decrease along a descent direction: at the precision of the energy, this is the
+      // minimum if the gradient is small; otherwise the solve is stuck.
+      report.Converged = report.Residual < options.GradientTolerance;
+      break;
+    }
+    if (callback && !callback(report.Iterations, energy))
+    {
+      report.Aborted = true;
+      break;
+    }
+  }
+  report.Energy = energy;
+  return report;
+}
+
+} // namespace springblend

@@ -1,0 +1,175 @@
+#include "springblend/Geometry.h"
+
+#include <Eigen/Dense>
+#include <Eigen/SVD>
+
+#include <cmath>
+
+namespace springblend
+{
+
+double BoundingBoxDiagonal(const Points& points)
+{
+  if (points.rows() == 0)
+  {
+    return 0.0;
+  }
+  return (points.colwise().maxCoeff() - points.colwise().minCoeff()).norm();
+}
+
+double SignedVolume(const Points& points, const Triangles& triangles)
+{
+  double volume = 0.0;
+  for (Eigen::Index f = 0; f < triangles.rows(); ++f)
+  {
+    const Eigen::Vector3d a = points.row(triangles(f, 0));
+    const Eigen::Vector3d b = points.row(triangles(f, 1));
+    const Eigen::Vector3d c = points.row(triangles(f, 2));
+    volume += a.dot(b.cross(c));
+  }
+  return volume / 6.0;
+}
+
+Eigen::VectorXd TriangleAreas(const Points& points, const Triangles& triangles)
+{
+  Eigen::VectorXd areas(triangles.rows());
+  for (Eigen::Index f = 0; f < triangles.rows(); ++f)
+  {
+    const Eigen::Vector3d a = points.row(triangles(f, 0));
+    const Eigen::Vector3d b = points.row(triangles(f, 1));
+    const Eigen::Vector3d c = points.row(triangles(f, 2));
+    areas[f] = 0.5 * (b - a).cross(c - a).norm();
+  }
+  return areas;
+}
+
+double SurfaceArea(const Points& points, const Triangles& triangles)
+{
+  return TriangleAreas(points, triangles).sum();
+}
+
+Eigen::VectorXd TetrahedronVolumes(const Points& points, const Tetrahedra& tets)
+{
+  Eigen::VectorXd volumes(tets.rows());
+  for (Eigen::Index t = 0; t < tets.rows(); ++t)
+  {
+    const Eigen::Vector3d a = points.row(tets(t, 0));
+    const Eigen::Vector3d b = points.row(tets(t, 1));
+    const Eigen::Vector3d c = points.row(tets(t, 2));
+    const Eigen::Vector3d d = points.row(tets(t, 3));
+    volumes[t] = (b - a).dot((c - a).cross(d - a)) / 6.0;
+  }
+  return volumes;
+}
+
+int CountInvertedTetrahedra(const Eigen::VectorXd& volumes, const Eigen::VectorXd& reference)
+{
+  int inverted = 0;
+  for (Eigen::Index t = 0; t < volumes.size(); ++t)
+  {
+    if (volumes[t] * reference[t] <= 0.0)
+    {
+      ++inverted;
+    }
+  }
+  return inverted;
+}
+
+Eigen::VectorXd WeightedSum(const std::vector<Eigen::VectorXd>& values, const std::vector<double>& w)
+{
+  Eigen::VectorXd sum = Eigen::VectorXd::Zero(values.empty() ? 0 : values[0].size());
+  for (size_t k = 0; k < values.size(); ++k)
+  {
+    sum += w[k] * values[k];
+  }
+  return sum;
+}
+
+Points LinearBlend(const std::vector<const Points*>& shapes, const std::vector<double>& weights)
+{
+  Points blend = Points::Zero(shapes.empty() ? 0 : shapes[0]->rows(), 3);
+  for (size_t k = 0; k < shapes.size(); ++k)
+  {
+    blend += weights[k] * (*shapes[k]);
+  }
+  return blend;
+}
+
+Eigen::VectorXd TriangleAreaDistortion(const Points& surface, const Triangles& triangles,
+  const std::vector<const Points*>& references, const std::vector<double>& weights)
+{
+  std::vector<Eigen::VectorXd> referenceAreas;
+  for (const Points* reference : references)
+  {
+    referenceAreas.push_back(TriangleAreas(*reference, triangles));
+  }
+  const Eigen::VectorXd target = WeightedSum(referenceAreas, weights);
+  const Eigen::VectorXd areas = TriangleAreas(surface, triangles);
+  return (areas.array() / target.array() - 1.0).abs().matrix();
+}
+
+DistortionMetrics ComputeDistortion(const Points& surface, const Triangles& triangles,
+  const std::vector<const Points*>& references, const std::vector<double>& weights)
+{
+  DistortionMetrics metrics;
+  double targetVolume = 0.0;
+  double targetArea = 0.0;
+  for (size_t k = 0; k < references.size(); ++k)
+  {
+    targetVolume += weights[k] * SignedVolume(*references[k], triangles);
+    targetArea += weights[k] * SurfaceArea(*references[k], triangles);
+  }
+  metrics.VolumeError = SignedVolume(surface, triangles) / targetVolume - 1.0;
+  metrics.AreaError = SurfaceArea(surface, triangles) / targetArea - 1.0;
+  const Eigen::VectorXd distortion =
+    TriangleAreaDistortion(surface, triangles, references, weights);
+  if (distortion.size() > 0)
+  {
+    metrics.TriangleAreaDistortionMean = distortion.mean();
+    metrics.TriangleAreaDistortionMax = distortion.maxCoeff();
+  }
+  return metrics;
+}
+
+void RigidTransform::Apply(Points& points) const
+{
+  for (Eigen::Index i = 0; i < points.rows(); ++i)
+  {
+    const Eigen::Vector3d p = points.row(i);
+    points.row(i) = (R * p + t).transpose();
+  }
+}
+
+RigidTransform FitRigidTransform(const Points& from, const Points& to, Eigen::Index count)
+{
+  RigidTransform transform;
+  if (count <= 0)
+  {
+    return transform;
+  }
+  const Eigen::RowVector3d fromCenter = from.topRows(count).colwise().mean();
+  const Eigen::RowVector3d toCenter = to.topRows(count).colwise().mean();
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  for (Eigen::Index i = 0; i < count; ++i)
+  {
+    covariance += (to.row(i) - toCenter).transpose() * (from.row(i) - fromCenter);
+  }
+  Eigen::JacobiSVD<Eigen::Matrix3d> svd(covariance, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Matrix3d d = Eigen::Matrix3d::Identity();
+  if ((svd.matrixU() * svd.matrixV().transpose()).determinant() < 0.0)
+  {
+    d(2, 2) = -1.0; // a reflection is not a rigid motion
+  }
+  transform.R = svd.matrixU() * d * svd.matrixV().transpose();
+  transform.t = toCenter.transpose() - transform.R * fromCenter.transpose();
+  return transform;
+}
+
+double RigidDeviation(const Points& a, const Points& b, Eigen::Index count)
+{
+  Points aligned = a.topRows(count);
+  FitRigidTransform(a, b, count).Apply(aligned);
+  return (aligned - b.topRows(count)).rowwise().norm().maxCoeff();
+}
+
+} // namespace springblend

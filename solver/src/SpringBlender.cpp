@@ -1,0 +1,351 @@
+#include "springblend/SpringBlender.h"
+
+#include "springblend/Blend.h"
+#include "springblend/Embedding.h"
+#include "springblend/Geometry.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <numeric>
+#include <sstream>
+
+namespace springblend
+{
+
+namespace
+{
+
+double Seconds(std::chrono::steady_clock::time_point since)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+/// The largest change of any weight (for two shapes: the change of Alpha).
+double Distance(const std::vector<double>& a, const std::vector<double>& b)
+{
+  double largest = 0.0;
+  for (size_t k = 0; k < a.size(); ++k)
+  {
+    largest = std::max(largest, std::abs(a[k] - b[k]));
+  }
+  return largest;
+}
+
+std::string ShapeName(size_t k)
+{
+  return k == 0 ? std::string("the source") : "target " + std::to_string(k);
+}
+
+void ValidateShapes(const std::vector<Points>& shapes, const Triangles& triangles)
+{
+  if (shapes.size() < 2)
+  {
+    throw Error("a blend needs a source and at least one target shape");
+  }
+  const Eigen::Index count = shapes[0].rows();
+  if (count == 0)
+  {
+    throw Error("the source has no points");
+  }
+  if (triangles.rows() == 0)
+  {
+    throw Error("the source has no triangles");
+  }
+  for (size_t k = 0; k < shapes.size(); ++k)
+  {
+    if (shapes[k].rows() != count)
+    {
+      std::ostringstream message;
+      message << ShapeName(k) << " has " << shapes[k].rows() << " points, the source has "
+              << count;
+      throw Error(message.str());
+    }
+    if (!shapes[k].allFinite())
+    {
+      throw Error(ShapeName(k) + " has non-finite point coordinates");
+    }
+  }
+  if (triangles.minCoeff() < 0 || triangles.maxCoeff() >= count)
+  {
+    throw Error("a triangle refers to a point that does not exist");
+  }
+  const double diagonal = BoundingBoxDiagonal(shapes[0]);
+  for (size_t k = 0; k < shapes.size(); ++k)
+  {
+    const Eigen::VectorXd areas = TriangleAreas(shapes[k], triangles);
+    for (Eigen::Index f = 0; f < areas.size(); ++f)
+    {
+      if (!(areas[f] > 1e-14 * diagonal * diagonal))
+      {
+        std::ostringstream message;
+        message << ShapeName(k) << " has a degenerate (zero-area) triangle: cell " << f;
+        throw Error(message.str());
+      }
+    }
+  }
+}
+
+struct SolvedBlend
+{
+  std::vector<double> Weights;
+  Points Coordinates;
+};
+
+constexpr double MaxWarmStartGap = 0.25; ///< largest weight change solved in one go
+constexpr size_t MaxSolvedBlends = 64;
+
+} // namespace
+
+struct SpringBlender::Internals
+{
+  SpringNetwork Network;
+  std::vector<Points> Shapes;
+  std::vector<Eigen::VectorXd> RestLengths;
+  std::unique_ptr<EquilibriumSolver> Solver;
+  std::deque<SolvedBlend> Solved; ///< the shapes themselves first, then solved blends
+
+  void SeedWarmStarts()
+  {
+    Solved.clear();
+    for (size_t k = 0; k < Shapes.size(); ++k)
+    {
+      std::vector<double> unit(Shapes.size(), 0.0);
+      unit[k] = 1.0;
+      Solved.push_back({ unit, Shapes[k] });
+    }
+  }
+
+  const SolvedBlend& Nearest(const std::vector<double>& weights) const
+  {
+    return *std::min_element(Solved.begin(), Solved.end(),
+      [&](const SolvedBlend& a, const SolvedBlend& b)
+      { return Distance(a.Weights, weights) < Distance(b.Weights, weights); });
+  }
+
+  Points LinearCoordinates(const std::vector<double>& weights) const
+  {
+    std::vector<const Points*> shapes;
+    for (const Points& shape : Shapes)
+    {
+      shapes.push_back(&shape);
+    }
+    return LinearBlend(shapes, weights);
+  }
+
+  /// One equilibrium solve at `weights` from `start`, aligned to the linear blend and kept.
+  EquilibriumReport SolveAt(const std::vector<double>& weights, Points& coordinates,
+    BlendedRestLengths& rest, const EquilibriumOptions& options, const IterationCallback& callback)
+  {
+    rest = BlendRestLengths(RestLengths, weights);
+    EquilibriumReport report = Solver->Solve(rest.RestLengths, coordinates, options, callback);
+    // The energy is blind to rigid motion: align to the linear blend so the result never drifts.
+    const Points linear = LinearCoordinates(weights);
+    FitRigidTransform(coordinates, linear, Network.NumberOfSurfacePoints).Apply(coordinates);
+    if (Solved.size() >= Shapes.size() + MaxSolvedBlends)
+    {
+      Solved.erase(Solved.begin() + static_cast<long>(Shapes.size()));
+    }
+    Solved.push_back({ weights, coordinates });
+    return report;
+  }
+};
+
+SpringBlender::SpringBlender()
+  : Impl(new Internals)
+{
+}
+
+SpringBlender::~SpringBlender() = default;
+
+bool SpringBlender::IsBuilt() const
+{
+  return this->Impl->Solver != nullptr;
+}
+
+const SpringNetwork& SpringBlender::Network() const
+{
+  return this->Impl->Network;
+}
+
+const std::vector<Points>& SpringBlender::ShapeCoordinates() const
+{
+  return this->Impl->Shapes;
+}
+
+const std::vector<Eigen::VectorXd>& SpringBlender::ShapeRestLengths() const
+{
+  return this->Impl->RestLengths;
+}
+
+void SpringBlender::ClearWarmStarts()
+{
+  this->Impl->SeedWarmStarts();
+}
+
+BuildReport SpringBlender::Build(const std::vector<Points>& shapes, const Triangles& triangles,
+  const BuildOptions& options, const ProgressCallback& progress)
+{
+  Internals& impl = *this->Impl;
+  impl.Solver.reset();
+  impl.Shapes.clear();
+  impl.RestLengths.clear();
+  ValidateShapes(shapes, triangles);
+
+  BuildReport report;
+  const SurfaceTopology topology = AnalyzeTopology(triangles);
+  const int surfaceCount = static_cast<int>(shapes[0].rows());
+  bool volumetric = options.Mode == NetworkMode::Volumetric;
+  if (options.Mode == NetworkMode::Auto)
+  {
+    volumetric = topology.IsClosedManifold();
+    if (!volumetric)
+    {
+      std::ostringstream message;
+      message << "the source surface is not closed (" << topology.BoundaryEdges
+              << " boundary edges, " << topology.NonManifoldEdges
+              << " non-manifold edges): using a surface network without interior points";
+      report.Warnings.push_back(message.str());
+    }
+  }
+  if (volumetric && !topology.IsClosedManifold())
+  {
+    std::ostringstream message;
+    message << "a volumetric network needs a closed manifold source surface, this one has "
+            << topology.BoundaryEdges << " boundary edges, " << topology.NonManifoldEdges
+            << " non-manifold edges and " << topology.InconsistentEdges
+            << " inconsistently oriented edges";
+    throw Error(message.str());
+  }
+
+  auto start = std::chrono::steady_clock::now();
+  Points source;
+  if (volumetric)
+  {
+    TetMesh mesh = Tetrahedralize(shapes[0], triangles, options.Tetrahedralization);
+    impl.Network = BuildVolumetricNetwork(static_cast<int>(mesh.Coordinates.rows()),
+      surfaceCount, mesh.Tets, triangles, options.Stiffness);
+    source = std::move(mesh.Coordinates);
+  }
+  else
+  {
+    impl.Network = BuildSurfaceNetwork(surfaceCount, triangles, options.Stiffness);
+    source = shapes[0];
+  }
+  report.Volumetric = volumetric;
+  report.TetrahedralizeSeconds = Seconds(start);
+  if (progress && !progress(0.2))
+  {
+    throw Error("aborted");
+  }
+
+  start = std::chrono::steady_clock::now();
+  impl.Shapes.push_back(source);
+  report.InvertedTets.push_back(0);
+  for (size_t k = 1; k < shapes.size(); ++k)
+  {
+    if (volumetric)
+    {
+      EmbeddingResult embedding =
+        EmbedInterior(impl.Network, source, shapes[k], options.Embedding);
+      report.InvertedTets.push_back(embedding.InvertedTets);
+      if (embedding.InvertedTets > 0)
+      {
+        std::ostringstream message;
+        message << "embedding the interior in " << ShapeName(k) << " left "
+                << embedding.InvertedTets << " of " << impl.Network.Tets.rows()
+                << " tets inverted";
+        report.Warnings.push_back(message.str());
+      }
+      impl.Shapes.push_back(std::move(embedding.Coordinates));
+    }
+    else
+    {
+      report.InvertedTets.push_back(0);
+      impl.Shapes.push_back(shapes[k]);
+    }
+    if (progress && !progress(0.2 + 0.8 * static_cast<double>(k) / (shapes.size() - 1)))
+    {
+      throw Error("aborted");
+    }
+  }
+  report.EmbedSeconds = Seconds(start);
+  for (const Points& shape : impl.Shapes)
+  {
+    impl.RestLengths.push_back(impl.Network.Lengths(shape));
+  }
+  impl.Solver.reset(new EquilibriumSolver(impl.Network));
+  impl.SeedWarmStarts();
+  return report;
+}
+
+BlendResult SpringBlender::Blend(const std::vector<double>& weights,
+  const EquilibriumOptions& options, const ProgressCallback& progress)
+{
+  Internals& impl = *this->Impl;
+  if (!impl.Solver)
+  {
+    throw Error("the blend network has not been built");
+  }
+  if (weights.size() != impl.Shapes.size())
+  {
+    std::ostringstream message;
+    message << "expected " << impl.Shapes.size() << " weights (one per shape, source first), got "
+            << weights.size();
+    throw Error(message.str());
+  }
+  for (double w : weights)
+  {
+    if (!std::isfinite(w))
+    {
+      throw Error("the weights must be finite numbers");
+    }
+  }
+  const double sum = std::accumulate(weights.begin(), weights.end(), 0.0);
+  if (std::abs(sum - 1.0) > 1e-6)
+  {
+    std::ostringstream message;
+    message << "the weights sum to " << sum << ", not 1";
+    throw Error(message.str());
+  }
+
+  const auto start = std::chrono::steady_clock::now();
+  BlendResult result;
+  const SolvedBlend& nearest = impl.Nearest(weights);
+  std::vector<double> from = nearest.Weights;
+  result.Coordinates = nearest.Coordinates;
+  const double gap = Distance(from, weights);
+  const int substeps = std::max(1, static_cast<int>(std::ceil(gap / MaxWarmStartGap - 1e-9)));
+  BlendedRestLengths rest;
+  for (int step = 1; step <= substeps; ++step)
+  {
+    std::vector<double> w(weights.size());
+    const double t = static_cast<double>(step) / substeps;
+    for (size_t k = 0; k < w.size(); ++k)
+    {
+      w[k] = step == substeps ? weights[k] : (1.0 - t) * from[k] + t * weights[k];
+    }
+    IterationCallback callback;
+    if (progress)
+    {
+      callback = [&](int iteration, double)
+      {
+        return progress((step - 1 + std::min(1.0, iteration / 20.0)) / substeps);
+      };
+    }
+    result.Report = impl.SolveAt(w, result.Coordinates, rest, options, callback);
+    result.TotalIterations += result.Report.Iterations;
+    if (result.Report.Aborted)
+    {
+      break;
+    }
+  }
+  result.RestLengths = std::move(rest.RestLengths);
+  result.ClampedRestLengths = rest.Clamped;
+  result.LinearCoordinates = impl.LinearCoordinates(weights);
+  result.Seconds = Seconds(start);
+  return result;
+}
+
+} // namespace springblend

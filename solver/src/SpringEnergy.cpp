@@ -1,0 +1,49 @@
+#include "springblend/SpringEnergy.h"
+
+#include <algorithm>
+
+namespace springblend
+{
+
+double SpringEnergy(const SpringNetwork& network, const Eigen::VectorXd& restLengths,
+  const Points& points, Eigen::VectorXd* gradient)
+{
+  if (gradient)
+  {
+    gradient->setZero(3 * points.rows());
+  }
+  double energy = 0.0;
+  for (Eigen::Index s = 0; s < network.Ends.rows(); ++s)
+  {
+    const int i = network.Ends(s, 0);
+    const int j = network.Ends(s, 1);
+    const Eigen::Vector3d d = points.row(i) - points.row(j);
+    const double length = d.norm();
+    const double stretch = length - restLengths[s];
+    const double k = network.Stiffness[s];
+    energy += 0.5 * k * stretch * stretch;
+    if (gradient && length > 0.0)
+    {
+      const Eigen::Vector3d force = (k * stretch / length) * d;
+      gradient->segment<3>(3 * i) += force;
+      gradient->segment<3>(3 * j) -= force;
+    }
+  }
+  return energy;
+}
+
+Eigen::Matrix3d SpringHessianBlock(
+  const Eigen::Vector3d& d, double restLength, double stiffness, bool project)
+{
+  const double length = std::max(d.norm(), 1e-300);
+  const Eigen::Vector3d u = d / length;
+  double c = 1.0 - restLength / length;
+  if (project)
+  {
+    c = std::max(c, 0.0);
+  }
+  const Eigen::Matrix3d uu = u * u.transpose();
+  return stiffness * (uu + c * (Eigen::Matrix3d::Identity() - uu));
+}
+
+} // namespace springblend

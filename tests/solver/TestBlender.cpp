@@ -1,0 +1,211 @@
+// The whole method on generated and real shapes: the end shapes are reproduced, rigid motion
+// of the inputs moves the result the same way, and volume is kept where the linear blend
+// loses it.
+#include "TestShapes.h"
+
+#include "springblend/Blend.h"
+#include "springblend/Geometry.h"
+#include "springblend/SpringBlender.h"
+
+#include <gtest/gtest.h>
+
+using namespace springblend;
+
+namespace
+{
+
+std::vector<const Points*> Pointers(const std::vector<Points>& shapes)
+{
+  std::vector<const Points*> pointers;
+  for (const Points& shape : shapes)
+  {
+    pointers.push_back(&shape);
+  }
+  return pointers;
+}
+
+struct BarPair
+{
+  std::vector<Points> Shapes;
+  springblend::Triangles Faces;
+};
+
+BarPair MakeBarPair(double bend = M_PI / 2)
+{
+  const springblend_test::Surface straight = springblend_test::MakeBar(12, 16, 4.0, 0.5, 0.0);
+  const springblend_test::Surface bent = springblend_test::MakeBar(12, 16, 4.0, 0.5, bend);
+  return { { straight.Points, bent.Points }, straight.Triangles };
+}
+
+} // namespace
+
+TEST(SpringBlender, EndWeightsReproduceTheShapesUpToRigidMotion)
+{
+  const BarPair bars = MakeBarPair();
+  SpringBlender blender;
+  const BuildReport build = blender.Build(bars.Shapes, bars.Faces);
+  ASSERT_TRUE(build.Volumetric);
+  EXPECT_EQ(build.InvertedTets[1], 0);
+  const double diagonal = BoundingBoxDiagonal(bars.Shapes[0]);
+  const Eigen::Index n = bars.Shapes[0].rows();
+  for (double alpha : { 0.0, 1.0 })
+  {
+    const BlendResult result = blender.Blend(AlphaWeights(alpha));
+    EXPECT_TRUE(result.Report.Converged);
+    const Points& expected = bars.Shapes[alpha == 0.0 ? 0 : 1];
+    EXPECT_LT(RigidDeviation(result.Coordinates, expected, n), 1e-6 * diagonal) << alpha;
+  }
+}
+
+TEST(SpringBlender, KeepsVolumeWhereTheLinearBlendLosesIt)
+{
+  const BarPair bars = MakeBarPair(M_PI);
+  SpringBlender blender;
+  blender.Build(bars.Shapes, bars.Faces);
+  const std::vector<double> weights = AlphaWeights(0.5);
+  const BlendResult result = blender.Blend(weights);
+  ASSERT_TRUE(result.Report.Converged);
+  const DistortionMetrics spring =
+    ComputeDistortion(result.Coordinates, bars.Faces, Pointers(bars.Shapes), weights);
+  const DistortionMetrics linear =
+    ComputeDistortion(result.LinearCoordinates, bars.Faces, Pointers(bars.Shapes), weights);
+  EXPECT_LT(std::abs(spring.VolumeError), 0.01);
+  EXPECT_GT(std::abs(linear.VolumeError), 0.05);
+  EXPECT_LT(std::abs(spring.VolumeError), 0.2 * std::abs(linear.VolumeError));
+  EXPECT_LT(spring.TriangleAreaDistortionMean, linear.TriangleAreaDistortionMean);
+}
+
+TEST(SpringBlender, RigidMotionOfAllInputsMovesTheResultTheSameWay)
+{
+  const BarPair bars = MakeBarPair();
+  const double angle = 0.7;
+  const Eigen::Vector3d axis(1.0, 2.0, -0.5), shift(3.0, -1.0, 2.0);
+  BarPair moved = bars;
+  for (Points& shape : moved.Shapes)
+  {
+    shape = springblend_test::RigidlyMoved(shape, angle, axis, shift);
+  }
+  // A surface network: TetGen's interior points on a rotated copy of this very symmetric bar
+  // are not the rotated interior points (degenerate Delaunay choices), the network would differ.
+  BuildOptions surfaceNetwork;
+  surfaceNetwork.Mode = NetworkMode::Surface;
+  SpringBlender a, b;
+  a.Build(bars.Shapes, bars.Faces, surfaceNetwork);
+  b.Build(moved.Shapes, moved.Faces, surfaceNetwork);
+  const BlendResult ra = a.Blend(AlphaWeights(0.4));
+  const BlendResult rb = b.Blend(AlphaWeights(0.4));
+  const Eigen::Index n = bars.Shapes[0].rows();
+  const Points expected =
+    springblend_test::RigidlyMoved(ra.Coordinates.topRows(n), angle, axis, shift);
+  const double diagonal = BoundingBoxDiagonal(bars.Shapes[0]);
+  EXPECT_LT((rb.Coordinates.topRows(n) - expected).rowwise().norm().maxCoeff(), 1e-5 * diagonal);
+}
+
+TEST(SpringBlender, WarmStartsGiveTheSameEquilibriumInFewerIterations)
+{
+  const BarPair bars = MakeBarPair();
+  SpringBlender blender;
+  blender.Build(bars.Shapes, bars.Faces);
+  const BlendResult first = blender.Blend(AlphaWeights(0.5));
+  const BlendResult near = blender.Blend(AlphaWeights(0.55));
+  SpringBlender cold;
+  cold.Build(bars.Shapes, bars.Faces);
+  const BlendResult direct = cold.Blend(AlphaWeights(0.55));
+  ASSERT_TRUE(near.Report.Converged && direct.Report.Converged);
+  EXPECT_LE(near.TotalIterations, direct.TotalIterations);
+  const Eigen::Index n = bars.Shapes[0].rows();
+  EXPECT_LT((near.Coordinates - direct.Coordinates).topRows(n).rowwise().norm().maxCoeff(),
+    1e-4 * BoundingBoxDiagonal(bars.Shapes[0]));
+  EXPECT_GT(first.TotalIterations, 0);
+}
+
+TEST(SpringBlender, WeightsAreCheckedWithClearMessages)
+{
+  const BarPair bars = MakeBarPair();
+  SpringBlender blender;
+  blender.Build(bars.Shapes, bars.Faces);
+  auto message = [&](const std::vector<double>& weights)
+  {
+    try
+    {
+      blender.Blend(weights);
+    }
+    catch (const Error& error)
+    {
+      return std::string(error.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(message({ 0.2, 0.3, 0.5 }).find("expected 2 weights"), std::string::npos);
+  EXPECT_NE(message({ 0.2, 0.3 }).find("sum to 0.5, not 1"), std::string::npos);
+  EXPECT_EQ(message({ -0.5, 1.5 }), std::string()) << "extrapolation is allowed";
+}
+
+TEST(SpringBlender, BadShapesAreRefusedWithTheirFault)
+{
+  const BarPair bars = MakeBarPair();
+  SpringBlender blender;
+  auto message = [&](const std::vector<Points>& shapes, const Triangles& triangles)
+  {
+    try
+    {
+      blender.Build(shapes, triangles);
+    }
+    catch (const Error& error)
+    {
+      return std::string(error.what());
+    }
+    return std::string();
+  };
+  std::vector<Points> shapes = bars.Shapes;
+  shapes[1] = shapes[1].topRows(shapes[1].rows() - 1);
+  const std::string expected = "target 1 has " + std::to_string(shapes[1].rows()) +
+    " points, the source has " + std::to_string(bars.Shapes[0].rows());
+  EXPECT_NE(message(shapes, bars.Faces).find(expected), std::string::npos)
+    << message(shapes, bars.Faces);
+  shapes = bars.Shapes;
+  shapes[1](3, 1) = std::nan("");
+  EXPECT_NE(message(shapes, bars.Faces).find("target 1 has non-finite"), std::string::npos);
+  shapes = bars.Shapes;
+  shapes[0].row(bars.Faces(5, 1)) = shapes[0].row(bars.Faces(5, 0));
+  EXPECT_NE(message(shapes, bars.Faces).find("degenerate"), std::string::npos);
+  Triangles open = bars.Faces.topRows(bars.Faces.rows() - 2);
+  BuildOptions volumetric;
+  volumetric.Mode = NetworkMode::Volumetric;
+  try
+  {
+    blender.Build(bars.Shapes, open, volumetric);
+    FAIL() << "an open surface was accepted for a volumetric network";
+  }
+  catch (const Error& error)
+  {
+    EXPECT_NE(std::string(error.what()).find("boundary edges"), std::string::npos);
+  }
+  EXPECT_FALSE(blender.IsBuilt());
+}
+
+TEST(SpringBlender, FingerKeepsVolumeAndArea)
+{
+  const std::string folder = SPRINGBLEND_TEST_DATA "/finger/";
+  const springblend_test::Surface f0 = springblend_test::ReadAsciiPly(folder + "finger0.ply");
+  const springblend_test::Surface f1 = springblend_test::ReadAsciiPly(folder + "finger1.ply");
+  const std::vector<Points> shapes = { f0.Points, f1.Points };
+  SpringBlender blender;
+  const BuildReport build = blender.Build(shapes, f0.Triangles);
+  ASSERT_TRUE(build.Volumetric);
+  const double diagonal = BoundingBoxDiagonal(f0.Points);
+  for (double alpha : { 0.25, 0.5, 0.75, 1.0 })
+  {
+    const std::vector<double> weights = AlphaWeights(alpha);
+    const BlendResult result = blender.Blend(weights);
+    ASSERT_TRUE(result.Report.Converged) << alpha;
+    const DistortionMetrics metrics =
+      ComputeDistortion(result.Coordinates, f0.Triangles, Pointers(shapes), weights);
+    EXPECT_LT(std::abs(metrics.VolumeError), 0.005) << alpha;
+    EXPECT_LT(metrics.TriangleAreaDistortionMean, 0.01) << alpha;
+    if (alpha == 1.0)
+    {
+      EXPECT_LT(RigidDeviation(result.Coordinates, f1.Points, f1.Points.rows()), 1e-4 * diagonal);
+    }
+  }
+}

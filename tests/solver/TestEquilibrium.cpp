@@ -1,0 +1,146 @@
+// The equilibrium solver: energy never increases, equilibria are reached, rest stays at rest,
+// fixed points stay fixed.
+#include "TestShapes.h"
+
+#include "springblend/EquilibriumSolver.h"
+#include "springblend/Geometry.h"
+#include "springblend/SpringEnergy.h"
+#include "springblend/Tetrahedralize.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+using namespace springblend;
+
+namespace
+{
+
+struct Fixture
+{
+  SpringNetwork Network;
+  Points Rest; ///< a configuration where every spring is at rest
+};
+
+Fixture MakeBall()
+{
+  const springblend_test::Surface sphere = springblend_test::MakeSphere(2);
+  const TetMesh mesh = Tetrahedralize(sphere.Points, sphere.Triangles);
+  Fixture fixture;
+  fixture.Network = BuildVolumetricNetwork(static_cast<int>(mesh.Coordinates.rows()),
+    static_cast<int>(sphere.Points.rows()), mesh.Tets, sphere.Triangles, { 1.0, 0.1 });
+  fixture.Rest = mesh.Coordinates;
+  return fixture;
+}
+
+Points Perturbed(const Points& points, double amount, unsigned seed)
+{
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> noise(-amount, amount);
+  Points x = points;
+  for (Eigen::Index i = 0; i < x.size(); ++i)
+  {
+    x.data()[i] += noise(random);
+  }
+  return x;
+}
+
+} // namespace
+
+class EquilibriumModes : public ::testing::TestWithParam<HessianMode>
+{
+};
+
+TEST_P(EquilibriumModes, EnergyNeverIncreasesAndTheRestShapeIsRecovered)
+{
+  const Fixture ball = MakeBall();
+  Points x = Perturbed(ball.Rest, 0.15, 11);
+  EquilibriumSolver solver(ball.Network);
+  EquilibriumOptions options;
+  options.Hessian = GetParam();
+  options.RecordEnergies = true;
+  const Eigen::VectorXd rest = ball.Network.Lengths(ball.Rest);
+  const EquilibriumReport report = solver.Solve(rest, x, options);
+  ASSERT_TRUE(report.Converged) << report.Iterations << " iterations, residual " << report.Residual;
+  for (size_t i = 1; i < report.Energies.size(); ++i)
+  {
+    EXPECT_LE(report.Energies[i], report.Energies[i - 1]) << "iteration " << i;
+  }
+  EXPECT_LT(report.Energy, 1e-12 * report.InitialEnergy);
+  EXPECT_LT(RigidDeviation(x, ball.Rest, x.rows()), 1e-5 * BoundingBoxDiagonal(ball.Rest));
+  // The gradient really vanishes.
+  Eigen::VectorXd gradient;
+  SpringEnergy(ball.Network, rest, x, &gradient);
+  EXPECT_LT(gradient.lpNorm<Eigen::Infinity>(), 1e-6 * rest.mean());
+}
+
+INSTANTIATE_TEST_SUITE_P(Hessians, EquilibriumModes,
+  ::testing::Values(HessianMode::Projected, HessianMode::ExactWhereDefinite));
+
+TEST(Equilibrium, ExactAndProjectedHessiansReachTheSameEquilibrium)
+{
+  const Fixture ball = MakeBall();
+  // Rest lengths of a squashed ball: a true equilibrium with springs in tension and compression.
+  Points squashed = ball.Rest;
+  squashed.col(2) *= 0.6;
+  Eigen::VectorXd rest = 0.5 * (ball.Network.Lengths(ball.Rest) + ball.Network.Lengths(squashed));
+  EquilibriumSolver solver(ball.Network);
+  EquilibriumOptions options;
+  options.MaxIterations = 500;
+  int iterations[2];
+  double energies[2];
+  for (int mode = 0; mode < 2; ++mode)
+  {
+    Points x = ball.Rest;
+    options.Hessian = static_cast<HessianMode>(mode);
+    const EquilibriumReport report = solver.Solve(rest, x, options);
+    ASSERT_TRUE(report.Converged);
+    iterations[mode] = report.Iterations;
+    energies[mode] = report.Energy;
+  }
+  EXPECT_LE(iterations[1], iterations[0]) << "the exact Hessian should not be slower";
+  EXPECT_NEAR(energies[0], energies[1], 1e-6 * energies[0]);
+}
+
+TEST(Equilibrium, ANetworkAtRestStaysAtRest)
+{
+  const Fixture ball = MakeBall();
+  Points x = ball.Rest;
+  EquilibriumSolver solver(ball.Network);
+  const EquilibriumReport report = solver.Solve(ball.Network.Lengths(ball.Rest), x);
+  EXPECT_TRUE(report.Converged);
+  EXPECT_LE(report.Iterations, 1);
+  EXPECT_LT((x - ball.Rest).cwiseAbs().maxCoeff(), 1e-12);
+}
+
+TEST(Equilibrium, FixedPointsStayWhereTheyAre)
+{
+  const Fixture ball = MakeBall();
+  std::vector<bool> fixed(ball.Network.NumberOfPoints, false);
+  for (int p = 0; p < ball.Network.NumberOfSurfacePoints; ++p)
+  {
+    fixed[p] = true;
+  }
+  Points x = ball.Rest;
+  x.topRows(ball.Network.NumberOfSurfacePoints) *= 1.2; // inflate the held surface
+  const Points held = x.topRows(ball.Network.NumberOfSurfacePoints);
+  EquilibriumSolver solver(ball.Network, fixed);
+  const EquilibriumReport report = solver.Solve(ball.Network.Lengths(ball.Rest), x);
+  EXPECT_TRUE(report.Converged);
+  EXPECT_EQ(x.topRows(ball.Network.NumberOfSurfacePoints), held);
+  EXPECT_LT(report.Energy, report.InitialEnergy);
+}
+
+TEST(Equilibrium, MaxIterationsReturnsTheBestIterateUnconverged)
+{
+  const Fixture ball = MakeBall();
+  Points x = Perturbed(ball.Rest, 0.3, 5);
+  EquilibriumSolver solver(ball.Network);
+  EquilibriumOptions options;
+  options.MaxIterations = 1;
+  options.Hessian = HessianMode::Projected;
+  const EquilibriumReport report = solver.Solve(ball.Network.Lengths(ball.Rest), x, options);
+  EXPECT_FALSE(report.Converged);
+  EXPECT_EQ(report.Iterations, 1);
+  EXPECT_LT(report.Energy, report.InitialEnergy);
+}

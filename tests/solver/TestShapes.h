@@ -1,0 +1,33 @@
+// Shapes for the solver tests: generated ones (fast, exact) and a reader for the bundled
+// ASCII PLY pair.
+#pragma once
+
+#include "springblend/Types.h"
+
+#include <string>
+
+namespace springblend_test
+{
+
+struct Surface
+{
+  springblend::Points Points;
+  springblend::Triangles Triangles;
+};
+
+/// Icosphere: subdivided icosahedron, outward-facing triangles.
+Surface MakeSphere(int subdivisions, double radius = 1.0);
+
+/// Closed capped cylinder along z (length `length`, radius `radius`), bent by `bendAngle`
+/// radians in the x-z plane. Every bend angle gives the same points and triangles in the same
+/// order, so bars with different angles correspond.
+Surface MakeBar(int around, int along, double length, double radius, double bendAngle);
+
+/// Vertices and triangles of an ASCII PLY file (the bundled finger pair).
+Surface ReadAsciiPly(const std::string& path);
+
+/// A rotation by `angle` about the unit `axis`, then a translation, applied to every row.
+springblend::Points RigidlyMoved(const springblend::Points& points, double angle,
+  const Eigen::Vector3d& axis, const Eigen::Vector3d& translation);
+
+} // namespace springblend_test
