@@ -26,7 +26,7 @@ find_package(MPI COMPONENTS C)
 # development packages of every third-party library ParaView's VTK was built with (HDF5, ...).
 find_package(ParaView REQUIRED COMPONENTS RemotingCore RemotingServerManager)
 find_package(VTK REQUIRED COMPONENTS
-  CommonCore CommonDataModel CommonExecutionModel CommonMisc
+  CommonCore CommonDataModel CommonExecutionModel CommonMisc IOPLY IOXML IOLegacy
   Python PythonInterpreter WrapPython)
 include(GNUInstallDirs)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")

@@ -199,12 +199,29 @@ vtkIdType vtkSpringBlendFilter::GetNumberOfTets()
   return this->Impl->Built ? this->Impl->Blender.Network().Tets.rows() : 0;
 }
 
+vtkUnstructuredGrid* vtkSpringBlendFilter::GetMeshOutput()
+{
+  return vtkUnstructuredGrid::SafeDownCast(this->GetOutputDataObject(0));
+}
+
+vtkUnstructuredGrid* vtkSpringBlendFilter::GetSpringsOutput()
+{
+  return vtkUnstructuredGrid::SafeDownCast(this->GetOutputDataObject(1));
+}
+
+vtkPolyData* vtkSpringBlendFilter::GetSurfaceOutput()
+{
+  return vtkPolyData::SafeDownCast(this->GetOutputDataObject(2));
+}
+
 int vtkSpringBlendFilter::FillInputPortInformation(int port, vtkInformation* info)
 {
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
   if (port == 1)
   {
     info->Set(vtkAlgorithm::INPUT_IS_REPEATABLE(), 1);
+    // Required in practice, but checked in RequestData so the error says what to do.
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
   }
   return 1;
 }

@@ -52,6 +52,7 @@
 
 class vtkDoubleArray;
 class vtkPolyData;
+class vtkUnstructuredGrid;
 
 class SPRINGBLENDFILTERS_EXPORT vtkSpringBlendFilter : public vtkUnstructuredGridAlgorithm
 {
@@ -158,6 +159,15 @@ public:
   vtkBooleanMacro(UseTimeAsAlpha, bool);
   vtkSetClampMacro(NumberOfTimeSteps, int, 2, 10000);
   vtkGetMacro(NumberOfTimeSteps, int);
+  ///@}
+
+  ///@{
+  /// The outputs by their meaning: port 0 (the equilibrium mesh, also GetOutput()), port 1
+  /// (the springs) and port 2 (the blended surface; GetOutput(2) cannot return it, as it is
+  /// vtkPolyData).
+  vtkUnstructuredGrid* GetMeshOutput();
+  vtkUnstructuredGrid* GetSpringsOutput();
+  vtkPolyData* GetSurfaceOutput();
   ///@}
 
   /// Surface and interior point counts, springs and tets of the last network built.

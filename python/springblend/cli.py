@@ -13,7 +13,8 @@ import os
 import sys
 import time
 
-from vtkmodules.vtkCommonCore import vtkCommand
+from vtkmodules.util.misc import calldata_type
+from vtkmodules.vtkCommonCore import VTK_STRING, vtkCommand
 from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridWriter
 
 from . import meshio
@@ -33,18 +34,17 @@ class _ErrorCollector:
 
     def __init__(self, algorithm):
         self.errors, self.warnings = [], []
-        algorithm.AddObserver(vtkCommand.ErrorEvent, self._on_error)
-        algorithm.AddObserver(vtkCommand.WarningEvent, self._on_warning)
 
-    def _on_error(self, obj, event, message=None):
-        self.errors.append(str(message or "").strip())
+        @calldata_type(VTK_STRING)
+        def on_error(obj, event, message):
+            self.errors.append(str(message).strip())
 
-    _on_error.CallDataType = 8  # VTK_STRING: the observer receives the message
+        @calldata_type(VTK_STRING)
+        def on_warning(obj, event, message):
+            self.warnings.append(str(message).strip())
 
-    def _on_warning(self, obj, event, message=None):
-        self.warnings.append(str(message or "").strip())
-
-    _on_warning.CallDataType = 8
+        algorithm.AddObserver(vtkCommand.ErrorEvent, on_error)
+        algorithm.AddObserver(vtkCommand.WarningEvent, on_warning)
 
 
 def _short(message):
@@ -88,8 +88,8 @@ def run_blend(source_path, target_path, out_dir, alphas, options, stream=sys.std
         blend.Update()
         if messages.errors:
             raise RuntimeError(_short(messages.errors[-1]))
-        mesh = blend.GetOutput(0)
-        surface = blend.GetOutput(2)
+        mesh = blend.GetMeshOutput()
+        surface = blend.GetSurfaceOutput()
         name = f"blend_{step:03d}.vtu"
         writer.SetFileName(os.path.join(out_dir, name))
         writer.SetInputData(mesh)

@@ -96,6 +96,9 @@ Surface MakeBar(int around, int along, double length, double radius, double bend
   for (int i = 0; i < around; ++i)
   {
     f.push_back({ bottom, ring(0, i + 1), ring(0, i) });
+  }
+  for (int i = 0; i < around; ++i) // the top cap last: dropping it opens the bar
+  {
     f.push_back({ top, ring(along, i), ring(along, i + 1) });
   }
   Surface surface;

@@ -1,0 +1,345 @@
+// vtkSpringBlendFilter: outputs, arrays, caching, time, progress, and bad input.
+#include "FilterTestUtilities.h"
+
+#include "vtkSpringBlendFilter.h"
+
+#include "springblend/Geometry.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkCellData.h"
+#include "vtkDoubleArray.h"
+#include "vtkInformation.h"
+#include "vtkPointData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace springblend_test;
+
+namespace
+{
+
+struct Pair
+{
+  vtkSmartPointer<vtkPolyData> Source, Target;
+};
+
+Pair Bars()
+{
+  return { ToPolyData(MakeBar(10, 12, 4.0, 0.5, 0.0)),
+    ToPolyData(MakeBar(10, 12, 4.0, 0.5, M_PI / 2)) };
+}
+
+Pair Fingers()
+{
+  const std::string folder = SPRINGBLEND_TEST_DATA "/finger/";
+  return { ReadPly(folder + "finger0.ply"), ReadPly(folder + "finger1.ply") };
+}
+
+vtkSmartPointer<vtkSpringBlendFilter> MakeFilter(const Pair& pair, MessageObserver* messages)
+{
+  auto filter = vtkSmartPointer<vtkSpringBlendFilter>::New();
+  filter->SetSourceData(pair.Source);
+  filter->SetTargetData(pair.Target);
+  messages->Observe(filter);
+  return filter;
+}
+
+bool OutputsEmpty(vtkSpringBlendFilter* filter)
+{
+  return filter->GetMeshOutput()->GetNumberOfPoints() == 0 &&
+    filter->GetSpringsOutput()->GetNumberOfCells() == 0 &&
+    filter->GetSurfaceOutput()->GetNumberOfPoints() == 0;
+}
+
+double Diagonal(vtkPolyData* data)
+{
+  return std::sqrt(data->GetLength2());
+}
+
+} // namespace
+
+TEST(SpringBlendFilter, FingerBlendKeepsVolumeAndAreaWithAllOutputs)
+{
+  const Pair fingers = Fingers();
+  vtkNew<MessageObserver> messages;
+  auto filter = MakeFilter(fingers, messages);
+  const vtkIdType n = fingers.Source->GetNumberOfPoints();
+  for (double alpha : { 0.25, 0.5, 0.75, 1.0 })
+  {
+    filter->SetAlpha(alpha);
+    filter->Update();
+    ASSERT_TRUE(messages->Errors.empty()) << messages->AllErrors();
+    vtkUnstructuredGrid* mesh = filter->GetMeshOutput();
+    EXPECT_EQ(Field(mesh, "Converged"), 1.0) << alpha;
+    EXPECT_EQ(Field(mesh, "Alpha"), alpha);
+    EXPECT_LT(std::abs(Field(mesh, "VolumeError")), 0.005) << alpha;
+    EXPECT_LT(Field(mesh, "TriangleAreaDistortionMean"), 0.01) << alpha;
+    if (alpha == 0.5)
+    {
+      // The linear blend of this pair loses volume; the spring blend does not.
+      EXPECT_LT(Field(mesh, "LinearVolumeError"), -0.05);
+      EXPECT_GT(Field(mesh, "LinearTriangleAreaDistortionMean"), 0.05);
+    }
+    EXPECT_GT(mesh->GetNumberOfPoints(), n) << "no interior points";
+    EXPECT_EQ(mesh->GetCellType(0), VTK_TETRA);
+    for (const char* name : { "VolumeError", "Inverted" })
+    {
+      EXPECT_NE(mesh->GetCellData()->GetArray(name), nullptr) << name;
+    }
+    for (const char* name : { "Strain", "Displacement", "Contact" })
+    {
+      EXPECT_NE(mesh->GetPointData()->GetArray(name), nullptr) << name;
+    }
+    // Output 2: the surface points of output 0 with exactly the source's cells.
+    vtkPolyData* surface = filter->GetSurfaceOutput();
+    ASSERT_EQ(surface->GetNumberOfPoints(), n);
+    ASSERT_EQ(surface->GetNumberOfPolys(), fingers.Source->GetNumberOfPolys());
+    for (vtkIdType i = 0; i < n; i += 97)
+    {
+      double a[3], b[3];
+      surface->GetPoint(i, a);
+      mesh->GetPoint(i, b);
+      EXPECT_EQ(a[0], b[0]);
+      EXPECT_EQ(a[2], b[2]);
+    }
+    EXPECT_EQ(Field(surface, "VolumeError"), Field(mesh, "VolumeError"));
+    // Output 1: springs, strain consistent with lengths.
+    vtkUnstructuredGrid* springs = filter->GetSpringsOutput();
+    ASSERT_EQ(springs->GetNumberOfCells(), filter->GetNumberOfSprings());
+    vtkDataArray* strain = springs->GetCellData()->GetArray("Strain");
+    vtkDataArray* length = springs->GetCellData()->GetArray("Length");
+    vtkDataArray* rest = springs->GetCellData()->GetArray("RestLength");
+    ASSERT_TRUE(strain && length && rest && springs->GetCellData()->GetArray("SpringType") &&
+      springs->GetCellData()->GetArray("Stiffness"));
+    for (vtkIdType s = 0; s < springs->GetNumberOfCells(); s += 101)
+    {
+      EXPECT_NEAR(strain->GetTuple1(s),
+        (length->GetTuple1(s) - rest->GetTuple1(s)) / rest->GetTuple1(s), 1e-12);
+    }
+  }
+  // Alpha 1 reproduces the target up to rigid motion.
+  springblend::Points blended(n, 3), target(n, 3);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double p[3];
+    filter->GetSurfaceOutput()->GetPoint(i, p);
+    blended.row(i) << p[0], p[1], p[2];
+    fingers.Target->GetPoint(i, p);
+    target.row(i) << p[0], p[1], p[2];
+  }
+  EXPECT_LT(springblend::RigidDeviation(blended, target, n), 1e-4 * Diagonal(fingers.Source));
+}
+
+TEST(SpringBlendFilter, ChangingAlphaReusesTheNetworkAndChangingAnInputRebuildsIt)
+{
+  const Pair bars = Bars();
+  vtkNew<MessageObserver> messages;
+  auto filter = MakeFilter(bars, messages);
+  filter->SetAlpha(0.3);
+  filter->Update();
+  filter->SetAlpha(0.6);
+  filter->Update();
+  filter->SetWeights(std::vector<double>{ 0.5, 0.5 });
+  filter->Update();
+  EXPECT_EQ(filter->GetNetworkBuildCount(), 1);
+  EXPECT_EQ(Field(filter->GetMeshOutput(), "Alpha"), 0.5);
+  bars.Target->Modified();
+  filter->Update();
+  EXPECT_EQ(filter->GetNetworkBuildCount(), 2);
+  filter->SetBendingStiffness(0.2);
+  filter->Update();
+  EXPECT_EQ(filter->GetNetworkBuildCount(), 3);
+  EXPECT_TRUE(messages->Errors.empty()) << messages->AllErrors();
+}
+
+TEST(SpringBlendFilter, InputsAreNotModified)
+{
+  const Pair bars = Bars();
+  vtkNew<vtkPolyData> copy;
+  copy->DeepCopy(bars.Source);
+  const vtkMTimeType before = bars.Source->GetMTime();
+  vtkNew<MessageObserver> messages;
+  auto filter = MakeFilter(bars, messages);
+  filter->Update();
+  EXPECT_EQ(bars.Source->GetMTime(), before);
+  for (vtkIdType i = 0; i < copy->GetNumberOfPoints(); ++i)
+  {
+    double a[3], b[3];
+    copy->GetPoint(i, a);
+    bars.Source->GetPoint(i, b);
+    ASSERT_TRUE(a[0] == b[0] && a[1] == b[1] && a[2] == b[2]);
+  }
+}
+
+TEST(SpringBlendFilter, TimeStepsDriveAlpha)
+{
+  const Pair bars = Bars();
+  vtkNew<MessageObserver> messages;
+  auto filter = MakeFilter(bars, messages);
+  filter->UseTimeAsAlphaOn();
+  filter->SetNumberOfTimeSteps(5);
+  filter->UpdateInformation();
+  vtkInformation* info = filter->GetOutputInformation(0);
+  ASSERT_TRUE(info->Has(vtkStreamingDemandDrivenPipeline::TIME_STEPS()));
+  EXPECT_EQ(info->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS()), 5);
+  filter->UpdateTimeStep(0.75);
+  EXPECT_DOUBLE_EQ(Field(filter->GetMeshOutput(), "Alpha"), 0.75);
+  EXPECT_DOUBLE_EQ(
+    filter->GetMeshOutput()->GetInformation()->Get(vtkDataObject::DATA_TIME_STEP()), 0.75);
+}
+
+TEST(SpringBlendFilter, ReportsProgress)
+{
+  const Pair bars = Bars();
+  vtkNew<MessageObserver> messages;
+  auto filter = MakeFilter(bars, messages);
+  std::vector<double> progress;
+  vtkNew<vtkCallbackCommand> callback;
+  callback->SetClientData(&progress);
+  callback->SetCallback(
+    [](vtkObject* caller, unsigned long, void* client, void*)
+    {
+      static_cast<std::vector<double>*>(client)->push_back(
+        static_cast<vtkAlgorithm*>(caller)->GetProgress());
+    });
+  filter->AddObserver(vtkCommand::ProgressEvent, callback);
+  filter->Update();
+  ASSERT_GE(progress.size(), 3u);
+  EXPECT_EQ(progress.back(), 1.0);
+  EXPECT_TRUE(std::is_sorted(progress.begin(), progress.end()));
+}
+
+TEST(SpringBlendFilter, AnOpenSourceGetsASurfaceNetworkWithAWarning)
+{
+  Surface open = MakeBar(10, 12, 4.0, 0.5, 0.0);
+  Surface openBent = MakeBar(10, 12, 4.0, 0.5, M_PI / 2);
+  const Eigen::Index kept = open.Triangles.rows() - 10; // drop the top cap
+  open.Triangles.conservativeResize(kept, 3);
+  openBent.Triangles.conservativeResize(kept, 3);
+  // The top centre (the last point) is no longer used: drop it too.
+  open.Points.conservativeResize(open.Points.rows() - 1, 3);
+  openBent.Points.conservativeResize(openBent.Points.rows() - 1, 3);
+  const Pair pair = { ToPolyData(open), ToPolyData(openBent) };
+  vtkNew<MessageObserver> messages;
+  auto filter = MakeFilter(pair, messages);
+  filter->Update();
+  EXPECT_TRUE(messages->Errors.empty()) << messages->AllErrors();
+  EXPECT_TRUE(messages->HasWarning("surface network")) << messages->Warnings.size();
+  EXPECT_EQ(filter->GetNumberOfTets(), 0);
+  EXPECT_EQ(filter->GetMeshOutput()->GetCellType(0), VTK_TRIANGLE);
+  EXPECT_EQ(Field(filter->GetMeshOutput(), "Converged"), 1.0);
+  filter->SetNetworkModeToVolumetric();
+  filter->Update();
+  EXPECT_TRUE(messages->HasError("10 boundary edges")) << messages->AllErrors();
+  EXPECT_TRUE(OutputsEmpty(filter));
+}
+
+// Bad input: a clear error naming the input and the fault, empty outputs, no crash.
+class BadInput : public ::testing::Test
+{
+protected:
+  void Expect(vtkSpringBlendFilter* filter, const std::string& message)
+  {
+    filter->Update();
+    EXPECT_TRUE(Messages->HasError(message)) << "expected '" << message << "', got:\n"
+                                             << Messages->AllErrors();
+    EXPECT_TRUE(OutputsEmpty(filter));
+  }
+  vtkNew<MessageObserver> Messages;
+};
+
+TEST_F(BadInput, MismatchedPointCounts)
+{
+  const Pair bars = Bars();
+  auto filter = MakeFilter(bars, Messages);
+  filter->Update(); // a good update first: the error must also empty the outputs
+  Surface fewer = MakeBar(10, 12, 4.0, 0.5, M_PI / 2);
+  fewer.Points.conservativeResize(fewer.Points.rows() - 1, 3);
+  fewer.Triangles.conservativeResize(fewer.Triangles.rows() - 10, 3);
+  filter->SetTargetData(ToPolyData(fewer));
+  const vtkIdType n = bars.Source->GetNumberOfPoints();
+  Expect(filter, "target 1 has " + std::to_string(n - 1) + " points, the source has " +
+      std::to_string(n));
+}
+
+TEST_F(BadInput, SameCountsDifferentCells)
+{
+  Pair bars = Bars();
+  Surface shuffled = MakeBar(10, 12, 4.0, 0.5, M_PI / 2);
+  shuffled.Triangles.row(0).swap(shuffled.Triangles.row(5));
+  bars.Target = ToPolyData(shuffled);
+  Expect(MakeFilter(bars, Messages), "target 1 does not have the source's cells");
+}
+
+TEST_F(BadInput, EmptySourceAndMissingTarget)
+{
+  Pair bars = Bars();
+  bars.Source = vtkSmartPointer<vtkPolyData>::New();
+  Expect(MakeFilter(bars, Messages), "the source is empty");
+  vtkNew<vtkSpringBlendFilter> lonely;
+  Messages->Observe(lonely);
+  lonely->SetSourceData(Bars().Source);
+  Expect(lonely, "no target shape");
+}
+
+TEST_F(BadInput, NonFiniteCoordinates)
+{
+  Pair bars = Bars();
+  bars.Target->GetPoints()->SetPoint(3, std::nan(""), 0.0, 0.0);
+  Expect(MakeFilter(bars, Messages), "target 1 has non-finite point coordinates");
+}
+
+TEST_F(BadInput, LineCellsOnly)
+{
+  Pair bars = Bars();
+  vtkNew<vtkPolyData> lines;
+  lines->SetPoints(bars.Source->GetPoints());
+  vtkNew<vtkCellArray> cells;
+  const vtkIdType ids[2] = { 0, 1 };
+  cells->InsertNextCell(2, ids);
+  lines->SetLines(cells);
+  bars.Source = lines;
+  Expect(MakeFilter(bars, Messages), "the source has 1 vertex, line or strip cells");
+}
+
+TEST_F(BadInput, DegenerateTriangle)
+{
+  Pair bars = Bars();
+  vtkIdType npts;
+  const vtkIdType* pts;
+  bars.Source->GetPolys()->GetCellAtId(7, npts, pts);
+  double p[3];
+  bars.Source->GetPoint(pts[0], p);
+  bars.Source->GetPoints()->SetPoint(pts[1], p);
+  Expect(MakeFilter(bars, Messages), "the source has a degenerate (zero-area) triangle");
+}
+
+TEST_F(BadInput, WrongWeights)
+{
+  const Pair bars = Bars();
+  auto filter = MakeFilter(bars, Messages);
+  filter->SetWeights(std::vector<double>{ 0.2, 0.3, 0.5 });
+  Expect(filter, "expected 2 weights (one per shape, source first), got 3");
+  filter->SetWeights(std::vector<double>{ 0.2, 0.3 });
+  Expect(filter, "the weights sum to 0.5, not 1");
+}
+
+TEST_F(BadInput, SelfIntersectingSourceIsRefusedWithoutACrash)
+{
+  const Surface a = MakeSphere(1);
+  Surface both;
+  both.Points.resize(2 * a.Points.rows(), 3);
+  both.Points << a.Points, (a.Points.rowwise() + Eigen::RowVector3d(0.5, 0.1, 0.05));
+  both.Triangles.resize(2 * a.Triangles.rows(), 3);
+  both.Triangles << a.Triangles, (a.Triangles.array() + static_cast<int>(a.Points.rows()));
+  Surface moved = both;
+  moved.Points *= 1.1;
+  const Pair pair = { ToPolyData(both), ToPolyData(moved) };
+  auto filter = MakeFilter(pair, Messages);
+  filter->SetNetworkModeToVolumetric();
+  Expect(filter, "intersects itself");
+}
