@@ -71,6 +71,7 @@ vtk_module_wrap_python(
   BUILD_STATIC        OFF
   TARGET              SpringBlend::Python)
 add_subdirectory(python)
+add_subdirectory(examples)
 
 if (BUILD_TESTING)
   add_subdirectory(tests)
