@@ -143,8 +143,9 @@ public:
   ///@}
 
   ///@{
-  /// Use the exact Hessian where it is positive definite (default on: quadratic convergence),
-  /// the per-spring projected one otherwise. Off: always the projected one.
+  /// Use the exact Hessian where it is positive definite (quadratic convergence near the
+  /// equilibrium), the per-spring projected one otherwise. Default off: the projected Hessian
+  /// with reused factorizations was faster on the shapes measured.
   vtkSetMacro(UseExactHessian, bool);
   vtkGetMacro(UseExactHessian, bool);
   vtkBooleanMacro(UseExactHessian, bool);
@@ -194,7 +195,7 @@ protected:
   double MaxTetVolume = 0.0;
   double Tolerance = 1e-6;
   int MaxIterations = 100;
-  bool UseExactHessian = true;
+  bool UseExactHessian = false;
   bool UseTimeAsAlpha = false;
   int NumberOfTimeSteps = 11;
   int NetworkBuildCount = 0;

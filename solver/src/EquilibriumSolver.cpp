@@ -4,6 +4,7 @@
 #include "springblend/SpringEnergy.h"
 
 #include <Eigen/CholmodSupport>
+#include <Eigen/Dense>
 #include <Eigen/Sparse>
 
 #include <algorithm>
@@ -31,6 +32,7 @@ struct EquilibriumSolver::Internals
   std::vector<std::array<int, 21>> Slots;
   std::vector<int> DiagonalSlots; ///< per free DOF
   Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> Factorization;
+  bool HasFactor = false; ///< Factorization holds a positive definite Hessian of this network
 
   Internals(const SpringNetwork& network, const std::vector<bool>& fixed)
     : Network(network)
@@ -199,6 +201,44 @@ struct EquilibriumSolver::Internals
     return free;
   }
 
+  /// Without fixed points the energy is blind to rigid motion; the linearized rotations are
+  /// near-null directions of the Hessian along which a Newton step would swing far and leave
+  /// the springs stretched (a linearized rotation is not a rotation). The gradient has no
+  /// component along rigid motions, so removing them from the step keeps it a descent
+  /// direction and changes nothing but the drift.
+  void RemoveRigidMotion(const Points& x, Eigen::VectorXd& step) const
+  {
+    if (FreePoints != Network.NumberOfPoints || FreePoints < 3)
+    {
+      return;
+    }
+    const Eigen::RowVector3d center = x.colwise().mean();
+    Eigen::Matrix<double, 6, 6> gram = Eigen::Matrix<double, 6, 6>::Zero();
+    Eigen::Matrix<double, 6, 1> projection = Eigen::Matrix<double, 6, 1>::Zero();
+    auto modes = [&](Eigen::Index p)
+    {
+      const Eigen::Vector3d r = (x.row(p) - center).transpose();
+      Eigen::Matrix<double, 3, 6> m;
+      m.leftCols<3>().setIdentity();
+      // Columns 3..5: e_k x r.
+      m.col(3) << 0.0, -r.z(), r.y();
+      m.col(4) << r.z(), 0.0, -r.x();
+      m.col(5) << -r.y(), r.x(), 0.0;
+      return m;
+    };
+    for (Eigen::Index p = 0; p < x.rows(); ++p)
+    {
+      const Eigen::Matrix<double, 3, 6> m = modes(p);
+      gram.noalias() += m.transpose() * m;
+      projection.noalias() += m.transpose() * step.segment<3>(3 * p);
+    }
+    const Eigen::Matrix<double, 6, 1> a = gram.completeOrthogonalDecomposition().solve(projection);
+    for (Eigen::Index p = 0; p < x.rows(); ++p)
+    {
+      step.segment<3>(3 * p) -= modes(p) * a;
+    }
+  }
+
   void AddStep(Points& x, const Points& from, const Eigen::VectorXd& step, double t) const
   {
     for (int p = 0; p < Network.NumberOfPoints; ++p)
@@ -251,6 +291,13 @@ EquilibriumReport EquilibriumSolver::Solve(const Eigen::VectorXd& restLengths, P
 
   Points trial = points;
   Eigen::VectorXd trialGradient;
+  // A factorization kept from an earlier iteration or an earlier solve is reused (chord
+  // steps) while it contracts the residual fast enough; then the Hessian is refactored. From a
+  // warm start the first reused step is the tangent predictor of path following.
+  bool refactor = !(options.ReuseFactorization && impl.HasFactor);
+  double previousResidual = std::numeric_limits<double>::infinity();
+  bool previousWasChord = false;
+  bool exactFailed = false; // once indefinite here, try the exact Hessian again only near the end
   for (int iteration = 0; iteration < options.MaxIterations; ++iteration)
   {
     const Eigen::VectorXd g = impl.Restrict(gradient);
@@ -260,38 +307,67 @@ EquilibriumReport EquilibriumSolver::Solve(const Eigen::VectorXd& restLengths, P
       report.Converged = true; // exactly at an equilibrium (a network at rest)
       break;
     }
-
-    // Newton direction: exact Hessian where definite, projected otherwise.
-    Eigen::VectorXd step;
-    bool exact = options.Hessian == HessianMode::ExactWhereDefinite;
-    for (int attempt = 0; attempt < 2; ++attempt)
+    if (previousWasChord && report.Residual > options.ChordContraction * previousResidual)
     {
-      impl.Assemble(restLengths, points, !exact, shift);
-      impl.Factorization.factorize(impl.Hessian);
-      ++report.Factorizations;
-      if (impl.Factorization.info() == Eigen::Success)
+      refactor = true; // the kept factorization no longer pays for itself
+    }
+    previousResidual = report.Residual;
+
+    Eigen::VectorXd step;
+    if (!refactor)
+    {
+      step = impl.Factorization.solve(-g);
+      if (!step.allFinite() || !(step.dot(g) < 0.0))
       {
-        step = impl.Factorization.solve(-g);
-        if (step.allFinite() && step.dot(g) < 0.0)
+        step.resize(0);
+        refactor = true;
+      }
+      else
+      {
+        ++report.ChordSteps;
+      }
+    }
+    previousWasChord = step.size() > 0;
+    if (refactor)
+    {
+      // Newton direction: exact Hessian where definite, projected otherwise.
+      bool exact = options.Hessian == HessianMode::ExactWhereDefinite &&
+        !(exactFailed && report.Residual > options.ExactHessianResidual);
+      impl.HasFactor = false;
+      for (int attempt = 0; attempt < 2; ++attempt)
+      {
+        impl.Assemble(restLengths, points, !exact, shift);
+        impl.Factorization.factorize(impl.Hessian);
+        ++report.Factorizations;
+        if (impl.Factorization.info() == Eigen::Success)
+        {
+          impl.HasFactor = true;
+          step = impl.Factorization.solve(-g);
+          if (step.allFinite() && step.dot(g) < 0.0)
+          {
+            break;
+          }
+        }
+        impl.HasFactor = false;
+        step.resize(0);
+        if (!exact)
         {
           break;
         }
+        exact = false;
+        exactFailed = true;
       }
-      step.resize(0);
       if (!exact)
       {
-        break;
+        ++report.ProjectedFallbacks;
       }
-      exact = false;
-    }
-    if (!exact)
-    {
-      ++report.ProjectedFallbacks;
+      refactor = !options.ReuseFactorization;
     }
     if (step.size() == 0)
     {
       break; // even the projected Hessian failed: nothing sound to do
     }
+    impl.RemoveRigidMotion(points, step);
     double largestMove = 0.0;
     for (Eigen::Index p = 0; p < step.size() / 3; ++p)
     {
@@ -323,6 +399,10 @@ EquilibriumReport EquilibriumSolver::Solve(const Eigen::VectorXd& restLengths, P
       gradient.swap(trialGradient);
       energy = trialEnergy;
       report.Step = t * largestMove / diagonal;
+      if (t < 1.0 && previousWasChord)
+      {
+        refactor = true; // a damped chord step: the kept Hessian is too far off
+      }
     }
     else
     {
@@ -339,7 +419,12 @@ EquilibriumReport EquilibriumSolver::Solve(const Eigen::VectorXd& restLengths, P
     }
     if (!accepted)
     {
-      // No decrease along a descent direction: at the precision of the energy, this is the
+      if (previousWasChord)
+      {
+        refactor = true; // retry with a fresh Hessian before giving up
+        continue;
+      }
+      // No decrease along a Newton direction: at the precision of the energy, this is the
       // minimum if the gradient is small; otherwise the solve is stuck.
       report.Converged = report.Residual < options.GradientTolerance;
       break;

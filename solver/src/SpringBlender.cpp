@@ -3,6 +3,7 @@
 #include "springblend/Blend.h"
 #include "springblend/Embedding.h"
 #include "springblend/Geometry.h"
+#include "springblend/SpringEnergy.h"
 
 #include <algorithm>
 #include <chrono>
@@ -134,11 +135,61 @@ struct SpringBlender::Internals
     return LinearBlend(shapes, weights);
   }
 
+  /// Secant predictor along a sweep: when `weights` continue the line through the last two
+  /// solved blends, extrapolate their equilibria; the prediction is used where it has less
+  /// energy than the plain warm start.
+  void Predict(const std::vector<double>& weights, const Eigen::VectorXd& rest, Points& start) const
+  {
+    if (Solved.size() < Shapes.size() + 2)
+    {
+      return; // fewer than two solved blends
+    }
+    const SolvedBlend& last = Solved.back();
+    const SolvedBlend& before = Solved[Solved.size() - 2];
+    if (Distance(last.Weights, weights) > 0.0 &&
+      !(last.Coordinates.rows() == start.rows() && (last.Coordinates - start).isZero(0.0)))
+    {
+      return; // the warm start is not the last solved blend
+    }
+    double dd = 0.0, dn = 0.0;
+    for (size_t k = 0; k < weights.size(); ++k)
+    {
+      const double d1 = last.Weights[k] - before.Weights[k];
+      dd += d1 * d1;
+      dn += d1 * (weights[k] - last.Weights[k]);
+    }
+    if (dd == 0.0)
+    {
+      return;
+    }
+    const double s = dn / dd;
+    double offLine = 0.0;
+    for (size_t k = 0; k < weights.size(); ++k)
+    {
+      const double d1 = last.Weights[k] - before.Weights[k];
+      offLine = std::max(offLine, std::abs(weights[k] - last.Weights[k] - s * d1));
+    }
+    if (!(s > 0.0 && s <= 2.0) || offLine > 1e-9)
+    {
+      return;
+    }
+    // Both are aligned to their own linear blends: remove the rigid motion between them first,
+    // or the extrapolation would stretch a rotation.
+    Points previous = before.Coordinates;
+    FitRigidTransform(previous, last.Coordinates, previous.rows()).Apply(previous);
+    Points predicted = last.Coordinates + s * (last.Coordinates - previous);
+    if (SpringEnergy(Network, rest, predicted) < SpringEnergy(Network, rest, start))
+    {
+      start = std::move(predicted);
+    }
+  }
+
   /// One equilibrium solve at `weights` from `start`, aligned to the linear blend and kept.
   EquilibriumReport SolveAt(const std::vector<double>& weights, Points& coordinates,
     BlendedRestLengths& rest, const EquilibriumOptions& options, const IterationCallback& callback)
   {
     rest = BlendRestLengths(RestLengths, weights);
+    Predict(weights, rest.RestLengths, coordinates);
     EquilibriumReport report = Solver->Solve(rest.RestLengths, coordinates, options, callback);
     // The energy is blind to rigid motion: align to the linear blend so the result never drifts.
     const Points linear = LinearCoordinates(weights);

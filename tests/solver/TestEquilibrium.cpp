@@ -144,3 +144,42 @@ TEST(Equilibrium, MaxIterationsReturnsTheBestIterateUnconverged)
   EXPECT_EQ(report.Iterations, 1);
   EXPECT_LT(report.Energy, report.InitialEnergy);
 }
+
+TEST(Equilibrium, ReusedFactorizationsReachThePlainNewtonEquilibriumWithFewerFactorizations)
+{
+  const Fixture ball = MakeBall();
+  Points squashed = ball.Rest;
+  squashed.col(2) *= 0.7;
+  const Eigen::VectorXd r0 = ball.Network.Lengths(ball.Rest);
+  const Eigen::VectorXd r1 = ball.Network.Lengths(squashed);
+  int factorizations[2] = { 0, 0 };
+  Points results[2];
+  for (int reuse = 0; reuse < 2; ++reuse)
+  {
+    EquilibriumSolver solver(ball.Network);
+    EquilibriumOptions options;
+    options.ReuseFactorization = reuse == 1;
+    Points x = ball.Rest;
+    for (int step = 1; step <= 5; ++step) // a warm-started sweep
+    {
+      const double t = step / 5.0;
+      const EquilibriumReport report = solver.Solve((1 - t) * r0 + t * r1, x, options);
+      ASSERT_TRUE(report.Converged) << "reuse " << reuse << " step " << step;
+      factorizations[reuse] += report.Factorizations;
+    }
+    results[reuse] = x;
+  }
+  EXPECT_LT(factorizations[1], factorizations[0]);
+  EXPECT_LT(RigidDeviation(results[1], results[0], results[0].rows()),
+    1e-5 * BoundingBoxDiagonal(ball.Rest));
+}
+
+TEST(Equilibrium, WithoutFixedPointsTheStepsDoNotMoveTheCentroid)
+{
+  const Fixture ball = MakeBall();
+  Points x = Perturbed(ball.Rest, 0.15, 13);
+  const Eigen::RowVector3d before = x.colwise().mean();
+  EquilibriumSolver solver(ball.Network);
+  solver.Solve(ball.Network.Lengths(ball.Rest), x);
+  EXPECT_LT((x.colwise().mean() - before).norm(), 1e-9);
+}

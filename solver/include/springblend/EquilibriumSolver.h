@@ -1,7 +1,10 @@
 // SpringBlend solver: the static equilibrium of a spring network for given rest lengths.
 //
 // Newton's method on SpringEnergy with a sparse Cholesky factorization (CHOLMOD, supernodal)
-// whose symbolic analysis is done once per network and set of fixed points. The Hessian is the
+// whose symbolic analysis is done once per network and set of fixed points. A numeric
+// factorization is kept and reused across iterations and solves (chord steps) while it still
+// contracts the residual quickly: warm-started from a nearby equilibrium, the first such step
+// is the tangent predictor of path following. The Hessian is the
 // exact one where it is positive definite (quadratic convergence) and the per-spring projected
 // one where it is not (always definite, linear convergence). A backtracking line search never
 // lets the energy increase. The rigid-motion null space of a network without fixed points is
@@ -38,10 +41,20 @@ struct EquilibriumOptions
   double GradientTolerance = 1e-6;
   /// Newton iterations at most.
   int MaxIterations = 100;
-  /// Which Hessian the Newton steps use.
-  HessianMode Hessian = HessianMode::ExactWhereDefinite;
+  /// Which Hessian the Newton steps use. Projected by default: with the kept factorizations
+  /// it was faster on the finger and cactus sweeps (the exact Hessian is indefinite away from
+  /// the equilibrium and costs a failed factorization each time it is tried).
+  HessianMode Hessian = HessianMode::Projected;
+  /// After the exact Hessian was found indefinite in a solve, it is tried again only once the
+  /// residual (as in GradientTolerance) is below this: near the equilibrium it is definite.
+  double ExactHessianResidual = 1e-3;
   /// Diagonal shift relative to the mean stiffness (keeps the rigid modes well posed).
   double Regularization = 1e-9;
+  /// Reuse the last factorization (from this solve or an earlier one) for chord steps while it
+  /// reduces the residual by at least ChordContraction per step; refactor otherwise. Off:
+  /// plain Newton, one factorization per iteration (for validation).
+  bool ReuseFactorization = true;
+  double ChordContraction = 0.5;
   /// Keep the energy after every iteration in the report.
   bool RecordEnergies = false;
 };
@@ -51,7 +64,8 @@ struct EquilibriumReport
   bool Converged = false;
   int Iterations = 0;           ///< Newton steps taken
   int Factorizations = 0;       ///< numeric factorizations, including failed ones
-  int ProjectedFallbacks = 0;   ///< iterations where the exact Hessian was not used
+  int ProjectedFallbacks = 0;   ///< factorizations where the exact Hessian was not used
+  int ChordSteps = 0;           ///< steps solved with a kept (earlier) factorization
   double InitialEnergy = 0.0;
   double Energy = 0.0;          ///< at the returned configuration
   double Step = 0.0;            ///< the last step's largest point move / diagonal
