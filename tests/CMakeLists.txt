@@ -7,3 +7,9 @@ add_subdirectory(common)
 add_subdirectory(solver)
 add_subdirectory(filters)
 add_subdirectory(python)
+
+# The install tree works on its own (package import, launcher, bundled data).
+add_test(NAME install
+  COMMAND "${CMAKE_COMMAND}" -DBUILD=${CMAKE_BINARY_DIR} -DPREFIX=${CMAKE_BINARY_DIR}/test-install
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/InstallTest.cmake")
+set_tests_properties(install PROPERTIES LABELS "install")

@@ -143,11 +143,14 @@ def _summary(rows, stream):
 def demo_data_dir():
     """The bundled finger pair: installed share/ folder or the source tree."""
     from . import _paths
-    for folder in _paths.DATA_DIRS:
+    here = os.path.dirname(os.path.abspath(__file__))
+    # Installed: <prefix>/lib/python3/dist-packages/springblend -> <prefix>/share/springblend.
+    installed = os.path.join(here, "..", "..", "..", "..", "share", "springblend", "data", "finger")
+    for folder in [os.path.normpath(installed)] + list(_paths.DATA_DIRS):
         if os.path.isfile(os.path.join(folder, "finger0.ply")):
             return folder
     raise FileNotFoundError("the bundled example shapes were not found in "
-                            + ", ".join(_paths.DATA_DIRS))
+                            + ", ".join([installed] + list(_paths.DATA_DIRS)))
 
 
 def _add_solver_options(parser):
