@@ -75,6 +75,7 @@ vtk_module_wrap_python(
   TARGET              SpringBlend::Python)
 add_subdirectory(python)
 add_subdirectory(examples)
+add_subdirectory(bench)
 
 if (BUILD_TESTING)
   add_subdirectory(tests)

@@ -589,7 +589,8 @@ int vtkSpringBlendFilter::RequestData(
   }
   fieldData->AddArray(weightArray);
   AddFieldValue(fieldData, "Converged", blend.Report.Converged ? 1.0 : 0.0);
-  AddFieldValue(fieldData, "Iterations", blend.Report.Iterations);
+  AddFieldValue(fieldData, "Iterations", blend.TotalIterations);
+  AddFieldValue(fieldData, "Factorizations", blend.TotalFactorizations);
   AddFieldValue(fieldData, "Residual", blend.Report.Residual);
   AddFieldValue(fieldData, "Energy", blend.Report.Energy);
   AddFieldValue(fieldData, "VolumeError", metrics.VolumeError);

@@ -7,6 +7,7 @@ add_subdirectory(common)
 add_subdirectory(solver)
 add_subdirectory(filters)
 add_subdirectory(python)
+add_subdirectory(realdata)
 
 # The install tree works on its own (package import, launcher, bundled data).
 add_test(NAME install

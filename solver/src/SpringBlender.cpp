@@ -387,6 +387,7 @@ BlendResult SpringBlender::Blend(const std::vector<double>& weights,
     }
     result.Report = impl.SolveAt(w, result.Coordinates, rest, options, callback);
     result.TotalIterations += result.Report.Iterations;
+    result.TotalFactorizations += result.Report.Factorizations;
     if (result.Report.Aborted)
     {
       break;

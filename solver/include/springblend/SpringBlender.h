@@ -51,6 +51,7 @@ struct BlendResult
   int ClampedRestLengths = 0;
   EquilibriumReport Report;    ///< the final solve (sums over warm-up substeps below)
   int TotalIterations = 0;     ///< including substeps towards a distant first blend
+  int TotalFactorizations = 0; ///< the same for numeric factorizations
   double Seconds = 0.0;
 };
 

@@ -1,0 +1,2 @@
+add_executable(springblend_bench SpringBlendBenchmark.cxx)
+target_link_libraries(springblend_bench PRIVATE SpringBlend::Filters VTK::IOPLY)
