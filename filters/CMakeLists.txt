@@ -1,6 +1,7 @@
 vtk_module_add_module(SpringBlend::Filters
   CLASSES
     vtkSpringBlendFilter
+    vtkBlendDistortionFilter
   PRIVATE_CLASSES
     vtkSpringBlendConversion)
 vtk_module_link(SpringBlend::Filters PRIVATE SpringBlend::Solver)

@@ -8,6 +8,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 
+#include <cmath>
 #include <vector>
 
 namespace springblend_vtk
@@ -94,6 +95,61 @@ bool SamePolygons(vtkPolyData* a, vtkPolyData* b)
     }
   }
   return true;
+}
+
+std::string ExtractCorrespondingShapes(const std::vector<vtkPolyData*>& inputs,
+  const std::vector<std::string>& names, std::vector<springblend::Points>& shapes,
+  springblend::Triangles& triangles)
+{
+  shapes.assign(inputs.size(), springblend::Points());
+  for (size_t k = 0; k < inputs.size(); ++k)
+  {
+    std::string fault = ExtractPoints(inputs[k], names[k], shapes[k]);
+    if (fault.empty() && k == 0)
+    {
+      fault = ExtractTriangles(inputs[0], names[0], triangles);
+    }
+    if (fault.empty() && k > 0)
+    {
+      if (inputs[k]->GetNumberOfPoints() != inputs[0]->GetNumberOfPoints())
+      {
+        fault = names[k] + " has " + std::to_string(inputs[k]->GetNumberOfPoints()) +
+          " points, " + names[0] + " has " + std::to_string(inputs[0]->GetNumberOfPoints());
+      }
+      else if (inputs[k]->GetNumberOfCells() != inputs[0]->GetNumberOfCells() ||
+        !SamePolygons(inputs[0], inputs[k]))
+      {
+        fault = names[k] + " does not have the cells of " + names[0] +
+          " (same polygons in the same order)";
+      }
+    }
+    if (!fault.empty())
+    {
+      return fault;
+    }
+  }
+  return std::string();
+}
+
+std::string ResolveWeights(const std::vector<double>& weights, double alpha, size_t shapes,
+  std::vector<double>& resolved)
+{
+  if (!weights.empty())
+  {
+    resolved = weights;
+    return std::string();
+  }
+  if (shapes != 2)
+  {
+    return "with " + std::to_string(shapes) +
+      " shapes, set Weights (one per shape, source first); Alpha blends two shapes only";
+  }
+  if (!std::isfinite(alpha))
+  {
+    return "Alpha is not a finite number";
+  }
+  resolved = { 1.0 - alpha, alpha };
+  return std::string();
 }
 
 } // namespace springblend_vtk

@@ -5,6 +5,7 @@
 #include "springblend/Types.h"
 
 #include <string>
+#include <vector>
 
 class vtkPolyData;
 
@@ -21,6 +22,18 @@ std::string ExtractTriangles(vtkPolyData* input, const std::string& name, spring
 
 /// Whether the polygons of two inputs are the same cells in the same order.
 bool SamePolygons(vtkPolyData* a, vtkPolyData* b);
+
+/// The corresponding shapes of `inputs` (the first one defines the cells, the others must have
+/// its point count and cells): their points and the first one's triangulation. `names[k]`
+/// names input k in the messages. Returns an empty string, or the first fault found.
+std::string ExtractCorrespondingShapes(const std::vector<vtkPolyData*>& inputs,
+  const std::vector<std::string>& names, std::vector<springblend::Points>& shapes,
+  springblend::Triangles& triangles);
+
+/// The blend weights: `weights` when given (their number must be `shapes`), else
+/// (1 - alpha, alpha) for two shapes. Returns an empty string, or the fault.
+std::string ResolveWeights(const std::vector<double>& weights, double alpha, size_t shapes,
+  std::vector<double>& resolved);
 
 } // namespace springblend_vtk
 

@@ -291,26 +291,17 @@ int vtkSpringBlendFilter::RequestData(
   {
     alpha = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
   }
-  std::vector<double> weights = impl.Weights;
-  if (weights.empty())
+  std::vector<double> weights;
+  const std::string weightFault =
+    springblend_vtk::ResolveWeights(impl.Weights, alpha, inputs.size(), weights);
+  if (!weightFault.empty())
   {
-    if (targetCount != 1)
-    {
-      vtkErrorMacro(<< "with " << targetCount
-                    << " targets, set Weights (one per shape, source first); Alpha blends one "
-                       "target only");
-      return 0;
-    }
-    weights = springblend::AlphaWeights(alpha);
+    vtkErrorMacro(<< weightFault);
+    return 0;
   }
-  else
+  if (!impl.Weights.empty())
   {
     alpha = 1.0 - weights[0];
-  }
-  if (!std::isfinite(alpha))
-  {
-    vtkErrorMacro(<< "Alpha is not a finite number");
-    return 0;
   }
 
   // The network: rebuilt only when an input or a network property changed.
@@ -331,35 +322,17 @@ int vtkSpringBlendFilter::RequestData(
   if (rebuild)
   {
     impl.Built = false;
-    impl.Surfaces.assign(inputs.size(), springblend::Points());
+    std::vector<std::string> names;
     for (size_t k = 0; k < inputs.size(); ++k)
     {
-      const std::string name = InputName(k == 0 ? 0 : 1, static_cast<int>(k) - 1);
-      std::string fault = springblend_vtk::ExtractPoints(inputs[k], name, impl.Surfaces[k]);
-      if (fault.empty() && k == 0)
-      {
-        fault = springblend_vtk::ExtractTriangles(inputs[0], name, impl.Triangles);
-      }
-      if (fault.empty() && k > 0)
-      {
-        if (inputs[k]->GetNumberOfPoints() != inputs[0]->GetNumberOfPoints())
-        {
-          std::ostringstream message;
-          message << name << " has " << inputs[k]->GetNumberOfPoints()
-                  << " points, the source has " << inputs[0]->GetNumberOfPoints();
-          fault = message.str();
-        }
-        else if (!springblend_vtk::SamePolygons(inputs[0], inputs[k]) ||
-          inputs[k]->GetNumberOfCells() != inputs[0]->GetNumberOfCells())
-        {
-          fault = name + " does not have the source's cells (same polygons in the same order)";
-        }
-      }
-      if (!fault.empty())
-      {
-        vtkErrorMacro(<< fault);
-        return 0;
-      }
+      names.push_back(InputName(k == 0 ? 0 : 1, static_cast<int>(k) - 1));
+    }
+    const std::string fault =
+      springblend_vtk::ExtractCorrespondingShapes(inputs, names, impl.Surfaces, impl.Triangles);
+    if (!fault.empty())
+    {
+      vtkErrorMacro(<< fault);
+      return 0;
     }
     springblend::BuildOptions options;
     options.Mode = static_cast<springblend::NetworkMode>(this->NetworkMode);

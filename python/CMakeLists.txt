@@ -3,6 +3,7 @@
 set(springblend_python_files
   __init__.py
   __main__.py
+  analysis.py
   cli.py
   meshio.py)
 set(springblend_python_outputs)

@@ -18,6 +18,6 @@ import vtkmodules.vtkCommonCore  # noqa: F401
 import vtkmodules.vtkCommonDataModel  # noqa: F401
 import vtkmodules.vtkCommonExecutionModel  # noqa: F401
 
-from .SpringBlendFilters import vtkSpringBlendFilter  # noqa: F401
+from .SpringBlendFilters import vtkBlendDistortionFilter, vtkSpringBlendFilter  # noqa: F401
 
-__all__ = ["vtkSpringBlendFilter"]
+__all__ = ["vtkBlendDistortionFilter", "vtkSpringBlendFilter"]

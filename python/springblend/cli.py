@@ -2,10 +2,13 @@
 
     python3 -m springblend blend SOURCE TARGET [--steps N | --alpha A] -o DIR
     python3 -m springblend demo [-o DIR] [--steps N]
+    python3 -m springblend analyze SOURCE TARGET [--steps N] -o DIR
 
 `blend` writes one .vtu per step with a .pvd collection (ParaView opens it as an animation),
 the blended surface of each step in the source's format (same points and cells), and
 report.csv with the global metrics of the spring blend and of the linear blend per step.
+`analyze` measures the distortion of both blends over Alpha and writes distortion.csv,
+distortion.png and distortion-map.png.
 """
 import argparse
 import csv
@@ -131,6 +134,27 @@ def run_blend(source_path, target_path, out_dir, alphas, options, stream=sys.std
     return rows
 
 
+def run_analyze(args):
+    from . import analysis
+    source = meshio.read_surface(args.source)
+    target = meshio.read_surface(args.target)
+    blend = vtkSpringBlendFilter()
+    blend.SetSourceData(source)
+    blend.SetTargetData(target)
+    blend.SetTolerance(args.tolerance)
+    blend.SetMaxIterations(args.max_iterations)
+    blend.SetBendingStiffness(args.bending_stiffness)
+    messages = _ErrorCollector(blend)
+    alphas = [i / args.steps for i in range(args.steps + 1)]
+    try:
+        rows = analysis.analyze(blend, [source, target], alphas, args.output)
+    except RuntimeError as error:
+        raise RuntimeError(_short(messages.errors[-1]) if messages.errors else str(error))
+    print(analysis.summary(rows))
+    print(f"wrote {args.output}/distortion.csv, distortion.png and distortion-map.png")
+    return 0
+
+
 def _summary(rows, stream):
     worst = {}
     for row in rows:
@@ -177,9 +201,22 @@ def main(argv=None):
     demo.add_argument("--steps", type=int, default=10, help="steps from alpha 0 to 1 (default 10)")
     demo.add_argument("-o", "--output", default="springblend-demo", help="output folder")
     _add_solver_options(demo)
+    analyze = commands.add_parser("analyze", help="measure the distortion of the spring blend "
+                                  "and the linear blend over alpha")
+    analyze.add_argument("source", help="source surface (.ply, .obj, .vtp, .vtk)")
+    analyze.add_argument("target", help="target surface with the source's points and cells")
+    analyze.add_argument("--steps", type=int, default=10, help="steps from alpha 0 to 1 (default 10)")
+    analyze.add_argument("-o", "--output", required=True, help="output folder")
+    _add_solver_options(analyze)
     args = parser.parse_args(argv)
     if getattr(args, "steps", 1) is not None and getattr(args, "steps", 1) < 1:
         parser.error("--steps must be at least 1")
+    if args.command == "analyze":
+        try:
+            return run_analyze(args)
+        except (meshio.MeshIOError, RuntimeError) as error:
+            sys.stderr.write(f"springblend: error: {error}\n")
+            return 1
     if args.command == "demo":
         folder = demo_data_dir()
         args.source = os.path.join(folder, "finger0.ply")

@@ -3,7 +3,9 @@
 #include <Eigen/Dense>
 #include <Eigen/SVD>
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace springblend
 {
@@ -129,6 +131,48 @@ DistortionMetrics ComputeDistortion(const Points& surface, const Triangles& tria
     metrics.TriangleAreaDistortionMax = distortion.maxCoeff();
   }
   return metrics;
+}
+
+Eigen::Matrix<int, Eigen::Dynamic, 2, Eigen::RowMajor> UniqueEdges(const Triangles& triangles)
+{
+  std::vector<std::pair<int, int>> edges;
+  edges.reserve(3 * static_cast<size_t>(triangles.rows()));
+  for (Eigen::Index f = 0; f < triangles.rows(); ++f)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      const int a = triangles(f, c);
+      const int b = triangles(f, (c + 1) % 3);
+      edges.emplace_back(std::min(a, b), std::max(a, b));
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  Eigen::Matrix<int, Eigen::Dynamic, 2, Eigen::RowMajor> result(edges.size(), 2);
+  for (size_t e = 0; e < edges.size(); ++e)
+  {
+    result.row(static_cast<Eigen::Index>(e)) << edges[e].first, edges[e].second;
+  }
+  return result;
+}
+
+Eigen::VectorXd EdgeStrains(const Points& surface,
+  const Eigen::Matrix<int, Eigen::Dynamic, 2, Eigen::RowMajor>& edges,
+  const std::vector<const Points*>& references, const std::vector<double>& weights)
+{
+  Eigen::VectorXd strains(edges.rows());
+  for (Eigen::Index e = 0; e < edges.rows(); ++e)
+  {
+    const int a = edges(e, 0);
+    const int b = edges(e, 1);
+    double target = 0.0;
+    for (size_t k = 0; k < references.size(); ++k)
+    {
+      target += weights[k] * (references[k]->row(a) - references[k]->row(b)).norm();
+    }
+    strains[e] = (surface.row(a) - surface.row(b)).norm() / target - 1.0;
+  }
+  return strains;
 }
 
 void RigidTransform::Apply(Points& points) const

@@ -1,4 +1,4 @@
-add_executable(springblend_filter_tests TestSpringBlendFilter.cxx)
+add_executable(springblend_filter_tests TestSpringBlendFilter.cxx TestBlendDistortionFilter.cxx)
 target_link_libraries(springblend_filter_tests PRIVATE
   SpringBlend::Filters springblend_test_shapes VTK::IOPLY VTK::CommonCore GTest::gtest_main)
 target_compile_definitions(springblend_filter_tests PRIVATE

@@ -272,7 +272,7 @@ TEST_F(BadInput, SameCountsDifferentCells)
   Surface shuffled = MakeBar(10, 12, 4.0, 0.5, M_PI / 2);
   shuffled.Triangles.row(0).swap(shuffled.Triangles.row(5));
   bars.Target = ToPolyData(shuffled);
-  Expect(MakeFilter(bars, Messages), "target 1 does not have the source's cells");
+  Expect(MakeFilter(bars, Messages), "target 1 does not have the cells of the source");
 }
 
 TEST_F(BadInput, EmptySourceAndMissingTarget)

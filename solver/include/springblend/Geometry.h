@@ -56,6 +56,15 @@ DistortionMetrics ComputeDistortion(const Points& surface, const Triangles& tria
 Eigen::VectorXd TriangleAreaDistortion(const Points& surface, const Triangles& triangles,
   const std::vector<const Points*>& references, const std::vector<double>& weights);
 
+/// The unique edges of a triangle list, each (smaller id, larger id), in a stable order.
+Eigen::Matrix<int, Eigen::Dynamic, 2, Eigen::RowMajor> UniqueEdges(const Triangles& triangles);
+
+/// Per edge strain L(x) / L* - 1 of the surface edges against the weighted reference lengths
+/// L* = sum_k w_k L_k.
+Eigen::VectorXd EdgeStrains(const Points& surface,
+  const Eigen::Matrix<int, Eigen::Dynamic, 2, Eigen::RowMajor>& edges,
+  const std::vector<const Points*>& references, const std::vector<double>& weights);
+
 /// Least-squares rigid transform (rotation R, translation t, no scaling) taking the first
 /// `count` rows of `from` onto the first `count` rows of `to` (Kabsch): to ~ R from + t.
 struct RigidTransform

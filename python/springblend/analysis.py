@@ -1,0 +1,187 @@
+"""Distortion analysis: the spring blend and the linear blend measured side by side.
+
+`analyze()` sweeps Alpha over [0, 1], measures both blends with vtkBlendDistortionFilter (the
+metrics of DESIGN.md, computed by the same C++ functions as the spring-blend filter's field
+data), and writes `distortion.csv`, `distortion.png` (errors over Alpha) and
+`distortion-map.png` (both blends at Alpha 0.5 coloured by per-triangle area distortion on one
+shared scale), rendered offscreen with matplotlib.
+"""
+import csv
+import os
+import sys
+import time
+
+import numpy as np
+from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+from vtkmodules.vtkCommonCore import vtkPoints
+from vtkmodules.vtkCommonDataModel import vtkPolyData
+
+from .SpringBlendFilters import vtkBlendDistortionFilter
+
+COLUMNS = ["alpha", "method", "volume_error", "area_error", "tri_area_mean", "tri_area_max",
+           "edge_strain_max", "iterations", "seconds"]
+
+
+def points_of(data):
+    return vtk_to_numpy(data.GetPoints().GetData()).astype(float)
+
+
+def linear_blend(shapes, weights):
+    """The linear blend as vtkPolyData with the first shape's cells."""
+    coordinates = sum(w * points_of(s) for w, s in zip(weights, shapes))
+    points = vtkPoints()
+    points.SetData(numpy_to_vtk(np.ascontiguousarray(coordinates), deep=True))
+    blend = vtkPolyData()
+    blend.SetPoints(points)
+    blend.SetPolys(shapes[0].GetPolys())
+    return blend
+
+
+def measure(blend, shapes, weights):
+    """The metrics table of vtkBlendDistortionFilter as a dict, and its coloured surface."""
+    f = vtkBlendDistortionFilter()
+    f.SetBlendData(blend)
+    for shape in shapes:
+        f.AddReferenceData(shape)
+    f.SetWeights(list(weights))
+    f.Update()
+    table = f.GetMetricsOutput()
+    if table.GetNumberOfColumns() == 0:
+        raise RuntimeError("the distortion could not be measured")
+    values = {table.GetColumnName(c): table.GetValue(0, c).ToDouble()
+              for c in range(table.GetNumberOfColumns())}
+    surface = vtkPolyData()
+    surface.ShallowCopy(f.GetSurfaceOutput())
+    return values, surface
+
+
+def _row(alpha, method, m, iterations, seconds):
+    return dict(alpha=f"{alpha:.6g}", method=method, volume_error=f"{m['VolumeError']:.6e}",
+                area_error=f"{m['AreaError']:.6e}",
+                tri_area_mean=f"{m['TriangleAreaDistortionMean']:.6e}",
+                tri_area_max=f"{m['TriangleAreaDistortionMax']:.6e}",
+                edge_strain_max=f"{m['EdgeStrainMax']:.6e}", iterations=iterations,
+                seconds=f"{seconds:.4f}")
+
+
+def analyze(blend_filter, shapes, alphas, out_dir, stream=sys.stderr):
+    """Sweep `blend_filter` (a configured vtkSpringBlendFilter) over `alphas`; returns the rows."""
+    os.makedirs(out_dir, exist_ok=True)
+    rows, maps = [], {}
+    start = time.perf_counter()
+    for i, alpha in enumerate(alphas):
+        weights = (1.0 - alpha, alpha)
+        blend_filter.SetAlpha(alpha)
+        blend_filter.Update()
+        mesh = blend_filter.GetMeshOutput()
+        if mesh.GetNumberOfPoints() == 0:
+            raise RuntimeError(f"the spring blend failed at alpha {alpha}")
+        fd = mesh.GetFieldData()
+        spring, spring_map = measure(blend_filter.GetSurfaceOutput(), shapes, weights)
+        t0 = time.perf_counter()
+        linear_surface = linear_blend(shapes, weights)
+        linear_seconds = time.perf_counter() - t0
+        linear, linear_map = measure(linear_surface, shapes, weights)
+        rows.append(_row(alpha, "spring", spring, int(fd.GetArray("Iterations").GetValue(0)),
+                         fd.GetArray("SolveSeconds").GetValue(0)))
+        rows.append(_row(alpha, "linear", linear, 0, linear_seconds))
+        if abs(alpha - 0.5) < 1e-9:
+            maps = {"spring": spring_map, "linear": linear_map}
+        stream.write(f"\r[{i + 1:3d}/{len(alphas)}] alpha {alpha:6.3f}  volume error: spring "
+                     f"{100 * spring['VolumeError']:+7.3f} %  linear "
+                     f"{100 * linear['VolumeError']:+7.3f} %")
+        stream.flush()
+    stream.write(f"\n{len(alphas)} blends in {time.perf_counter() - start:.2f} s\n")
+    with open(os.path.join(out_dir, "distortion.csv"), "w", newline="", encoding="utf-8") as f:
+        writer = csv.DictWriter(f, fieldnames=COLUMNS)
+        writer.writeheader()
+        writer.writerows(rows)
+    plot_errors(rows, os.path.join(out_dir, "distortion.png"))
+    if not maps:
+        mid = {"spring": None, "linear": None}
+        blend_filter.SetAlpha(0.5)
+        blend_filter.Update()
+        _, mid["spring"] = measure(blend_filter.GetSurfaceOutput(), shapes, (0.5, 0.5))
+        _, mid["linear"] = measure(linear_blend(shapes, (0.5, 0.5)), shapes, (0.5, 0.5))
+        maps = mid
+    plot_maps(maps, os.path.join(out_dir, "distortion-map.png"))
+    return rows
+
+
+def summary(rows):
+    """A small terminal table: the largest errors over alpha of each method."""
+    lines = [f"{'method':8s} {'max |volume|':>13s} {'max |area|':>11s} {'max tri mean':>13s} "
+             f"{'max tri max':>12s} {'max edge':>9s}"]
+    for method in ("spring", "linear"):
+        r = [x for x in rows if x["method"] == method]
+        worst = lambda key: max(abs(float(x[key])) for x in r)  # noqa: E731
+        lines.append(f"{method:8s} {100 * worst('volume_error'):12.3f}% {100 * worst('area_error'):10.3f}% "
+                     f"{100 * worst('tri_area_mean'):12.3f}% {100 * worst('tri_area_max'):11.2f}% "
+                     f"{100 * worst('edge_strain_max'):8.2f}%")
+    return "\n".join(lines)
+
+
+def _pyplot():
+    import matplotlib
+    matplotlib.use("Agg")  # offscreen: no display needed
+    import matplotlib.pyplot as plt
+    return plt
+
+
+def plot_errors(rows, path):
+    plt = _pyplot()
+    panels = [("volume_error", "|volume error| (%)"), ("area_error", "|area error| (%)"),
+              ("tri_area_mean", "mean triangle area distortion (%)"),
+              ("edge_strain_max", "largest edge strain (%)")]
+    fig, axes = plt.subplots(2, 2, figsize=(9, 6.5), sharex=True)
+    for ax, (key, label) in zip(axes.flat, panels):
+        for method, style in (("linear", "o--"), ("spring", "s-")):
+            r = [x for x in rows if x["method"] == method]
+            ax.plot([float(x["alpha"]) for x in r], [100 * abs(float(x[key])) for x in r], style,
+                    label=f"{method} blend", markersize=4)
+        ax.set_ylabel(label)
+        ax.grid(True, alpha=0.3)
+    for ax in axes[1]:
+        ax.set_xlabel("Alpha")
+    axes[0, 0].legend()
+    fig.suptitle("Distortion of the spring blend and the linear blend")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def _triangles(surface):
+    cells = vtk_to_numpy(surface.GetPolys().GetConnectivityArray()).reshape(-1, 3)
+    return cells
+
+
+def plot_maps(maps, path):
+    """Both blends side by side, coloured by per-triangle area distortion on one scale."""
+    plt = _pyplot()
+    from matplotlib.collections import PolyCollection
+    spring_points = points_of(maps["spring"])
+    center = spring_points.mean(axis=0)
+    # View along the smallest principal axis of the spring blend.
+    _, _, axes = np.linalg.svd(spring_points - center, full_matrices=False)
+    values = [vtk_to_numpy(maps[m].GetCellData().GetArray("AreaDistortion")) for m in ("spring", "linear")]
+    vmax = max(float(np.percentile(np.concatenate(values), 99)), 1e-6)
+    fig, panels = plt.subplots(2, 1, figsize=(9, 7.5))
+    collection = None
+    for ax, method, value in zip(panels, ("spring", "linear"), values):
+        p = (points_of(maps[method]) - center) @ axes.T
+        tris = _triangles(maps[method])
+        depth = p[tris, 2].mean(axis=1)
+        order = np.argsort(depth)  # far to near
+        polygons = p[tris[order]][:, :, :2]
+        collection = PolyCollection(polygons, array=100 * value[order], cmap="viridis",
+                                    edgecolors="none")
+        collection.set_clim(0, 100 * vmax)
+        ax.add_collection(collection)
+        ax.autoscale_view()
+        ax.set_aspect("equal")
+        ax.set_axis_off()
+        ax.set_title(f"{method} blend at Alpha 0.5: triangle area distortion mean "
+                     f"{100 * value.mean():.2f} %, max {100 * value.max():.1f} %")
+    fig.colorbar(collection, ax=list(panels), shrink=0.8, label="triangle area distortion (%)")
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
