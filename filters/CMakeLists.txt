@@ -3,5 +3,6 @@ vtk_module_add_module(SpringBlend::Filters
     vtkSpringBlendFilter
     vtkBlendDistortionFilter
   PRIVATE_CLASSES
-    vtkSpringBlendConversion)
+    vtkSpringBlendConversion
+    vtkSpringBlendObstacles)
 vtk_module_link(SpringBlend::Filters PRIVATE SpringBlend::Solver)

@@ -1,11 +1,14 @@
 #include "vtkSpringBlendFilter.h"
 
 #include "vtkSpringBlendConversion.h"
+#include "vtkSpringBlendObstacles.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkIdList.h"
+#include "vtkImplicitFunction.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
@@ -69,6 +72,8 @@ struct vtkSpringBlendFilter::Internals
 {
   springblend::SpringBlender Blender;
   std::vector<double> Weights;
+  std::vector<vtkIdType> Anchors;
+  bool WarnedDefaultAnchors = false;
 
   // What the network was built from.
   bool Built = false;
@@ -83,11 +88,111 @@ struct vtkSpringBlendFilter::Internals
 vtkSpringBlendFilter::vtkSpringBlendFilter()
   : Impl(new Internals)
 {
-  this->SetNumberOfInputPorts(2);
+  this->SetNumberOfInputPorts(3);
   this->SetNumberOfOutputPorts(3);
 }
 
-vtkSpringBlendFilter::~vtkSpringBlendFilter() = default;
+vtkSpringBlendFilter::~vtkSpringBlendFilter()
+{
+  this->SetObstacleFunction(nullptr);
+}
+
+vtkCxxSetObjectMacro(vtkSpringBlendFilter, ObstacleFunction, vtkImplicitFunction);
+
+vtkMTimeType vtkSpringBlendFilter::GetMTime()
+{
+  vtkMTimeType time = this->Superclass::GetMTime();
+  if (this->ObstacleFunction)
+  {
+    time = std::max(time, this->ObstacleFunction->GetMTime());
+  }
+  return time;
+}
+
+void vtkSpringBlendFilter::AddObstacleData(vtkPolyData* obstacle)
+{
+  this->AddInputDataInternal(2, obstacle);
+}
+
+void vtkSpringBlendFilter::AddObstacleConnection(vtkAlgorithmOutput* output)
+{
+  this->AddInputConnection(2, output);
+}
+
+void vtkSpringBlendFilter::RemoveAllObstacles()
+{
+  this->SetInputConnection(2, nullptr);
+}
+
+int vtkSpringBlendFilter::GetNumberOfObstacles()
+{
+  return this->GetNumberOfInputConnections(2);
+}
+
+void vtkSpringBlendFilter::SetAnchorPointIds(vtkIdList* ids)
+{
+  std::vector<vtkIdType> anchors;
+  for (vtkIdType i = 0; ids && i < ids->GetNumberOfIds(); ++i)
+  {
+    anchors.push_back(ids->GetId(i));
+  }
+  if (anchors != this->Impl->Anchors)
+  {
+    this->Impl->Anchors = anchors;
+    this->Modified();
+  }
+}
+
+void vtkSpringBlendFilter::GetAnchorPointIds(vtkIdList* ids)
+{
+  ids->Reset();
+  for (vtkIdType id : this->Impl->Anchors)
+  {
+    ids->InsertNextId(id);
+  }
+}
+
+void vtkSpringBlendFilter::SetNumberOfAnchorPointIds(int count)
+{
+  if (static_cast<size_t>(std::max(count, 0)) != this->Impl->Anchors.size())
+  {
+    this->Impl->Anchors.resize(std::max(count, 0), 0);
+    this->Modified();
+  }
+}
+
+void vtkSpringBlendFilter::SetAnchorPointId(int index, vtkIdType id)
+{
+  if (index < 0)
+  {
+    vtkErrorMacro(<< "anchor index " << index << " is negative");
+    return;
+  }
+  std::vector<vtkIdType>& anchors = this->Impl->Anchors;
+  if (static_cast<size_t>(index) >= anchors.size())
+  {
+    anchors.resize(index + 1, 0);
+  }
+  if (anchors[index] != id)
+  {
+    anchors[index] = id;
+    this->Modified();
+  }
+}
+
+int vtkSpringBlendFilter::GetNumberOfAnchorPointIds()
+{
+  return static_cast<int>(this->Impl->Anchors.size());
+}
+
+void vtkSpringBlendFilter::RemoveAllAnchorPointIds()
+{
+  if (!this->Impl->Anchors.empty())
+  {
+    this->Impl->Anchors.clear();
+    this->Modified();
+  }
+}
 
 void vtkSpringBlendFilter::SetSourceData(vtkPolyData* source)
 {
@@ -217,10 +322,11 @@ vtkPolyData* vtkSpringBlendFilter::GetSurfaceOutput()
 int vtkSpringBlendFilter::FillInputPortInformation(int port, vtkInformation* info)
 {
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
-  if (port == 1)
+  if (port >= 1)
   {
     info->Set(vtkAlgorithm::INPUT_IS_REPEATABLE(), 1);
-    // Required in practice, but checked in RequestData so the error says what to do.
+    // Targets are required in practice, but checked in RequestData so the error says what to
+    // do; obstacles are optional.
     info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
   }
   return 1;
@@ -376,6 +482,68 @@ int vtkSpringBlendFilter::RequestData(
     ++this->NetworkBuildCount;
   }
 
+  // Obstacles: the surfaces on port 2 and the implicit function.
+  std::vector<std::unique_ptr<springblend::ObstacleField>> obstacles;
+  std::vector<std::string> obstacleNames;
+  for (int o = 0; o < inputVector[2]->GetNumberOfInformationObjects(); ++o)
+  {
+    auto obstacle = std::unique_ptr<springblend_vtk::SurfaceObstacle>(
+      new springblend_vtk::SurfaceObstacle);
+    const std::string name = "obstacle " + std::to_string(o + 1);
+    const std::string fault = obstacle->SetSurface(vtkPolyData::GetData(inputVector[2], o), name);
+    if (!fault.empty())
+    {
+      vtkErrorMacro(<< fault);
+      return 0;
+    }
+    obstacles.push_back(std::move(obstacle));
+    obstacleNames.push_back(name);
+  }
+  if (this->ObstacleFunction)
+  {
+    obstacles.emplace_back(new springblend_vtk::ImplicitFunctionObstacle(this->ObstacleFunction));
+    obstacleNames.push_back("the obstacle function");
+  }
+  for (size_t o = 0; o < obstacles.size(); ++o)
+  {
+    // An obstacle that holds the whole source leaves the blend nowhere to go.
+    const springblend::Points& source = impl.Surfaces[0];
+    bool inside = true;
+    for (Eigen::Index p = 0; p < source.rows() && inside; ++p)
+    {
+      Eigen::Vector3d normal;
+      inside = obstacles[o]->SignedDistance(source.row(p).transpose(), normal) < 0.0;
+    }
+    if (inside)
+    {
+      vtkErrorMacro(<< obstacleNames[o] << " contains the whole source shape: move it or make it "
+                                           "smaller");
+      return 0;
+    }
+  }
+
+  // Anchors.
+  std::vector<int> anchors(impl.Anchors.begin(), impl.Anchors.end());
+  if (anchors.empty() && !obstacles.empty())
+  {
+    anchors = impl.Blender.LeastMovingPoints();
+    if (rebuild || !impl.WarnedDefaultAnchors)
+    {
+      vtkWarningMacro(<< "obstacles without AnchorPointIds: anchoring the " << anchors.size()
+                      << " surface points that move least across the shapes");
+      impl.WarnedDefaultAnchors = true;
+    }
+  }
+  try
+  {
+    impl.Blender.SetAnchors(anchors);
+  }
+  catch (const springblend::Error& error)
+  {
+    vtkErrorMacro(<< error.what());
+    return 0;
+  }
+
   // The equilibrium.
   springblend::EquilibriumOptions options;
   options.Tolerance = this->Tolerance;
@@ -386,12 +554,20 @@ int vtkSpringBlendFilter::RequestData(
   springblend::BlendResult blend;
   try
   {
-    blend = impl.Blender.Blend(weights, options,
+    springblend::ContactOptions contact;
+    contact.Tolerance = this->ContactTolerance;
+    for (const auto& obstacle : obstacles)
+    {
+      contact.Obstacles.push_back(obstacle.get());
+    }
+    blend = impl.Blender.Blend(
+      weights, options,
       [this](double fraction)
       {
         this->UpdateProgress(0.5 + 0.45 * fraction);
         return !this->GetAbortExecute();
-      });
+      },
+      obstacles.empty() ? nullptr : &contact);
   }
   catch (const springblend::Error& error)
   {
@@ -498,16 +674,22 @@ int vtkSpringBlendFilter::RequestData(
   vtkNew<vtkUnsignedCharArray> contact;
   contact->SetName("Contact");
   contact->SetNumberOfTuples(pointCount);
+  vtkNew<vtkDoubleArray> contactForce;
+  contactForce->SetName("ContactForce");
+  contactForce->SetNumberOfTuples(pointCount);
   for (vtkIdType i = 0; i < pointCount; ++i)
   {
     pointStrainArray->SetValue(i, pointStrain[i]);
     const Eigen::RowVector3d d = blend.Coordinates.row(i) - blend.LinearCoordinates.row(i);
     displacement->SetTuple3(i, d[0], d[1], d[2]);
-    contact->SetValue(i, 0);
+    const bool held = i < blend.ContactDepth.size() && blend.ContactDepth[i] > 0.0;
+    contact->SetValue(i, held ? 1 : 0);
+    contactForce->SetValue(i, held ? blend.ContactForce[i] : 0.0);
   }
   mesh->GetPointData()->AddArray(pointStrainArray);
   mesh->GetPointData()->AddArray(displacement);
   mesh->GetPointData()->AddArray(contact);
+  mesh->GetPointData()->AddArray(contactForce);
   mesh->GetPointData()->SetActiveScalars("Strain");
 
   // Output 2: the blended surface with the source's cells.
@@ -522,7 +704,7 @@ int vtkSpringBlendFilter::RequestData(
   surface->SetPoints(surfacePoints);
   surface->SetPolys(inputs[0]->GetPolys());
   for (vtkDataArray* array : std::initializer_list<vtkDataArray*>{
-         pointStrainArray.Get(), displacement.Get(), contact.Get() })
+         pointStrainArray.Get(), displacement.Get(), contact.Get(), contactForce.Get() })
   {
     vtkSmartPointer<vtkDataArray> part = vtk::TakeSmartPointer(array->NewInstance());
     part->SetName(array->GetName());
@@ -570,7 +752,8 @@ int vtkSpringBlendFilter::RequestData(
   AddFieldValue(fieldData, "AreaError", metrics.AreaError);
   AddFieldValue(fieldData, "TriangleAreaDistortionMean", metrics.TriangleAreaDistortionMean);
   AddFieldValue(fieldData, "TriangleAreaDistortionMax", metrics.TriangleAreaDistortionMax);
-  AddFieldValue(fieldData, "MaxPenetration", 0.0);
+  AddFieldValue(fieldData, "MaxPenetration", blend.MaxPenetration);
+  AddFieldValue(fieldData, "ContactPoints", (blend.ContactDepth.array() > 0.0).count());
   AddFieldValue(fieldData, "SolveSeconds", blend.Seconds);
   AddFieldValue(fieldData, "InvertedTets", invertedTets);
   AddFieldValue(fieldData, "ClampedRestLengths", blend.ClampedRestLengths);
@@ -615,4 +798,7 @@ void vtkSpringBlendFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "UseExactHessian: " << this->UseExactHessian << "\n";
   os << indent << "UseTimeAsAlpha: " << this->UseTimeAsAlpha << "\n";
   os << indent << "NumberOfTimeSteps: " << this->NumberOfTimeSteps << "\n";
+  os << indent << "ObstacleFunction: " << this->ObstacleFunction << "\n";
+  os << indent << "ContactTolerance: " << this->ContactTolerance << "\n";
+  os << indent << "AnchorPointIds: " << this->Impl->Anchors.size() << "\n";
 }

@@ -17,11 +17,14 @@
  *   triangulated as fans without reordering points.
  * - input 1 (vtkPolyData, required, repeatable): the target surfaces, in weight order, with the
  *   source's point count and cells.
+ * - input 2 (vtkPolyData, optional, repeatable): closed obstacle surfaces. With
+ *   SetObstacleFunction, an analytic obstacle (any vtkImplicitFunction, negative inside) too.
  * - output 0 (vtkUnstructuredGrid): the equilibrium tet mesh (triangles for a surface network).
  *   Points 0..n-1 are the source's points in input order, interior points follow. Cell data
  *   `VolumeError` (V_tet / V*_tet - 1, V* the weighted reference volume) and `Inverted`; point
  *   data `Strain` (largest |strain| of the springs at the point), `Displacement` (position
- *   minus the linear blend's) and `Contact`.
+ *   minus the linear blend's), `Contact` (1 where an obstacle holds the point) and
+ *   `ContactForce` (the obstacle's push on the point).
  * - output 1 (vtkUnstructuredGrid): the springs as VTK_LINE cells over the same points, with
  *   cell data `Strain`, `RestLength`, `Length`, `SpringType` (0 structure, 1 bending) and
  *   `Stiffness`.
@@ -32,6 +35,18 @@
  * `TriangleAreaDistortionMax`, `MaxPenetration`, `SolveSeconds`, `InvertedTets`, and the
  * linear blend's `LinearVolumeError`, `LinearAreaError`, `LinearTriangleAreaDistortionMean`
  * and `LinearTriangleAreaDistortionMax` for comparison.
+ *
+ * Contact: obstacles push and never pull. The contact is a one-sided penalty
+ * 1/2 kappa min(0, d)^2 on the signed distance d of every surface point, added to the spring
+ * energy (so the solve stays an energy minimization with a sound line search, and a point the
+ * equilibrium pulls away is released); kappa grows tenfold until no surface point is deeper
+ * than ContactTolerance x diagonal. Each update presses the free equilibrium (same weights)
+ * against the obstacles, so moving an obstacle away returns the free blend.
+ *
+ * Anchors: AnchorPointIds follow the linear blend. Without anchors and without obstacles, the
+ * result is rigidly aligned to the linear blend. With obstacles and no anchors, the 2 % of the
+ * surface points that move least across the shapes (a finger's root, the back of a head) are
+ * anchored, with a warning once per network.
  *
  * Changing only Alpha or Weights re-solves from the nearest equilibrium already solved; the
  * network (tetrahedralization, embedding) is rebuilt only when an input or a network property
@@ -51,6 +66,8 @@
 #include <vector> // for std::vector
 
 class vtkDoubleArray;
+class vtkIdList;
+class vtkImplicitFunction;
 class vtkPolyData;
 class vtkUnstructuredGrid;
 
@@ -78,6 +95,39 @@ public:
   void AddTargetData(vtkPolyData* target);
   void AddTargetConnection(vtkAlgorithmOutput* output);
   int GetNumberOfTargets();
+  ///@}
+
+  ///@{
+  /// Closed obstacle surfaces on port 2.
+  void AddObstacleData(vtkPolyData* obstacle);
+  void AddObstacleConnection(vtkAlgorithmOutput* output);
+  void RemoveAllObstacles();
+  int GetNumberOfObstacles();
+  ///@}
+
+  ///@{
+  /// An analytic obstacle (vtkSphere, vtkPlane, vtkBox, any vtkImplicitFunction; negative
+  /// inside), in addition to the obstacle surfaces. Default none.
+  virtual void SetObstacleFunction(vtkImplicitFunction* function);
+  vtkGetObjectMacro(ObstacleFunction, vtkImplicitFunction);
+  ///@}
+
+  ///@{
+  /// No surface point ends deeper inside an obstacle than ContactTolerance x bounding-box
+  /// diagonal. Default 1e-3, in [1e-6, 0.1].
+  vtkSetClampMacro(ContactTolerance, double, 1e-6, 0.1);
+  vtkGetMacro(ContactTolerance, double);
+  ///@}
+
+  ///@{
+  /// Points (network point ids; the surface points are 0..n-1) that follow the linear blend.
+  /// Empty by default; see the class documentation for the default with obstacles.
+  void SetAnchorPointIds(vtkIdList* ids);
+  void GetAnchorPointIds(vtkIdList* ids);
+  void SetNumberOfAnchorPointIds(int count);
+  void SetAnchorPointId(int index, vtkIdType id);
+  int GetNumberOfAnchorPointIds();
+  void RemoveAllAnchorPointIds();
   ///@}
 
   ///@{
@@ -136,8 +186,10 @@ public:
   ///@}
 
   ///@{
-  /// Newton iterations at most per update, default 100, in [1, 100000]. A solve that does not
-  /// converge outputs its best iterate with `Converged` = 0 and a warning.
+  /// Newton iterations at most per solve, default 1000, in [1, 100000] (a free blend takes
+  /// about 10 from a warm start; a shape pressed hard against an obstacle converges linearly
+  /// and took up to about 500 on the finger). A solve that does not converge outputs its best
+  /// iterate with `Converged` = 0 and a warning.
   vtkSetClampMacro(MaxIterations, int, 1, 100000);
   vtkGetMacro(MaxIterations, int);
   ///@}
@@ -182,6 +234,9 @@ protected:
   vtkSpringBlendFilter();
   ~vtkSpringBlendFilter() override;
 
+  /// Includes the obstacle function's modification time.
+  vtkMTimeType GetMTime() override;
+
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
@@ -194,11 +249,13 @@ protected:
   double TetGenRadiusEdgeRatio = 1.414;
   double MaxTetVolume = 0.0;
   double Tolerance = 1e-6;
-  int MaxIterations = 100;
+  int MaxIterations = 1000;
   bool UseExactHessian = false;
   bool UseTimeAsAlpha = false;
   int NumberOfTimeSteps = 11;
   int NetworkBuildCount = 0;
+  vtkImplicitFunction* ObstacleFunction = nullptr;
+  double ContactTolerance = 1e-3;
 
 private:
   vtkSpringBlendFilter(const vtkSpringBlendFilter&) = delete;

@@ -2,6 +2,7 @@
 # module's shared library (and so into the Python package and the plugin) and into the tests.
 add_library(springblend_solver STATIC
   src/Blend.cpp
+  src/Contact.cpp
   src/Embedding.cpp
   src/EquilibriumSolver.cpp
   src/Geometry.cpp

@@ -180,8 +180,8 @@ def demo_data_dir():
 def _add_solver_options(parser):
     parser.add_argument("--tolerance", type=float, default=1e-6,
                         help="convergence tolerance relative to the diagonal (default 1e-6)")
-    parser.add_argument("--max-iterations", type=int, default=100,
-                        help="Newton iterations at most per step (default 100)")
+    parser.add_argument("--max-iterations", type=int, default=1000,
+                        help="Newton iterations at most per solve (default 1000)")
     parser.add_argument("--bending-stiffness", type=float, default=0.1,
                         help="bending spring stiffness, structure springs have 1 (default 0.1)")
 

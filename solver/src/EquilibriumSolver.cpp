@@ -8,6 +8,7 @@
 #include <Eigen/Sparse>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -31,8 +32,10 @@ struct EquilibriumSolver::Internals
   /// (j,j), 9 for the off-diagonal block; NotStored where a point is fixed.
   std::vector<std::array<int, 21>> Slots;
   std::vector<int> DiagonalSlots; ///< per free DOF
+  std::vector<std::array<int, 6>> PointSlots; ///< per free point, its diagonal block's entries
   Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> Factorization;
   bool HasFactor = false; ///< Factorization holds a positive definite Hessian of this network
+  bool FactorHasContact = false; ///< ... with contact terms in it
 
   Internals(const SpringNetwork& network, const std::vector<bool>& fixed)
     : Network(network)
@@ -81,9 +84,9 @@ struct EquilibriumSolver::Internals
         }
       }
     };
-    for (int d = 0; d < n; ++d)
+    for (int p = 0; p < FreePoints; ++p)
     {
-      triplets.emplace_back(d, d, 0.0);
+      addBlockPattern(p, p); // every free point's block: contact adds to it
     }
     for (Eigen::Index s = 0; s < Network.NumberOfSprings(); ++s)
     {
@@ -116,6 +119,14 @@ struct EquilibriumSolver::Internals
     for (int d = 0; d < n; ++d)
     {
       DiagonalSlots[d] = slot(d, d);
+    }
+    PointSlots.resize(FreePoints);
+    for (int p = 0; p < FreePoints; ++p)
+    {
+      for (int e = 0; e < 6; ++e)
+      {
+        PointSlots[p][e] = slot(3 * p + DiagonalEntries[e][0], 3 * p + DiagonalEntries[e][1]);
+      }
     }
     Slots.resize(Network.NumberOfSprings());
     for (Eigen::Index s = 0; s < Network.NumberOfSprings(); ++s)
@@ -152,7 +163,8 @@ struct EquilibriumSolver::Internals
     }
   }
 
-  void Assemble(const Eigen::VectorXd& rest, const Points& x, bool project, double shift)
+  void Assemble(const Eigen::VectorXd& rest, const Points& x, bool project, double shift,
+    const ContactPenalty* contact)
   {
     double* values = Hessian.valuePtr();
     std::fill(values, values + Hessian.nonZeros(), 0.0);
@@ -184,6 +196,33 @@ struct EquilibriumSolver::Internals
     for (int slot : DiagonalSlots)
     {
       values[slot] += shift;
+    }
+    if (contact)
+    {
+      // Gauss-Newton block 2 kappa |phi| n n^T of each penetrating point (the curvature of
+      // the obstacle is left out, which keeps it positive semi-definite).
+      for (int p = 0; p < contact->NumberOfPoints; ++p)
+      {
+        const int f = FreeIndex[p];
+        if (f < 0)
+        {
+          continue;
+        }
+        for (const ObstacleField* obstacle : contact->Obstacles)
+        {
+          Eigen::Vector3d normal;
+          const double phi = obstacle->SignedDistance(x.row(p).transpose(), normal);
+          if (phi < 0.0)
+          {
+            const Eigen::Matrix3d block =
+              (2.0 * contact->Stiffness * -phi) * normal * normal.transpose();
+            for (int e = 0; e < 6; ++e)
+            {
+              values[PointSlots[f][e]] += block(DiagonalEntries[e][0], DiagonalEntries[e][1]);
+            }
+          }
+        }
+      }
     }
   }
 
@@ -265,7 +304,8 @@ int EquilibriumSolver::NumberOfFreeDegreesOfFreedom() const
 }
 
 EquilibriumReport EquilibriumSolver::Solve(const Eigen::VectorXd& restLengths, Points& points,
-  const EquilibriumOptions& options, const IterationCallback& callback)
+  const EquilibriumOptions& options, const IterationCallback& callback,
+  const ContactPenalty* contact)
 {
   Internals& impl = *this->Impl;
   const SpringNetwork& network = impl.Network;
@@ -275,8 +315,21 @@ EquilibriumReport EquilibriumSolver::Solve(const Eigen::VectorXd& restLengths, P
     network.Stiffness.maxCoeff() * (restLengths.size() ? restLengths.mean() : 1.0), 1e-300);
   const double shift = options.Regularization * network.Stiffness.mean();
 
+  if (contact && (contact->Obstacles.empty() || contact->Stiffness <= 0.0))
+  {
+    contact = nullptr;
+  }
+  auto totalEnergy = [&](const Points& x, Eigen::VectorXd* g)
+  {
+    double e = SpringEnergy(network, restLengths, x, g);
+    if (contact)
+    {
+      e += contact->Energy(x, g);
+    }
+    return e;
+  };
   Eigen::VectorXd gradient;
-  double energy = SpringEnergy(network, restLengths, points, &gradient);
+  double energy = totalEnergy(points, &gradient);
   report.InitialEnergy = energy;
   if (options.RecordEnergies)
   {
@@ -294,7 +347,9 @@ EquilibriumReport EquilibriumSolver::Solve(const Eigen::VectorXd& restLengths, P
   // A factorization kept from an earlier iteration or an earlier solve is reused (chord
   // steps) while it contracts the residual fast enough; then the Hessian is refactored. From a
   // warm start the first reused step is the tangent predictor of path following.
-  bool refactor = !(options.ReuseFactorization && impl.HasFactor);
+  // A factorization from another solve is reused only between solves without contact: the
+  // contact term changes the energy itself, not just the rest lengths.
+  bool refactor = !(options.ReuseFactorization && impl.HasFactor && !impl.FactorHasContact && !contact);
   double previousResidual = std::numeric_limits<double>::infinity();
   bool previousWasChord = false;
   bool exactFailed = false; // once indefinite here, try the exact Hessian again only near the end
@@ -336,12 +391,13 @@ EquilibriumReport EquilibriumSolver::Solve(const Eigen::VectorXd& restLengths, P
       impl.HasFactor = false;
       for (int attempt = 0; attempt < 2; ++attempt)
       {
-        impl.Assemble(restLengths, points, !exact, shift);
+        impl.Assemble(restLengths, points, !exact, shift, contact);
         impl.Factorization.factorize(impl.Hessian);
         ++report.Factorizations;
         if (impl.Factorization.info() == Eigen::Success)
         {
           impl.HasFactor = true;
+          impl.FactorHasContact = contact != nullptr;
           step = impl.Factorization.solve(-g);
           if (step.allFinite() && step.dot(g) < 0.0)
           {
@@ -367,7 +423,10 @@ EquilibriumReport EquilibriumSolver::Solve(const Eigen::VectorXd& restLengths, P
     {
       break; // even the projected Hessian failed: nothing sound to do
     }
-    impl.RemoveRigidMotion(points, step);
+    if (!contact)
+    {
+      impl.RemoveRigidMotion(points, step); // an obstacle is not blind to rigid motion
+    }
     double largestMove = 0.0;
     for (Eigen::Index p = 0; p < step.size() / 3; ++p)
     {
@@ -384,7 +443,7 @@ EquilibriumReport EquilibriumSolver::Solve(const Eigen::VectorXd& restLengths, P
     for (int halving = 0; halving < 40; ++halving, t *= 0.5)
     {
       impl.AddStep(trial, points, step, t);
-      trialEnergy = SpringEnergy(network, restLengths, trial, &trialGradient);
+      trialEnergy = totalEnergy(trial, &trialGradient);
       if (trialEnergy <= energy + 1e-4 * t * slope || (small && trialEnergy <= energy))
       {
         accepted = true;

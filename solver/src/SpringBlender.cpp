@@ -106,6 +106,34 @@ struct SpringBlender::Internals
   std::vector<Eigen::VectorXd> RestLengths;
   std::unique_ptr<EquilibriumSolver> Solver;
   std::deque<SolvedBlend> Solved; ///< the shapes themselves first, then solved blends
+  std::vector<int> Anchors;
+
+  void MakeSolver()
+  {
+    std::vector<bool> fixed;
+    if (!Anchors.empty())
+    {
+      fixed.assign(Network.NumberOfPoints, false);
+      for (int id : Anchors)
+      {
+        fixed[id] = true;
+      }
+    }
+    Solver.reset(new EquilibriumSolver(Network, fixed));
+  }
+
+  void HoldAnchors(const std::vector<double>& weights, Points& coordinates) const
+  {
+    if (Anchors.empty())
+    {
+      return;
+    }
+    const Points linear = LinearCoordinates(weights);
+    for (int id : Anchors)
+    {
+      coordinates.row(id) = linear.row(id);
+    }
+  }
 
   void SeedWarmStarts()
   {
@@ -184,16 +212,24 @@ struct SpringBlender::Internals
     }
   }
 
+  /// Press the free equilibrium in `result` against the obstacles (penalty continuation).
+  void PressAgainstObstacles(const Eigen::VectorXd& rest, const ContactOptions& contact,
+    const EquilibriumOptions& options, BlendResult& result);
+
   /// One equilibrium solve at `weights` from `start`, aligned to the linear blend and kept.
   EquilibriumReport SolveAt(const std::vector<double>& weights, Points& coordinates,
     BlendedRestLengths& rest, const EquilibriumOptions& options, const IterationCallback& callback)
   {
     rest = BlendRestLengths(RestLengths, weights);
     Predict(weights, rest.RestLengths, coordinates);
+    HoldAnchors(weights, coordinates);
     EquilibriumReport report = Solver->Solve(rest.RestLengths, coordinates, options, callback);
-    // The energy is blind to rigid motion: align to the linear blend so the result never drifts.
-    const Points linear = LinearCoordinates(weights);
-    FitRigidTransform(coordinates, linear, Network.NumberOfSurfacePoints).Apply(coordinates);
+    if (Anchors.empty())
+    {
+      // The energy is blind to rigid motion: align to the linear blend so it never drifts.
+      const Points linear = LinearCoordinates(weights);
+      FitRigidTransform(coordinates, linear, Network.NumberOfSurfacePoints).Apply(coordinates);
+    }
     if (Solved.size() >= Shapes.size() + MaxSolvedBlends)
     {
       Solved.erase(Solved.begin() + static_cast<long>(Shapes.size()));
@@ -202,6 +238,50 @@ struct SpringBlender::Internals
     return report;
   }
 };
+
+void SpringBlender::Internals::PressAgainstObstacles(const Eigen::VectorXd& rest,
+  const ContactOptions& contact, const EquilibriumOptions& options, BlendResult& result)
+{
+  const int surfaceCount = Network.NumberOfSurfacePoints;
+  const double diagonal = BoundingBoxDiagonal(result.Coordinates.topRows(surfaceCount));
+  result.FreeCoordinates = result.Coordinates;
+  ContactPenalty penalty;
+  penalty.Obstacles = contact.Obstacles;
+  penalty.NumberOfPoints = surfaceCount;
+  Points normals;
+  penalty.Penetrations(result.Coordinates, result.ContactDepth, normals);
+  if ((result.ContactDepth.array() > 0.0).all())
+  {
+    throw Error("the obstacles contain the whole shape: no surface point is outside them");
+  }
+  // Start soft (the force of a fully compressed average spring at the tolerance depth) and
+  // stiffen tenfold until no point is deeper than the tolerance.
+  const double depth = std::max(contact.Tolerance * diagonal, 1e-300);
+  penalty.Stiffness = Network.Stiffness.maxCoeff() * rest.mean() / (depth * depth);
+  for (int round = 0; round < contact.MaxRounds; ++round)
+  {
+    if (round > 0 && result.ContactDepth.maxCoeff() <= contact.Tolerance * diagonal)
+    {
+      break;
+    }
+    if (round == 0 && result.ContactDepth.maxCoeff() == 0.0)
+    {
+      break; // the free blend touches nothing
+    }
+    if (round > 0)
+    {
+      penalty.Stiffness *= 10.0;
+    }
+    result.Report = Solver->Solve(rest, result.Coordinates, options, {}, &penalty);
+    result.TotalIterations += result.Report.Iterations;
+    result.TotalFactorizations += result.Report.Factorizations;
+    penalty.Penetrations(result.Coordinates, result.ContactDepth, normals);
+    ++result.ContactRounds;
+  }
+  result.ContactStiffness = penalty.Stiffness;
+  result.ContactForce = penalty.Stiffness * result.ContactDepth.cwiseAbs2();
+  result.MaxPenetration = result.ContactDepth.maxCoeff() / std::max(diagonal, 1e-300);
+}
 
 SpringBlender::SpringBlender()
   : Impl(new Internals)
@@ -233,6 +313,64 @@ const std::vector<Eigen::VectorXd>& SpringBlender::ShapeRestLengths() const
 void SpringBlender::ClearWarmStarts()
 {
   this->Impl->SeedWarmStarts();
+}
+
+void SpringBlender::SetAnchors(const std::vector<int>& pointIds)
+{
+  Internals& impl = *this->Impl;
+  if (!impl.Solver)
+  {
+    throw Error("the blend network has not been built");
+  }
+  std::vector<int> ids = pointIds;
+  std::sort(ids.begin(), ids.end());
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  for (int id : ids)
+  {
+    if (id < 0 || id >= impl.Network.NumberOfPoints)
+    {
+      throw Error("anchor point id " + std::to_string(id) + " is not a point of the network (" +
+        std::to_string(impl.Network.NumberOfPoints) + " points)");
+    }
+  }
+  if (ids == impl.Anchors)
+  {
+    return;
+  }
+  impl.Anchors = ids;
+  impl.MakeSolver();
+  impl.SeedWarmStarts();
+}
+
+const std::vector<int>& SpringBlender::Anchors() const
+{
+  return this->Impl->Anchors;
+}
+
+std::vector<int> SpringBlender::LeastMovingPoints(double fraction) const
+{
+  const Internals& impl = *this->Impl;
+  const int surfaceCount = impl.Network.NumberOfSurfacePoints;
+  std::vector<std::pair<double, int>> movement;
+  for (int p = 0; p < surfaceCount; ++p)
+  {
+    double largest = 0.0;
+    for (const Points& shape : impl.Shapes)
+    {
+      largest = std::max(largest, (shape.row(p) - impl.Shapes[0].row(p)).norm());
+    }
+    movement.emplace_back(largest, p);
+  }
+  const size_t count = std::min<size_t>(movement.size(),
+    std::max<size_t>(4, static_cast<size_t>(std::ceil(fraction * surfaceCount))));
+  std::partial_sort(movement.begin(), movement.begin() + static_cast<long>(count), movement.end());
+  std::vector<int> ids;
+  for (size_t i = 0; i < count; ++i)
+  {
+    ids.push_back(movement[i].second);
+  }
+  std::sort(ids.begin(), ids.end());
+  return ids;
 }
 
 BuildReport SpringBlender::Build(const std::vector<Points>& shapes, const Triangles& triangles,
@@ -326,13 +464,15 @@ BuildReport SpringBlender::Build(const std::vector<Points>& shapes, const Triang
   {
     impl.RestLengths.push_back(impl.Network.Lengths(shape));
   }
-  impl.Solver.reset(new EquilibriumSolver(impl.Network));
+  impl.Anchors.clear();
+  impl.MakeSolver();
   impl.SeedWarmStarts();
   return report;
 }
 
 BlendResult SpringBlender::Blend(const std::vector<double>& weights,
-  const EquilibriumOptions& options, const ProgressCallback& progress)
+  const EquilibriumOptions& options, const ProgressCallback& progress,
+  const ContactOptions* contact)
 {
   Internals& impl = *this->Impl;
   if (!impl.Solver)
@@ -393,9 +533,13 @@ BlendResult SpringBlender::Blend(const std::vector<double>& weights,
       break;
     }
   }
+  result.LinearCoordinates = impl.LinearCoordinates(weights);
+  if (contact && !contact->Obstacles.empty() && !result.Report.Aborted)
+  {
+    impl.PressAgainstObstacles(rest.RestLengths, *contact, options, result);
+  }
   result.RestLengths = std::move(rest.RestLengths);
   result.ClampedRestLengths = rest.Clamped;
-  result.LinearCoordinates = impl.LinearCoordinates(weights);
   result.Seconds = Seconds(start);
   return result;
 }

@@ -12,6 +12,7 @@
 // component along rigid motions, so the shift changes the steps, not the equilibrium.
 #pragma once
 
+#include "springblend/Contact.h"
 #include "springblend/SpringNetwork.h"
 
 #include <Eigen/Core>
@@ -87,10 +88,12 @@ public:
   EquilibriumSolver(const EquilibriumSolver&) = delete;
   EquilibriumSolver& operator=(const EquilibriumSolver&) = delete;
 
-  /// Minimize the energy for `restLengths`, starting from and writing into `points`. Fixed
-  /// points keep their rows of `points`. Returns the best iterate when it does not converge.
+  /// Minimize the energy for `restLengths` (plus the contact term, when given), starting from
+  /// and writing into `points`. Fixed points keep their rows of `points`. Returns the best
+  /// iterate when it does not converge.
   EquilibriumReport Solve(const Eigen::VectorXd& restLengths, Points& points,
-    const EquilibriumOptions& options = {}, const IterationCallback& callback = {});
+    const EquilibriumOptions& options = {}, const IterationCallback& callback = {},
+    const ContactPenalty* contact = nullptr);
 
   int NumberOfFreeDegreesOfFreedom() const;
 

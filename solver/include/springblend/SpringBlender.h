@@ -6,6 +6,7 @@
 // nearest blend already solved. This is the object a slider talks to.
 #pragma once
 
+#include "springblend/Contact.h"
 #include "springblend/EquilibriumSolver.h"
 #include "springblend/SpringNetwork.h"
 #include "springblend/Tetrahedralize.h"
@@ -43,6 +44,16 @@ struct BuildReport
   double EmbedSeconds = 0.0;
 };
 
+/// Obstacles for a blend: contact by penalty continuation.
+struct ContactOptions
+{
+  std::vector<const ObstacleField*> Obstacles;
+  /// No surface point may end deeper inside an obstacle than Tolerance x diagonal.
+  double Tolerance = 1e-3;
+  /// The penalty stiffness grows tenfold per round until the tolerance holds.
+  int MaxRounds = 8;
+};
+
 struct BlendResult
 {
   Points Coordinates;          ///< all network points at the equilibrium, rigidly aligned
@@ -53,6 +64,14 @@ struct BlendResult
   int TotalIterations = 0;     ///< including substeps towards a distant first blend
   int TotalFactorizations = 0; ///< the same for numeric factorizations
   double Seconds = 0.0;
+
+  // With obstacles:
+  Points FreeCoordinates;        ///< the equilibrium without obstacles (same anchors)
+  Eigen::VectorXd ContactDepth;  ///< per surface point, its final depth inside an obstacle
+  Eigen::VectorXd ContactForce;  ///< per surface point, the obstacle's push (kappa x depth^2)
+  double MaxPenetration = 0.0;   ///< largest depth / diagonal
+  double ContactStiffness = 0.0; ///< the final penalty stiffness
+  int ContactRounds = 0;         ///< penalty rounds solved
 };
 
 /// Called with a fraction in [0, 1] of the current stage; return false to abort.
@@ -71,12 +90,24 @@ public:
 
   bool IsBuilt() const;
 
-  /// Blend with one weight per shape (source first). Throws Error on wrong weights.
+  /// Blend with one weight per shape (source first), pressed against the obstacles of
+  /// `contact` when given. Throws Error on wrong weights or an obstacle that contains the
+  /// whole shape.
   BlendResult Blend(const std::vector<double>& weights, const EquilibriumOptions& options = {},
-    const ProgressCallback& progress = {});
+    const ProgressCallback& progress = {}, const ContactOptions* contact = nullptr);
 
   /// Forget solved blends (they are the warm starts of later ones).
   void ClearWarmStarts();
+
+  /// Points that follow the linear blend (for example the root of a finger). Empty (the
+  /// default): none, and the result is rigidly aligned to the linear blend instead. Throws
+  /// Error for an id that is not a network point. Clears the warm starts.
+  void SetAnchors(const std::vector<int>& pointIds);
+  const std::vector<int>& Anchors() const;
+
+  /// The surface points that move least across the shapes (`fraction` of them, at least 4):
+  /// the natural anchors of a blend that presses against obstacles.
+  std::vector<int> LeastMovingPoints(double fraction = 0.02) const;
 
   const SpringNetwork& Network() const;
   /// All network points of each shape, the interior embedded (source first).

@@ -1,0 +1,99 @@
+#include "vtkSpringBlendObstacles.h"
+
+#include "vtkSpringBlendConversion.h"
+
+#include "vtkImplicitPolyDataDistance.h"
+#include "vtkPolyData.h"
+
+#include "springblend/SpringNetwork.h"
+
+namespace springblend_vtk
+{
+
+ImplicitFunctionObstacle::ImplicitFunctionObstacle(vtkImplicitFunction* function)
+  : Function(function)
+{
+}
+
+double ImplicitFunctionObstacle::SignedDistance(const Eigen::Vector3d& point, Eigen::Vector3d& gradient) const
+{
+  double x[3] = { point.x(), point.y(), point.z() };
+  double g[3];
+  const double value = this->Function->FunctionValue(x);
+  this->Function->FunctionGradient(x, g);
+  const Eigen::Vector3d grad(g[0], g[1], g[2]);
+  const double norm = grad.norm();
+  if (!(norm > 0.0) || !std::isfinite(value))
+  {
+    gradient.setZero();
+    return std::isfinite(value) ? value : 0.0;
+  }
+  gradient = grad / norm;
+  return value / norm;
+}
+
+SurfaceObstacle::SurfaceObstacle() = default;
+SurfaceObstacle::~SurfaceObstacle() = default;
+
+std::string SurfaceObstacle::SetSurface(vtkPolyData* surface, const std::string& name)
+{
+  springblend::Points points;
+  springblend::Triangles triangles;
+  std::string fault = ExtractPoints(surface, name, points);
+  if (fault.empty())
+  {
+    fault = ExtractTriangles(surface, name, triangles);
+  }
+  if (!fault.empty())
+  {
+    return fault;
+  }
+  if (!points.allFinite())
+  {
+    return name + " has non-finite point coordinates";
+  }
+  const springblend::SurfaceTopology topology = springblend::AnalyzeTopology(triangles);
+  if (!topology.IsClosedManifold())
+  {
+    return name + " is not a closed surface (" + std::to_string(topology.BoundaryEdges) +
+      " boundary edges, " + std::to_string(topology.NonManifoldEdges) +
+      " non-manifold edges): an obstacle must enclose a volume";
+  }
+  vtkNew<vtkImplicitPolyDataDistance> distance;
+  distance->SetInput(surface);
+  this->Distance = distance;
+  this->Lower = points.colwise().minCoeff().transpose();
+  this->Upper = points.colwise().maxCoeff().transpose();
+  return std::string();
+}
+
+double SurfaceObstacle::SignedDistance(const Eigen::Vector3d& point, Eigen::Vector3d& gradient) const
+{
+  const Eigen::Vector3d outside =
+    (point - this->Upper).cwiseMax(this->Lower - point).cwiseMax(0.0);
+  if (outside.squaredNorm() > 0.0)
+  {
+    gradient.setZero();
+    return outside.norm(); // outside the box, so outside the surface
+  }
+  double x[3] = { point.x(), point.y(), point.z() };
+  double closest[3];
+  auto* distance = static_cast<vtkImplicitPolyDataDistance*>(this->Distance.Get());
+  const double value = distance->EvaluateFunctionAndGetClosestPoint(x, closest);
+  // The outward normal from the closest point: one locator query for value and gradient.
+  gradient = point - Eigen::Vector3d(closest[0], closest[1], closest[2]);
+  const double norm = gradient.norm();
+  if (norm > 1e-12 * (this->Upper - this->Lower).norm())
+  {
+    gradient *= (value < 0.0 ? -1.0 : 1.0) / norm;
+  }
+  else
+  {
+    double g[3];
+    distance->EvaluateGradient(x, g);
+    gradient = Eigen::Vector3d(g[0], g[1], g[2]).normalized();
+  }
+  return value;
+}
+
+} // namespace springblend_vtk

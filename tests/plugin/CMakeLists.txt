@@ -1,0 +1,42 @@
+# Headless checks of the ParaView plugin, label "plugin": pvpython loads it and checks the blend
+# and its time steps; pvbatch under Xvfb renders it coloured by Strain and plays the example
+# animation. Skipped when the plugin is not built (PARAVIEW_PLUGIN_ENABLE_SpringBlend=OFF) or the
+# tools are missing.
+if (NOT TARGET SpringBlend)
+  return ()
+endif ()
+
+find_program(SPRINGBLEND_PVPYTHON NAMES pvpython DOC "ParaView's Python client")
+find_program(SPRINGBLEND_PVBATCH NAMES pvbatch DOC "ParaView's batch Python")
+find_program(SPRINGBLEND_XVFB_RUN NAMES xvfb-run DOC "runs pvbatch on a virtual X display")
+mark_as_advanced(SPRINGBLEND_PVPYTHON SPRINGBLEND_PVBATCH SPRINGBLEND_XVFB_RUN)
+
+set(springblend_plugin_file "$<TARGET_FILE:SpringBlend>")
+set(springblend_plugin_data "${PROJECT_SOURCE_DIR}/examples/data/finger")
+# pvbatch aborts without an X display; a 24-bit screen gives Mesa's GLX the visual it wants.
+set(springblend_xvfb "${SPRINGBLEND_XVFB_RUN}" -a -s "-screen 0 1280x1024x24")
+
+if (SPRINGBLEND_PVPYTHON)
+  add_test(NAME plugin_load
+    COMMAND "${SPRINGBLEND_PVPYTHON}" --force-offscreen-rendering
+            "${CMAKE_CURRENT_SOURCE_DIR}/test_plugin.py"
+            "${springblend_plugin_file}" "${springblend_plugin_data}")
+  set_tests_properties(plugin_load PROPERTIES LABELS "plugin" TIMEOUT 300)
+endif ()
+
+if (SPRINGBLEND_PVBATCH AND SPRINGBLEND_XVFB_RUN)
+  add_test(NAME plugin_render
+    COMMAND ${springblend_xvfb} "${SPRINGBLEND_PVBATCH}"
+            "${CMAKE_CURRENT_SOURCE_DIR}/test_render.py"
+            "${springblend_plugin_file}" "${springblend_plugin_data}"
+            "${CMAKE_CURRENT_BINARY_DIR}/plugin_render.png")
+  add_test(NAME plugin_example_animation
+    COMMAND ${springblend_xvfb} "${SPRINGBLEND_PVBATCH}"
+            "${PROJECT_SOURCE_DIR}/examples/paraview/blend_animation.py"
+            --plugin "${springblend_plugin_file}" --data "${springblend_plugin_data}"
+            --steps 3 --size 320 240 -o "${CMAKE_CURRENT_BINARY_DIR}/blend_animation")
+  set_tests_properties(plugin_render plugin_example_animation PROPERTIES
+    LABELS "plugin" TIMEOUT 300
+    # Each run starts its own Xvfb (-a picks a free display); keep them apart anyway.
+    RESOURCE_LOCK "xvfb")
+endif ()
