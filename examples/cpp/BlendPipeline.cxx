@@ -45,5 +45,6 @@ int main(int argc, char* argv[])
   vtkNew<vtkXMLUnstructuredGridWriter> writer;
   writer->SetFileName(argc > 3 ? argv[3] : "finger-blend.vtu");
   writer->SetInputConnection(blend->GetOutputPort(0));
+  writer->SetDataModeToBinary(); // Debian's VTK 9.2 cannot read appended data with field data back
   return writer->Write() == 1 ? 0 : 1;
 }

@@ -38,5 +38,6 @@ print(f"mean triangle area distortion: spring {100 * value('TriangleAreaDistorti
 writer = vtkXMLUnstructuredGridWriter()
 writer.SetFileName(sys.argv[1] if len(sys.argv) > 1 else "finger-blend.vtu")
 writer.SetInputConnection(blend.GetOutputPort(0))
+writer.SetDataModeToBinary()  # Debian's VTK 9.2 cannot read appended data with field data back
 writer.Write()
 print(f"wrote {writer.GetFileName()}")

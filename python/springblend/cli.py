@@ -85,6 +85,9 @@ def run_blend(source_path, target_path, out_dir, alphas, options, stream=sys.std
     ext = os.path.splitext(source_path)[1].lower()
     rows, entries = [], []
     writer = vtkXMLUnstructuredGridWriter()
+    # Inline binary: Debian 12's VTK 9.2 cannot read back an appended-mode file that carries
+    # field data (it reads an empty grid), and ParaView 5.11 on Debian is that VTK.
+    writer.SetDataModeToBinary()
     start = time.perf_counter()
     for step, alpha in enumerate(alphas):
         blend.SetAlpha(alpha)

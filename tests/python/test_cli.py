@@ -27,6 +27,13 @@ def test_blend_writes_the_animation_surfaces_and_report(finger_paths, env, tmp_p
     assert all(r["converged"] == "1" for r in rows)
     pvd = (out / "blend.pvd").read_text()
     assert 'timestep="0.5"' in pvd and 'file="blend_001.vtu"' in pvd
+    # The animation frames read back (with their field data) in this VTK.
+    from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
+    reader = vtkXMLUnstructuredGridReader()
+    reader.SetFileName(str(out / "blend_001.vtu"))
+    reader.Update()
+    assert reader.GetOutput().GetNumberOfPoints() > 2046
+    assert reader.GetOutput().GetFieldData().GetArray("VolumeError") is not None
     # The blended surface keeps the source's points and cells.
     from springblend import meshio
     surface = meshio.read_surface(str(out / "surface_001.ply"))
