@@ -24,9 +24,12 @@ endif ()
 find_package(MPI COMPONENTS C)
 # Only the components SpringBlend uses: asking for all of ParaView would require the
 # development packages of every third-party library ParaView's VTK was built with (HDF5, ...).
-find_package(ParaView REQUIRED COMPONENTS RemotingCore RemotingServerManager)
+# RemotingClientServerStream, WrapClientServer and ProcessXML are what paraview_add_plugin uses
+# to wrap the module for ParaView's client-server layer and embed the XML.
+find_package(ParaView REQUIRED COMPONENTS
+  RemotingCore RemotingServerManager RemotingClientServerStream WrapClientServer ProcessXML)
 find_package(VTK REQUIRED COMPONENTS
-  CommonCore CommonDataModel CommonExecutionModel CommonMisc IOPLY IOXML IOLegacy
+  CommonCore CommonDataModel CommonExecutionModel CommonMisc FiltersCore IOPLY IOXML IOLegacy
   Python PythonInterpreter WrapPython)
 include(GNUInstallDirs)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
@@ -74,6 +77,41 @@ vtk_module_wrap_python(
   BUILD_STATIC        OFF
   TARGET              SpringBlend::Python)
 add_subdirectory(python)
+
+# Layer 3: the ParaView plugin (XML over the same module: ComplexPluginArchitecture).
+paraview_plugin_scan(
+  PLUGIN_FILES      "${CMAKE_CURRENT_SOURCE_DIR}/plugin/paraview.plugin"
+  PROVIDES_PLUGINS  springblend_plugins
+  REQUIRES_MODULES  springblend_plugin_modules
+  ENABLE_BY_DEFAULT ON)
+foreach (springblend_module IN LISTS springblend_plugin_modules)
+  if (NOT TARGET "${springblend_module}")
+    message(FATAL_ERROR "The SpringBlend plugin needs the ${springblend_module} module.")
+  endif ()
+endforeach ()
+# This ParaView is built with Qt, so paraview_add_plugin also compiles the XML documentation
+# into the plugin (ParaView's Help shows it), which needs xmlpatterns (qtxmlpatterns5-dev-tools)
+# and Qt5 Help's qhelpgenerator (qttools5-dev). Without them, build the plugin without it.
+find_package(Qt5 QUIET COMPONENTS Help)
+find_program(SPRINGBLEND_XMLPATTERNS NAMES xmlpatterns-qt5 xmlpatterns
+  HINTS "${Qt5_DIR}/../../../bin" "${Qt5_DIR}/../../../libexec/qt5/bin")
+mark_as_advanced(SPRINGBLEND_XMLPATTERNS)
+if (PARAVIEW_USE_QT AND Qt5Help_FOUND AND SPRINGBLEND_XMLPATTERNS)
+  set(springblend_plugin_no_docs OFF)
+else ()
+  set(springblend_plugin_no_docs ON)
+endif ()
+# Install: <prefix>/lib/paraview-plugins/SpringBlend/SpringBlend.so, with an RPATH to <prefix>/lib
+# (ADD_INSTALL_RPATHS, on by default). Build tree: plugin/CMakeLists.txt sets the plugin's
+# LIBRARY_OUTPUT_DIRECTORY to build/paraview-plugins/SpringBlend/ (ParaView alone would put it
+# under build/lib/paraview-plugins/SpringBlend/, the install layout).
+paraview_plugin_build(
+  PLUGINS                   ${springblend_plugins}
+  RUNTIME_DESTINATION       "${CMAKE_INSTALL_BINDIR}"
+  LIBRARY_DESTINATION       "${CMAKE_INSTALL_LIBDIR}"
+  LIBRARY_SUBDIRECTORY      "paraview-plugins"
+  DISABLE_XML_DOCUMENTATION ${springblend_plugin_no_docs})
+
 add_subdirectory(examples)
 add_subdirectory(bench)
 

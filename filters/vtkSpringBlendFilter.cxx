@@ -224,6 +224,11 @@ void vtkSpringBlendFilter::AddTargetConnection(vtkAlgorithmOutput* output)
   this->AddInputConnection(1, output);
 }
 
+void vtkSpringBlendFilter::RemoveAllTargets()
+{
+  this->SetInputConnection(1, nullptr);
+}
+
 int vtkSpringBlendFilter::GetNumberOfTargets()
 {
   return this->GetNumberOfInputConnections(1);

@@ -94,6 +94,7 @@ public:
   void SetTargetConnection(vtkAlgorithmOutput* output);
   void AddTargetData(vtkPolyData* target);
   void AddTargetConnection(vtkAlgorithmOutput* output);
+  void RemoveAllTargets();
   int GetNumberOfTargets();
   ///@}
 

@@ -8,6 +8,7 @@ add_subdirectory(solver)
 add_subdirectory(filters)
 add_subdirectory(python)
 add_subdirectory(realdata)
+add_subdirectory(plugin)
 
 # The install tree works on its own (package import, launcher, bundled data).
 add_test(NAME install

@@ -41,6 +41,41 @@ def write_pvd(path, entries):
         pvd.write("  </Collection>\n</VTKFile>\n")
 
 
+def place_sphere(blend, source, target):
+    """A sphere on the path of the point that moves most, reached late in the sweep."""
+    import numpy as np
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    p0 = vtk_to_numpy(source.GetPoints().GetData()).astype(float)
+    p1 = vtk_to_numpy(target.GetPoints().GetData()).astype(float)
+    tip = int(np.argmax(np.linalg.norm(p1 - p0, axis=1)))
+    radius = 0.08 * np.linalg.norm(np.ptp(p0, axis=0))
+    direction = (p1[tip] - p0[tip]) / np.linalg.norm(p1[tip] - p0[tip])
+    blend.ObstacleFunction = "Sphere"
+    blend.ObstacleFunction.Center = list(p1[tip] + 0.5 * radius * direction)
+    blend.ObstacleFunction.Radius = radius
+
+
+def look_at_bend(view, surface):
+    """Point the camera along the smallest principal axis of the surface's points."""
+    import numpy as np
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    points = vtk_to_numpy(surface.GetPoints().GetData()).astype(float)
+    center = points.mean(axis=0)
+    _, _, axes = np.linalg.svd(points - center, full_matrices=False)
+    view.CameraFocalPoint = list(center)
+    view.CameraPosition = list(center + axes[2] * np.ptp(points, axis=0).max() * 2.0)
+    view.CameraViewUp = list(axes[1])
+    view.ResetCamera()
+
+
+def set_time(scene, view, time):
+    """Move the animation, its time keeper and the view to `time` (SaveScreenshot renders at
+    the time keeper's time; a view made by CreateView does not always follow the scene)."""
+    scene.AnimationTime = time
+    GetTimeKeeper().Time = time  # noqa: F405
+    view.ViewTime = time
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--plugin", help="path of SpringBlend.so")
@@ -49,6 +84,9 @@ def main():
     parser.add_argument("-o", "--output", default="springblend-animation", help="output folder")
     parser.add_argument("--steps", type=int, default=11, help="time steps over [0, 1] (>= 2)")
     parser.add_argument("--size", type=int, nargs=2, default=(800, 600), metavar=("W", "H"))
+    parser.add_argument("--obstacle", action="store_true",
+                        help="press the finger tip against a sphere (ObstacleFunction, with its "
+                             "3D widget shown)")
     args = parser.parse_args()
 
     LoadPlugin(find_plugin(args.plugin), ns=globals())
@@ -59,6 +97,8 @@ def main():
     target = PLYReader(registrationName="finger1",
                        FileNames=[os.path.join(args.data, "finger1.ply")])
     blend = SpringBlend(registrationName="SpringBlend", Source=source, Targets=[target])  # noqa: F405
+    if args.obstacle:
+        place_sphere(blend, servermanager.Fetch(source), servermanager.Fetch(target))
     blend.UseTimeAsAlpha = 1
     blend.NumberOfTimeSteps = args.steps
     blend.UpdatePipelineInformation()
@@ -78,16 +118,30 @@ def main():
 
     # One colour scale for the sweep: the range at the middle of the blend, where the springs
     # are furthest from both shapes' rest lengths, kept fixed while the animation plays.
-    scene.AnimationTime = times[len(times) // 2]
-    Render(view)
-    display.RescaleTransferFunctionToDataRange(False, True)
-    strain_lut = GetColorTransferFunction("Strain")
+    # One colour scale for the whole sweep, from the middle of the blend (the largest strain),
+    # and a camera that looks at the plane in which the finger bends.
+    middle = times[len(times) // 2]
+    blend.UpdatePipeline(middle)
+    strain = servermanager.Fetch(blend, 0, None, 0).GetPointData().GetArray("Strain")
+    strain_lut = GetColorTransferFunction("Strain")  # noqa: F405
     strain_lut.AutomaticRescaleRangeMode = "Never"
-    view.ResetCamera()
-
+    import numpy as np
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    strain_lut.RescaleTransferFunction(0.0, max(float(np.percentile(vtk_to_numpy(strain), 99)), 1e-9))
+    look_at_bend(view, servermanager.Fetch(source))
+    set_time(scene, view, middle)
+    if args.obstacle:
+        Show3DWidgets(proxy=blend)  # noqa: F405  (the sphere's widget, as in the GUI)
+        # pvbatch draws no interactive widgets: show the obstacle as a translucent sphere too.
+        ball = Sphere(Center=blend.ObstacleFunction.Center,  # noqa: F405
+                      Radius=blend.ObstacleFunction.Radius, ThetaResolution=48, PhiResolution=48)
+        ball_display = Show(ball, view)  # noqa: F405
+        ball_display.Opacity = 0.35
+        ball_display.AmbientColor = ball_display.DiffuseColor = [0.9, 0.9, 0.6]
+    Render(view)
     entries = []
     for index, time in enumerate(times):
-        scene.AnimationTime = time  # the view asks the filter for this time: Alpha = time
+        set_time(scene, view, time)  # the view asks the filter for this time: Alpha = time
         Render(view)
         SaveScreenshot(os.path.join(args.output, "frame_%03d.png" % index), view,
                        ImageResolution=list(args.size))

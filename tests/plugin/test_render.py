@@ -85,6 +85,11 @@ def main(argv):
         os.makedirs(out_dir)
     SaveScreenshot(out, view, ImageResolution=list(SIZE))
 
+    # Release the view's OpenGL context while the X display is still there (Xvfb goes away
+    # with the process; a context destroyed at interpreter exit gives GLXBadContext).
+    Delete(view)
+    del view, display
+
     faults = check_image(out)
     for fault in faults:
         print("FAIL: " + fault, file=sys.stderr)

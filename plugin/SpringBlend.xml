@@ -1,0 +1,483 @@
+<ServerManagerConfiguration>
+  <!--
+    SpringBlend plugin: the "Spring Blend" filter (vtkSpringBlendFilter) and the "Blend
+    Distortion" analysis filter (vtkBlendDistortionFilter), both in the SpringBlend::Filters
+    module. Property names are the C++ names, and every label is the name with spaces, so that
+    Python (paraview.simple) sees the C++ names: SpringBlend(Source=..., Targets=[...], Alpha=...).
+  -->
+  <ProxyGroup name="filters">
+    <!-- ================================================================== -->
+    <SourceProxy name="SpringBlend"
+                 class="vtkSpringBlendFilter"
+                 label="Spring Blend">
+      <Documentation
+        short_help="Blend corresponding shapes as the equilibrium of a volumetric mass-spring network."
+        long_help="Physically plausible blendshapes (Ma, Wang, Fyffe, Barbic, Chen, Debevec, SIGGRAPH Asia 2011): the source is filled with tetrahedra, springs on the tet edges and bending springs across faces get rest lengths interpolated between the shapes, and the blend is the network's static equilibrium. It keeps the volume where a linear blend collapses.">
+        The source surface is tetrahedralized (TetGen, interior points added),
+        structure springs sit on every tet edge and bending springs across every
+        interior face and surface edge. The network is embedded in every target,
+        the spring rest lengths are blended with the weights (1 - Alpha, Alpha for
+        one target) and the output is the static equilibrium of the network,
+        rigidly aligned to the linear blend. Output "Mesh" is the equilibrium tet
+        mesh (points 0..n-1 are the source's points in order; point data Strain,
+        Displacement, Contact; cell data VolumeError, Inverted), "Springs" the
+        springs as lines (Strain, RestLength, Length, SpringType, Stiffness), and
+        "Surface" the blended surface with exactly the source's cells, what an
+        animator exports. Field data on Mesh and Surface: Alpha, Converged,
+        Iterations, Residual, Energy, VolumeError, AreaError, MaxPenetration,
+        SolveSeconds and the linear blend's errors for comparison. With "Use Time
+        As Alpha" the filter offers time steps over [0, 1] and the animation plays
+        the blend. TetGen is AGPL-3.0 licensed.
+      </Documentation>
+
+      <OutputPort index="0" name="Mesh" />
+      <OutputPort index="1" name="Springs" />
+      <OutputPort index="2" name="Surface" />
+
+      <!-- Inputs ======================================================= -->
+      <InputProperty name="Source"
+                     command="SetInputConnection"
+                     port_index="0">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <Documentation>
+          The source shape: one polygonal surface (triangles; quads and polygons
+          are split as fans, points are never reordered). Its points and cells
+          are the ones of every output.
+        </Documentation>
+      </InputProperty>
+
+      <!-- vtkSIInputProperty calls clean_command without arguments, then
+           AddInputConnection(1, connection) for each target: the clean command
+           must clear port 1 only (vtkAlgorithm::RemoveAllInputs would also
+           drop the Source). -->
+      <InputProperty name="Targets"
+                     command="AddInputConnection"
+                     clean_command="RemoveAllTargets"
+                     port_index="1"
+                     multiple_input="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <Documentation>
+          The target shape(s), in weight order: surfaces with the source's number
+          of points, in the same order, and the same cells. One target blends
+          with Alpha; several need Weights (one per shape, source first).
+        </Documentation>
+      </InputProperty>
+
+      <InputProperty name="Obstacles"
+                     command="AddInputConnection"
+                     clean_command="RemoveAllObstacles"
+                     port_index="2"
+                     multiple_input="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <Documentation>
+          Optional closed obstacle surfaces. Obstacles push the blend and never
+          pull it: no output surface point ends deeper inside an obstacle than
+          Contact Tolerance x the bounding-box diagonal, and points that leave an
+          obstacle are released.
+        </Documentation>
+        <Hints>
+          <Optional />
+        </Hints>
+      </InputProperty>
+
+      <!-- Blend ========================================================= -->
+      <DoubleVectorProperty name="Alpha"
+                            label="Alpha"
+                            command="SetAlpha"
+                            number_of_elements="1"
+                            default_values="0.5">
+        <DoubleRangeDomain name="range" min="-1" max="2" />
+        <Documentation>
+          Blend parameter for one target: the weights are (1 - Alpha, Alpha).
+          Default 0.5. Values outside [0, 1] extrapolate (rest lengths stay
+          positive). Ignored when Weights are given, and replaced by the time
+          when Use Time As Alpha is on.
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator"
+                                   mode="enabled_state"
+                                   property="UseTimeAsAlpha"
+                                   value="0" />
+        </Hints>
+      </DoubleVectorProperty>
+
+      <!-- RemoveAllWeights(); SetNumberOfWeights(n); SetWeight(i, w_i) for
+           i < n. Empty (the default) pushes RemoveAllWeights() and
+           SetNumberOfWeights(0): Alpha is used. -->
+      <DoubleVectorProperty name="Weights"
+                            label="Weights"
+                            command="SetWeight"
+                            clean_command="RemoveAllWeights"
+                            set_number_command="SetNumberOfWeights"
+                            repeat_command="1"
+                            use_index="1"
+                            number_of_elements="0"
+                            number_of_elements_per_command="1">
+        <DoubleRangeDomain name="range" />
+        <Documentation>
+          One weight per shape, source first, then the targets in order; when
+          given they override Alpha. They must sum to 1 (an error otherwise);
+          negative weights extrapolate. Empty by default (use Alpha).
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="StructureStiffness"
+                            label="Structure Stiffness"
+                            command="SetStructureStiffness"
+                            number_of_elements="1"
+                            default_values="1.0">
+        <DoubleRangeDomain name="range" min="1e-12" />
+        <Documentation>
+          Stiffness of the structure springs on the tet edges (on the surface
+          edges for a surface network). Default 1, must be positive.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="BendingStiffness"
+                            label="Bending Stiffness"
+                            command="SetBendingStiffness"
+                            number_of_elements="1"
+                            default_values="0.1">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>
+          Stiffness of the bending springs across interior tet faces and surface
+          edges. Default 0.1, at least 0 (0 drops them).
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <!-- Network ======================================================= -->
+      <IntVectorProperty name="NetworkMode"
+                         label="Network Mode"
+                         command="SetNetworkMode"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Auto" />
+          <Entry value="1" text="Volumetric" />
+          <Entry value="2" text="Surface" />
+        </EnumerationDomain>
+        <Documentation>
+          Which network to build. Auto (default): volumetric for a closed
+          manifold source, a surface network (no interior points) with a warning
+          otherwise. Volumetric: an error on an open source. Surface: structure
+          and bending springs on the surface only.
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="TetGenRadiusEdgeRatio"
+                            label="TetGen Radius Edge Ratio"
+                            command="SetTetGenRadiusEdgeRatio"
+                            number_of_elements="1"
+                            default_values="1.414"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1" max="10" />
+        <Documentation>
+          TetGen's radius-edge quality bound (-q), default 1.414, in [1, 10]:
+          smaller gives more and rounder tets.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="MaxTetVolume"
+                            label="Max Tet Volume"
+                            command="SetMaxTetVolume"
+                            number_of_elements="1"
+                            default_values="0"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>
+          Largest tet volume as a fraction of the enclosed volume (TetGen -a),
+          default 0 (no bound), in [0, 1].
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <!-- Solver ======================================================== -->
+      <DoubleVectorProperty name="Tolerance"
+                            label="Tolerance"
+                            command="SetTolerance"
+                            number_of_elements="1"
+                            default_values="1e-6"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1e-12" max="0.1" />
+        <Documentation>
+          Convergence: the largest Newton step below Tolerance x the bounding-box
+          diagonal and the gradient below Tolerance x the spring-force scale.
+          Default 1e-6, in [1e-12, 0.1].
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="MaxIterations"
+                         label="Max Iterations"
+                         command="SetMaxIterations"
+                         number_of_elements="1"
+                         default_values="100"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="100000" />
+        <Documentation>
+          Newton iterations at most per update, default 100, in [1, 100000]. A
+          solve that does not converge outputs its best iterate with Converged =
+          0 and a warning.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="UseExactHessian"
+                         label="Use Exact Hessian"
+                         command="SetUseExactHessian"
+                         number_of_elements="1"
+                         default_values="0"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Use the exact Hessian where it is positive definite (quadratic
+          convergence near the equilibrium) instead of the per-spring projected
+          one. Default off: the projected Hessian with reused factorizations was
+          faster on the shapes measured.
+        </Documentation>
+      </IntVectorProperty>
+
+      <!-- Contact ======================================================= -->
+      <!-- ProxyListDomain order sets the default: "None" (a NullProxy that
+           ParaView's implicit_functions group defines) comes first, so
+           SetObstacleFunction(nullptr) is the default. The Plane, Box and
+           Sphere proxies carry their own 3D widgets (PropertyGroup
+           panel_widget); Clip's ClipFunction needs no extra hint for them. -->
+      <ProxyProperty name="ObstacleFunction"
+                     label="Obstacle Function"
+                     command="SetObstacleFunction">
+        <ProxyGroupDomain name="groups">
+          <Group name="implicit_functions" />
+        </ProxyGroupDomain>
+        <ProxyListDomain name="proxy_list">
+          <Proxy group="implicit_functions" name="None" />
+          <Proxy group="implicit_functions" name="Plane" />
+          <Proxy group="implicit_functions" name="Box" />
+          <Proxy group="implicit_functions" name="Sphere" />
+        </ProxyListDomain>
+        <Documentation>
+          An analytic obstacle: the points where the implicit function is
+          negative are inside (the side of a plane opposite its normal, the
+          inside of a box or sphere). None by default. It pushes the blend like
+          the obstacle surfaces do.
+        </Documentation>
+      </ProxyProperty>
+
+      <DoubleVectorProperty name="ContactTolerance"
+                            label="Contact Tolerance"
+                            command="SetContactTolerance"
+                            number_of_elements="1"
+                            default_values="1e-3"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1e-6" max="0.1" />
+        <Documentation>
+          How deep an output surface point may end inside an obstacle, as a
+          fraction of the bounding-box diagonal. Default 1e-3, in [1e-6, 0.1].
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <!-- RemoveAllAnchorPointIds(); SetNumberOfAnchorPointIds(n);
+           SetAnchorPointId(i, id_i): the same pattern as Weights. -->
+      <IdTypeVectorProperty name="AnchorPointIds"
+                            label="Anchor Point Ids"
+                            command="SetAnchorPointId"
+                            clean_command="RemoveAllAnchorPointIds"
+                            set_number_command="SetNumberOfAnchorPointIds"
+                            repeat_command="1"
+                            use_index="1"
+                            number_of_elements="0"
+                            number_of_elements_per_command="1">
+        <IntRangeDomain name="range" min="0" />
+        <Documentation>
+          Point ids (network points; the surface points are 0..n-1 in the
+          source's order) that follow the linear blend instead of the springs.
+          They hold the shape where obstacles push it, so that contact does not
+          let it slide away. Empty by default: without obstacles the result is
+          rigidly aligned to the linear blend; with obstacles the 2 % of the
+          surface points that move least across the shapes are anchored, with
+          a warning.
+        </Documentation>
+      </IdTypeVectorProperty>
+
+      <!-- Time ========================================================== -->
+      <IntVectorProperty name="UseTimeAsAlpha"
+                         label="Use Time As Alpha"
+                         command="SetUseTimeAsAlpha"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Offer Number Of Time Steps time steps over [0, 1] and take the requested
+          time as Alpha, so that ParaView's animation plays the blend. Default off.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="NumberOfTimeSteps"
+                         label="Number Of Time Steps"
+                         command="SetNumberOfTimeSteps"
+                         number_of_elements="1"
+                         default_values="11">
+        <IntRangeDomain name="range" min="2" max="10000" />
+        <Documentation>
+          How many time steps Use Time As Alpha offers, evenly spaced over [0, 1]
+          (both ends included). Default 11, in [2, 10000].
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator"
+                                   mode="enabled_state"
+                                   property="UseTimeAsAlpha"
+                                   value="1" />
+        </Hints>
+      </IntVectorProperty>
+
+      <!-- The time steps the filter advertises (TIME_STEPS on its outputs);
+           the TimeKeeper and the animation toolbar read these two. -->
+      <DoubleVectorProperty name="TimestepValues"
+                            information_only="1"
+                            repeatable="1">
+        <TimeStepsInformationHelper />
+        <Documentation>
+          The time steps (blend parameters) offered while Use Time As Alpha is on.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="TimeRange"
+                            information_only="1">
+        <TimeRangeInformationHelper />
+        <Documentation>
+          The time range, [0, 1], while Use Time As Alpha is on.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <PropertyGroup label="Blend">
+        <Property name="Alpha" />
+        <Property name="Weights" />
+        <Property name="UseTimeAsAlpha" />
+        <Property name="NumberOfTimeSteps" />
+      </PropertyGroup>
+      <PropertyGroup label="Network">
+        <Property name="StructureStiffness" />
+        <Property name="BendingStiffness" />
+        <Property name="NetworkMode" />
+        <Property name="TetGenRadiusEdgeRatio" />
+        <Property name="MaxTetVolume" />
+      </PropertyGroup>
+      <PropertyGroup label="Solver">
+        <Property name="Tolerance" />
+        <Property name="MaxIterations" />
+        <Property name="UseExactHessian" />
+      </PropertyGroup>
+      <PropertyGroup label="Contact">
+        <Property name="ObstacleFunction" />
+        <Property name="ContactTolerance" />
+        <Property name="AnchorPointIds" />
+      </PropertyGroup>
+
+      <Hints>
+        <ShowInMenu category="SpringBlend" />
+      </Hints>
+      <!-- End SpringBlend -->
+    </SourceProxy>
+
+    <!-- ================================================================== -->
+    <SourceProxy name="BlendDistortion"
+                 class="vtkBlendDistortionFilter"
+                 label="Blend Distortion">
+      <Documentation
+        short_help="Volume, area and triangle distortion of a blended surface against its reference shapes."
+        long_help="Compares a blended surface with the reference shapes and weights it blends, so that the spring blend and the linear blend can be compared on the same shapes.">
+        The references' values are blended with the weights (V* = sum_k w_k V_k
+        and likewise for areas and edge lengths). Output "Metrics" is a one-row
+        table with VolumeError (V / V* - 1, V the signed enclosed volume),
+        AreaError (A / A* - 1), TriangleAreaDistortionMean and Max
+        (|A_f / A*_f - 1|) and EdgeStrainMean and Max (|L_e / L*_e - 1| over the
+        surface edges); "Surface" is the blended surface, triangulated, with
+        cell data AreaDistortion and point data EdgeStrain, ready to colour.
+      </Documentation>
+
+      <OutputPort index="0" name="Metrics" />
+      <OutputPort index="1" name="Surface" />
+
+      <InputProperty name="Blend"
+                     command="SetInputConnection"
+                     port_index="0">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <Documentation>
+          The blended surface to measure (for example the Surface output of
+          Spring Blend, or a linear blend), with the references' points and cells.
+        </Documentation>
+      </InputProperty>
+
+      <InputProperty name="References"
+                     command="AddInputConnection"
+                     clean_command="RemoveAllReferences"
+                     port_index="1"
+                     multiple_input="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <Documentation>
+          The reference shapes, source first and then the targets, in weight order.
+        </Documentation>
+      </InputProperty>
+
+      <DoubleVectorProperty name="Alpha"
+                            label="Alpha"
+                            command="SetAlpha"
+                            number_of_elements="1"
+                            default_values="0.5">
+        <DoubleRangeDomain name="range" min="-1" max="2" />
+        <Documentation>
+          Blend parameter for two references: the reference weights are
+          (1 - Alpha, Alpha). Default 0.5. Ignored when Weights are given.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="Weights"
+                            label="Weights"
+                            command="SetWeight"
+                            clean_command="RemoveAllWeights"
+                            set_number_command="SetNumberOfWeights"
+                            repeat_command="1"
+                            use_index="1"
+                            number_of_elements="0"
+                            number_of_elements_per_command="1">
+        <DoubleRangeDomain name="range" />
+        <Documentation>
+          One weight per reference, in order; when given they override Alpha and
+          must sum to 1. Empty by default (use Alpha).
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <Hints>
+        <ShowInMenu category="SpringBlend" />
+      </Hints>
+      <!-- End BlendDistortion -->
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>
