@@ -1,8 +1,8 @@
 """The SpringBlend command-line tool.
 
-    python3 -m springblend blend SOURCE TARGET [--steps N | --alpha A] -o DIR
+    python3 -m springblend blend SOURCE TARGET [--steps N | --alpha A] [--obstacle F]... [--anchors IDS|FILE] -o DIR
     python3 -m springblend demo [-o DIR] [--steps N]
-    python3 -m springblend analyze SOURCE TARGET [--steps N] -o DIR
+    python3 -m springblend analyze SOURCE TARGET [--steps N] [--obstacle F]... -o DIR
 
 `blend` writes one .vtu per step with a .pvd collection (ParaView opens it as an animation),
 the blended surface of each step in the source's format (same points and cells), and
@@ -24,7 +24,8 @@ from . import meshio
 from .SpringBlendFilters import vtkSpringBlendFilter
 
 REPORT_COLUMNS = ["step", "alpha", "method", "converged", "iterations", "seconds",
-                  "volume_error", "area_error", "tri_area_mean", "tri_area_max", "inverted_tets"]
+                  "volume_error", "area_error", "tri_area_mean", "tri_area_max", "inverted_tets",
+                  "max_penetration", "contact_points"]
 
 
 def _field(data, name):
@@ -70,18 +71,45 @@ def _write_pvd(path, entries):
         stream.write("  </Collection>\n</VTKFile>\n")
 
 
-def run_blend(source_path, target_path, out_dir, alphas, options, stream=sys.stderr):
-    """Blend SOURCE into TARGET at each alpha; returns the report rows."""
-    source = meshio.read_surface(source_path)
-    target = meshio.read_surface(target_path)
-    os.makedirs(out_dir, exist_ok=True)
+def parse_anchors(text):
+    """Point ids from "3,17,42" or from a file of ids separated by spaces, commas or lines."""
+    if text is None:
+        return []
+    if os.path.isfile(text):
+        with open(text, encoding="utf-8") as stream:
+            text = stream.read()
+    try:
+        return [int(t) for t in text.replace(",", " ").split()]
+    except ValueError:
+        raise RuntimeError(f"--anchors: expected point ids or a file of them, got '{text[:40]}'")
+
+
+def make_filter(source, target, options):
+    """A vtkSpringBlendFilter set up from the command-line options, and its message collector."""
     blend = vtkSpringBlendFilter()
     blend.SetSourceData(source)
     blend.SetTargetData(target)
     blend.SetTolerance(options.tolerance)
     blend.SetMaxIterations(options.max_iterations)
     blend.SetBendingStiffness(options.bending_stiffness)
-    messages = _ErrorCollector(blend)
+    for path in getattr(options, "obstacle", None) or []:
+        blend.AddObstacleData(meshio.read_surface(path))
+    anchors = parse_anchors(getattr(options, "anchors", None))
+    if anchors:
+        from vtkmodules.vtkCommonCore import vtkIdList
+        ids = vtkIdList()
+        for a in anchors:
+            ids.InsertNextId(a)
+        blend.SetAnchorPointIds(ids)
+    return blend, _ErrorCollector(blend)
+
+
+def run_blend(source_path, target_path, out_dir, alphas, options, stream=sys.stderr):
+    """Blend SOURCE into TARGET at each alpha; returns the report rows."""
+    source = meshio.read_surface(source_path)
+    target = meshio.read_surface(target_path)
+    os.makedirs(out_dir, exist_ok=True)
+    blend, messages = make_filter(source, target, options)
     ext = os.path.splitext(source_path)[1].lower()
     rows, entries = [], []
     writer = vtkXMLUnstructuredGridWriter()
@@ -110,13 +138,15 @@ def run_blend(source_path, target_path, out_dir, alphas, options, stream=sys.std
                          area_error=f"{_field(mesh, 'AreaError'):.6e}",
                          tri_area_mean=f"{_field(mesh, 'TriangleAreaDistortionMean'):.6e}",
                          tri_area_max=f"{_field(mesh, 'TriangleAreaDistortionMax'):.6e}",
-                         inverted_tets=int(_field(mesh, "InvertedTets"))))
+                         inverted_tets=int(_field(mesh, "InvertedTets")),
+                         max_penetration=f"{_field(mesh, 'MaxPenetration'):.3e}",
+                         contact_points=int(_field(mesh, "ContactPoints"))))
         rows.append(dict(common, method="linear", converged=1, iterations=0, seconds="0",
                          volume_error=f"{_field(mesh, 'LinearVolumeError'):.6e}",
                          area_error=f"{_field(mesh, 'LinearAreaError'):.6e}",
                          tri_area_mean=f"{_field(mesh, 'LinearTriangleAreaDistortionMean'):.6e}",
                          tri_area_max=f"{_field(mesh, 'LinearTriangleAreaDistortionMax'):.6e}",
-                         inverted_tets=0))
+                         inverted_tets=0, max_penetration="", contact_points=""))
         stream.write(
             f"\r[{step + 1:3d}/{len(alphas)}] alpha {alpha:6.3f}  "
             f"{int(_field(mesh, 'Iterations')):3d} it  {1000 * _field(mesh, 'SolveSeconds'):7.1f} ms  "
@@ -141,13 +171,7 @@ def run_analyze(args):
     from . import analysis
     source = meshio.read_surface(args.source)
     target = meshio.read_surface(args.target)
-    blend = vtkSpringBlendFilter()
-    blend.SetSourceData(source)
-    blend.SetTargetData(target)
-    blend.SetTolerance(args.tolerance)
-    blend.SetMaxIterations(args.max_iterations)
-    blend.SetBendingStiffness(args.bending_stiffness)
-    messages = _ErrorCollector(blend)
+    blend, messages = make_filter(source, target, args)
     alphas = [i / args.steps for i in range(args.steps + 1)]
     try:
         rows = analysis.analyze(blend, [source, target], alphas, args.output)
@@ -180,6 +204,14 @@ def demo_data_dir():
                             + ", ".join([installed] + list(_paths.DATA_DIRS)))
 
 
+def _add_contact_options(parser):
+    parser.add_argument("--obstacle", action="append", metavar="FILE",
+                        help="a closed obstacle surface the blend presses against (repeatable)")
+    parser.add_argument("--anchors", metavar="IDS|FILE",
+                        help="point ids that follow the linear blend: '3,17,42' or a file of ids "
+                             "(default with obstacles: the points that move least)")
+
+
 def _add_solver_options(parser):
     parser.add_argument("--tolerance", type=float, default=1e-6,
                         help="convergence tolerance relative to the diagonal (default 1e-6)")
@@ -199,6 +231,7 @@ def main(argv=None):
     group.add_argument("--steps", type=int, default=10, help="steps from alpha 0 to 1 (default 10)")
     group.add_argument("--alpha", type=float, help="one blend at this alpha")
     blend.add_argument("-o", "--output", required=True, help="output folder")
+    _add_contact_options(blend)
     _add_solver_options(blend)
     demo = commands.add_parser("demo", help="blend the bundled finger pair")
     demo.add_argument("--steps", type=int, default=10, help="steps from alpha 0 to 1 (default 10)")
@@ -210,6 +243,7 @@ def main(argv=None):
     analyze.add_argument("target", help="target surface with the source's points and cells")
     analyze.add_argument("--steps", type=int, default=10, help="steps from alpha 0 to 1 (default 10)")
     analyze.add_argument("-o", "--output", required=True, help="output folder")
+    _add_contact_options(analyze)
     _add_solver_options(analyze)
     args = parser.parse_args(argv)
     if getattr(args, "steps", 1) is not None and getattr(args, "steps", 1) < 1:

@@ -77,3 +77,48 @@ def test_launcher_in_the_build_tree(env, tmp_path):
     launcher = os.path.join(os.environ["SPRINGBLEND_BINARY_DIR"], "bin", "springblend")
     result = subprocess.run([launcher, "--help"], capture_output=True, text=True, env=env)
     assert result.returncode == 0 and "blend" in result.stdout
+
+
+def test_obstacle_and_anchors_from_the_command_line(finger_paths, env, tmp_path):
+    """A ball in the path of the finger tip: the blend presses against it, not into it."""
+    import numpy as np
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    from springblend import meshio
+    p0, p1 = (vtk_to_numpy(meshio.read_surface(p).GetPoints().GetData()).astype(float)
+              for p in finger_paths)
+    tip = int(np.argmax(np.linalg.norm(p1 - p0, axis=1)))
+    radius = 0.08 * np.linalg.norm(np.ptp(p0, axis=0))
+    direction = (p1[tip] - p0[tip]) / np.linalg.norm(p1[tip] - p0[tip])
+    center = p1[tip] + 0.5 * radius * direction
+    # An icosphere-like ball as an OBJ (latitude-longitude, closed with two poles).
+    ball = tmp_path / "ball.obj"
+    rings, segments = 12, 24
+    lines = [f"v {center[0]} {center[1]} {center[2] + radius}"]
+    for i in range(1, rings):
+        t = np.pi * i / rings
+        for j in range(segments):
+            f = 2 * np.pi * j / segments
+            q = center + radius * np.array([np.sin(t) * np.cos(f), np.sin(t) * np.sin(f), np.cos(t)])
+            lines.append(f"v {q[0]} {q[1]} {q[2]}")
+    lines.append(f"v {center[0]} {center[1]} {center[2] - radius}")
+    ring = lambda i, j: 2 + (i - 1) * segments + j % segments  # noqa: E731 (1-based ids)
+    south = (rings - 1) * segments + 2
+    for j in range(segments):
+        lines.append(f"f 1 {ring(1, j)} {ring(1, j + 1)}")
+        lines.append(f"f {south} {ring(rings - 1, j + 1)} {ring(rings - 1, j)}")
+        for i in range(1, rings - 1):
+            lines.append(f"f {ring(i, j)} {ring(i + 1, j)} {ring(i + 1, j + 1)} {ring(i, j + 1)}")
+    ball.write_text("\n".join(lines) + "\n")
+    anchors = tmp_path / "anchors.txt"
+    root = np.argsort(np.linalg.norm(p1 - p0, axis=1))[:40]
+    anchors.write_text("\n".join(str(i) for i in root))
+    out = tmp_path / "out"
+    result = run(["blend", *finger_paths, "--alpha", "1", "--obstacle", str(ball),
+                  "--anchors", str(anchors), "-o", str(out)], env)
+    assert result.returncode == 0, result.stderr
+    row = next(csv.DictReader(open(out / "report.csv")))
+    assert row["converged"] == "1"
+    assert float(row["max_penetration"]) <= 1e-3
+    assert int(row["contact_points"]) > 0
+    result = run(["blend", *finger_paths, "--alpha", "1", "--anchors", "1,x", "-o", str(out)], env)
+    assert result.returncode == 1 and "--anchors: expected point ids" in result.stderr
