@@ -29,7 +29,9 @@ find_package(MPI COMPONENTS C)
 find_package(ParaView REQUIRED COMPONENTS
   RemotingCore RemotingServerManager RemotingClientServerStream WrapClientServer ProcessXML)
 find_package(VTK REQUIRED COMPONENTS
-  CommonCore CommonDataModel CommonExecutionModel CommonMisc FiltersCore IOPLY IOXML IOLegacy
+  CommonCore CommonDataModel CommonExecutionModel CommonMisc FiltersCore FiltersSources
+  IOImage IOPLY IOXML IOLegacy RenderingCore RenderingOpenGL2 RenderingFreeType
+  RenderingAnnotation
   Python PythonInterpreter WrapPython)
 include(GNUInstallDirs)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
@@ -111,6 +113,9 @@ paraview_plugin_build(
   LIBRARY_DESTINATION       "${CMAKE_INSTALL_LIBDIR}"
   LIBRARY_SUBDIRECTORY      "paraview-plugins"
   DISABLE_XML_DOCUMENTATION ${springblend_plugin_no_docs})
+
+# Layer 4: the interactive viewer.
+add_subdirectory(viewer)
 
 add_subdirectory(examples)
 add_subdirectory(bench)

@@ -9,6 +9,7 @@ add_subdirectory(filters)
 add_subdirectory(python)
 add_subdirectory(realdata)
 add_subdirectory(plugin)
+add_subdirectory(viewer)
 
 # The install tree works on its own (package import, launcher, bundled data).
 add_test(NAME install

@@ -107,6 +107,15 @@ struct SpringBlender::Internals
   std::unique_ptr<EquilibriumSolver> Solver;
   std::deque<SolvedBlend> Solved; ///< the shapes themselves first, then solved blends
   std::vector<int> Anchors;
+  /// The last pressed equilibrium: the warm start of the next contact solve nearby (a dragged
+  /// obstacle, a nudged slider), with the penalty stiffness it ended with.
+  struct
+  {
+    bool Valid = false;
+    std::vector<double> Weights;
+    Points Coordinates;
+    double Stiffness = 0.0;
+  } LastContact;
 
   void MakeSolver()
   {
@@ -138,6 +147,7 @@ struct SpringBlender::Internals
   void SeedWarmStarts()
   {
     Solved.clear();
+    LastContact.Valid = false;
     for (size_t k = 0; k < Shapes.size(); ++k)
     {
       std::vector<double> unit(Shapes.size(), 0.0);
@@ -213,8 +223,8 @@ struct SpringBlender::Internals
   }
 
   /// Press the free equilibrium in `result` against the obstacles (penalty continuation).
-  void PressAgainstObstacles(const Eigen::VectorXd& rest, const ContactOptions& contact,
-    const EquilibriumOptions& options, BlendResult& result);
+  void PressAgainstObstacles(const std::vector<double>& weights, const Eigen::VectorXd& rest,
+    const ContactOptions& contact, const EquilibriumOptions& options, BlendResult& result);
 
   /// One equilibrium solve at `weights` from `start`, aligned to the linear blend and kept.
   EquilibriumReport SolveAt(const std::vector<double>& weights, Points& coordinates,
@@ -239,8 +249,9 @@ struct SpringBlender::Internals
   }
 };
 
-void SpringBlender::Internals::PressAgainstObstacles(const Eigen::VectorXd& rest,
-  const ContactOptions& contact, const EquilibriumOptions& options, BlendResult& result)
+void SpringBlender::Internals::PressAgainstObstacles(const std::vector<double>& weights,
+  const Eigen::VectorXd& rest, const ContactOptions& contact, const EquilibriumOptions& options,
+  BlendResult& result)
 {
   const int surfaceCount = Network.NumberOfSurfacePoints;
   const double diagonal = BoundingBoxDiagonal(result.Coordinates.topRows(surfaceCount));
@@ -255,16 +266,27 @@ void SpringBlender::Internals::PressAgainstObstacles(const Eigen::VectorXd& rest
     throw Error("the obstacles contain the whole shape: no surface point is outside them");
   }
   // Start soft (the force of a fully compressed average spring at the tolerance depth) and
-  // stiffen tenfold until no point is deeper than the tolerance.
+  // stiffen tenfold until no point is deeper than the tolerance. Near the last pressed
+  // equilibrium, start from it and its stiffness instead: dragging an obstacle or a slider
+  // then costs a few iterations. The contact term is one-sided, so points the obstacle no
+  // longer reaches are released from there as well.
   const double depth = std::max(contact.Tolerance * diagonal, 1e-300);
   penalty.Stiffness = Network.Stiffness.maxCoeff() * rest.mean() / (depth * depth);
+  const bool resumed = LastContact.Valid && LastContact.Weights.size() == weights.size() &&
+    Distance(LastContact.Weights, weights) <= 0.5 * MaxWarmStartGap;
+  if (resumed)
+  {
+    result.Coordinates = LastContact.Coordinates;
+    penalty.Stiffness = LastContact.Stiffness;
+    penalty.Penetrations(result.Coordinates, result.ContactDepth, normals);
+  }
   for (int round = 0; round < contact.MaxRounds; ++round)
   {
     if (round > 0 && result.ContactDepth.maxCoeff() <= contact.Tolerance * diagonal)
     {
       break;
     }
-    if (round == 0 && result.ContactDepth.maxCoeff() == 0.0)
+    if (round == 0 && !resumed && result.ContactDepth.maxCoeff() == 0.0)
     {
       break; // the free blend touches nothing
     }
@@ -280,6 +302,10 @@ void SpringBlender::Internals::PressAgainstObstacles(const Eigen::VectorXd& rest
   }
   result.ContactStiffness = penalty.Stiffness;
   result.ContactForce = penalty.Stiffness * result.ContactDepth.cwiseAbs2();
+  LastContact.Valid = result.Report.Converged;
+  LastContact.Weights = weights;
+  LastContact.Coordinates = result.Coordinates;
+  LastContact.Stiffness = penalty.Stiffness;
   result.MaxPenetration = result.ContactDepth.maxCoeff() / std::max(diagonal, 1e-300);
 }
 
@@ -536,7 +562,7 @@ BlendResult SpringBlender::Blend(const std::vector<double>& weights,
   result.LinearCoordinates = impl.LinearCoordinates(weights);
   if (contact && !contact->Obstacles.empty() && !result.Report.Aborted)
   {
-    impl.PressAgainstObstacles(rest.RestLengths, *contact, options, result);
+    impl.PressAgainstObstacles(weights, rest.RestLengths, *contact, options, result);
   }
   result.RestLengths = std::move(rest.RestLengths);
   result.ClampedRestLengths = rest.Clamped;
