@@ -1,6 +1,7 @@
 """The SpringBlend command-line tool.
 
     python3 -m springblend blend SOURCE TARGET [--steps N | --alpha A] [--obstacle F]... [--anchors IDS|FILE] -o DIR
+    python3 -m springblend blend SOURCE TARGET1 TARGET2 ... --weights W0,W1,W2,... -o DIR
     python3 -m springblend demo [-o DIR] [--steps N]
     python3 -m springblend analyze SOURCE TARGET [--steps N] [--obstacle F]... -o DIR
 
@@ -84,11 +85,12 @@ def parse_anchors(text):
         raise RuntimeError(f"--anchors: expected point ids or a file of them, got '{text[:40]}'")
 
 
-def make_filter(source, target, options):
+def make_filter(source, targets, options):
     """A vtkSpringBlendFilter set up from the command-line options, and its message collector."""
     blend = vtkSpringBlendFilter()
     blend.SetSourceData(source)
-    blend.SetTargetData(target)
+    for target in targets if isinstance(targets, (list, tuple)) else [targets]:
+        blend.AddTargetData(target)
     blend.SetTolerance(options.tolerance)
     blend.SetMaxIterations(options.max_iterations)
     blend.SetBendingStiffness(options.bending_stiffness)
@@ -104,12 +106,18 @@ def make_filter(source, target, options):
     return blend, _ErrorCollector(blend)
 
 
-def run_blend(source_path, target_path, out_dir, alphas, options, stream=sys.stderr):
-    """Blend SOURCE into TARGET at each alpha; returns the report rows."""
+def run_blend(source_path, target_paths, out_dir, alphas, options, stream=sys.stderr,
+              weights=None):
+    """Blend SOURCE into the TARGETs at each alpha (or once with `weights`); returns the rows."""
     source = meshio.read_surface(source_path)
-    target = meshio.read_surface(target_path)
+    if isinstance(target_paths, str):
+        target_paths = [target_paths]
+    targets = [meshio.read_surface(p) for p in target_paths]
     os.makedirs(out_dir, exist_ok=True)
-    blend, messages = make_filter(source, target, options)
+    blend, messages = make_filter(source, targets, options)
+    if weights is not None:
+        blend.SetWeights(weights)
+        alphas = [1.0 - weights[0]]
     ext = os.path.splitext(source_path)[1].lower()
     rows, entries = [], []
     writer = vtkXMLUnstructuredGridWriter()
@@ -118,7 +126,8 @@ def run_blend(source_path, target_path, out_dir, alphas, options, stream=sys.std
     writer.SetDataModeToBinary()
     start = time.perf_counter()
     for step, alpha in enumerate(alphas):
-        blend.SetAlpha(alpha)
+        if weights is None:
+            blend.SetAlpha(alpha)
         blend.Update()
         if messages.errors:
             raise RuntimeError(_short(messages.errors[-1]))
@@ -226,10 +235,14 @@ def main(argv=None):
     commands = parser.add_subparsers(dest="command", required=True)
     blend = commands.add_parser("blend", help="blend a source shape into a target shape")
     blend.add_argument("source", help="source surface (.ply, .obj, .vtp, .vtk)")
-    blend.add_argument("target", help="target surface with the source's points and cells")
+    blend.add_argument("targets", nargs="+", metavar="TARGET",
+                       help="target surface(s) with the source's points and cells")
     group = blend.add_mutually_exclusive_group()
     group.add_argument("--steps", type=int, default=10, help="steps from alpha 0 to 1 (default 10)")
     group.add_argument("--alpha", type=float, help="one blend at this alpha")
+    group.add_argument("--weights", metavar="W0,W1,...",
+                       help="one blend with one weight per shape, source first (summing to 1); "
+                            "needed with several targets")
     blend.add_argument("-o", "--output", required=True, help="output folder")
     _add_contact_options(blend)
     _add_solver_options(blend)
@@ -254,13 +267,22 @@ def main(argv=None):
         except (meshio.MeshIOError, RuntimeError) as error:
             sys.stderr.write(f"springblend: error: {error}\n")
             return 1
+    weights = None
     if args.command == "demo":
         folder = demo_data_dir()
         args.source = os.path.join(folder, "finger0.ply")
-        args.target = os.path.join(folder, "finger1.ply")
+        args.targets = [os.path.join(folder, "finger1.ply")]
         args.alpha = None
+    elif args.weights is not None:
+        try:
+            weights = [float(w) for w in args.weights.split(",")]
+        except ValueError:
+            parser.error(f"--weights: expected numbers separated by commas, got '{args.weights}'")
+    elif len(args.targets) > 1:
+        parser.error("with several targets, give --weights (one per shape, source first)")
     try:
-        rows = run_blend(args.source, args.target, args.output, _alphas(args), args)
+        rows = run_blend(args.source, args.targets, args.output, _alphas(args), args,
+                         weights=weights)
     except (meshio.MeshIOError, RuntimeError, FileNotFoundError) as error:
         sys.stderr.write(f"springblend: error: {error}\n")
         return 1

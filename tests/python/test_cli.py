@@ -122,3 +122,16 @@ def test_obstacle_and_anchors_from_the_command_line(finger_paths, env, tmp_path)
     assert int(row["contact_points"]) > 0
     result = run(["blend", *finger_paths, "--alpha", "1", "--anchors", "1,x", "-o", str(out)], env)
     assert result.returncode == 1 and "--anchors: expected point ids" in result.stderr
+
+
+def test_several_targets_with_weights(finger_paths, env, tmp_path):
+    source, target = finger_paths
+    result = run(["blend", source, target, target, "--weights", "0.2,0.5,0.3", "-o", str(tmp_path)], env)
+    assert result.returncode == 0, result.stderr
+    rows = list(csv.DictReader(open(tmp_path / "report.csv")))
+    assert rows[0]["method"] == "spring" and rows[0]["converged"] == "1"
+    assert rows[0]["alpha"] == "0.8"
+    result = run(["blend", source, target, target, "-o", str(tmp_path)], env)
+    assert result.returncode == 2 and "give --weights" in result.stderr
+    result = run(["blend", source, target, "--weights", "0.2,0.5", "-o", str(tmp_path)], env)
+    assert result.returncode == 1 and "the weights sum to 0.7, not 1" in result.stderr

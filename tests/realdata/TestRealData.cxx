@@ -5,6 +5,8 @@
 #include "vtkSpringBlendFilter.h"
 #include "vtkUnstructuredGrid.h"
 
+#include "springblend/Geometry.h"
+
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -46,4 +48,42 @@ TEST(RealData, CactusNineStepsOnOneFilterInstance)
               << ")\n";
   }
   EXPECT_EQ(filter->GetNetworkBuildCount(), 1) << "the network was rebuilt";
+}
+
+TEST(RealData, CactusThreeShapesWithWeights)
+{
+  const std::string folder = SPRINGBLEND_SHARED_DATA "/cactus/";
+  if (!Exists(folder + "cactus0.ply"))
+  {
+    GTEST_SKIP() << "no " << folder;
+  }
+  vtkNew<vtkSpringBlendFilter> filter;
+  vtkNew<MessageObserver> messages;
+  messages->Observe(filter);
+  filter->SetSourceData(ReadPly(folder + "cactus0.ply"));
+  auto middle = ReadPly(folder + "cactus13.ply");
+  filter->AddTargetData(middle);
+  filter->AddTargetData(ReadPly(folder + "cactus15.ply"));
+  filter->SetWeights(std::vector<double>{ 0.0, 1.0, 0.0 });
+  filter->Update();
+  ASSERT_TRUE(messages->Errors.empty()) << messages->AllErrors();
+  vtkPolyData* surface = filter->GetSurfaceOutput();
+  const vtkIdType n = middle->GetNumberOfPoints();
+  springblend::Points blended(n, 3), expected(n, 3);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double p[3];
+    surface->GetPoint(i, p);
+    blended.row(i) << p[0], p[1], p[2];
+    middle->GetPoint(i, p);
+    expected.row(i) << p[0], p[1], p[2];
+  }
+  EXPECT_LT(springblend::RigidDeviation(blended, expected, n), 1e-3 * std::sqrt(middle->GetLength2()));
+  filter->SetWeights(std::vector<double>{ 1.0 / 3, 1.0 / 3, 1.0 / 3 });
+  filter->Update();
+  EXPECT_EQ(Field(filter->GetMeshOutput(), "Converged"), 1.0);
+  EXPECT_LT(std::abs(Field(filter->GetMeshOutput(), "VolumeError")), 0.005);
+  std::cout << "cactus (1/3, 1/3, 1/3): volume error " << Field(filter->GetMeshOutput(), "VolumeError")
+            << " (linear " << Field(filter->GetMeshOutput(), "LinearVolumeError") << "), "
+            << Field(filter->GetMeshOutput(), "Iterations") << " iterations\n";
 }
