@@ -438,7 +438,22 @@ BuildReport SpringBlender::Build(const std::vector<Points>& shapes, const Triang
   Points source;
   if (volumetric)
   {
-    TetMesh mesh = Tetrahedralize(shapes[0], triangles, options.Tetrahedralization);
+    TetMesh mesh;
+    try
+    {
+      mesh = Tetrahedralize(shapes[0], triangles, options.Tetrahedralization);
+    }
+    catch (const SelfIntersectionError& error)
+    {
+      mesh = TetrahedralizeByWindingNumber(shapes[0], triangles);
+      std::ostringstream message;
+      message << "the source surface intersects itself (" << error.Faces
+              << " triangles cross others), which TetGen's constrained mode refuses: using the "
+                 "Delaunay tetrahedralization of the surface and interior points, keeping the "
+              << mesh.Tets.rows() << " tets inside by winding number";
+      report.Warnings.push_back(message.str());
+      report.Fallback = true;
+    }
     impl.Network = BuildVolumetricNetwork(static_cast<int>(mesh.Coordinates.rows()),
       surfaceCount, mesh.Tets, triangles, options.Stiffness);
     source = std::move(mesh.Coordinates);

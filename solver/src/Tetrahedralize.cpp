@@ -5,6 +5,9 @@
 #define TETLIBRARY
 #include <tetgen.h>
 
+#include <Eigen/Geometry>
+
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -115,6 +118,156 @@ TetMesh Tetrahedralize(
   }
   const Eigen::VectorXd volumes = TetrahedronVolumes(mesh.Coordinates, mesh.Tets);
   for (int t = 0; t < out.numberoftetrahedra; ++t)
+  {
+    if (volumes[t] < 0.0)
+    {
+      std::swap(mesh.Tets(t, 2), mesh.Tets(t, 3));
+    }
+  }
+  return mesh;
+}
+
+double WindingNumber(const Points& surface, const Triangles& triangles, const Eigen::Vector3d& point)
+{
+  double total = 0.0;
+  for (Eigen::Index f = 0; f < triangles.rows(); ++f)
+  {
+    const Eigen::Vector3d a = surface.row(triangles(f, 0)).transpose() - point;
+    const Eigen::Vector3d b = surface.row(triangles(f, 1)).transpose() - point;
+    const Eigen::Vector3d c = surface.row(triangles(f, 2)).transpose() - point;
+    const double la = a.norm(), lb = b.norm(), lc = c.norm();
+    // Van Oosterom and Strackee: the solid angle of the triangle seen from the point.
+    const double numerator = a.dot(b.cross(c));
+    const double denominator = la * lb * lc + a.dot(b) * lc + a.dot(c) * lb + b.dot(c) * la;
+    total += 2.0 * std::atan2(numerator, denominator);
+  }
+  return total / (4.0 * M_PI);
+}
+
+TetMesh TetrahedralizeByWindingNumber(const Points& surface, const Triangles& triangles)
+{
+  const Eigen::Index surfaceCount = surface.rows();
+  double edge = 0.0;
+  for (Eigen::Index f = 0; f < triangles.rows(); ++f)
+  {
+    edge += (surface.row(triangles(f, 0)) - surface.row(triangles(f, 1))).norm();
+  }
+  edge /= std::max<Eigen::Index>(triangles.rows(), 1);
+
+  // Interior points: a grid at about twice the surface's edge length, inside by winding
+  // number and not too close to a surface point (no slivers against the surface).
+  const Eigen::RowVector3d lower = surface.colwise().minCoeff();
+  const Eigen::RowVector3d upper = surface.colwise().maxCoeff();
+  double spacing = 2.0 * edge;
+  const Eigen::RowVector3d extent = upper - lower;
+  while ((extent / spacing).array().floor().prod() > 4.0 * surfaceCount)
+  {
+    spacing *= 1.25;
+  }
+  std::vector<Eigen::RowVector3d> interior;
+  for (double x = lower.x() + 0.5 * spacing; x < upper.x(); x += spacing)
+  {
+    for (double y = lower.y() + 0.5 * spacing; y < upper.y(); y += spacing)
+    {
+      for (double z = lower.z() + 0.5 * spacing; z < upper.z(); z += spacing)
+      {
+        const Eigen::RowVector3d p(x, y, z);
+        if ((surface.rowwise() - p).rowwise().squaredNorm().minCoeff() < 0.25 * spacing * spacing)
+        {
+          continue;
+        }
+        if (WindingNumber(surface, triangles, p.transpose()) > 0.5)
+        {
+          interior.push_back(p);
+        }
+      }
+    }
+  }
+
+  tetgenio in;
+  in.firstnumber = 0;
+  in.numberofpoints = static_cast<int>(surfaceCount + interior.size());
+  in.pointlist = new REAL[3 * in.numberofpoints];
+  std::copy(surface.data(), surface.data() + 3 * surfaceCount, in.pointlist);
+  for (size_t i = 0; i < interior.size(); ++i)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      in.pointlist[3 * (surfaceCount + i) + c] = interior[i][c];
+    }
+  }
+  tetgenio out;
+  char switches[] = "Q"; // the Delaunay tetrahedralization of the points: it does not fail
+  try
+  {
+    tetrahedralize(switches, &in, &out);
+  }
+  catch (...)
+  {
+    throw Error("TetGen could not tetrahedralize the surface points");
+  }
+  if (out.numberofpoints != in.numberofpoints)
+  {
+    throw Error("TetGen merged duplicate surface points; remove them first");
+  }
+  Points coordinates(out.numberofpoints, 3);
+  std::copy(out.pointlist, out.pointlist + 3 * out.numberofpoints, coordinates.data());
+
+  // Keep the tets inside; drop the interior points no kept tet uses.
+  std::vector<std::array<int, 4>> kept;
+  for (int t = 0; t < out.numberoftetrahedra; ++t)
+  {
+    std::array<int, 4> tet;
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+    for (int c = 0; c < 4; ++c)
+    {
+      tet[c] = out.tetrahedronlist[t * out.numberofcorners + c];
+      centroid += coordinates.row(tet[c]).transpose() / 4.0;
+    }
+    if (WindingNumber(surface, triangles, centroid) > 0.5)
+    {
+      kept.push_back(tet);
+    }
+  }
+  if (kept.empty())
+  {
+    throw Error("no tetrahedron of the surface points lies inside the surface");
+  }
+  std::vector<int> renumber(coordinates.rows(), -1);
+  for (Eigen::Index p = 0; p < surfaceCount; ++p)
+  {
+    renumber[p] = static_cast<int>(p);
+  }
+  int next = static_cast<int>(surfaceCount);
+  for (const auto& tet : kept)
+  {
+    for (int v : tet)
+    {
+      if (renumber[v] < 0)
+      {
+        renumber[v] = next++;
+      }
+    }
+  }
+  TetMesh mesh;
+  mesh.Coordinates.resize(next, 3);
+  for (Eigen::Index p = 0; p < coordinates.rows(); ++p)
+  {
+    if (renumber[p] >= 0)
+    {
+      mesh.Coordinates.row(renumber[p]) = coordinates.row(p);
+    }
+  }
+  mesh.Tets.resize(static_cast<Eigen::Index>(kept.size()), 4);
+  for (size_t t = 0; t < kept.size(); ++t)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      mesh.Tets(static_cast<Eigen::Index>(t), c) = renumber[kept[t][c]];
+    }
+  }
+  const Eigen::VectorXd volumes = TetrahedronVolumes(mesh.Coordinates, mesh.Tets);
+  for (Eigen::Index t = 0; t < mesh.Tets.rows(); ++t)
   {
     if (volumes[t] < 0.0)
     {

@@ -328,7 +328,7 @@ TEST_F(BadInput, WrongWeights)
   Expect(filter, "the weights sum to 0.5, not 1");
 }
 
-TEST_F(BadInput, SelfIntersectingSourceIsRefusedWithoutACrash)
+TEST(SpringBlendFilter, ASelfIntersectingSourceBlendsThroughTheFallbackWithAWarning)
 {
   const Surface a = MakeSphere(1);
   Surface both;
@@ -339,7 +339,12 @@ TEST_F(BadInput, SelfIntersectingSourceIsRefusedWithoutACrash)
   Surface moved = both;
   moved.Points *= 1.1;
   const Pair pair = { ToPolyData(both), ToPolyData(moved) };
-  auto filter = MakeFilter(pair, Messages);
+  vtkNew<MessageObserver> messages;
+  auto filter = MakeFilter(pair, messages);
   filter->SetNetworkModeToVolumetric();
-  Expect(filter, "intersects itself");
+  filter->Update();
+  EXPECT_TRUE(messages->Errors.empty()) << messages->AllErrors();
+  EXPECT_TRUE(messages->HasWarning("intersects itself")) << messages->Warnings.size();
+  EXPECT_GT(filter->GetNumberOfTets(), 0);
+  EXPECT_EQ(Field(filter->GetMeshOutput(), "Converged"), 1.0);
 }

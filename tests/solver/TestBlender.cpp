@@ -209,3 +209,53 @@ TEST(SpringBlender, FingerKeepsVolumeAndArea)
     }
   }
 }
+
+TEST(SpringBlender, ASelfIntersectingSurfaceBlendsThroughTheWindingNumberFallback)
+{
+  // Two overlapping spheres merged into one triangle list: TetGen's constrained mode refuses
+  // it; the fallback fills the union.
+  const springblend_test::Surface a = springblend_test::MakeSphere(2);
+  const Eigen::Index n = a.Points.rows();
+  Points both(2 * n, 3), apart(2 * n, 3);
+  both << a.Points, (a.Points.rowwise() + Eigen::RowVector3d(1.0, 0.1, 0.05));
+  // The target: the second ball swung by 25 degrees about the joint, like a bending limb.
+  const Points swung = springblend_test::RigidlyMoved(both.bottomRows(n), 25.0 * M_PI / 180.0,
+    Eigen::Vector3d(0.0, 0.0, 1.0), Eigen::Vector3d::Zero());
+  const Eigen::RowVector3d joint(0.5, 0.05, 0.0);
+  const Points jointMoved = springblend_test::RigidlyMoved(joint, 25.0 * M_PI / 180.0,
+    Eigen::Vector3d(0.0, 0.0, 1.0), Eigen::Vector3d::Zero());
+  apart << a.Points, (swung.rowwise() + (joint - jointMoved.row(0)));
+  Triangles triangles(2 * a.Triangles.rows(), 3);
+  triangles << a.Triangles, (a.Triangles.array() + static_cast<int>(n));
+  SpringBlender blender;
+  const BuildReport build = blender.Build({ both, apart }, triangles);
+  ASSERT_TRUE(build.Volumetric);
+  EXPECT_TRUE(build.Fallback);
+  ASSERT_FALSE(build.Warnings.empty());
+  EXPECT_NE(build.Warnings[0].find("intersects itself"), std::string::npos) << build.Warnings[0];
+  EXPECT_GT(blender.Network().NumberOfPoints, 2 * n) << "no interior points";
+  // The kept tets fill the union of the two unit balls (about 5.9 for these centres), not
+  // their sum (8.4): the overlap is counted once.
+  const double filled = TetrahedronVolumes(blender.ShapeCoordinates()[0], blender.Network().Tets).sum();
+  EXPECT_GT(filled, 4.5);
+  EXPECT_LT(filled, 7.0);
+  // Interior points embed sensibly: the tets that invert are (almost all) slivers spanned by
+  // surface points alone, which the held target surface decides; few with an interior corner.
+  const SpringNetwork& network = blender.Network();
+  const Eigen::VectorXd target = TetrahedronVolumes(blender.ShapeCoordinates()[1], network.Tets);
+  int withInterior = 0;
+  for (Eigen::Index t = 0; t < network.Tets.rows(); ++t)
+  {
+    if (target[t] <= 0.0 && network.Tets.row(t).maxCoeff() >= network.NumberOfSurfacePoints)
+    {
+      ++withInterior;
+    }
+  }
+  std::cout << build.InvertedTets[1] << " of " << network.Tets.rows() << " tets inverted, "
+            << withInterior << " with an interior corner\n";
+  EXPECT_LT(withInterior, network.Tets.rows() / 50);
+  const BlendResult result = blender.Blend(AlphaWeights(0.5));
+  EXPECT_TRUE(result.Report.Converged);
+  EXPECT_LT(RigidDeviation(blender.Blend(AlphaWeights(1.0)).Coordinates, apart, 2 * n),
+    1e-5 * BoundingBoxDiagonal(apart));
+}

@@ -38,6 +38,7 @@ struct BuildOptions
 struct BuildReport
 {
   bool Volumetric = false;
+  bool Fallback = false;              ///< tetrahedralized by winding number, not by TetGen's -p
   std::vector<int> InvertedTets;      ///< per shape (source first: always 0)
   std::vector<std::string> Warnings;  ///< things the user should hear about
   double TetrahedralizeSeconds = 0.0;

@@ -43,4 +43,15 @@ struct TetMesh
 TetMesh Tetrahedralize(
   const Points& surface, const Triangles& triangles, const TetrahedralizeOptions& options = {});
 
+/// The robust route for surfaces TetGen's constrained mode refuses (self-intersecting ones):
+/// the Delaunay tetrahedralization of the surface points plus a grid of interior points,
+/// keeping the tets whose centroid lies inside by generalized winding number. The surface
+/// points stay first and in order; interior points no kept tet uses are dropped. The tets do not
+/// follow the surface exactly (the network still has every surface edge as a structure spring).
+TetMesh TetrahedralizeByWindingNumber(const Points& surface, const Triangles& triangles);
+
+/// Generalized winding number of the closed (or not) triangle surface at `point`: 1 inside,
+/// 0 outside, fractional near holes and self-intersections.
+double WindingNumber(const Points& surface, const Triangles& triangles, const Eigen::Vector3d& point);
+
 } // namespace springblend
