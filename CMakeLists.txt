@@ -29,7 +29,7 @@ find_package(MPI COMPONENTS C)
 find_package(ParaView REQUIRED COMPONENTS
   RemotingCore RemotingServerManager RemotingClientServerStream WrapClientServer ProcessXML)
 find_package(VTK REQUIRED COMPONENTS
-  CommonCore CommonDataModel CommonExecutionModel CommonMisc FiltersCore FiltersSources
+  CommonCore CommonDataModel CommonExecutionModel CommonMisc FiltersCore FiltersSources IOCore
   IOImage IOPLY IOXML IOLegacy RenderingCore RenderingOpenGL2 RenderingFreeType
   RenderingAnnotation
   Python PythonInterpreter WrapPython)

@@ -2,6 +2,8 @@ vtk_module_add_module(SpringBlend::Filters
   CLASSES
     vtkSpringBlendFilter
     vtkBlendDistortionFilter
+    vtkSpringBlendOBJReader
+    vtkSpringBlendOBJWriter
   PRIVATE_CLASSES
     vtkSpringBlendConversion
     vtkSpringBlendObstacles)

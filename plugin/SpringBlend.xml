@@ -5,6 +5,30 @@
     module. Property names are the C++ names, and every label is the name with spaces, so that
     Python (paraview.simple) sees the C++ names: SpringBlend(Source=..., Targets=[...], Alpha=...).
   -->
+  <ProxyGroup name="sources">
+    <SourceProxy name="SpringBlendOBJReader"
+                 label="SpringBlend OBJ Reader"
+                 class="vtkSpringBlendOBJReader">
+      <Documentation short_help="Reads OBJ with its v list as the points, in file order.">
+        Reads an OBJ surface with its v list as the points, in file order, and its faces as
+        polygons (corners v, v/vt, v//vn or v/vt/vn; negative indices count back). VTK's own
+        OBJ reader makes one point per distinct v/vt/vn corner, which breaks the vertex
+        correspondence that blending needs.
+      </Documentation>
+      <StringVectorProperty name="FileName"
+                            command="SetFileName"
+                            number_of_elements="1"
+                            animateable="0">
+        <FileListDomain name="files" />
+        <Documentation>The OBJ file to read.</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <ReaderFactory extensions="obj"
+                       file_description="OBJ with vertex correspondence (SpringBlend)" />
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+
   <ProxyGroup name="filters">
     <!-- ================================================================== -->
     <SourceProxy name="SpringBlend"

@@ -17,7 +17,14 @@ where the shapes rotate.
 import vtkmodules.vtkCommonCore  # noqa: F401
 import vtkmodules.vtkCommonDataModel  # noqa: F401
 import vtkmodules.vtkCommonExecutionModel  # noqa: F401
+import vtkmodules.vtkIOCore  # noqa: F401
 
-from .SpringBlendFilters import vtkBlendDistortionFilter, vtkSpringBlendFilter  # noqa: F401
+from .SpringBlendFilters import (  # noqa: F401
+    vtkBlendDistortionFilter,
+    vtkSpringBlendFilter,
+    vtkSpringBlendOBJReader,
+    vtkSpringBlendOBJWriter,
+)
 
-__all__ = ["vtkBlendDistortionFilter", "vtkSpringBlendFilter"]
+__all__ = ["vtkBlendDistortionFilter", "vtkSpringBlendFilter", "vtkSpringBlendOBJReader",
+           "vtkSpringBlendOBJWriter"]

@@ -2,14 +2,13 @@
 
 Blendshapes are only meaningful when every shape has the same points in the same order. PLY,
 VTP and legacy VTK files keep their vertex lists. VTK's OBJ reader makes one point per distinct
-v/vt/vn corner, which destroys the correspondence, so OBJ is read and written here with the
-`v` list as the points, in file order. STL cannot carry a correspondence at all and is refused.
+v/vt/vn corner, which destroys the correspondence, so OBJ is read and written with SpringBlend's
+vtkSpringBlendOBJReader and vtkSpringBlendOBJWriter: the `v` list as the points, in file order.
+STL cannot carry a correspondence at all and is refused.
 """
 import os
 
-from vtkmodules.vtkCommonCore import vtkPoints
-from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
-from vtkmodules.vtkIOGeometry import vtkSTLReader  # noqa: F401  (keeps vtkIOGeometry loaded)
+from vtkmodules.vtkCommonDataModel import vtkPolyData
 from vtkmodules.vtkIOLegacy import vtkPolyDataReader, vtkPolyDataWriter
 from vtkmodules.vtkIOPLY import vtkPLYReader, vtkPLYWriter
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLPolyDataWriter
@@ -32,63 +31,44 @@ def _extension(path):
     return ext
 
 
-def read_obj(path):
-    """An OBJ file's `v` list as points, in file order, and its faces as polygons.
+def _run_reporting_errors(algorithm, path):
+    """Run a VTK reader or writer; raise MeshIOError with its error message, if any."""
+    from vtkmodules.util.misc import calldata_type
+    from vtkmodules.vtkCommonCore import VTK_STRING, vtkCommand
+    errors = []
 
-    Face corners may be `v`, `v/vt`, `v//vn` or `v/vt/vn`; negative indices count back from
-    the last vertex read so far. Texture coordinates and normals are dropped.
-    """
-    points = vtkPoints()
-    points.SetDataTypeToDouble()
-    polys = vtkCellArray()
-    count = 0
-    with open(path, "r", encoding="utf-8", errors="replace") as stream:
-        for number, line in enumerate(stream, 1):
-            fields = line.split()
-            if not fields:
-                continue
-            if fields[0] == "v":
-                try:
-                    points.InsertNextPoint(float(fields[1]), float(fields[2]), float(fields[3]))
-                except (IndexError, ValueError):
-                    raise MeshIOError(f"{path}:{number}: a vertex needs three numbers")
-                count += 1
-            elif fields[0] == "f":
-                ids = []
-                for corner in fields[1:]:
-                    try:
-                        index = int(corner.split("/")[0])
-                    except ValueError:
-                        raise MeshIOError(f"{path}:{number}: bad face corner '{corner}'")
-                    index = index - 1 if index > 0 else count + index
-                    if not 0 <= index < count:
-                        raise MeshIOError(f"{path}:{number}: face refers to vertex "
-                                          f"{corner} that does not exist")
-                    ids.append(index)
-                if len(ids) < 3:
-                    raise MeshIOError(f"{path}:{number}: a face needs at least 3 corners")
-                polys.InsertNextCell(len(ids), ids)
+    @calldata_type(VTK_STRING)
+    def on_error(obj, event, message):
+        errors.append(str(message).strip().splitlines()[-1].split("): ", 1)[-1])
+
+    algorithm.AddObserver(vtkCommand.ErrorEvent, on_error)
+    if hasattr(algorithm, "Write"):
+        algorithm.Write()
+    else:
+        algorithm.Update()
+    if errors:
+        raise MeshIOError(errors[-1])
+
+
+def read_obj(path):
+    """An OBJ file's `v` list as points, in file order, and its faces as polygons
+    (vtkSpringBlendOBJReader: `v`, `v/vt`, `v//vn`, `v/vt/vn` corners, negative indices)."""
+    from .SpringBlendFilters import vtkSpringBlendOBJReader
+    reader = vtkSpringBlendOBJReader()
+    reader.SetFileName(path)
+    _run_reporting_errors(reader, path)
     surface = vtkPolyData()
-    surface.SetPoints(points)
-    surface.SetPolys(polys)
+    surface.ShallowCopy(reader.GetOutput())
     return surface
 
 
 def write_obj(path, surface):
     """Write the points as the `v` list, in order, and the polygons as faces."""
-    with open(path, "w", encoding="utf-8") as stream:
-        stream.write("# written by SpringBlend: vertex order and faces of the source kept\n")
-        points = surface.GetPoints()
-        for i in range(surface.GetNumberOfPoints()):
-            x, y, z = points.GetPoint(i)
-            stream.write(f"v {x:.9g} {y:.9g} {z:.9g}\n")
-        polys = surface.GetPolys()
-        polys.InitTraversal()
-        from vtkmodules.vtkCommonCore import vtkIdList
-        ids = vtkIdList()
-        while polys.GetNextCell(ids):
-            stream.write("f " + " ".join(str(ids.GetId(c) + 1) for c in range(ids.GetNumberOfIds()))
-                         + "\n")
+    from .SpringBlendFilters import vtkSpringBlendOBJWriter
+    writer = vtkSpringBlendOBJWriter()
+    writer.SetFileName(path)
+    writer.SetInputData(surface)
+    _run_reporting_errors(writer, path)
 
 
 def read_surface(path):
