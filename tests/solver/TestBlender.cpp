@@ -158,7 +158,7 @@ TEST(SpringBlender, BadShapesAreRefusedWithTheirFault)
     return std::string();
   };
   std::vector<Points> shapes = bars.Shapes;
-  shapes[1] = shapes[1].topRows(shapes[1].rows() - 1);
+  shapes[1].conservativeResize(shapes[1].rows() - 1, 3); // not x = x.topRows(): aliasing
   const std::string expected = "target 1 has " + std::to_string(shapes[1].rows()) +
     " points, the source has " + std::to_string(bars.Shapes[0].rows());
   EXPECT_NE(message(shapes, bars.Faces).find(expected), std::string::npos)
