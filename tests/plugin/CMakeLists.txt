@@ -14,9 +14,9 @@ mark_as_advanced(SPRINGBLEND_PVPYTHON SPRINGBLEND_PVBATCH SPRINGBLEND_XVFB_RUN)
 set(springblend_plugin_file "$<TARGET_FILE:SpringBlend>")
 set(springblend_plugin_data "${PROJECT_SOURCE_DIR}/examples/data/finger")
 # pvbatch aborts without an X display; a 24-bit screen gives Mesa's GLX the visual it wants.
-# Each test starts its own Xvfb; distinct first display numbers (-n, then -a for the next free
-# one) keep concurrent xvfb-run calls (this suite, other suites, a desktop) from racing for :99.
-set(springblend_xvfb_args -a -s "-screen 0 1280x1024x24")
+# Each test starts its own Xvfb through tests/xvfb-run-once-more.sh: distinct first display
+# numbers keep concurrent xvfb-run calls from racing for :99, and an X server that would not
+# start is tried once more.
 
 if (SPRINGBLEND_PVPYTHON)
   add_test(NAME plugin_load
@@ -28,12 +28,12 @@ endif ()
 
 if (SPRINGBLEND_PVBATCH AND SPRINGBLEND_XVFB_RUN)
   add_test(NAME plugin_render
-    COMMAND "${SPRINGBLEND_XVFB_RUN}" -n 111 ${springblend_xvfb_args} "${SPRINGBLEND_PVBATCH}"
+    COMMAND "${PROJECT_SOURCE_DIR}/tests/xvfb-run-once-more.sh" 111 "${SPRINGBLEND_PVBATCH}"
             "${CMAKE_CURRENT_SOURCE_DIR}/test_render.py"
             "${springblend_plugin_file}" "${springblend_plugin_data}"
             "${CMAKE_CURRENT_BINARY_DIR}/plugin_render.png")
   add_test(NAME plugin_example_animation
-    COMMAND "${SPRINGBLEND_XVFB_RUN}" -n 121 ${springblend_xvfb_args} "${SPRINGBLEND_PVBATCH}"
+    COMMAND "${PROJECT_SOURCE_DIR}/tests/xvfb-run-once-more.sh" 131 "${SPRINGBLEND_PVBATCH}"
             "${PROJECT_SOURCE_DIR}/examples/paraview/blend_animation.py"
             --plugin "${springblend_plugin_file}" --data "${springblend_plugin_data}"
             --steps 3 --size 320 240 -o "${CMAKE_CURRENT_BINARY_DIR}/blend_animation")

@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Runs a command under xvfb-run; if it failed because the X server was not usable (Xvfb did
+# not start, or the GLX connection was refused), tries once more. Any other failure is
+# reported as is.
+#   xvfb-run-once-more.sh FIRST_DISPLAY COMMAND...
+set -u
+first="$1"; shift
+log="$(mktemp)"
+for attempt in 1 2; do
+  xvfb-run -n "$((first + 10 * (attempt - 1)))" -a -s "-screen 0 1280x1024x24" "$@" 2> >(tee "$log" >&2)
+  status=$?
+  wait
+  if [ "$status" -eq 0 ] || ! grep -q -E "bad X server connection|Xvfb failed to start|cannot open display" "$log"; then
+    rm -f "$log"
+    exit "$status"
+  fi
+  echo "the X server was not usable; trying once more" >&2
+done
+rm -f "$log"
+exit "$status"
