@@ -222,6 +222,12 @@ struct SpringBlender::Internals
     }
   }
 
+  bool CanResumeContact(const std::vector<double>& weights) const
+  {
+    return LastContact.Valid && LastContact.Weights.size() == weights.size() &&
+      Distance(LastContact.Weights, weights) <= 0.5 * MaxWarmStartGap;
+  }
+
   /// Press the free equilibrium in `result` against the obstacles (penalty continuation).
   void PressAgainstObstacles(const std::vector<double>& weights, const Eigen::VectorXd& rest,
     const ContactOptions& contact, const EquilibriumOptions& options, BlendResult& result);
@@ -272,8 +278,7 @@ void SpringBlender::Internals::PressAgainstObstacles(const std::vector<double>& 
   // longer reaches are released from there as well.
   const double depth = std::max(contact.Tolerance * diagonal, 1e-300);
   penalty.Stiffness = Network.Stiffness.maxCoeff() * rest.mean() / (depth * depth);
-  const bool resumed = LastContact.Valid && LastContact.Weights.size() == weights.size() &&
-    Distance(LastContact.Weights, weights) <= 0.5 * MaxWarmStartGap;
+  const bool resumed = CanResumeContact(weights);
   if (resumed)
   {
     result.Coordinates = LastContact.Coordinates;
@@ -550,7 +555,16 @@ BlendResult SpringBlender::Blend(const std::vector<double>& weights,
   const double gap = Distance(from, weights);
   const int substeps = std::max(1, static_cast<int>(std::ceil(gap / MaxWarmStartGap - 1e-9)));
   BlendedRestLengths rest;
-  for (int step = 1; step <= substeps; ++step)
+  // Pressing against obstacles near the last pressed equilibrium (a dragged obstacle) starts
+  // from that one: the free blend is not needed first.
+  const bool resumeContact =
+    contact && !contact->Obstacles.empty() && impl.CanResumeContact(weights);
+  if (resumeContact)
+  {
+    rest = BlendRestLengths(impl.RestLengths, weights);
+    result.Report.Converged = true;
+  }
+  for (int step = 1; step <= substeps && !resumeContact; ++step)
   {
     std::vector<double> w(weights.size());
     const double t = static_cast<double>(step) / substeps;

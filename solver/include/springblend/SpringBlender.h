@@ -67,7 +67,10 @@ struct BlendResult
   double Seconds = 0.0;
 
   // With obstacles:
-  Points FreeCoordinates;        ///< the equilibrium without obstacles (same anchors)
+  /// The equilibrium without obstacles (same anchors); when the contact solve resumed from the
+  /// last pressed equilibrium nearby (a dragged obstacle), the free solve is skipped and this
+  /// is the nearest free blend solved before.
+  Points FreeCoordinates;
   Eigen::VectorXd ContactDepth;  ///< per surface point, its final depth inside an obstacle
   Eigen::VectorXd ContactForce;  ///< per surface point, the obstacle's push (kappa x depth^2)
   double MaxPenetration = 0.0;   ///< largest depth / diagonal
