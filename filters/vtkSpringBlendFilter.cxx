@@ -579,6 +579,12 @@ int vtkSpringBlendFilter::RequestData(
     vtkErrorMacro(<< error.what());
     return 0;
   }
+  if (blend.ClampedRestLengths > 0)
+  {
+    vtkWarningMacro(<< "these weights extrapolate so far that " << blend.ClampedRestLengths
+                    << " rest lengths would be (nearly) negative; they are kept at 5 % of their "
+                       "shortest length in the shapes");
+  }
   if (!blend.Report.Converged)
   {
     vtkWarningMacro(<< "the equilibrium did not converge in " << blend.Report.Iterations

@@ -72,6 +72,50 @@ void ValidateShapes(const std::vector<Points>& shapes, const Triangles& triangle
   {
     throw Error("a triangle refers to a point that does not exist");
   }
+  // Every point must belong to a triangle (a stray point has no spring to place it) and no two
+  // source points may coincide (a duplicated vertex splits the surface along a seam).
+  std::vector<char> used(count, 0);
+  for (Eigen::Index f = 0; f < triangles.rows(); ++f)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      used[triangles(f, c)] = 1;
+    }
+  }
+  const long unused = std::count(used.begin(), used.end(), 0);
+  if (unused > 0)
+  {
+    const long first = std::find(used.begin(), used.end(), 0) - used.begin();
+    throw Error("the source has " + std::to_string(unused) +
+      " points that no polygon uses (the first is point " + std::to_string(first) + ")");
+  }
+  {
+    std::vector<Eigen::Index> order(count);
+    std::iota(order.begin(), order.end(), 0);
+    const Points& source = shapes[0];
+    std::sort(order.begin(), order.end(), [&](Eigen::Index a, Eigen::Index b)
+      { return std::lexicographical_compare(source.row(a).data(), source.row(a).data() + 3,
+          source.row(b).data(), source.row(b).data() + 3); });
+    long duplicates = 0;
+    Eigen::Index firstA = -1, firstB = -1;
+    for (Eigen::Index i = 1; i < count; ++i)
+    {
+      if (source.row(order[i]) == source.row(order[i - 1]))
+      {
+        if (duplicates++ == 0)
+        {
+          firstA = std::min(order[i], order[i - 1]);
+          firstB = std::max(order[i], order[i - 1]);
+        }
+      }
+    }
+    if (duplicates > 0)
+    {
+      throw Error("the source has " + std::to_string(duplicates) + " duplicate points (points " +
+        std::to_string(firstA) + " and " + std::to_string(firstB) +
+        " coincide): merge them, keeping the same merge in every shape");
+    }
+  }
   const double diagonal = BoundingBoxDiagonal(shapes[0]);
   for (size_t k = 0; k < shapes.size(); ++k)
   {

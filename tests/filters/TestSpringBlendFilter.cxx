@@ -312,9 +312,12 @@ TEST_F(BadInput, DegenerateTriangle)
   vtkIdType npts;
   const vtkIdType* pts;
   bars.Source->GetPolys()->GetCellAtId(7, npts, pts);
-  double p[3];
-  bars.Source->GetPoint(pts[0], p);
-  bars.Source->GetPoints()->SetPoint(pts[1], p);
+  double a[3], c[3];
+  bars.Source->GetPoint(pts[0], a);
+  bars.Source->GetPoint(pts[2], c);
+  // Collinear corners (not coincident points, which are a fault of their own).
+  bars.Source->GetPoints()->SetPoint(
+    pts[1], 0.5 * (a[0] + c[0]), 0.5 * (a[1] + c[1]), 0.5 * (a[2] + c[2]));
   Expect(MakeFilter(bars, Messages), "the source has a degenerate (zero-area) triangle");
 }
 
@@ -347,4 +350,70 @@ TEST(SpringBlendFilter, ASelfIntersectingSourceBlendsThroughTheFallbackWithAWarn
   EXPECT_TRUE(messages->HasWarning("intersects itself")) << messages->Warnings.size();
   EXPECT_GT(filter->GetNumberOfTets(), 0);
   EXPECT_EQ(Field(filter->GetMeshOutput(), "Converged"), 1.0);
+}
+
+TEST_F(BadInput, DuplicatePoints)
+{
+  Surface bar = MakeBar(10, 12, 4.0, 0.5, 0.0);
+  // A seam: point 3's copy appended and used by one triangle instead of point 3.
+  bar.Points.conservativeResize(bar.Points.rows() + 1, 3);
+  bar.Points.row(bar.Points.rows() - 1) = bar.Points.row(3);
+  for (Eigen::Index f = 0; f < bar.Triangles.rows(); ++f)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      if (bar.Triangles(f, c) == 3)
+      {
+        bar.Triangles(f, c) = static_cast<int>(bar.Points.rows() - 1);
+        f = bar.Triangles.rows() - 1;
+        break;
+      }
+    }
+  }
+  const Pair pair = { ToPolyData(bar), ToPolyData(bar) };
+  Expect(MakeFilter(pair, Messages), "the source has 1 duplicate points (points 3 and");
+}
+
+TEST_F(BadInput, StrayPoints)
+{
+  Surface bar = MakeBar(10, 12, 4.0, 0.5, 0.0);
+  bar.Points.conservativeResize(bar.Points.rows() + 1, 3);
+  bar.Points.row(bar.Points.rows() - 1) << 9.0, 9.0, 9.0;
+  const Pair pair = { ToPolyData(bar), ToPolyData(bar) };
+  Expect(MakeFilter(pair, Messages), "points that no polygon uses");
+}
+
+TEST(SpringBlendFilter, ATargetThatIsTheSourceIsANoOp)
+{
+  const Pair bars = Bars();
+  vtkNew<MessageObserver> messages;
+  auto filter = vtkSmartPointer<vtkSpringBlendFilter>::New();
+  messages->Observe(filter);
+  filter->SetSourceData(bars.Source);
+  filter->SetTargetData(bars.Source);
+  filter->SetAlpha(0.7);
+  filter->Update();
+  EXPECT_TRUE(messages->Errors.empty() && messages->Warnings.empty()) << messages->AllErrors();
+  EXPECT_EQ(Field(filter->GetMeshOutput(), "Converged"), 1.0);
+  double worst = 0.0;
+  for (vtkIdType i = 0; i < bars.Source->GetNumberOfPoints(); ++i)
+  {
+    double a[3], b[3];
+    filter->GetSurfaceOutput()->GetPoint(i, a);
+    bars.Source->GetPoint(i, b);
+    worst = std::max(worst, std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]));
+  }
+  EXPECT_LT(worst, 1e-9);
+}
+
+TEST(SpringBlendFilter, FarExtrapolationKeepsRestLengthsPositiveWithAWarning)
+{
+  const Pair bars = Bars();
+  vtkNew<MessageObserver> messages;
+  auto filter = MakeFilter(bars, messages);
+  filter->SetAlpha(-6.0); // the outer fibres stretch by 1.2: 7 r0 - 6 r1 < 0
+  filter->Update();
+  EXPECT_TRUE(messages->Errors.empty()) << messages->AllErrors();
+  EXPECT_TRUE(messages->HasWarning("rest lengths would be (nearly) negative"));
+  EXPECT_GT(Field(filter->GetMeshOutput(), "ClampedRestLengths"), 0.0);
 }

@@ -167,7 +167,9 @@ TEST(SpringBlender, BadShapesAreRefusedWithTheirFault)
   shapes[1](3, 1) = std::nan("");
   EXPECT_NE(message(shapes, bars.Faces).find("target 1 has non-finite"), std::string::npos);
   shapes = bars.Shapes;
-  shapes[0].row(bars.Faces(5, 1)) = shapes[0].row(bars.Faces(5, 0));
+  // Collinear corners (not coincident points, which are a fault of their own).
+  shapes[0].row(bars.Faces(5, 1)) =
+    0.5 * (shapes[0].row(bars.Faces(5, 0)) + shapes[0].row(bars.Faces(5, 2)));
   EXPECT_NE(message(shapes, bars.Faces).find("degenerate"), std::string::npos);
   Triangles open = bars.Faces.topRows(bars.Faces.rows() - 2);
   BuildOptions volumetric;
