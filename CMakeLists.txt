@@ -13,7 +13,13 @@ endif ()
 option(BUILD_SHARED_LIBS "Build shared libraries (the ParaView plugin must be a loadable .so)" ON)
 option(BUILD_TESTING "Build the tests" ON)
 option(SPRINGBLEND_ENABLE_SANITIZERS "Build with AddressSanitizer and UBSan" OFF)
+option(SPRINGBLEND_ENABLE_FUZZING "Build the libFuzzer target (needs clang)" OFF)
 
+if (SPRINGBLEND_ENABLE_FUZZING)
+  # Coverage instrumentation for libFuzzer everywhere; the fuzz target links the fuzzer.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif ()
 if (SPRINGBLEND_ENABLE_SANITIZERS)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)

@@ -10,6 +10,7 @@ add_subdirectory(python)
 add_subdirectory(realdata)
 add_subdirectory(plugin)
 add_subdirectory(viewer)
+add_subdirectory(fuzz)
 
 # The install tree works on its own (package import, launcher, bundled data).
 add_test(NAME install

@@ -1,0 +1,86 @@
+// libFuzzer target for the solver: small meshes (an icosphere, cut open or not, with points
+// moved by the fuzzer's bytes), several targets, weights and stiffnesses from the bytes. The
+// solver must either blend or throw springblend::Error: never crash, hang or return non-finite
+// coordinates.
+//
+//   build-fuzz/bin/springblend_fuzz -max_total_time=60
+#include "TestShapes.h"
+
+#include "springblend/SpringBlender.h"
+
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <vector>
+
+namespace
+{
+
+struct Bytes
+{
+  const uint8_t* Data;
+  size_t Size;
+  size_t At = 0;
+  double Next(double lo, double hi)
+  {
+    const uint8_t b = At < Size ? Data[At] : 0;
+    ++At;
+    return lo + (hi - lo) * (b / 255.0);
+  }
+  int Choice(int n) { return static_cast<int>(Next(0.0, n - 1e-9)); }
+};
+
+} // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
+{
+  Bytes bytes{ data, size };
+  springblend_test::Surface sphere = springblend_test::MakeSphere(bytes.Choice(2));
+  const int shapes = 2 + bytes.Choice(2);
+  if (bytes.Choice(4) == 0)
+  {
+    sphere.Triangles.conservativeResize(sphere.Triangles.rows() - 1, 3); // open
+  }
+  std::vector<springblend::Points> points(shapes, sphere.Points);
+  for (int k = 1; k < shapes; ++k)
+  {
+    const double scale = bytes.Next(0.3, 2.0);
+    for (Eigen::Index i = 0; i < points[k].rows(); ++i)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        points[k](i, c) = scale * points[k](i, c) + bytes.Next(-0.2, 0.2);
+      }
+    }
+  }
+  springblend::BuildOptions build;
+  build.Mode = static_cast<springblend::NetworkMode>(bytes.Choice(3));
+  build.Stiffness.Bending = bytes.Next(0.0, 1.0);
+  build.Tetrahedralization.RadiusEdgeRatio = bytes.Next(1.2, 3.0);
+  std::vector<double> weights(shapes);
+  double sum = 0.0;
+  for (int k = 1; k < shapes; ++k)
+  {
+    weights[k] = bytes.Next(-1.0, 2.0);
+    sum += weights[k];
+  }
+  weights[0] = bytes.Choice(8) == 0 ? 0.5 : 1.0 - sum; // sometimes not summing to 1
+  springblend::EquilibriumOptions options;
+  options.MaxIterations = 30;
+  try
+  {
+    springblend::SpringBlender blender;
+    blender.Build(points, sphere.Triangles, build);
+    const springblend::BlendResult result = blender.Blend(weights, options);
+    if (!result.Coordinates.allFinite())
+    {
+      std::abort(); // a blend must never come back with NaN or infinite points
+    }
+  }
+  catch (const springblend::Error&)
+  {
+    // refusing bad input with a message is the right answer
+  }
+  return 0;
+}
