@@ -124,8 +124,8 @@ paraview_plugin_build(
 add_subdirectory(viewer)
 
 add_subdirectory(examples)
-add_subdirectory(bench)
 
 if (BUILD_TESTING)
   add_subdirectory(tests)
+  add_subdirectory(bench) # uses the generated shapes of tests/common
 endif ()

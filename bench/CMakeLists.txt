@@ -1,2 +1,2 @@
 add_executable(springblend_bench SpringBlendBenchmark.cxx)
-target_link_libraries(springblend_bench PRIVATE SpringBlend::Filters VTK::IOPLY)
+target_link_libraries(springblend_bench PRIVATE SpringBlend::Filters springblend_test_shapes VTK::IOPLY)

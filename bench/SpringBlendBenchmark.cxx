@@ -3,18 +3,27 @@
 // peak memory. Prints figures; asserts nothing.
 //
 //   springblend_bench [--steps N] [--repetitions R] SOURCE TARGET [SOURCE TARGET ...]
+//   springblend_bench --scaling [--steps N] [--largest SURFACE_POINTS]
+//
+// --scaling blends a straight bar into a bent one (90 degrees) at growing resolutions and
+// prints the time per step against the size with the growth exponent between sizes.
 #include "vtkSpringBlendFilter.h"
+
+#include "TestShapes.h"
 
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkNew.h"
 #include "vtkPLYReader.h"
 #include "vtkPolyData.h"
+#include "vtkCellArray.h"
+#include "vtkPoints.h"
 #include "vtkUnstructuredGrid.h"
 
 #include <sys/resource.h>
 
 #include <algorithm>
+#include <cmath>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -34,6 +43,85 @@ double Median(std::vector<double> v)
   return v.empty() ? 0.0 : v[v.size() / 2];
 }
 
+vtkSmartPointer<vtkPolyData> ToPolyData(const springblend_test::Surface& surface)
+{
+  vtkNew<vtkPoints> points;
+  for (Eigen::Index i = 0; i < surface.Points.rows(); ++i)
+  {
+    points->InsertNextPoint(surface.Points(i, 0), surface.Points(i, 1), surface.Points(i, 2));
+  }
+  vtkNew<vtkCellArray> polys;
+  for (Eigen::Index f = 0; f < surface.Triangles.rows(); ++f)
+  {
+    const vtkIdType ids[3] = { surface.Triangles(f, 0), surface.Triangles(f, 1),
+      surface.Triangles(f, 2) };
+    polys->InsertNextCell(3, ids);
+  }
+  auto data = vtkSmartPointer<vtkPolyData>::New();
+  data->SetPoints(points);
+  data->SetPolys(polys);
+  return data;
+}
+
+int Scaling(int steps, int largest)
+{
+  std::printf("%9s %9s %9s %9s %10s %10s %8s %8s %9s\n", "surface", "points", "springs",
+    "build_s", "first_s", "step_ms", "it/step", "fac/step", "exponent");
+  double previousSize = 0.0, previousTime = 0.0;
+  for (int around = 16; ; around *= 2)
+  {
+    const int along = 4 * around; // the bar's length is 8 radii: about square surface cells
+    if (around * (along + 1) > largest)
+    {
+      break;
+    }
+    auto source = ToPolyData(springblend_test::MakeBar(around, along, 8.0, 1.0, 0.0));
+    auto target = ToPolyData(springblend_test::MakeBar(around, along, 8.0, 1.0, M_PI / 2));
+    vtkNew<vtkSpringBlendFilter> filter;
+    filter->SetSourceData(source);
+    filter->SetTargetData(target);
+    std::vector<double> times;
+    double first = 0.0, build = 0.0, its = 0.0, facs = 0.0;
+    for (int s = 1; s <= steps; ++s)
+    {
+      filter->SetAlpha(static_cast<double>(s) / steps);
+      const auto start = std::chrono::steady_clock::now();
+      filter->Update();
+      const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      vtkUnstructuredGrid* mesh = filter->GetMeshOutput();
+      if (s == 1)
+      {
+        first = seconds;
+        build = seconds - Field(mesh, "SolveSeconds");
+      }
+      else
+      {
+        times.push_back(seconds);
+        its += Field(mesh, "Iterations");
+        facs += Field(mesh, "Factorizations");
+      }
+    }
+    const double size = static_cast<double>(source->GetNumberOfPoints());
+    const double step = Median(times);
+    std::string exponent = "";
+    if (previousSize > 0.0)
+    {
+      char text[32];
+      std::snprintf(text, sizeof text, "%.2f", std::log(step / previousTime) / std::log(size / previousSize));
+      exponent = text;
+    }
+    std::printf("%9lld %9lld %9lld %9.2f %10.2f %10.1f %8.1f %8.1f %9s\n",
+      static_cast<long long>(size), static_cast<long long>(filter->GetNumberOfNetworkPoints()),
+      static_cast<long long>(filter->GetNumberOfSprings()), build, first, 1000 * step,
+      its / std::max(1, steps - 1), facs / std::max(1, steps - 1), exponent.c_str());
+    std::fflush(stdout);
+    previousSize = size;
+    previousTime = step;
+  }
+  return 0;
+}
+
 vtkSmartPointer<vtkPolyData> Read(const char* path)
 {
   vtkNew<vtkPLYReader> reader;
@@ -46,7 +134,8 @@ vtkSmartPointer<vtkPolyData> Read(const char* path)
 
 int main(int argc, char* argv[])
 {
-  int steps = 36, repetitions = 1;
+  int steps = 36, repetitions = 1, largest = 100000;
+  bool scaling = false;
   std::vector<std::string> files;
   for (int i = 1; i < argc; ++i)
   {
@@ -58,10 +147,22 @@ int main(int argc, char* argv[])
     {
       repetitions = std::atoi(argv[++i]);
     }
+    else if (!std::strcmp(argv[i], "--scaling"))
+    {
+      scaling = true;
+    }
+    else if (!std::strcmp(argv[i], "--largest") && i + 1 < argc)
+    {
+      largest = std::atoi(argv[++i]);
+    }
     else
     {
       files.push_back(argv[i]);
     }
+  }
+  if (scaling)
+  {
+    return Scaling(steps, largest);
   }
   if (files.size() < 2 || files.size() % 2)
   {
