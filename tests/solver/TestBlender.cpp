@@ -4,6 +4,8 @@
 #include "TestShapes.h"
 
 #include "springblend/Blend.h"
+#include "springblend/Embedding.h"
+#include "springblend/Tetrahedralize.h"
 #include "springblend/Geometry.h"
 #include "springblend/SpringBlender.h"
 
@@ -260,4 +262,21 @@ TEST(SpringBlender, ASelfIntersectingSurfaceBlendsThroughTheWindingNumberFallbac
   EXPECT_TRUE(result.Report.Converged);
   EXPECT_LT(RigidDeviation(blender.Blend(AlphaWeights(1.0)).Coordinates, apart, 2 * n),
     1e-5 * BoundingBoxDiagonal(apart));
+}
+
+TEST(Embedding, TheEquilibriumUndoesTheHarmonicMapsInversions)
+{
+  // A bar folded by 270 degrees: the harmonic extension of the surface displacement folds the
+  // interior through itself; the equilibrium of the source's springs unfolds it.
+  const springblend_test::Surface straight = springblend_test::MakeBar(12, 24, 4.0, 0.5, 0.0);
+  const springblend_test::Surface folded = springblend_test::MakeBar(12, 24, 4.0, 0.5, 1.5 * M_PI);
+  const TetMesh mesh = Tetrahedralize(straight.Points, straight.Triangles);
+  const SpringNetwork network = BuildVolumetricNetwork(static_cast<int>(mesh.Coordinates.rows()),
+    static_cast<int>(straight.Points.rows()), mesh.Tets, straight.Triangles, {});
+  const EmbeddingResult embedding = EmbedInterior(network, mesh.Coordinates, folded.Points);
+  std::cout << "harmonic: " << embedding.HarmonicInvertedTets << " inverted, equilibrium: "
+            << embedding.InvertedTets << " of " << network.Tets.rows() << "\n";
+  EXPECT_TRUE(embedding.Report.Converged);
+  EXPECT_GT(embedding.HarmonicInvertedTets, 0);
+  EXPECT_LT(embedding.InvertedTets, embedding.HarmonicInvertedTets);
 }
