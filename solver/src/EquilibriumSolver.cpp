@@ -226,6 +226,42 @@ struct EquilibriumSolver::Internals
     }
   }
 
+  /// Solve Hessian x = -g approximately by conjugate gradients preconditioned with the kept
+  /// factorization; empty when it does not reach the relative tolerance in `iterations`.
+  Eigen::VectorXd PreconditionedConjugateGradient(
+    const Eigen::VectorXd& g, int iterations, double tolerance, int& used)
+  {
+    const auto H = Hessian.selfadjointView<Eigen::Lower>();
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(g.size());
+    Eigen::VectorXd r = -g;
+    Eigen::VectorXd z = Factorization.solve(r);
+    Eigen::VectorXd p = z;
+    double rz = r.dot(z);
+    const double target = tolerance * g.norm();
+    for (int k = 0; k < iterations; ++k)
+    {
+      ++used;
+      const Eigen::VectorXd Hp = H * p;
+      const double curvature = p.dot(Hp);
+      if (!(curvature > 0.0))
+      {
+        return Eigen::VectorXd();
+      }
+      const double a = rz / curvature;
+      x += a * p;
+      r -= a * Hp;
+      if (r.norm() <= target)
+      {
+        return x;
+      }
+      z = Factorization.solve(r);
+      const double rzNext = r.dot(z);
+      p = z + (rzNext / rz) * p;
+      rz = rzNext;
+    }
+    return Eigen::VectorXd();
+  }
+
   /// The free entries of a full 3#P vector.
   Eigen::VectorXd Restrict(const Eigen::VectorXd& full) const
   {
@@ -353,6 +389,7 @@ EquilibriumReport EquilibriumSolver::Solve(const Eigen::VectorXd& restLengths, P
   double previousResidual = std::numeric_limits<double>::infinity();
   bool previousWasChord = false;
   bool exactFailed = false; // once indefinite here, try the exact Hessian again only near the end
+  bool previousWasKrylov = false; // a slow Krylov step is followed by a factorization
   for (int iteration = 0; iteration < options.MaxIterations; ++iteration)
   {
     const Eigen::VectorXd g = impl.Restrict(gradient);
@@ -383,8 +420,35 @@ EquilibriumReport EquilibriumSolver::Solve(const Eigen::VectorXd& restLengths, P
       }
     }
     previousWasChord = step.size() > 0;
+    if (refactor && options.ReuseFactorization && impl.HasFactor &&
+      options.MaxKrylovIterations > 0 && !previousWasKrylov &&
+      options.Hessian == HessianMode::Projected)
+    {
+      // Before refactoring: conjugate gradients on the current (projected) Hessian with the
+      // kept factorization as the preconditioner. A few solves with the old factor cost far
+      // less than a new factorization.
+      impl.Assemble(restLengths, points, true, shift, contact);
+      step = impl.PreconditionedConjugateGradient(g, options.MaxKrylovIterations,
+        options.KrylovTolerance, report.KrylovIterations);
+      if (step.size() > 0 && step.allFinite() && step.dot(g) < 0.0)
+      {
+        ++report.KrylovSteps;
+        refactor = false;
+        previousWasKrylov = true;
+        previousWasChord = true;
+      }
+      else
+      {
+        step.resize(0);
+      }
+    }
+    else
+    {
+      previousWasKrylov = false;
+    }
     if (refactor)
     {
+      previousWasKrylov = false;
       // Newton direction: exact Hessian where definite, projected otherwise.
       bool exact = options.Hessian == HessianMode::ExactWhereDefinite &&
         !(exactFailed && report.Residual > options.ExactHessianResidual);

@@ -56,6 +56,11 @@ struct EquilibriumOptions
   /// plain Newton, one factorization per iteration (for validation).
   bool ReuseFactorization = true;
   double ChordContraction = 0.5;
+  /// Before refactoring, try at most this many conjugate-gradient iterations on the current
+  /// projected Hessian, preconditioned by the kept factorization, to a relative residual of
+  /// KrylovTolerance (0: never).
+  int MaxKrylovIterations = 20;
+  double KrylovTolerance = 1e-2;
   /// Keep the energy after every iteration in the report.
   bool RecordEnergies = false;
 };
@@ -67,6 +72,8 @@ struct EquilibriumReport
   int Factorizations = 0;       ///< numeric factorizations, including failed ones
   int ProjectedFallbacks = 0;   ///< factorizations where the exact Hessian was not used
   int ChordSteps = 0;           ///< steps solved with a kept (earlier) factorization
+  int KrylovSteps = 0;          ///< steps solved by preconditioned conjugate gradients
+  int KrylovIterations = 0;     ///< their conjugate-gradient iterations
   double InitialEnergy = 0.0;
   double Energy = 0.0;          ///< at the returned configuration
   double Step = 0.0;            ///< the last step's largest point move / diagonal
