@@ -3,8 +3,8 @@
 // Newton's method on SpringEnergy with a sparse Cholesky factorization (CHOLMOD, supernodal)
 // whose symbolic analysis is done once per network and set of fixed points. A numeric
 // factorization is kept and reused across iterations and solves (chord steps) while it still
-// contracts the residual quickly: warm-started from a nearby equilibrium, the first such step
-// is the tangent predictor of path following. The Hessian is the
+// contracts the residual quickly, and then as the preconditioner of conjugate gradients on the
+// current Hessian before a new factorization is paid for. The Hessian is the
 // exact one where it is positive definite (quadratic convergence) and the per-spring projected
 // one where it is not (always definite, linear convergence). A backtracking line search never
 // lets the energy increase. The rigid-motion null space of a network without fixed points is
