@@ -1,5 +1,7 @@
 #include "springblend/Contact.h"
 
+#include <algorithm>
+
 namespace springblend
 {
 
@@ -26,24 +28,19 @@ double ContactPenalty::Energy(const Points& points, Eigen::VectorXd* gradient) c
   return energy;
 }
 
-void ContactPenalty::Penetrations(const Points& points, Eigen::VectorXd& depth, Points& normals) const
+Eigen::VectorXd ContactPenalty::Penetrations(const Points& points) const
 {
-  depth = Eigen::VectorXd::Zero(NumberOfPoints);
-  normals = Points::Zero(NumberOfPoints, 3);
+  Eigen::VectorXd depth = Eigen::VectorXd::Zero(NumberOfPoints);
   for (int p = 0; p < NumberOfPoints; ++p)
   {
     const Eigen::Vector3d x = points.row(p).transpose();
     for (const ObstacleField* obstacle : Obstacles)
     {
       Eigen::Vector3d normal;
-      const double phi = obstacle->SignedDistance(x, normal);
-      if (-phi > depth[p])
-      {
-        depth[p] = -phi;
-        normals.row(p) = normal.transpose();
-      }
+      depth[p] = std::max(depth[p], -obstacle->SignedDistance(x, normal));
     }
   }
+  return depth;
 }
 
 } // namespace springblend

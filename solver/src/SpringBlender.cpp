@@ -309,8 +309,7 @@ void SpringBlender::Internals::PressAgainstObstacles(const std::vector<double>& 
   ContactPenalty penalty;
   penalty.Obstacles = contact.Obstacles;
   penalty.NumberOfPoints = surfaceCount;
-  Points normals;
-  penalty.Penetrations(result.Coordinates, result.ContactDepth, normals);
+  result.ContactDepth = penalty.Penetrations(result.Coordinates);
   if ((result.ContactDepth.array() > 0.0).all())
   {
     throw Error("the obstacles contain the whole shape: no surface point is outside them");
@@ -327,7 +326,7 @@ void SpringBlender::Internals::PressAgainstObstacles(const std::vector<double>& 
   {
     result.Coordinates = LastContact.Coordinates;
     penalty.Stiffness = LastContact.Stiffness;
-    penalty.Penetrations(result.Coordinates, result.ContactDepth, normals);
+    result.ContactDepth = penalty.Penetrations(result.Coordinates);
   }
   for (int round = 0; round < contact.MaxRounds; ++round)
   {
@@ -346,7 +345,7 @@ void SpringBlender::Internals::PressAgainstObstacles(const std::vector<double>& 
     result.Report = Solver->Solve(rest, result.Coordinates, options, {}, &penalty);
     result.TotalIterations += result.Report.Iterations;
     result.TotalFactorizations += result.Report.Factorizations;
-    penalty.Penetrations(result.Coordinates, result.ContactDepth, normals);
+    result.ContactDepth = penalty.Penetrations(result.Coordinates);
     ++result.ContactRounds;
   }
   result.ContactStiffness = penalty.Stiffness;

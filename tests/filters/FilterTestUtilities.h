@@ -42,6 +42,19 @@ inline vtkSmartPointer<vtkPolyData> ToPolyData(const Surface& surface)
   return polyData;
 }
 
+/// The points of a vtkPolyData as the solver's #P by 3 array.
+inline springblend::Points ToPoints(vtkPolyData* data)
+{
+  springblend::Points points(data->GetNumberOfPoints(), 3);
+  for (vtkIdType i = 0; i < data->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    data->GetPoint(i, p);
+    points.row(i) << p[0], p[1], p[2];
+  }
+  return points;
+}
+
 inline vtkSmartPointer<vtkPolyData> ReadPly(const std::string& path)
 {
   vtkNew<vtkPLYReader> reader;

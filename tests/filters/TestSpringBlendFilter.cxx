@@ -122,16 +122,9 @@ TEST(SpringBlendFilter, FingerBlendKeepsVolumeAndAreaWithAllOutputs)
     }
   }
   // Alpha 1 reproduces the target up to rigid motion.
-  springblend::Points blended(n, 3), target(n, 3);
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    double p[3];
-    filter->GetSurfaceOutput()->GetPoint(i, p);
-    blended.row(i) << p[0], p[1], p[2];
-    fingers.Target->GetPoint(i, p);
-    target.row(i) << p[0], p[1], p[2];
-  }
-  EXPECT_LT(springblend::RigidDeviation(blended, target, n), 1e-4 * Diagonal(fingers.Source));
+  EXPECT_LT(springblend::RigidDeviation(
+              ToPoints(filter->GetSurfaceOutput()), ToPoints(fingers.Target), n),
+    1e-4 * Diagonal(fingers.Source));
 }
 
 TEST(SpringBlendFilter, ChangingAlphaReusesTheNetworkAndChangingAnInputRebuildsIt)

@@ -67,18 +67,9 @@ TEST(RealData, CactusThreeShapesWithWeights)
   filter->SetWeights(std::vector<double>{ 0.0, 1.0, 0.0 });
   filter->Update();
   ASSERT_TRUE(messages->Errors.empty()) << messages->AllErrors();
-  vtkPolyData* surface = filter->GetSurfaceOutput();
-  const vtkIdType n = middle->GetNumberOfPoints();
-  springblend::Points blended(n, 3), expected(n, 3);
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    double p[3];
-    surface->GetPoint(i, p);
-    blended.row(i) << p[0], p[1], p[2];
-    middle->GetPoint(i, p);
-    expected.row(i) << p[0], p[1], p[2];
-  }
-  EXPECT_LT(springblend::RigidDeviation(blended, expected, n), 1e-3 * std::sqrt(middle->GetLength2()));
+  EXPECT_LT(springblend::RigidDeviation(ToPoints(filter->GetSurfaceOutput()), ToPoints(middle),
+              middle->GetNumberOfPoints()),
+    1e-3 * std::sqrt(middle->GetLength2()));
   filter->SetWeights(std::vector<double>{ 1.0 / 3, 1.0 / 3, 1.0 / 3 });
   filter->Update();
   EXPECT_EQ(Field(filter->GetMeshOutput(), "Converged"), 1.0);

@@ -39,9 +39,9 @@ struct ContactPenalty
   /// Energy of the term at `points`; adds its gradient to `gradient` (3#P) when given.
   double Energy(const Points& points, Eigen::VectorXd* gradient) const;
 
-  /// Per point, the deepest penetration (>= 0) over the obstacles, and the outward normal
-  /// there (zero where the point is outside every obstacle).
-  void Penetrations(const Points& points, Eigen::VectorXd& depth, Points& normals) const;
+  /// Per point, the deepest penetration over the obstacles (0 where the point is outside
+  /// every obstacle).
+  Eigen::VectorXd Penetrations(const Points& points) const;
 };
 
 } // namespace springblend
