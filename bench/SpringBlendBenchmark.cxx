@@ -42,6 +42,9 @@ struct Sweep
   double SlowestStep = 0.0;
   double Iterations = 0.0;     ///< Newton iterations per later step
   double Factorizations = 0.0; ///< per later step
+  double Solve = 0.0;          ///< per later step: the solver's share, seconds
+  double Timings[5] = { 0.0, 0.0, 0.0, 0.0, 0.0 }; ///< ... of it: assembly, factorization,
+                                               ///< triangular solves, energy; solves
   vtkIdType Points = 0, Springs = 0;
 };
 
@@ -74,12 +77,23 @@ Sweep RunSweep(vtkPolyData* source, vtkPolyData* target, int steps, const std::s
       times.push_back(seconds);
       sweep.Iterations += Field(mesh, "Iterations");
       sweep.Factorizations += Field(mesh, "Factorizations");
+      sweep.Solve += Field(mesh, "SolveSeconds");
+      vtkDataArray* timings = mesh->GetFieldData()->GetArray("SolveTimings");
+      for (int c = 0; c < 5; ++c)
+      {
+        sweep.Timings[c] += timings->GetComponent(0, c);
+      }
     }
   }
   sweep.MedianStep = Median(times);
   sweep.SlowestStep = times.empty() ? 0.0 : *std::max_element(times.begin(), times.end());
   sweep.Iterations /= std::max(1, steps - 1);
   sweep.Factorizations /= std::max(1, steps - 1);
+  sweep.Solve /= std::max(1, steps - 1);
+  for (double& t : sweep.Timings)
+  {
+    t /= std::max(1, steps - 1);
+  }
   sweep.Points = filter->GetNumberOfNetworkPoints();
   sweep.Springs = filter->GetNumberOfSprings();
   return sweep;
@@ -185,6 +199,11 @@ int main(int argc, char* argv[])
       static_cast<long long>(sweep.Points), static_cast<long long>(sweep.Springs), sweep.Build,
       Median(firsts), 1000 * Median(medians), 1000 * Median(slowest), Median(iterations),
       Median(factorizations), usage.ru_maxrss / 1024.0);
+    const double* t = sweep.Timings;
+    std::printf("  per later step (mean, last repetition): solver %.1f ms = assembly %.1f + "
+                "factorization %.1f + triangular solves %.1f (%.1f solves) + energy %.1f + other %.1f\n",
+      1000 * sweep.Solve, 1000 * t[0], 1000 * t[1], 1000 * t[2], t[4], 1000 * t[3],
+      1000 * (sweep.Solve - t[0] - t[1] - t[2] - t[3]));
   }
   return 0;
 }

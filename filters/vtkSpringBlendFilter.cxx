@@ -766,6 +766,19 @@ int vtkSpringBlendFilter::RequestData(
   AddFieldValue(fieldData, "MaxPenetration", blend.MaxPenetration);
   AddFieldValue(fieldData, "ContactPoints", (blend.ContactDepth.array() > 0.0).count());
   AddFieldValue(fieldData, "SolveSeconds", blend.Seconds);
+  vtkNew<vtkDoubleArray> timings; // where SolveSeconds went
+  timings->SetName("SolveTimings");
+  timings->SetNumberOfComponents(5);
+  timings->SetComponentName(0, "Assembly");
+  timings->SetComponentName(1, "Factorization");
+  timings->SetComponentName(2, "Triangular");
+  timings->SetComponentName(3, "Energy");
+  timings->SetComponentName(4, "TriangularSolves");
+  const double timingValues[5] = { blend.TotalTimings.Assembly, blend.TotalTimings.Factorization,
+    blend.TotalTimings.Triangular, blend.TotalTimings.Energy,
+    static_cast<double>(blend.TotalTimings.TriangularSolves) };
+  timings->InsertNextTuple(timingValues);
+  fieldData->AddArray(timings);
   AddFieldValue(fieldData, "InvertedTets", invertedTets);
   AddFieldValue(fieldData, "ClampedRestLengths", blend.ClampedRestLengths);
   AddFieldValue(fieldData, "LinearVolumeError", linear.VolumeError);

@@ -47,11 +47,16 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <cstdio>
 #include <cstring>
+#include <functional>
 #include <iostream>
+#include <memory>
+#include <mutex>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace
@@ -97,62 +102,122 @@ double Field(vtkDataObject* data, const char* name)
   return array ? array->GetTuple1(0) : std::nan("");
 }
 
-struct Viewer
+/// One solved blend, ready to show: copies the display thread owns.
+struct Frame
 {
-  GLFWwindow* Window = nullptr;
-  vtkNew<vtkGenericOpenGLRenderWindow> RenderWindow;
-  vtkNew<vtkRenderer> Renderer;
+  vtkSmartPointer<vtkPolyData> Spring;     ///< the spring blend's surface (point data Strain)
+  vtkSmartPointer<vtkPolyData> SpringArea; ///< the same with cell data AreaDistortion
+  vtkSmartPointer<vtkPolyData> Linear;     ///< the linear blend (AreaDistortion, EdgeStrain)
+  double Alpha = 0.0;
+  double SolveMilliseconds = 0.0;
+  double Iterations = 0.0, Factorizations = 0.0, VolumeError = 0.0, LinearVolumeError = 0.0;
+  double ContactPoints = 0.0, MaxPenetration = 0.0;
+  std::chrono::steady_clock::time_point Requested; ///< when its request was posted
+};
+
+/// What to solve: the blend weights and where the obstacle sphere is.
+struct Request
+{
+  std::vector<double> Weights;
+  double Alpha = 0.0;
+  double Center[3] = { 0.0, 0.0, 0.0 };
+  std::chrono::steady_clock::time_point Posted;
+};
+
+/// Solves blends on its own thread so that the window keeps drawing while a solve runs: the
+/// display posts the newest request (a newer one replaces a waiting one, so a fast drag never
+/// queues up) and shows each result as it arrives. The worker owns every VTK object of the
+/// pipeline; the display only ever sees the copies in a Frame.
+class BlendWorker
+{
+public:
   vtkNew<vtkSpringBlendFilter> Blend;
   vtkNew<vtkBlendDistortionFilter> SpringDistortion, LinearDistortion;
-  vtkNew<vtkPolyData> Linear;
-  vtkNew<vtkPolyDataMapper> SpringMapper, LinearMapper, ObstacleMapper;
-  vtkNew<vtkActor> SpringActor, LinearActor, ObstacleActor;
-  vtkNew<vtkSphere> Sphere;
-  vtkNew<vtkSphereSource> SphereSource;
-  vtkNew<vtkTextActor> Text;
-  vtkNew<vtkScalarBarActor> ScalarBar;
-  vtkNew<vtkLookupTable> Colors;
+  vtkNew<vtkSphere> Sphere; ///< the worker's copy of the obstacle sphere
   std::vector<vtkSmartPointer<vtkPolyData>> Shapes;
-  double Alpha = 0.5;
-  int Target = 1;           ///< the shape blended with the source
-  bool ColorByArea = false; ///< c: strain or triangle area distortion
-  bool ShowLinear = false;  ///< l: the linear blend beside
-  bool SphereObstacle = false;
-  bool Dirty = true;
-  double LastX = 0, LastY = 0;
-  bool Orbiting = false, Dragging = false;
-  double SolveMilliseconds = 0.0;
-  double Diagonal = 1.0;
-  int ScreenshotCount = 0;
+  std::function<void()> Notify; ///< called (on the worker thread) when a frame is ready
 
-  std::vector<double> Weights() const
+  ~BlendWorker() { this->Stop(); }
+
+  void Start()
   {
-    std::vector<double> w(this->Shapes.size(), 0.0);
-    w[0] = 1.0 - this->Alpha;
-    w[this->Target] += this->Alpha;
-    return w;
+    this->Thread = std::thread([this] { this->Run(); });
   }
 
-  void Solve()
+  void Stop()
+  {
+    {
+      std::lock_guard<std::mutex> lock(this->Mutex);
+      this->Quit = true;
+    }
+    this->Wake.notify_all();
+    if (this->Thread.joinable())
+    {
+      this->Thread.join();
+    }
+  }
+
+  void Post(Request request)
+  {
+    {
+      std::lock_guard<std::mutex> lock(this->Mutex);
+      request.Posted = std::chrono::steady_clock::now();
+      this->Pending = std::move(request);
+      this->HasPending = true;
+    }
+    this->Wake.notify_one();
+  }
+
+  /// The newest finished frame, if there is one the display has not taken yet.
+  std::unique_ptr<Frame> Take()
+  {
+    std::lock_guard<std::mutex> lock(this->Mutex);
+    return std::move(this->Ready);
+  }
+
+  /// Block until every posted request is solved (screenshots, tests).
+  void Wait()
+  {
+    std::unique_lock<std::mutex> lock(this->Mutex);
+    this->Done.wait(lock, [this] { return !this->HasPending && !this->Busy; });
+  }
+
+  /// Solve one request on the calling thread (before the worker starts, or for the test of
+  /// the synchronous frame rate).
+  std::unique_ptr<Frame> Solve(const Request& request)
   {
     const auto start = std::chrono::steady_clock::now();
-    this->Blend->SetWeights(this->Weights());
+    this->Sphere->SetCenter(request.Center[0], request.Center[1], request.Center[2]);
+    this->Blend->SetWeights(request.Weights);
     this->Blend->Update();
-    this->SolveMilliseconds =
+    auto frame = std::make_unique<Frame>();
+    frame->Requested = request.Posted;
+    frame->Alpha = request.Alpha;
+    frame->SolveMilliseconds =
       1000 * std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     vtkPolyData* surface = this->Blend->GetSurfaceOutput();
-    this->SpringDistortion->SetWeights(this->Weights());
-    this->SpringDistortion->SetBlendData(surface);
+    if (surface->GetNumberOfPoints() == 0)
+    {
+      return nullptr;
+    }
+    frame->Iterations = Field(surface, "Iterations");
+    frame->Factorizations = Field(surface, "Factorizations");
+    frame->VolumeError = Field(surface, "VolumeError");
+    frame->LinearVolumeError = Field(surface, "LinearVolumeError");
+    frame->ContactPoints = Field(surface, "ContactPoints");
+    frame->MaxPenetration = Field(surface, "MaxPenetration");
+    frame->Spring = vtkSmartPointer<vtkPolyData>::New();
+    frame->Spring->DeepCopy(surface);
+    this->SpringDistortion->SetWeights(request.Weights);
+    this->SpringDistortion->SetBlendData(frame->Spring);
     this->SpringDistortion->Update();
+    frame->SpringArea = vtkSmartPointer<vtkPolyData>::New();
+    frame->SpringArea->DeepCopy(this->SpringDistortion->GetSurfaceOutput());
     // The linear blend, beside the spring blend.
     vtkNew<vtkPoints> points;
     points->SetDataTypeToDouble();
     const vtkIdType n = this->Shapes[0]->GetNumberOfPoints();
     points->SetNumberOfPoints(n);
-    const std::vector<double> w = this->Weights();
-    double bounds[6];
-    this->Shapes[0]->GetBounds(bounds);
-    const double shift = 1.2 * (bounds[1] - bounds[0]);
     for (vtkIdType i = 0; i < n; ++i)
     {
       double p[3] = { 0, 0, 0 };
@@ -162,28 +227,134 @@ struct Viewer
         this->Shapes[k]->GetPoint(i, q);
         for (int c = 0; c < 3; ++c)
         {
-          p[c] += w[k] * q[c];
+          p[c] += request.Weights[k] * q[c];
         }
       }
       points->SetPoint(i, p);
     }
-    this->Linear->SetPoints(points);
-    this->Linear->SetPolys(this->Shapes[0]->GetPolys());
-    this->LinearDistortion->SetWeights(w);
-    this->LinearDistortion->SetBlendData(this->Linear);
+    vtkNew<vtkPolyData> linear;
+    linear->SetPoints(points);
+    linear->SetPolys(this->Shapes[0]->GetPolys());
+    this->LinearDistortion->SetWeights(request.Weights);
+    this->LinearDistortion->SetBlendData(linear);
     this->LinearDistortion->Update();
-    this->LinearActor->SetPosition(shift, 0, 0);
+    frame->Linear = vtkSmartPointer<vtkPolyData>::New();
+    frame->Linear->DeepCopy(this->LinearDistortion->GetSurfaceOutput());
+    return frame;
+  }
+
+private:
+  void Run()
+  {
+    std::unique_lock<std::mutex> lock(this->Mutex);
+    while (true)
+    {
+      this->Wake.wait(lock, [this] { return this->Quit || this->HasPending; });
+      if (this->Quit)
+      {
+        return;
+      }
+      Request request = std::move(this->Pending);
+      this->HasPending = false;
+      this->Busy = true;
+      lock.unlock();
+      std::unique_ptr<Frame> frame = this->Solve(request);
+      lock.lock();
+      this->Busy = false;
+      if (frame)
+      {
+        this->Ready = std::move(frame);
+      }
+      this->Done.notify_all();
+      if (this->Notify)
+      {
+        this->Notify();
+      }
+    }
+  }
+
+  std::thread Thread;
+  std::mutex Mutex;
+  std::condition_variable Wake, Done;
+  Request Pending;
+  bool HasPending = false, Busy = false, Quit = false;
+  std::unique_ptr<Frame> Ready;
+};
+
+struct Viewer
+{
+  GLFWwindow* Window = nullptr;
+  vtkNew<vtkGenericOpenGLRenderWindow> RenderWindow;
+  vtkNew<vtkRenderer> Renderer;
+  BlendWorker Worker;
+  vtkNew<vtkPolyDataMapper> SpringMapper, LinearMapper, ObstacleMapper;
+  vtkNew<vtkActor> SpringActor, LinearActor, ObstacleActor;
+  vtkNew<vtkSphereSource> SphereSource; ///< the obstacle sphere as drawn
+  vtkNew<vtkTextActor> Text;
+  vtkNew<vtkScalarBarActor> ScalarBar;
+  vtkNew<vtkLookupTable> Colors;
+  std::unique_ptr<Frame> Shown; ///< the blend on screen
+  double Alpha = 0.5;
+  int Target = 1;           ///< the shape blended with the source
+  bool ColorByArea = false; ///< c: strain or triangle area distortion
+  bool ShowLinear = false;  ///< l: the linear blend beside
+  bool SphereObstacle = false;
+  bool HasObstacle = false;
+  bool Dirty = true; ///< Alpha, the target or the obstacle changed since the last request
+  double LastX = 0, LastY = 0;
+  bool Orbiting = false, Dragging = false;
+  double Diagonal = 1.0;
+  int ScreenshotCount = 0;
+  int FramesShown = 0; ///< solved frames put on screen
+
+  std::vector<double> Weights() const
+  {
+    std::vector<double> w(this->Worker.Shapes.size(), 0.0);
+    w[0] = 1.0 - this->Alpha;
+    w[this->Target] += this->Alpha;
+    return w;
+  }
+
+  Request MakeRequest() const
+  {
+    Request request;
+    request.Weights = this->Weights();
+    request.Alpha = this->Alpha;
+    this->SphereSource->GetCenter(request.Center);
+    return request;
+  }
+
+  /// Post the current state to the worker if it changed.
+  void PostIfDirty()
+  {
+    if (this->Dirty)
+    {
+      this->Worker.Post(this->MakeRequest());
+      this->Dirty = false;
+    }
+  }
+
+  /// Show a solved frame.
+  void Show(std::unique_ptr<Frame> frame)
+  {
+    this->Shown = std::move(frame);
+    double bounds[6];
+    this->Worker.Shapes[0]->GetBounds(bounds);
+    this->LinearActor->SetPosition(1.2 * (bounds[1] - bounds[0]), 0, 0);
     this->UpdateColors();
     this->UpdateText();
-    this->Dirty = false;
+    ++this->FramesShown;
   }
 
   void UpdateColors()
   {
-    vtkPolyData* spring = this->ColorByArea ? this->SpringDistortion->GetSurfaceOutput()
-                                            : this->Blend->GetSurfaceOutput();
-    this->SpringMapper->SetInputData(spring);
-    this->LinearMapper->SetInputData(this->LinearDistortion->GetSurfaceOutput());
+    if (!this->Shown)
+    {
+      return;
+    }
+    this->SpringMapper->SetInputData(
+      this->ColorByArea ? this->Shown->SpringArea : this->Shown->Spring);
+    this->LinearMapper->SetInputData(this->Shown->Linear);
     const char* springArray = this->ColorByArea ? "AreaDistortion" : "Strain";
     const char* linearArray = this->ColorByArea ? "AreaDistortion" : "EdgeStrain";
     for (vtkPolyDataMapper* mapper : { this->SpringMapper.Get(), this->LinearMapper.Get() })
@@ -205,19 +376,23 @@ struct Viewer
 
   void UpdateText()
   {
-    vtkPolyData* surface = this->Blend->GetSurfaceOutput();
+    if (!this->Shown)
+    {
+      return;
+    }
+    const Frame& f = *this->Shown;
     std::ostringstream text;
     text.precision(3);
-    text << "Alpha " << this->Alpha << "   target " << this->Target << " of "
-         << this->Shapes.size() - 1 << "\n"
-         << "Newton iterations " << Field(surface, "Iterations") << "   solve "
-         << this->SolveMilliseconds << " ms\n"
-         << "volume error: spring " << 100 * Field(surface, "VolumeError") << " %   linear "
-         << 100 * Field(surface, "LinearVolumeError") << " %\n";
-    if (this->SphereObstacle || this->Blend->GetNumberOfObstacles() > 0)
+    text << "Alpha " << f.Alpha << "   target " << this->Target << " of "
+         << this->Worker.Shapes.size() - 1 << "\n"
+         << "Newton iterations " << f.Iterations << "   solve " << f.SolveMilliseconds
+         << " ms\n"
+         << "volume error: spring " << 100 * f.VolumeError << " %   linear "
+         << 100 * f.LinearVolumeError << " %\n";
+    if (this->HasObstacle)
     {
-      text << "contact points " << Field(surface, "ContactPoints") << "   penetration "
-           << Field(surface, "MaxPenetration") << " of the diagonal\n";
+      text << "contact points " << f.ContactPoints << "   penetration " << f.MaxPenetration
+           << " of the diagonal\n";
     }
     text << "Left/Right, wheel: Alpha   1-9: target   drag: orbit   right drag: obstacle\n"
          << "c: colour (" << (this->ColorByArea ? "area" : "strain") << ")   l: linear blend   "
@@ -231,7 +406,8 @@ struct Viewer
     this->Dirty = true;
   }
 
-  /// Move the obstacle sphere by a mouse drag of (dx, dy) pixels in the view plane.
+  /// Move the obstacle sphere by a mouse drag of (dx, dy) pixels in the view plane: the drawn
+  /// sphere moves at once, the blend follows when its solve is done.
   void DragObstacle(double dx, double dy)
   {
     if (!this->SphereObstacle)
@@ -249,27 +425,30 @@ struct Viewer
     const double scale = 2.0 * camera->GetDistance() *
       std::tan(camera->GetViewAngle() * M_PI / 360.0) / std::max(size[1], 1);
     double center[3];
-    this->Sphere->GetCenter(center);
+    this->SphereSource->GetCenter(center);
     for (int c = 0; c < 3; ++c)
     {
       center[c] += scale * (dx * right[c] - dy * up[c]);
     }
-    this->Sphere->SetCenter(center);
     this->SphereSource->SetCenter(center);
     this->Dirty = true;
   }
 
+  /// Draw one frame: post a changed state to the worker, show its newest result, render.
   void Render()
   {
-    if (this->Dirty)
+    this->PostIfDirty();
+    if (std::unique_ptr<Frame> frame = this->Worker.Take())
     {
-      this->Solve();
+      this->Show(std::move(frame));
     }
     this->RenderWindow->Render();
   }
 
   bool Screenshot(const std::string& path)
   {
+    this->PostIfDirty();
+    this->Worker.Wait(); // the picture shows the blend of the current state
     this->Render();
     vtkNew<vtkWindowToImageFilter> grab;
     grab->SetInput(this->RenderWindow);
@@ -331,7 +510,7 @@ void OnKey(GLFWwindow* window, int key, int, int action, int)
     v.SetAlpha(v.Alpha - 0.05);
   }
   else if (key >= GLFW_KEY_1 && key <= GLFW_KEY_9 &&
-    key - GLFW_KEY_0 < static_cast<int>(v.Shapes.size()))
+    key - GLFW_KEY_0 < static_cast<int>(v.Worker.Shapes.size()))
   {
     v.Target = key - GLFW_KEY_0;
     v.Dirty = true;
@@ -401,6 +580,84 @@ void OnResize(GLFWwindow*, int width, int height)
   Active->RenderWindow->SetSize(width, height);
 }
 
+/// --drag-benchmark: drag the obstacle back and forth through the shape (or, without one,
+/// Alpha by 0.01 a frame, a slider being dragged), first solving every frame before drawing
+/// it, then with the solves on the worker thread as the viewer runs: the frames drawn per
+/// second, the solved blends shown per second and how old a shown blend is.
+int DragBenchmark(Viewer& viewer, int frames)
+{
+  auto drag = [&](int f)
+  {
+    if (viewer.SphereObstacle)
+    {
+      viewer.DragObstacle(f % 20 < 10 ? 4.0 : -4.0, 0.0);
+    }
+    else
+    {
+      viewer.SetAlpha(viewer.Alpha + (f % 20 < 10 ? 0.01 : -0.01));
+    }
+  };
+  using Clock = std::chrono::steady_clock;
+  auto since = [](Clock::time_point start)
+  { return std::chrono::duration<double>(Clock::now() - start).count(); };
+  viewer.RenderWindow->Render();
+  // Synchronous: every frame waits for its solve.
+  auto start = Clock::now();
+  double solve = 0.0, iterations = 0.0, factorizations = 0.0;
+  for (int f = 0; f < frames; ++f)
+  {
+    drag(f);
+    viewer.Dirty = false;
+    std::unique_ptr<Frame> frame = viewer.Worker.Solve(viewer.MakeRequest());
+    if (!frame)
+    {
+      return 1;
+    }
+    solve += frame->SolveMilliseconds;
+    iterations += frame->Iterations;
+    factorizations += frame->Factorizations;
+    viewer.Show(std::move(frame));
+    viewer.RenderWindow->Render();
+    glfwPollEvents();
+  }
+  double seconds = since(start);
+  std::printf("synchronous: %d frames in %.2f s: %.1f frames per second (%.1f ms per solve, "
+              "%.1f Newton iterations and %.2f factorizations per solve)\n",
+    frames, seconds, frames / seconds, solve / frames, iterations / frames,
+    factorizations / frames);
+  // Threaded, as the viewer runs: the mouse moves the obstacle every frame, the newest
+  // position is solved while the window keeps drawing.
+  viewer.Worker.Start();
+  const int shownBefore = viewer.FramesShown;
+  double age = 0.0;
+  start = Clock::now();
+  for (int f = 0; f < frames; ++f)
+  {
+    drag(f);
+    const int shown = viewer.FramesShown;
+    viewer.Render();
+    if (viewer.FramesShown > shown)
+    {
+      age += since(viewer.Shown->Requested);
+    }
+    glfwPollEvents();
+    // At most 60 frames per second, as with vertical sync.
+    const double frameEnd = (f + 1) / 60.0;
+    const double now = since(start);
+    if (now < frameEnd)
+    {
+      std::this_thread::sleep_for(std::chrono::duration<double>(frameEnd - now));
+    }
+  }
+  seconds = since(start);
+  const int shown = viewer.FramesShown - shownBefore;
+  std::printf("threaded: %d frames in %.2f s: %.1f frames per second, %d solved blends shown "
+              "(%.1f per second, %.0f ms after their request on average)\n",
+    frames, seconds, frames / seconds, shown, shown / seconds, shown ? 1000 * age / shown : 0.0);
+  viewer.Worker.Stop();
+  return 0;
+}
+
 int Usage()
 {
   std::cerr << "usage: springblend-viewer SOURCE TARGET... [--obstacle sphere|FILE] [--alpha A]\n"
@@ -463,18 +720,19 @@ int main(int argc, char* argv[])
     {
       return 1;
     }
-    viewer.Shapes.push_back(surface);
+    viewer.Worker.Shapes.push_back(surface);
   }
   viewer.Alpha = alpha;
-  viewer.Diagonal = std::sqrt(viewer.Shapes[0]->GetLength2());
-  viewer.Blend->SetSourceData(viewer.Shapes[0]);
-  for (size_t k = 1; k < viewer.Shapes.size(); ++k)
+  BlendWorker& worker = viewer.Worker;
+  viewer.Diagonal = std::sqrt(worker.Shapes[0]->GetLength2());
+  worker.Blend->SetSourceData(worker.Shapes[0]);
+  for (size_t k = 1; k < worker.Shapes.size(); ++k)
   {
-    viewer.Blend->AddTargetData(viewer.Shapes[k]);
+    worker.Blend->AddTargetData(worker.Shapes[k]);
   }
-  for (auto* distortion : { viewer.SpringDistortion.Get(), viewer.LinearDistortion.Get() })
+  for (auto* distortion : { worker.SpringDistortion.Get(), worker.LinearDistortion.Get() })
   {
-    for (const auto& shape : viewer.Shapes)
+    for (const auto& shape : worker.Shapes)
     {
       distortion->AddReferenceData(shape);
     }
@@ -482,8 +740,8 @@ int main(int argc, char* argv[])
   if (obstacle == "sphere")
   {
     // Start beside the tip of the shape's largest motion, where dragging it in dents the blend.
-    vtkPolyData* source = viewer.Shapes[0];
-    vtkPolyData* target = viewer.Shapes[1];
+    vtkPolyData* source = worker.Shapes[0];
+    vtkPolyData* target = worker.Shapes[1];
     vtkIdType tip = 0;
     double most = -1.0;
     for (vtkIdType i = 0; i < source->GetNumberOfPoints(); ++i)
@@ -506,14 +764,15 @@ int main(int argc, char* argv[])
     {
       center[c] = 0.5 * (a[c] + b[c]) + (b[c] - a[c]) / most * 0.5 * radius;
     }
-    viewer.Sphere->SetCenter(center);
-    viewer.Sphere->SetRadius(radius);
+    worker.Sphere->SetCenter(center);
+    worker.Sphere->SetRadius(radius);
     viewer.SphereSource->SetCenter(center);
     viewer.SphereSource->SetRadius(radius);
     viewer.SphereSource->SetThetaResolution(48);
     viewer.SphereSource->SetPhiResolution(32);
-    viewer.Blend->SetObstacleFunction(viewer.Sphere);
+    worker.Blend->SetObstacleFunction(worker.Sphere);
     viewer.SphereObstacle = true;
+    viewer.HasObstacle = true;
   }
   else if (!obstacle.empty())
   {
@@ -522,7 +781,8 @@ int main(int argc, char* argv[])
     {
       return 1;
     }
-    viewer.Blend->AddObstacleData(surface);
+    worker.Blend->AddObstacleData(surface);
+    viewer.HasObstacle = true;
     viewer.ObstacleMapper->SetInputData(surface);
   }
 
@@ -602,13 +862,16 @@ int main(int argc, char* argv[])
   viewer.Renderer->SetBackground2(0.05, 0.05, 0.08);
   viewer.Renderer->GradientBackgroundOn();
 
-  viewer.Solve();
-  if (viewer.Blend->GetSurfaceOutput()->GetNumberOfPoints() == 0)
+  // The first blend (network build included) before the window shows anything.
+  std::unique_ptr<Frame> first = worker.Solve(viewer.MakeRequest());
+  if (!first)
   {
     std::cerr << "springblend-viewer: the blend failed (see the error above)\n";
     return 1;
   }
-  LookAtBend(viewer.Renderer, viewer.Shapes[0]);
+  viewer.Dirty = false;
+  viewer.Show(std::move(first));
+  LookAtBend(viewer.Renderer, worker.Shapes[0]);
 
   glfwSetKeyCallback(viewer.Window, OnKey);
   glfwSetScrollCallback(viewer.Window, OnScroll);
@@ -619,47 +882,25 @@ int main(int argc, char* argv[])
   int status = 0;
   if (dragBenchmark > 0)
   {
-    // Drag the obstacle back and forth through the shape (or, without one, Alpha back and
-    // forth by 0.01 a frame): frames per second with a re-solve on every frame.
-    viewer.Render();
-    const auto start = std::chrono::steady_clock::now();
-    double solve = 0.0, iterations = 0.0, factorizations = 0.0;
-    for (int f = 0; f < dragBenchmark; ++f)
-    {
-      if (viewer.SphereObstacle)
-      {
-        viewer.DragObstacle(f % 20 < 10 ? 4.0 : -4.0, 0.0);
-      }
-      else
-      {
-        viewer.SetAlpha(viewer.Alpha + (f % 20 < 10 ? 0.01 : -0.01)); // a slider being dragged
-      }
-      viewer.Render();
-      solve += viewer.SolveMilliseconds;
-      iterations += Field(viewer.Blend->GetSurfaceOutput(), "Iterations");
-      factorizations += Field(viewer.Blend->GetSurfaceOutput(), "Factorizations");
-      glfwPollEvents();
-    }
-    std::printf("%.1f Newton iterations and %.1f factorizations per frame\n",
-      iterations / dragBenchmark, factorizations / dragBenchmark);
-    const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::printf("%d frames in %.2f s: %.1f frames per second (%.1f ms per solve, %.1f ms per "
-                "frame)\n",
-      dragBenchmark, seconds, dragBenchmark / seconds, solve / dragBenchmark,
-      1000 * seconds / dragBenchmark);
-  }
-  else if (!screenshot.empty())
-  {
-    status = viewer.Screenshot(screenshot) ? 0 : 1;
+    status = DragBenchmark(viewer, dragBenchmark);
   }
   else
   {
-    while (!glfwWindowShouldClose(viewer.Window))
+    worker.Notify = [] { glfwPostEmptyEvent(); }; // wake the event loop for a new frame
+    worker.Start();
+    if (!screenshot.empty())
     {
-      viewer.Render();
-      glfwWaitEventsTimeout(0.05);
+      status = viewer.Screenshot(screenshot) ? 0 : 1;
     }
+    else
+    {
+      while (!glfwWindowShouldClose(viewer.Window))
+      {
+        viewer.Render();
+        glfwWaitEventsTimeout(0.1);
+      }
+    }
+    worker.Stop();
   }
   // Release VTK's OpenGL resources while the context still exists.
   viewer.RenderWindow->Finalize();

@@ -5,6 +5,41 @@
 namespace springblend
 {
 
+double ContactPenalty::PointEnergy(double d) const
+{
+  if (Smoothing <= 0.0)
+  {
+    return Stiffness * d * d * d / 3.0;
+  }
+  if (d <= Smoothing)
+  {
+    return Stiffness * d * d * d / (6.0 * Smoothing);
+  }
+  return Stiffness * (0.5 * d * d - 0.5 * Smoothing * d + Smoothing * Smoothing / 6.0);
+}
+
+double ContactPenalty::Force(double d) const
+{
+  if (Smoothing <= 0.0)
+  {
+    return Stiffness * d * d;
+  }
+  if (d <= Smoothing)
+  {
+    return Stiffness * d * d / (2.0 * Smoothing);
+  }
+  return Stiffness * (d - 0.5 * Smoothing);
+}
+
+double ContactPenalty::Curvature(double d) const
+{
+  if (Smoothing <= 0.0)
+  {
+    return 2.0 * Stiffness * d;
+  }
+  return Stiffness * std::min(d / Smoothing, 1.0);
+}
+
 double ContactPenalty::Energy(const Points& points, Eigen::VectorXd* gradient) const
 {
   double energy = 0.0;
@@ -17,10 +52,10 @@ double ContactPenalty::Energy(const Points& points, Eigen::VectorXd* gradient) c
       const double phi = obstacle->SignedDistance(x, normal);
       if (phi < 0.0)
       {
-        energy += Stiffness * (-phi * phi * phi) / 3.0;
+        energy += PointEnergy(-phi);
         if (gradient)
         {
-          gradient->segment<3>(3 * p) -= Stiffness * phi * phi * normal;
+          gradient->segment<3>(3 * p) -= Force(-phi) * normal;
         }
       }
     }

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <limits>
 
@@ -19,6 +20,34 @@ namespace
 {
 using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
 constexpr int NotStored = -1;
+
+enum class KrylovStatus
+{
+  Converged,
+  NegativeCurvature,
+  NotConverged,
+};
+
+/// Adds the wall-clock time of its scope to a total.
+class ScopedTimer
+{
+public:
+  explicit ScopedTimer(double& total)
+    : Total(total)
+    , Start(std::chrono::steady_clock::now())
+  {
+  }
+  ~ScopedTimer()
+  {
+    Total += std::chrono::duration<double>(std::chrono::steady_clock::now() - Start).count();
+  }
+  ScopedTimer(const ScopedTimer&) = delete;
+  ScopedTimer& operator=(const ScopedTimer&) = delete;
+
+private:
+  double& Total;
+  std::chrono::steady_clock::time_point Start;
+};
 } // namespace
 
 struct EquilibriumSolver::Internals
@@ -34,8 +63,10 @@ struct EquilibriumSolver::Internals
   std::vector<int> DiagonalSlots; ///< per free DOF
   std::vector<std::array<int, 6>> PointSlots; ///< per free point, its diagonal block's entries
   Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> Factorization;
+  double TriangularSeconds = 0.0; ///< time in SolveWithFactor, this solve
+  int TriangularSolves = 0;
   bool HasFactor = false; ///< Factorization holds a positive definite Hessian of this network
-  bool FactorHasContact = false; ///< ... with contact terms in it
+  double FactorContactStiffness = 0.0; ///< ... with this contact stiffness (0: none)
 
   Internals(const SpringNetwork& network, const std::vector<bool>& fixed)
     : Network(network)
@@ -199,8 +230,8 @@ struct EquilibriumSolver::Internals
     }
     if (contact)
     {
-      // Gauss-Newton block 2 kappa |phi| n n^T of each penetrating point (the curvature of
-      // the obstacle is left out, which keeps it positive semi-definite).
+      // Gauss-Newton block e''(d) n n^T of each penetrating point (the curvature of the
+      // obstacle is left out, which keeps it positive semi-definite).
       for (int p = 0; p < contact->NumberOfPoints; ++p)
       {
         const int f = FreeIndex[p];
@@ -215,7 +246,7 @@ struct EquilibriumSolver::Internals
           if (phi < 0.0)
           {
             const Eigen::Matrix3d block =
-              (2.0 * contact->Stiffness * -phi) * normal * normal.transpose();
+              contact->Curvature(-phi) * normal * normal.transpose();
             for (int e = 0; e < 6; ++e)
             {
               values[PointSlots[f][e]] += block(DiagonalEntries[e][0], DiagonalEntries[e][1]);
@@ -226,40 +257,53 @@ struct EquilibriumSolver::Internals
     }
   }
 
+  Eigen::VectorXd SolveWithFactor(const Eigen::VectorXd& b)
+  {
+    ScopedTimer timer(TriangularSeconds);
+    ++TriangularSolves;
+    return Factorization.solve(b);
+  }
+
   /// Solve Hessian x = -g approximately by conjugate gradients preconditioned with the kept
-  /// factorization; empty when it does not reach the relative tolerance in `iterations`.
-  Eigen::VectorXd PreconditionedConjugateGradient(
-    const Eigen::VectorXd& g, int iterations, double tolerance, int& used)
+  /// factorization, to a residual of `tolerance` x |g| in at most `iterations`. On a direction
+  /// of negative curvature, stops with the iterate so far (empty when there is none yet).
+  KrylovStatus PreconditionedConjugateGradient(const Eigen::VectorXd& g, int iterations,
+    double tolerance, Eigen::VectorXd& x, int& used)
   {
     const auto H = Hessian.selfadjointView<Eigen::Lower>();
-    Eigen::VectorXd x = Eigen::VectorXd::Zero(g.size());
+    x = Eigen::VectorXd::Zero(g.size());
     Eigen::VectorXd r = -g;
-    Eigen::VectorXd z = Factorization.solve(r);
+    Eigen::VectorXd z = SolveWithFactor(r);
     Eigen::VectorXd p = z;
+    Eigen::VectorXd Hp(g.size());
     double rz = r.dot(z);
     const double target = tolerance * g.norm();
     for (int k = 0; k < iterations; ++k)
     {
       ++used;
-      const Eigen::VectorXd Hp = H * p;
+      Hp.noalias() = H * p;
       const double curvature = p.dot(Hp);
       if (!(curvature > 0.0))
       {
-        return Eigen::VectorXd();
+        if (k == 0)
+        {
+          x.resize(0);
+        }
+        return KrylovStatus::NegativeCurvature;
       }
       const double a = rz / curvature;
       x += a * p;
       r -= a * Hp;
       if (r.norm() <= target)
       {
-        return x;
+        return KrylovStatus::Converged;
       }
-      z = Factorization.solve(r);
+      z = SolveWithFactor(r);
       const double rzNext = r.dot(z);
       p = z + (rzNext / rz) * p;
       rz = rzNext;
     }
-    return Eigen::VectorXd();
+    return KrylovStatus::NotConverged;
   }
 
   /// The free entries of a full 3#P vector.
@@ -355,8 +399,11 @@ EquilibriumReport EquilibriumSolver::Solve(const Eigen::VectorXd& restLengths, P
   {
     contact = nullptr;
   }
+  impl.TriangularSeconds = 0.0;
+  impl.TriangularSolves = 0;
   auto totalEnergy = [&](const Points& x, Eigen::VectorXd* g)
   {
+    ScopedTimer timer(report.Timings.Energy);
     double e = SpringEnergy(network, restLengths, x, g);
     if (contact)
     {
@@ -380,16 +427,16 @@ EquilibriumReport EquilibriumSolver::Solve(const Eigen::VectorXd& restLengths, P
 
   Points trial = points;
   Eigen::VectorXd trialGradient;
-  // A factorization kept from an earlier iteration or an earlier solve is reused (chord
-  // steps) while it contracts the residual fast enough; then the Hessian is refactored. From a
-  // warm start the first reused step is the tangent predictor of path following.
-  // A factorization from another solve is reused only between solves without contact: the
-  // contact term changes the energy itself, not just the rest lengths.
-  bool refactor = !(options.ReuseFactorization && impl.HasFactor && !impl.FactorHasContact && !contact);
-  double previousResidual = std::numeric_limits<double>::infinity();
-  bool previousWasChord = false;
+  // A factorization kept from an earlier iteration or an earlier solve preconditions conjugate
+  // gradients on the current Hessian: a Newton step for a few triangular solves. The Hessian
+  // is refactored when that gets slow. A factorization is reused across solves only with the
+  // same contact term (or none): the penalty changes the energy itself, not just the rest
+  // lengths.
+  const double contactStiffness = contact ? contact->Stiffness : 0.0;
+  bool refactor = !(options.ReuseFactorization && impl.HasFactor &&
+    impl.FactorContactStiffness == contactStiffness);
   bool exactFailed = false; // once indefinite here, try the exact Hessian again only near the end
-  bool previousWasKrylov = false; // a slow Krylov step is followed by a factorization
+  bool lastWasKrylov = false;
   for (int iteration = 0; iteration < options.MaxIterations; ++iteration)
   {
     const Eigen::VectorXd g = impl.Restrict(gradient);
@@ -399,70 +446,72 @@ EquilibriumReport EquilibriumSolver::Solve(const Eigen::VectorXd& restLengths, P
       report.Converged = true; // exactly at an equilibrium (a network at rest)
       break;
     }
-    if (previousWasChord && report.Residual > options.ChordContraction * previousResidual)
-    {
-      refactor = true; // the kept factorization no longer pays for itself
-    }
-    previousResidual = report.Residual;
 
     Eigen::VectorXd step;
-    if (!refactor)
+    lastWasKrylov = false;
+    if (!refactor && options.MaxKrylovIterations > 0)
     {
-      step = impl.Factorization.solve(-g);
-      if (!step.allFinite() || !(step.dot(g) < 0.0))
+      // Truncated Newton: CG on the exact Hessian stops at a direction of negative curvature
+      // (its iterate so far still descends); if that happens at once, CG on the projected
+      // (always definite) Hessian.
+      for (const bool project : { !options.KrylovExactHessian, true })
       {
-        step.resize(0);
-        refactor = true;
+        {
+          ScopedTimer timer(report.Timings.Assembly);
+          impl.Assemble(restLengths, points, project, shift, contact);
+        }
+        int used = 0;
+        const KrylovStatus status = impl.PreconditionedConjugateGradient(
+          g, options.MaxKrylovIterations, options.KrylovTolerance, step, used);
+        report.KrylovIterations += used;
+        if (status == KrylovStatus::NegativeCurvature && step.size() == 0 && !project)
+        {
+          continue;
+        }
+        if (status == KrylovStatus::NotConverged || step.size() == 0 || !step.allFinite() ||
+          !(step.dot(g) < 0.0))
+        {
+          step.resize(0);
+        }
+        else if (used > options.RefactorKrylovIterations)
+        {
+          refactor = true; // this step is fine, but the factorization has grown stale
+        }
+        break;
       }
-      else
-      {
-        ++report.ChordSteps;
-      }
-    }
-    previousWasChord = step.size() > 0;
-    if (refactor && options.ReuseFactorization && impl.HasFactor &&
-      options.MaxKrylovIterations > 0 && !previousWasKrylov &&
-      options.Hessian == HessianMode::Projected)
-    {
-      // Before refactoring: conjugate gradients on the current (projected) Hessian with the
-      // kept factorization as the preconditioner. A few solves with the old factor cost far
-      // less than a new factorization.
-      impl.Assemble(restLengths, points, true, shift, contact);
-      step = impl.PreconditionedConjugateGradient(g, options.MaxKrylovIterations,
-        options.KrylovTolerance, report.KrylovIterations);
-      if (step.size() > 0 && step.allFinite() && step.dot(g) < 0.0)
+      if (step.size() > 0)
       {
         ++report.KrylovSteps;
-        refactor = false;
-        previousWasKrylov = true;
-        previousWasChord = true;
+        lastWasKrylov = true;
       }
       else
       {
-        step.resize(0);
+        refactor = true;
       }
     }
-    else
+    if (step.size() == 0)
     {
-      previousWasKrylov = false;
-    }
-    if (refactor)
-    {
-      previousWasKrylov = false;
-      // Newton direction: exact Hessian where definite, projected otherwise.
+      // Newton direction by a new factorization: the exact Hessian where definite (when
+      // asked for), the projected one otherwise.
       bool exact = options.Hessian == HessianMode::ExactWhereDefinite &&
         !(exactFailed && report.Residual > options.ExactHessianResidual);
       impl.HasFactor = false;
       for (int attempt = 0; attempt < 2; ++attempt)
       {
-        impl.Assemble(restLengths, points, !exact, shift, contact);
-        impl.Factorization.factorize(impl.Hessian);
+        {
+          ScopedTimer timer(report.Timings.Assembly);
+          impl.Assemble(restLengths, points, !exact, shift, contact);
+        }
+        {
+          ScopedTimer timer(report.Timings.Factorization);
+          impl.Factorization.factorize(impl.Hessian);
+        }
         ++report.Factorizations;
         if (impl.Factorization.info() == Eigen::Success)
         {
           impl.HasFactor = true;
-          impl.FactorHasContact = contact != nullptr;
-          step = impl.Factorization.solve(-g);
+          impl.FactorContactStiffness = contactStiffness;
+          step = impl.SolveWithFactor(-g);
           if (step.allFinite() && step.dot(g) < 0.0)
           {
             break;
@@ -481,7 +530,7 @@ EquilibriumReport EquilibriumSolver::Solve(const Eigen::VectorXd& restLengths, P
       {
         ++report.ProjectedFallbacks;
       }
-      refactor = !options.ReuseFactorization;
+      refactor = !options.ReuseFactorization || !impl.HasFactor;
     }
     if (step.size() == 0)
     {
@@ -522,10 +571,6 @@ EquilibriumReport EquilibriumSolver::Solve(const Eigen::VectorXd& restLengths, P
       gradient.swap(trialGradient);
       energy = trialEnergy;
       report.Step = t * largestMove / diagonal;
-      if (t < 1.0 && previousWasChord)
-      {
-        refactor = true; // a damped chord step: the kept Hessian is too far off
-      }
     }
     else
     {
@@ -542,9 +587,9 @@ EquilibriumReport EquilibriumSolver::Solve(const Eigen::VectorXd& restLengths, P
     }
     if (!accepted)
     {
-      if (previousWasChord)
+      if (lastWasKrylov)
       {
-        refactor = true; // retry with a fresh Hessian before giving up
+        refactor = true; // retry with a fresh factorization before giving up
         continue;
       }
       // No decrease along a Newton direction: at the precision of the energy, this is the
@@ -559,6 +604,8 @@ EquilibriumReport EquilibriumSolver::Solve(const Eigen::VectorXd& restLengths, P
     }
   }
   report.Energy = energy;
+  report.Timings.Triangular = impl.TriangularSeconds;
+  report.Timings.TriangularSolves = impl.TriangularSolves;
   return report;
 }
 

@@ -159,6 +159,7 @@ struct SpringBlender::Internals
     std::vector<double> Weights;
     Points Coordinates;
     double Stiffness = 0.0;
+    Eigen::VectorXd Depth; ///< per surface point
   } LastContact;
 
   void MakeSolver()
@@ -266,10 +267,29 @@ struct SpringBlender::Internals
     }
   }
 
-  bool CanResumeContact(const std::vector<double>& weights) const
+  /// Whether to press from the last pressed equilibrium (a dragged obstacle or slider). Not
+  /// when the free blend already solved at these weights touches no obstacle: a pressed shape
+  /// can have more than one equilibrium once released (a dent that stays), and a released
+  /// obstacle must give the free blend back.
+  bool CanResumeContact(const std::vector<double>& weights, const ContactOptions& contact) const
   {
-    return LastContact.Valid && LastContact.Weights.size() == weights.size() &&
-      Distance(LastContact.Weights, weights) <= 0.5 * MaxWarmStartGap;
+    if (!LastContact.Valid || LastContact.Weights.size() != weights.size() ||
+      Distance(LastContact.Weights, weights) > 0.5 * MaxWarmStartGap)
+    {
+      return false;
+    }
+    const SolvedBlend& nearest = Nearest(weights);
+    if (Distance(nearest.Weights, weights) == 0.0)
+    {
+      ContactPenalty penalty;
+      penalty.Obstacles = contact.Obstacles;
+      penalty.NumberOfPoints = Network.NumberOfSurfacePoints;
+      if (penalty.Penetrations(nearest.Coordinates).maxCoeff() <= 0.0)
+      {
+        return false;
+      }
+    }
+    return true;
   }
 
   /// Press the free equilibrium in `result` against the obstacles (penalty continuation).
@@ -320,14 +340,33 @@ void SpringBlender::Internals::PressAgainstObstacles(const std::vector<double>& 
   // then costs a few iterations. The contact term is one-sided, so points the obstacle no
   // longer reaches are released from there as well.
   const double depth = std::max(contact.Tolerance * diagonal, 1e-300);
-  penalty.Stiffness = Network.Stiffness.maxCoeff() * rest.mean() / (depth * depth);
-  const bool resumed = CanResumeContact(weights);
+  penalty.Smoothing = contact.Smoothing * depth;
+  penalty.Stiffness = Network.Stiffness.maxCoeff() * rest.mean() /
+    (penalty.Smoothing > 0.0 ? depth : depth * depth);
+  const bool resumed = CanResumeContact(weights, contact);
   if (resumed)
   {
     result.Coordinates = LastContact.Coordinates;
     penalty.Stiffness = LastContact.Stiffness;
+    // Predictor for a moved obstacle: a point it now reaches deeper than it held the point
+    // before is moved out along the normal to its depth of then.
+    for (int p = 0; p < surfaceCount; ++p)
+    {
+      const double before = LastContact.Depth.size() == surfaceCount ? LastContact.Depth[p] : 0.0;
+      for (const ObstacleField* obstacle : contact.Obstacles)
+      {
+        Eigen::Vector3d normal;
+        const double phi = obstacle->SignedDistance(result.Coordinates.row(p).transpose(), normal);
+        if (-phi > before)
+        {
+          result.Coordinates.row(p) += (-phi - before) * normal.transpose();
+        }
+      }
+    }
     result.ContactDepth = penalty.Penetrations(result.Coordinates);
   }
+  EquilibriumOptions pressOptions = options;
+  pressOptions.Hessian = contact.Hessian;
   for (int round = 0; round < contact.MaxRounds; ++round)
   {
     if (round > 0 && result.ContactDepth.maxCoeff() <= contact.Tolerance * diagonal)
@@ -342,18 +381,20 @@ void SpringBlender::Internals::PressAgainstObstacles(const std::vector<double>& 
     {
       penalty.Stiffness *= 10.0;
     }
-    result.Report = Solver->Solve(rest, result.Coordinates, options, {}, &penalty);
+    result.Report = Solver->Solve(rest, result.Coordinates, pressOptions, {}, &penalty);
     result.TotalIterations += result.Report.Iterations;
     result.TotalFactorizations += result.Report.Factorizations;
+    result.TotalTimings += result.Report.Timings;
     result.ContactDepth = penalty.Penetrations(result.Coordinates);
     ++result.ContactRounds;
   }
   result.ContactStiffness = penalty.Stiffness;
-  result.ContactForce = penalty.Stiffness * result.ContactDepth.cwiseAbs2();
+  result.ContactForce = result.ContactDepth.unaryExpr([&](double d) { return penalty.Force(d); });
   LastContact.Valid = result.Report.Converged;
   LastContact.Weights = weights;
   LastContact.Coordinates = result.Coordinates;
   LastContact.Stiffness = penalty.Stiffness;
+  LastContact.Depth = result.ContactDepth;
   result.MaxPenetration = result.ContactDepth.maxCoeff() / std::max(diagonal, 1e-300);
 }
 
@@ -601,7 +642,7 @@ BlendResult SpringBlender::Blend(const std::vector<double>& weights,
   // Pressing against obstacles near the last pressed equilibrium (a dragged obstacle) starts
   // from that one: the free blend is not needed first.
   const bool resumeContact =
-    contact && !contact->Obstacles.empty() && impl.CanResumeContact(weights);
+    contact && !contact->Obstacles.empty() && impl.CanResumeContact(weights, *contact);
   if (resumeContact)
   {
     rest = BlendRestLengths(impl.RestLengths, weights);
@@ -626,6 +667,7 @@ BlendResult SpringBlender::Blend(const std::vector<double>& weights,
     result.Report = impl.SolveAt(w, result.Coordinates, rest, options, callback);
     result.TotalIterations += result.Report.Iterations;
     result.TotalFactorizations += result.Report.Factorizations;
+    result.TotalTimings += result.Report.Timings;
     if (result.Report.Aborted)
     {
       break;

@@ -2,6 +2,7 @@
 // fixed points stay fixed.
 #include "TestShapes.h"
 
+#include "springblend/Contact.h"
 #include "springblend/EquilibriumSolver.h"
 #include "springblend/Geometry.h"
 #include "springblend/SpringEnergy.h"
@@ -145,32 +146,55 @@ TEST(Equilibrium, MaxIterationsReturnsTheBestIterateUnconverged)
   EXPECT_LT(report.Energy, report.InitialEnergy);
 }
 
+/// A warm-started sweep squashing the ball to `squash` of its height in `steps` solves.
+struct Sweep
+{
+  Points Result;
+  int Iterations = 0;
+  int Factorizations = 0;
+};
+
+Sweep SquashBall(const Fixture& ball, double squash, int steps, const EquilibriumOptions& options)
+{
+  Points squashed = ball.Rest;
+  squashed.col(2) *= squash;
+  const Eigen::VectorXd r0 = ball.Network.Lengths(ball.Rest);
+  const Eigen::VectorXd r1 = ball.Network.Lengths(squashed);
+  EquilibriumSolver solver(ball.Network);
+  Sweep sweep;
+  sweep.Result = ball.Rest;
+  for (int step = 1; step <= steps; ++step)
+  {
+    const double t = static_cast<double>(step) / steps;
+    const EquilibriumReport report = solver.Solve((1 - t) * r0 + t * r1, sweep.Result, options);
+    EXPECT_TRUE(report.Converged) << "step " << step;
+    sweep.Iterations += report.Iterations;
+    sweep.Factorizations += report.Factorizations;
+  }
+  return sweep;
+}
+
 TEST(Equilibrium, ReusedFactorizationsReachThePlainNewtonEquilibriumWithFewerFactorizations)
 {
   const Fixture ball = MakeBall();
-  Points squashed = ball.Rest;
-  squashed.col(2) *= 0.7;
-  const Eigen::VectorXd r0 = ball.Network.Lengths(ball.Rest);
-  const Eigen::VectorXd r1 = ball.Network.Lengths(squashed);
-  int factorizations[2] = { 0, 0 };
-  Points results[2];
-  for (int reuse = 0; reuse < 2; ++reuse)
-  {
-    EquilibriumSolver solver(ball.Network);
-    EquilibriumOptions options;
-    options.ReuseFactorization = reuse == 1;
-    Points x = ball.Rest;
-    for (int step = 1; step <= 5; ++step) // a warm-started sweep
-    {
-      const double t = step / 5.0;
-      const EquilibriumReport report = solver.Solve((1 - t) * r0 + t * r1, x, options);
-      ASSERT_TRUE(report.Converged) << "reuse " << reuse << " step " << step;
-      factorizations[reuse] += report.Factorizations;
-    }
-    results[reuse] = x;
-  }
-  EXPECT_LT(factorizations[1], factorizations[0]);
-  EXPECT_LT(RigidDeviation(results[1], results[0], results[0].rows()),
+  EquilibriumOptions plain, reused;
+  plain.ReuseFactorization = false;
+  const Sweep a = SquashBall(ball, 0.7, 5, plain);
+  const Sweep b = SquashBall(ball, 0.7, 5, reused);
+  EXPECT_LT(b.Factorizations, a.Factorizations);
+  EXPECT_LT(RigidDeviation(b.Result, a.Result, a.Result.rows()),
+    1e-5 * BoundingBoxDiagonal(ball.Rest));
+}
+
+TEST(Equilibrium, TruncatedNewtonOnTheExactHessianNeedsFewerIterationsThanOnTheProjectedOne)
+{
+  const Fixture ball = MakeBall();
+  EquilibriumOptions projected, exact;
+  projected.KrylovExactHessian = false;
+  const Sweep a = SquashBall(ball, 0.6, 8, projected);
+  const Sweep b = SquashBall(ball, 0.6, 8, exact);
+  EXPECT_LT(b.Iterations, a.Iterations);
+  EXPECT_LT(RigidDeviation(b.Result, a.Result, a.Result.rows()),
     1e-5 * BoundingBoxDiagonal(ball.Rest));
 }
 
@@ -182,4 +206,30 @@ TEST(Equilibrium, WithoutFixedPointsTheStepsDoNotMoveTheCentroid)
   EquilibriumSolver solver(ball.Network);
   solver.Solve(ball.Network.Lengths(ball.Rest), x);
   EXPECT_LT((x.colwise().mean() - before).norm(), 1e-9);
+}
+
+TEST(Contact, ThePenaltysForceAndCurvatureAreItsDerivativesAndContinuous)
+{
+  for (const double smoothing : { 0.0, 0.2 })
+  {
+    ContactPenalty penalty;
+    penalty.Stiffness = 3.0;
+    penalty.Smoothing = smoothing;
+    EXPECT_EQ(penalty.PointEnergy(0.0), 0.0);
+    EXPECT_EQ(penalty.Force(0.0), 0.0);
+    EXPECT_EQ(penalty.Curvature(0.0), 0.0);
+    const double h = 1e-6;
+    for (const double d : { 0.05, 0.15, 0.2, 0.25, 0.7 })
+    {
+      const double force = (penalty.PointEnergy(d + h) - penalty.PointEnergy(d - h)) / (2 * h);
+      const double curvature = (penalty.Force(d + h) - penalty.Force(d - h)) / (2 * h);
+      EXPECT_NEAR(penalty.Force(d), force, 1e-6) << smoothing << " " << d;
+      EXPECT_NEAR(penalty.Curvature(d), curvature, 1e-5) << smoothing << " " << d;
+    }
+    if (smoothing > 0.0)
+    {
+      // Beyond the smoothing depth the curvature is the stiffness itself.
+      EXPECT_DOUBLE_EQ(penalty.Curvature(0.5), penalty.Stiffness);
+    }
+  }
 }

@@ -1,13 +1,16 @@
 // SpringBlend solver: obstacles and the one-sided contact penalty.
 //
-// An obstacle is a signed distance field, negative inside. The contact energy is
-// E_c(x) = sum_i kappa/3 max(0, -phi(x_i))^3 over the surface points: it pushes points that
-// are inside out along the field's gradient with the force kappa phi^2 and never pulls (it is
-// zero outside), so a point the equilibrium pulls away is released by itself. It is twice
+// An obstacle is a signed distance field, negative inside. The contact energy is a sum over
+// the surface points of a function e(d) of the depth d = max(0, -phi(x_i)): cubic,
+// kappa d^3 / (6 s), up to the smoothing depth s, quadratic (force kappa (d - s/2)) beyond.
+// It pushes points that are inside out along the field's gradient and never pulls (it is zero
+// outside), so a point the equilibrium pulls away is released by itself. It is twice
 // continuously differentiable (a quadratic penalty is not: its Hessian jumps where a point
 // enters contact, and Newton then stalled on the finger), so the solve stays a smooth energy
-// minimization with a sound line search; kappa is raised until no point is deeper than the
-// contact tolerance (penalty continuation).
+// minimization with a sound line search. Beyond s its curvature is kappa: a purely cubic
+// penalty (s = 0: kappa d^3 / 3) has a curvature that vanishes with the depth, and Newton
+// then converges only linearly (by 1/2 per iteration) for the points it holds lightly.
+// kappa is raised until no point is deeper than the contact tolerance (penalty continuation).
 #pragma once
 
 #include "springblend/Types.h"
@@ -33,8 +36,14 @@ public:
 struct ContactPenalty
 {
   std::vector<const ObstacleField*> Obstacles;
-  double Stiffness = 0.0;   ///< kappa (force per squared depth)
+  double Stiffness = 0.0;   ///< kappa (force per depth beyond the smoothing depth)
+  double Smoothing = 0.0;   ///< s, a length; 0: the purely cubic kappa d^3 / 3
   int NumberOfPoints = 0;   ///< the first points (the surface) take part
+
+  /// e(d), its derivative (the push) and second derivative at depth d >= 0.
+  double PointEnergy(double depth) const;
+  double Force(double depth) const;
+  double Curvature(double depth) const;
 
   /// Energy of the term at `points`; adds its gradient to `gradient` (3#P) when given.
   double Energy(const Points& points, Eigen::VectorXd* gradient) const;

@@ -2,11 +2,11 @@
 //
 // Newton's method on SpringEnergy with a sparse Cholesky factorization (CHOLMOD, supernodal)
 // whose symbolic analysis is done once per network and set of fixed points. A numeric
-// factorization is kept and reused across iterations and solves (chord steps) while it still
-// contracts the residual quickly, and then as the preconditioner of conjugate gradients on the
-// current Hessian before a new factorization is paid for. The Hessian is the
-// exact one where it is positive definite (quadratic convergence) and the per-spring projected
-// one where it is not (always definite, linear convergence). A backtracking line search never
+// factorization (of the per-spring projected Hessian: always definite) is kept across
+// iterations and solves as the preconditioner of conjugate gradients on the current exact
+// Hessian (truncated Newton: near the equilibrium it converges fast, where the projected
+// Hessian converges only linearly), and the Hessian is refactored only when the conjugate
+// gradients get slow. A backtracking line search never
 // lets the energy increase. The rigid-motion null space of a network without fixed points is
 // made well posed by a tiny diagonal shift: the gradient of a rigidly invariant energy has no
 // component along rigid motions, so the shift changes the steps, not the equilibrium.
@@ -51,18 +51,40 @@ struct EquilibriumOptions
   double ExactHessianResidual = 1e-3;
   /// Diagonal shift relative to the mean stiffness (keeps the rigid modes well posed).
   double Regularization = 1e-9;
-  /// Reuse the last factorization (from this solve or an earlier one) for chord steps while it
-  /// reduces the residual by at least ChordContraction per step; refactor otherwise. Off:
-  /// plain Newton, one factorization per iteration (for validation).
+  /// Reuse the last factorization (from this solve or an earlier one) as the preconditioner
+  /// of conjugate gradients on the current Hessian (a truncated Newton step) and refactor only
+  /// when that gets slow. Off: plain Newton, one factorization per iteration (for validation).
   bool ReuseFactorization = true;
-  double ChordContraction = 0.5;
-  /// Before refactoring, try at most this many conjugate-gradient iterations on the current
-  /// projected Hessian, preconditioned by the kept factorization, to a relative residual of
-  /// KrylovTolerance (0: never).
-  int MaxKrylovIterations = 20;
+  /// The conjugate gradients: at most this many iterations, to a relative residual of
+  /// KrylovTolerance (0 iterations: a new factorization for every step) ...
+  int MaxKrylovIterations = 25;
   double KrylovTolerance = 1e-2;
+  /// ... on the exact Hessian (stopping at a direction of negative curvature; CG on the
+  /// projected Hessian when the first direction already has one), or on the projected one.
+  bool KrylovExactHessian = true;
+  /// A step that needed more iterations than this is taken, then the Hessian is refactored.
+  int RefactorKrylovIterations = 12;
   /// Keep the energy after every iteration in the report.
   bool RecordEnergies = false;
+};
+
+/// Where the time of solves went, seconds (wall clock).
+struct SolveTimings
+{
+  double Assembly = 0.0;      ///< Hessian assembly
+  double Factorization = 0.0; ///< numeric factorizations
+  double Triangular = 0.0;    ///< solves with a factor (chord steps and preconditioning)
+  double Energy = 0.0;        ///< energy and gradient (line search included)
+  int TriangularSolves = 0;   ///< solves with a factor
+  SolveTimings& operator+=(const SolveTimings& other)
+  {
+    Assembly += other.Assembly;
+    Factorization += other.Factorization;
+    Triangular += other.Triangular;
+    Energy += other.Energy;
+    TriangularSolves += other.TriangularSolves;
+    return *this;
+  }
 };
 
 struct EquilibriumReport
@@ -71,7 +93,6 @@ struct EquilibriumReport
   int Iterations = 0;           ///< Newton steps taken
   int Factorizations = 0;       ///< numeric factorizations, including failed ones
   int ProjectedFallbacks = 0;   ///< factorizations where the exact Hessian was not used
-  int ChordSteps = 0;           ///< steps solved with a kept (earlier) factorization
   int KrylovSteps = 0;          ///< steps solved by preconditioned conjugate gradients
   int KrylovIterations = 0;     ///< their conjugate-gradient iterations
   double InitialEnergy = 0.0;
@@ -79,6 +100,7 @@ struct EquilibriumReport
   double Step = 0.0;            ///< the last step's largest point move / diagonal
   double Residual = 0.0;        ///< the last gradient's largest entry / force scale
   bool Aborted = false;         ///< the progress callback asked to stop
+  SolveTimings Timings;          ///< where the time went
   std::vector<double> Energies; ///< after each iteration (RecordEnergies), first is initial
 };
 

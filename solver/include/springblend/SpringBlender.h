@@ -53,6 +53,14 @@ struct ContactOptions
   double Tolerance = 1e-3;
   /// The penalty stiffness grows tenfold per round until the tolerance holds.
   int MaxRounds = 8;
+  /// The contact penalty's smoothing depth, as a fraction of the tolerance depth (0: the
+  /// purely cubic penalty).
+  double Smoothing = 0.25;
+  /// The Hessian of the pressing solves' factorizations. The exact one where it is definite:
+  /// pressed shapes compress springs, where the projected Hessian is far off (dragging a
+  /// sphere into the finger: 137 ms and 6.8 Newton iterations per frame with the exact one,
+  /// 2.3 s and 173 iterations with the projected one).
+  HessianMode Hessian = HessianMode::ExactWhereDefinite;
 };
 
 struct BlendResult
@@ -64,6 +72,7 @@ struct BlendResult
   EquilibriumReport Report;    ///< the final solve (sums over warm-up substeps below)
   int TotalIterations = 0;     ///< including substeps towards a distant first blend
   int TotalFactorizations = 0; ///< the same for numeric factorizations
+  SolveTimings TotalTimings;   ///< the same for where the solves' time went
   double Seconds = 0.0;
 
   // With obstacles:
