@@ -73,7 +73,7 @@ struct SolveTimings
 {
   double Assembly = 0.0;      ///< Hessian assembly
   double Factorization = 0.0; ///< numeric factorizations
-  double Triangular = 0.0;    ///< solves with a factor (chord steps and preconditioning)
+  double Triangular = 0.0;    ///< solves with a factor (Newton steps and preconditioning)
   double Energy = 0.0;        ///< energy and gradient (line search included)
   int TriangularSolves = 0;   ///< solves with a factor
   SolveTimings& operator+=(const SolveTimings& other)
