@@ -280,3 +280,73 @@ TEST(Embedding, TheEquilibriumUndoesTheHarmonicMapsInversions)
   EXPECT_GT(embedding.HarmonicInvertedTets, 0);
   EXPECT_LT(embedding.InvertedTets, embedding.HarmonicInvertedTets);
 }
+
+TEST(SpringBlender, SeveralClosedComponentsBlendAsOneNetwork)
+{
+  // Two separate bars, one of them bending: TetGen meshes both interiors, the network has two
+  // components (each blind to its own rigid motion), and the blend keeps both volumes.
+  const BarPair bar = MakeBarPair();
+  const Eigen::Index n = bar.Shapes[0].rows();
+  std::vector<Points> shapes(2, Points(2 * n, 3));
+  Triangles faces(2 * bar.Faces.rows(), 3);
+  faces << bar.Faces, bar.Faces.array() + static_cast<int>(n);
+  const Eigen::RowVector3d offset(3.0, 0.0, 0.0);
+  for (int k = 0; k < 2; ++k)
+  {
+    shapes[k].topRows(n) = bar.Shapes[k];
+    shapes[k].bottomRows(n) = bar.Shapes[0].rowwise() + offset; // the second bar stays straight
+  }
+  SpringBlender blender;
+  const BuildReport report = blender.Build(shapes, faces);
+  EXPECT_TRUE(report.Volumetric);
+  const BlendResult result = blender.Blend({ 0.5, 0.5 });
+  ASSERT_TRUE(result.Report.Converged);
+  const Points surface = result.Coordinates.topRows(2 * n);
+  const DistortionMetrics metrics =
+    ComputeDistortion(surface, faces, Pointers(shapes), { 0.5, 0.5 });
+  const DistortionMetrics linear =
+    ComputeDistortion(0.5 * (shapes[0] + shapes[1]), faces, Pointers(shapes), { 0.5, 0.5 });
+  EXPECT_LT(std::abs(metrics.VolumeError), 0.01);
+  EXPECT_LT(std::abs(metrics.VolumeError), 0.5 * std::abs(linear.VolumeError));
+  // The straight bar keeps its shape: each component ends at its own equilibrium.
+  const Points second = surface.bottomRows(n);
+  const Points straight = bar.Shapes[0].rowwise() + offset;
+  EXPECT_LT(RigidDeviation(second, straight, n), 1e-4 * BoundingBoxDiagonal(straight));
+}
+
+TEST(SpringBlender, ANonManifoldSurfaceGetsASurfaceNetworkWithAWarning)
+{
+  // A fin on a sphere: one extra triangle on an edge that two triangles already share.
+  const springblend_test::Surface sphere = springblend_test::MakeSphere(1);
+  const Eigen::Index n = sphere.Points.rows();
+  const int a = sphere.Triangles(0, 0), b = sphere.Triangles(0, 1);
+  Points source(n + 1, 3);
+  source.topRows(n) = sphere.Points;
+  source.row(n) = 2.0 * (0.5 * (sphere.Points.row(a) + sphere.Points.row(b)));
+  Triangles faces(sphere.Triangles.rows() + 1, 3);
+  faces << sphere.Triangles, a, b, static_cast<int>(n);
+  Points target = source;
+  target.row(n) = 1.5 * target.row(n); // the fin grows
+  SpringBlender blender;
+  const BuildReport report = blender.Build({ source, target }, faces);
+  EXPECT_FALSE(report.Volumetric);
+  ASSERT_FALSE(report.Warnings.empty());
+  EXPECT_NE(report.Warnings[0].find("1 non-manifold edges"), std::string::npos)
+    << report.Warnings[0];
+  const BlendResult result = blender.Blend({ 0.5, 0.5 });
+  EXPECT_TRUE(result.Report.Converged);
+  EXPECT_TRUE(result.Coordinates.allFinite());
+  // Volumetric on it is an error that names the fault.
+  BuildOptions volumetric;
+  volumetric.Mode = NetworkMode::Volumetric;
+  try
+  {
+    blender.Build({ source, target }, faces, volumetric);
+    ADD_FAILURE() << "a volumetric network was built on a non-manifold surface";
+  }
+  catch (const Error& error)
+  {
+    EXPECT_NE(std::string(error.what()).find("1 non-manifold edges"), std::string::npos)
+      << error.what();
+  }
+}
