@@ -5,3 +5,11 @@ endif ()
 add_executable(springblend_fuzz FuzzSpringBlender.cpp)
 target_link_options(springblend_fuzz PRIVATE -fsanitize=fuzzer)
 target_link_libraries(springblend_fuzz PRIVATE springblend_test_shapes)
+
+# The same for the VTK filter: vtkPolyData inputs with the faults users feed in.
+add_executable(springblend_filter_fuzz FuzzSpringBlendFilter.cxx)
+target_link_options(springblend_filter_fuzz PRIVATE -fsanitize=fuzzer)
+target_include_directories(springblend_filter_fuzz PRIVATE "${PROJECT_SOURCE_DIR}/tests/filters")
+target_link_libraries(springblend_filter_fuzz PRIVATE
+  springblend_test_shapes SpringBlend::Filters
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOPLY)
