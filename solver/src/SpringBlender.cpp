@@ -637,7 +637,22 @@ BlendResult SpringBlender::Blend(const std::vector<double>& weights,
   std::vector<double> from = nearest.Weights;
   result.Coordinates = nearest.Coordinates;
   const double gap = Distance(from, weights);
-  const int substeps = std::max(1, static_cast<int>(std::ceil(gap / MaxWarmStartGap - 1e-9)));
+  int substeps = std::max(1, static_cast<int>(std::ceil(gap / MaxWarmStartGap - 1e-9)));
+  if (substeps > 1)
+  {
+    // Far from every solved blend: the linear blend of the shapes is the better start when
+    // its spring energy is lower (surfaces that mostly stretch, like faces; a rotating
+    // volume collapses under the linear blend and starts from the nearest solved blend).
+    const Eigen::VectorXd target = BlendRestLengths(impl.RestLengths, weights).RestLengths;
+    Points linear = impl.LinearCoordinates(weights);
+    if (SpringEnergy(impl.Network, target, linear) <
+      SpringEnergy(impl.Network, target, result.Coordinates))
+    {
+      result.Coordinates = std::move(linear);
+      from = weights;
+      substeps = 1;
+    }
+  }
   BlendedRestLengths rest;
   // Pressing against obstacles near the last pressed equilibrium (a dragged obstacle) starts
   // from that one: the free blend is not needed first.
