@@ -218,9 +218,10 @@ struct SpringBlender::Internals
     return LinearBlend(shapes, weights);
   }
 
-  /// Secant predictor along a sweep: when `weights` continue the line through the last two
-  /// solved blends, extrapolate their equilibria; the prediction is used where it has less
-  /// energy than the plain warm start.
+  /// Predictor along a sweep: when `weights` continue the line through the last two solved
+  /// blends, extrapolate their equilibria (linearly, and quadratically with a third one on the
+  /// line); the prediction with the least energy is used where it has less than the plain
+  /// warm start.
   void Predict(const std::vector<double>& weights, const Eigen::VectorXd& rest, Points& start) const
   {
     if (Solved.size() < Shapes.size() + 2)
@@ -260,10 +261,45 @@ struct SpringBlender::Internals
     // or the extrapolation would stretch a rotation.
     Points previous = before.Coordinates;
     FitRigidTransform(previous, last.Coordinates, previous.rows()).Apply(previous);
-    Points predicted = last.Coordinates + s * (last.Coordinates - previous);
-    if (SpringEnergy(Network, rest, predicted) < SpringEnergy(Network, rest, start))
+    std::vector<Points> candidates;
+    candidates.push_back(last.Coordinates + s * (last.Coordinates - previous));
+    // With a third solved blend on the same line: quadratic extrapolation (Lagrange through
+    // the three, at parameters t0, -1, 0 in units of the last step).
+    if (Solved.size() >= Shapes.size() + 3)
     {
-      start = std::move(predicted);
+      const SolvedBlend& first = Solved[Solved.size() - 3];
+      double t0 = 0.0;
+      for (size_t k = 0; k < weights.size(); ++k)
+      {
+        t0 += (first.Weights[k] - last.Weights[k]) * (last.Weights[k] - before.Weights[k]);
+      }
+      t0 /= dd;
+      double off = 0.0;
+      for (size_t k = 0; k < weights.size(); ++k)
+      {
+        const double d1 = last.Weights[k] - before.Weights[k];
+        off = std::max(off, std::abs(first.Weights[k] - last.Weights[k] - t0 * d1));
+      }
+      if (off <= 1e-9 && t0 < -1.0 - 1e-9 && t0 >= -4.0)
+      {
+        Points earliest = first.Coordinates;
+        FitRigidTransform(earliest, last.Coordinates, earliest.rows()).Apply(earliest);
+        const double t1 = -1.0, t2 = 0.0;
+        const double l0 = (s - t1) * (s - t2) / ((t0 - t1) * (t0 - t2));
+        const double l1 = (s - t0) * (s - t2) / ((t1 - t0) * (t1 - t2));
+        const double l2 = (s - t0) * (s - t1) / ((t2 - t0) * (t2 - t1));
+        candidates.push_back(l0 * earliest + l1 * previous + l2 * last.Coordinates);
+      }
+    }
+    double best = SpringEnergy(Network, rest, start);
+    for (Points& candidate : candidates)
+    {
+      const double energy = SpringEnergy(Network, rest, candidate);
+      if (energy < best)
+      {
+        best = energy;
+        start = std::move(candidate);
+      }
     }
   }
 
