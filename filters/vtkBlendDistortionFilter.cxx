@@ -190,6 +190,10 @@ int vtkBlendDistortionFilter::RequestData(
   column("TriangleAreaDistortionMax", metrics.TriangleAreaDistortionMax);
   column("EdgeStrainMean", strains.size() ? strains.cwiseAbs().mean() : 0.0);
   column("EdgeStrainMax", strains.size() ? strains.cwiseAbs().maxCoeff() : 0.0);
+  // What a blend with exactly the interpolated edge lengths would have (no shape needed).
+  const Eigen::VectorXd bound =
+    springblend::InterpolatedLengthAreaDistortion(triangles, references, weights);
+  column("InterpolatedLengthTriangleAreaDistortionMean", bound.size() ? bound.mean() : 0.0);
 
   // The triangulated surface, coloured.
   vtkNew<vtkPoints> points;

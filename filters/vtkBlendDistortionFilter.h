@@ -14,7 +14,9 @@
  * - output 0 (vtkTable): one row with columns `VolumeError` (V / V* - 1), `AreaError`
  *   (A / A* - 1), `TriangleAreaDistortionMean` and `TriangleAreaDistortionMax`
  *   (|A_f / A*_f - 1|), `EdgeStrainMean` and `EdgeStrainMax` (|L_e / L*_e - 1| over the
- *   surface edges).
+ *   surface edges), `InterpolatedLengthTriangleAreaDistortionMean` (the mean triangle area
+ *   distortion of a blend whose edges had exactly the interpolated lengths sum_k w_k L_k: the
+ *   bound of any method that interpolates lengths, such as the spring blend, on this metric).
  * - output 1 (vtkPolyData): the blended surface, triangulated as the metrics see it, with
  *   cell data `AreaDistortion` and point data `EdgeStrain` (the largest |edge strain| at the
  *   point), ready to colour.

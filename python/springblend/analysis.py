@@ -18,8 +18,10 @@ from vtkmodules.vtkCommonDataModel import vtkPolyData
 
 from .SpringBlendFilters import vtkBlendDistortionFilter
 
+# tri_area_bound: the mean triangle area distortion a blend with exactly the interpolated edge
+# lengths would have (the same for both methods: the bound of any length-interpolating blend).
 COLUMNS = ["alpha", "method", "volume_error", "area_error", "tri_area_mean", "tri_area_max",
-           "edge_strain_max", "iterations", "seconds"]
+           "edge_strain_max", "tri_area_bound", "iterations", "seconds"]
 
 
 def points_of(data):
@@ -60,7 +62,9 @@ def _row(alpha, method, m, iterations, seconds):
                 area_error=f"{m['AreaError']:.6e}",
                 tri_area_mean=f"{m['TriangleAreaDistortionMean']:.6e}",
                 tri_area_max=f"{m['TriangleAreaDistortionMax']:.6e}",
-                edge_strain_max=f"{m['EdgeStrainMax']:.6e}", iterations=iterations,
+                edge_strain_max=f"{m['EdgeStrainMax']:.6e}",
+                tri_area_bound=f"{m['InterpolatedLengthTriangleAreaDistortionMean']:.6e}",
+                iterations=iterations,
                 seconds=f"{seconds:.4f}")
 
 
@@ -139,6 +143,11 @@ def plot_errors(rows, path):
             r = [x for x in rows if x["method"] == method]
             ax.plot([float(x["alpha"]) for x in r], [100 * abs(float(x[key])) for x in r], style,
                     label=f"{method} blend", markersize=4)
+        if key == "tri_area_mean":
+            r = [x for x in rows if x["method"] == "spring"]
+            ax.plot([float(x["alpha"]) for x in r], [100 * float(x["tri_area_bound"]) for x in r],
+                    ":", color="gray", label="interpolated edge lengths")
+            ax.legend(fontsize=8)
         ax.set_ylabel(label)
         ax.grid(True, alpha=0.3)
     for ax in axes[1]:

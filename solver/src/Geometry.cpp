@@ -4,6 +4,7 @@
 #include <Eigen/SVD>
 
 #include <algorithm>
+#include <functional>
 #include <cmath>
 #include <utility>
 
@@ -108,6 +109,39 @@ Eigen::VectorXd TriangleAreaDistortion(const Points& surface, const Triangles& t
   const Eigen::VectorXd target = WeightedSum(referenceAreas, weights);
   const Eigen::VectorXd areas = TriangleAreas(surface, triangles);
   return (areas.array() / target.array() - 1.0).abs().matrix();
+}
+
+Eigen::VectorXd InterpolatedLengthAreaDistortion(const Triangles& triangles,
+  const std::vector<const Points*>& references, const std::vector<double>& weights)
+{
+  const Eigen::Index count = triangles.rows();
+  Eigen::MatrixXd lengths = Eigen::MatrixXd::Zero(count, 3);
+  Eigen::VectorXd target = Eigen::VectorXd::Zero(count);
+  for (size_t k = 0; k < references.size(); ++k)
+  {
+    const Points& x = *references[k];
+    target += weights[k] * TriangleAreas(x, triangles);
+    for (Eigen::Index f = 0; f < count; ++f)
+    {
+      for (int e = 0; e < 3; ++e)
+      {
+        lengths(f, e) +=
+          weights[k] * (x.row(triangles(f, (e + 1) % 3)) - x.row(triangles(f, e))).norm();
+      }
+    }
+  }
+  Eigen::VectorXd distortion(count);
+  for (Eigen::Index f = 0; f < count; ++f)
+  {
+    // Heron's formula in its stable form (lengths sorted a >= b >= c).
+    double l[3] = { lengths(f, 0), lengths(f, 1), lengths(f, 2) };
+    std::sort(l, l + 3, std::greater<double>());
+    const double a = l[0], b = l[1], c = l[2];
+    const double product = (a + (b + c)) * (c - (a - b)) * (c + (a - b)) * (a + (b - c));
+    const double area = product > 0.0 ? 0.25 * std::sqrt(product) : 0.0;
+    distortion[f] = target[f] != 0.0 ? std::abs(area / target[f] - 1.0) : 0.0;
+  }
+  return distortion;
 }
 
 DistortionMetrics ComputeDistortion(const Points& surface, const Triangles& triangles,

@@ -2,7 +2,9 @@
 
 #include "springblend/Geometry.h"
 
+#ifndef TETLIBRARY // FindTetGen may define it already
 #define TETLIBRARY
+#endif
 #include <tetgen.h>
 
 #include <Eigen/Geometry>

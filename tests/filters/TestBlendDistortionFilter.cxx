@@ -73,6 +73,9 @@ TEST(BlendDistortionFilter, TheReferenceBlendAgainstTwoScalesIsExactlyWeighted)
   filter->Update();
   EXPECT_NEAR(Metric(filter, "VolumeError"), 0.0, 1e-12);
   EXPECT_GT(std::abs(Metric(filter, "AreaError")), 1e-3); // area does not scale the same way
+  // Interpolated edge lengths scale the cube by 1.25: area 1.5625 against A* = 1.75.
+  EXPECT_NEAR(Metric(filter, "InterpolatedLengthTriangleAreaDistortionMean"),
+    1.0 - 1.5625 / 1.75, 1e-12);
 }
 
 TEST(BlendDistortionFilter, ARigidlyMovedShapeHasNoDistortion)
@@ -87,7 +90,8 @@ TEST(BlendDistortionFilter, ARigidlyMovedShapeHasNoDistortion)
   filter->AddReferenceData(ToPolyData(bar));
   filter->Update();
   for (const char* name : { "VolumeError", "AreaError", "TriangleAreaDistortionMean",
-         "TriangleAreaDistortionMax", "EdgeStrainMean", "EdgeStrainMax" })
+         "TriangleAreaDistortionMax", "EdgeStrainMean", "EdgeStrainMax",
+         "InterpolatedLengthTriangleAreaDistortionMean" })
   {
     EXPECT_NEAR(Metric(filter, name), 0.0, 1e-12) << name;
   }

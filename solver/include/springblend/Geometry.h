@@ -56,6 +56,14 @@ DistortionMetrics ComputeDistortion(const Points& surface, const Triangles& tria
 Eigen::VectorXd TriangleAreaDistortion(const Points& surface, const Triangles& triangles,
   const std::vector<const Points*>& references, const std::vector<double>& weights);
 
+/// Per triangle, the area distortion a blend would have if its edges had exactly the
+/// interpolated lengths L* = sum_k w_k L_k: |Heron(L*) / A*_f - 1| (0 where the lengths
+/// form no triangle). The bound below which no method that interpolates edge lengths gets
+/// on this metric: where shapes stretch rather than rotate, it is close to the linear
+/// blend's distortion.
+Eigen::VectorXd InterpolatedLengthAreaDistortion(const Triangles& triangles,
+  const std::vector<const Points*>& references, const std::vector<double>& weights);
+
 /// The unique edges of a triangle list, each (smaller id, larger id), in a stable order.
 Eigen::Matrix<int, Eigen::Dynamic, 2, Eigen::RowMajor> UniqueEdges(const Triangles& triangles);
 
