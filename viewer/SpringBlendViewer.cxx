@@ -213,7 +213,13 @@ public:
     this->SpringDistortion->Update();
     frame->SpringArea = vtkSmartPointer<vtkPolyData>::New();
     frame->SpringArea->DeepCopy(this->SpringDistortion->GetSurfaceOutput());
-    // The linear blend, beside the spring blend.
+    // The linear blend, beside the spring blend: the same as the last one while only the
+    // obstacle moves (frames share it; nobody modifies a frame's surfaces).
+    if (this->Linear && request.Weights == this->LinearWeights)
+    {
+      frame->Linear = this->Linear;
+      return frame;
+    }
     vtkNew<vtkPoints> points;
     points->SetDataTypeToDouble();
     const vtkIdType n = this->Shapes[0]->GetNumberOfPoints();
@@ -240,10 +246,15 @@ public:
     this->LinearDistortion->Update();
     frame->Linear = vtkSmartPointer<vtkPolyData>::New();
     frame->Linear->DeepCopy(this->LinearDistortion->GetSurfaceOutput());
+    this->Linear = frame->Linear;
+    this->LinearWeights = request.Weights;
     return frame;
   }
 
 private:
+  vtkSmartPointer<vtkPolyData> Linear; ///< the last linear blend, and its weights
+  std::vector<double> LinearWeights;
+
   void Run()
   {
     std::unique_lock<std::mutex> lock(this->Mutex);
