@@ -235,24 +235,35 @@ struct SpringBlender::Internals
     {
       return; // the warm start is not the last solved blend
     }
-    double dd = 0.0, dn = 0.0;
+    // The line through the last two solved blends: d = last - before.
+    double dd = 0.0;
     for (size_t k = 0; k < weights.size(); ++k)
     {
-      const double d1 = last.Weights[k] - before.Weights[k];
-      dd += d1 * d1;
-      dn += d1 * (weights[k] - last.Weights[k]);
+      dd += (last.Weights[k] - before.Weights[k]) * (last.Weights[k] - before.Weights[k]);
     }
     if (dd == 0.0)
     {
       return;
     }
-    const double s = dn / dd;
-    double offLine = 0.0;
-    for (size_t k = 0; k < weights.size(); ++k)
+    // The parameter t of `w` along the line (w ~ last + t d) and how far `w` is off it.
+    auto alongLine = [&](const std::vector<double>& w, double& offLine)
     {
-      const double d1 = last.Weights[k] - before.Weights[k];
-      offLine = std::max(offLine, std::abs(weights[k] - last.Weights[k] - s * d1));
-    }
+      double t = 0.0;
+      for (size_t k = 0; k < w.size(); ++k)
+      {
+        t += (last.Weights[k] - before.Weights[k]) * (w[k] - last.Weights[k]);
+      }
+      t /= dd;
+      offLine = 0.0;
+      for (size_t k = 0; k < w.size(); ++k)
+      {
+        const double d1 = last.Weights[k] - before.Weights[k];
+        offLine = std::max(offLine, std::abs(w[k] - last.Weights[k] - t * d1));
+      }
+      return t;
+    };
+    double offLine = 0.0;
+    const double s = alongLine(weights, offLine);
     if (!(s > 0.0 && s <= 2.0) || offLine > 1e-9)
     {
       return;
@@ -268,18 +279,8 @@ struct SpringBlender::Internals
     if (Solved.size() >= Shapes.size() + 3)
     {
       const SolvedBlend& first = Solved[Solved.size() - 3];
-      double t0 = 0.0;
-      for (size_t k = 0; k < weights.size(); ++k)
-      {
-        t0 += (first.Weights[k] - last.Weights[k]) * (last.Weights[k] - before.Weights[k]);
-      }
-      t0 /= dd;
       double off = 0.0;
-      for (size_t k = 0; k < weights.size(); ++k)
-      {
-        const double d1 = last.Weights[k] - before.Weights[k];
-        off = std::max(off, std::abs(first.Weights[k] - last.Weights[k] - t0 * d1));
-      }
+      const double t0 = alongLine(first.Weights, off);
       if (off <= 1e-9 && t0 < -1.0 - 1e-9 && t0 >= -4.0)
       {
         Points earliest = first.Coordinates;
@@ -328,9 +329,11 @@ struct SpringBlender::Internals
     return true;
   }
 
-  /// Press the free equilibrium in `result` against the obstacles (penalty continuation).
-  void PressAgainstObstacles(const std::vector<double>& weights, const Eigen::VectorXd& rest,
-    const ContactOptions& contact, const EquilibriumOptions& options, BlendResult& result);
+  /// Press the free equilibrium in `result` against the obstacles (penalty continuation), or
+  /// the last pressed one when `resumed` (CanResumeContact).
+  void PressAgainstObstacles(const std::vector<double>& weights, bool resumed,
+    const Eigen::VectorXd& rest, const ContactOptions& contact, const EquilibriumOptions& options,
+    BlendResult& result);
 
   /// One equilibrium solve at `weights` from `start`, aligned to the linear blend and kept.
   EquilibriumReport SolveAt(const std::vector<double>& weights, Points& coordinates,
@@ -355,7 +358,7 @@ struct SpringBlender::Internals
   }
 };
 
-void SpringBlender::Internals::PressAgainstObstacles(const std::vector<double>& weights,
+void SpringBlender::Internals::PressAgainstObstacles(const std::vector<double>& weights, bool resumed,
   const Eigen::VectorXd& rest, const ContactOptions& contact, const EquilibriumOptions& options,
   BlendResult& result)
 {
@@ -379,7 +382,6 @@ void SpringBlender::Internals::PressAgainstObstacles(const std::vector<double>& 
   penalty.Smoothing = contact.Smoothing * depth;
   penalty.Stiffness = Network.Stiffness.maxCoeff() * rest.mean() /
     (penalty.Smoothing > 0.0 ? depth : depth * depth);
-  const bool resumed = CanResumeContact(weights, contact);
   if (resumed)
   {
     result.Coordinates = LastContact.Coordinates;
@@ -727,7 +729,7 @@ BlendResult SpringBlender::Blend(const std::vector<double>& weights,
   result.LinearCoordinates = impl.LinearCoordinates(weights);
   if (contact && !contact->Obstacles.empty() && !result.Report.Aborted)
   {
-    impl.PressAgainstObstacles(weights, rest.RestLengths, *contact, options, result);
+    impl.PressAgainstObstacles(weights, resumeContact, rest.RestLengths, *contact, options, result);
   }
   result.RestLengths = std::move(rest.RestLengths);
   result.ClampedRestLengths = rest.Clamped;
