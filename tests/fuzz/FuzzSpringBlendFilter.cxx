@@ -7,6 +7,7 @@
 //
 //   build-fuzz/bin/springblend_filter_fuzz -max_total_time=60
 #include "FilterTestUtilities.h" // shapes as vtkPolyData
+#include "FuzzBytes.h"
 
 #include "vtkSpringBlendFilter.h"
 
@@ -24,23 +25,11 @@
 #include <limits>
 #include <vector>
 
+using springblend_fuzz::Bytes;
+
 namespace
 {
 
-struct Bytes
-{
-  const uint8_t* Data;
-  size_t Size;
-  size_t At = 0;
-  double Next(double lo, double hi)
-  {
-    const uint8_t b = At < Size ? Data[At] : 0;
-    ++At;
-    return lo + (hi - lo) * (b / 255.0);
-  }
-  int Choice(int n) { return static_cast<int>(Next(0.0, n - 1e-9)); }
-  bool OneIn(int n) { return Choice(n) == 0; }
-};
 
 /// A copy of everything a filter may not change: points and cells.
 struct Snapshot

@@ -5,6 +5,7 @@
 //
 //   build-fuzz/bin/springblend_fuzz -max_total_time=60
 #include "TestShapes.h"
+#include "FuzzBytes.h"
 
 #include "springblend/SpringBlender.h"
 
@@ -14,24 +15,7 @@
 #include <cstring>
 #include <vector>
 
-namespace
-{
-
-struct Bytes
-{
-  const uint8_t* Data;
-  size_t Size;
-  size_t At = 0;
-  double Next(double lo, double hi)
-  {
-    const uint8_t b = At < Size ? Data[At] : 0;
-    ++At;
-    return lo + (hi - lo) * (b / 255.0);
-  }
-  int Choice(int n) { return static_cast<int>(Next(0.0, n - 1e-9)); }
-};
-
-} // namespace
+using springblend_fuzz::Bytes;
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
 {
