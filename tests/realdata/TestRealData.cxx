@@ -15,30 +15,36 @@ using namespace springblend_test;
 
 namespace
 {
-bool Exists(const std::string& path)
+/// The cactus folder of ../shared/data (skips the test without it) and a filter with
+/// cactus0 as the source, its messages observed.
+class RealData : public ::testing::Test
 {
-  return std::ifstream(path).good();
-}
+protected:
+  const std::string Folder = SPRINGBLEND_SHARED_DATA "/cactus/";
+  vtkNew<vtkSpringBlendFilter> Filter;
+  vtkNew<MessageObserver> Messages;
+
+  void SetUp() override
+  {
+    if (!std::ifstream(Folder + "cactus0.ply").good())
+    {
+      GTEST_SKIP() << "no " << Folder;
+    }
+    Messages->Observe(Filter);
+    Filter->SetSourceData(ReadPly(Folder + "cactus0.ply"));
+  }
+};
 } // namespace
 
-TEST(RealData, CactusNineStepsOnOneFilterInstance)
+TEST_F(RealData, CactusNineStepsOnOneFilterInstance)
 {
-  const std::string folder = SPRINGBLEND_SHARED_DATA "/cactus/";
-  if (!Exists(folder + "cactus0.ply"))
-  {
-    GTEST_SKIP() << "no " << folder;
-  }
-  vtkNew<vtkSpringBlendFilter> filter;
-  vtkNew<MessageObserver> messages;
-  messages->Observe(filter);
-  filter->SetSourceData(ReadPly(folder + "cactus0.ply"));
-  filter->SetTargetData(ReadPly(folder + "cactus15.ply"));
+  Filter->SetTargetData(ReadPly(Folder + "cactus15.ply"));
   for (int step = 1; step <= 9; ++step)
   {
-    filter->SetAlpha(step / 9.0);
-    filter->Update();
-    ASSERT_TRUE(messages->Errors.empty()) << messages->AllErrors();
-    vtkUnstructuredGrid* mesh = filter->GetMeshOutput();
+    Filter->SetAlpha(step / 9.0);
+    Filter->Update();
+    ASSERT_TRUE(Messages->Errors.empty()) << Messages->AllErrors();
+    vtkUnstructuredGrid* mesh = Filter->GetMeshOutput();
     EXPECT_EQ(Field(mesh, "Converged"), 1.0) << step;
     EXPECT_LT(std::abs(Field(mesh, "VolumeError")), 0.005) << step;
     EXPECT_LT(Field(mesh, "TriangleAreaDistortionMean"), 0.01) << step;
@@ -47,34 +53,25 @@ TEST(RealData, CactusNineStepsOnOneFilterInstance)
               << Field(mesh, "VolumeError") << " (linear " << Field(mesh, "LinearVolumeError")
               << ")\n";
   }
-  EXPECT_EQ(filter->GetNetworkBuildCount(), 1) << "the network was rebuilt";
+  EXPECT_EQ(Filter->GetNetworkBuildCount(), 1) << "the network was rebuilt";
 }
 
-TEST(RealData, CactusThreeShapesWithWeights)
+TEST_F(RealData, CactusThreeShapesWithWeights)
 {
-  const std::string folder = SPRINGBLEND_SHARED_DATA "/cactus/";
-  if (!Exists(folder + "cactus0.ply"))
-  {
-    GTEST_SKIP() << "no " << folder;
-  }
-  vtkNew<vtkSpringBlendFilter> filter;
-  vtkNew<MessageObserver> messages;
-  messages->Observe(filter);
-  filter->SetSourceData(ReadPly(folder + "cactus0.ply"));
-  auto middle = ReadPly(folder + "cactus13.ply");
-  filter->AddTargetData(middle);
-  filter->AddTargetData(ReadPly(folder + "cactus15.ply"));
-  filter->SetWeights(std::vector<double>{ 0.0, 1.0, 0.0 });
-  filter->Update();
-  ASSERT_TRUE(messages->Errors.empty()) << messages->AllErrors();
-  EXPECT_LT(springblend::RigidDeviation(ToPoints(filter->GetSurfaceOutput()), ToPoints(middle),
+  auto middle = ReadPly(Folder + "cactus13.ply");
+  Filter->AddTargetData(middle);
+  Filter->AddTargetData(ReadPly(Folder + "cactus15.ply"));
+  Filter->SetWeights(std::vector<double>{ 0.0, 1.0, 0.0 });
+  Filter->Update();
+  ASSERT_TRUE(Messages->Errors.empty()) << Messages->AllErrors();
+  EXPECT_LT(springblend::RigidDeviation(ToPoints(Filter->GetSurfaceOutput()), ToPoints(middle),
               middle->GetNumberOfPoints()),
     1e-3 * std::sqrt(middle->GetLength2()));
-  filter->SetWeights(std::vector<double>{ 1.0 / 3, 1.0 / 3, 1.0 / 3 });
-  filter->Update();
-  EXPECT_EQ(Field(filter->GetMeshOutput(), "Converged"), 1.0);
-  EXPECT_LT(std::abs(Field(filter->GetMeshOutput(), "VolumeError")), 0.005);
-  std::cout << "cactus (1/3, 1/3, 1/3): volume error " << Field(filter->GetMeshOutput(), "VolumeError")
-            << " (linear " << Field(filter->GetMeshOutput(), "LinearVolumeError") << "), "
-            << Field(filter->GetMeshOutput(), "Iterations") << " iterations\n";
+  Filter->SetWeights(std::vector<double>{ 1.0 / 3, 1.0 / 3, 1.0 / 3 });
+  Filter->Update();
+  EXPECT_EQ(Field(Filter->GetMeshOutput(), "Converged"), 1.0);
+  EXPECT_LT(std::abs(Field(Filter->GetMeshOutput(), "VolumeError")), 0.005);
+  std::cout << "cactus (1/3, 1/3, 1/3): volume error " << Field(Filter->GetMeshOutput(), "VolumeError")
+            << " (linear " << Field(Filter->GetMeshOutput(), "LinearVolumeError") << "), "
+            << Field(Filter->GetMeshOutput(), "Iterations") << " iterations\n";
 }
