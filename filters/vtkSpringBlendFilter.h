@@ -30,18 +30,24 @@
  *   `Stiffness`.
  * - output 2 (vtkPolyData): the blended surface with exactly the source's cells.
  *
- * Outputs 0 and 2 carry field data `Alpha`, `Weights`, `Converged`, `Iterations`, `Residual`,
- * `Energy`, `VolumeError`, `AreaError`, `TriangleAreaDistortionMean`,
- * `TriangleAreaDistortionMax`, `MaxPenetration`, `SolveSeconds`, `InvertedTets`, and the
- * linear blend's `LinearVolumeError`, `LinearAreaError`, `LinearTriangleAreaDistortionMean`
- * and `LinearTriangleAreaDistortionMax` for comparison.
+ * Outputs 0 and 2 carry field data `Alpha`, `Weights`, `Converged`, `Iterations`,
+ * `Factorizations`, `Residual`, `Energy`, `VolumeError`, `AreaError`,
+ * `TriangleAreaDistortionMean`, `TriangleAreaDistortionMax`, `MaxPenetration`,
+ * `ContactPoints`, `SolveSeconds`, `SolveTimings` (where the solve's time went),
+ * `InvertedTets`, `ClampedRestLengths`, and the linear blend's `LinearVolumeError`,
+ * `LinearAreaError`, `LinearTriangleAreaDistortionMean` and `LinearTriangleAreaDistortionMax`
+ * for comparison. docs/method.md (section 8) defines every array and value.
  *
- * Contact: obstacles push and never pull. The contact is a one-sided penalty
- * 1/2 kappa min(0, d)^2 on the signed distance d of every surface point, added to the spring
- * energy (so the solve stays an energy minimization with a sound line search, and a point the
- * equilibrium pulls away is released); kappa grows tenfold until no surface point is deeper
- * than ContactTolerance x diagonal. Each update presses the free equilibrium (same weights)
- * against the obstacles, so moving an obstacle away returns the free blend.
+ * Contact: obstacles push and never pull. The contact is a one-sided, twice differentiable
+ * penalty e(d) on the depth d = max(0, -phi) of every surface point inside an obstacle (phi
+ * its signed distance), added to the spring energy: cubic, kappa d^3 / (6 s), up to a
+ * smoothing depth s (a quarter of the tolerance depth), quadratic beyond it with the push
+ * kappa (d - s/2). So the solve stays a smooth energy minimization with a sound line search,
+ * and a point the equilibrium pulls away is released. kappa grows tenfold until no surface
+ * point is deeper than ContactTolerance x diagonal. An update presses the free equilibrium
+ * (same weights), or resumes from the last pressed equilibrium when the weights are within
+ * 0.125 of it (a dragged obstacle); an obstacle moved away gives the free blend back. See
+ * docs/method.md, section 7.
  *
  * Anchors: AnchorPointIds follow the linear blend. Without anchors and without obstacles, the
  * result is rigidly aligned to the linear blend. With obstacles and no anchors, the 2 % of the

@@ -44,12 +44,15 @@
         one target) and the output is the static equilibrium of the network,
         rigidly aligned to the linear blend. Output "Mesh" is the equilibrium tet
         mesh (points 0..n-1 are the source's points in order; point data Strain,
-        Displacement, Contact; cell data VolumeError, Inverted), "Springs" the
-        springs as lines (Strain, RestLength, Length, SpringType, Stiffness), and
-        "Surface" the blended surface with exactly the source's cells, what an
-        animator exports. Field data on Mesh and Surface: Alpha, Converged,
-        Iterations, Residual, Energy, VolumeError, AreaError, MaxPenetration,
-        SolveSeconds and the linear blend's errors for comparison. With "Use Time
+        Displacement, Contact, ContactForce; cell data VolumeError, Inverted),
+        "Springs" the springs as lines (Strain, RestLength, Length, SpringType,
+        Stiffness), and "Surface" the blended surface with exactly the source's
+        cells, what an animator exports. Field data on Mesh and Surface: Alpha,
+        Weights, Converged, Iterations, Factorizations, Residual, Energy,
+        VolumeError, AreaError, TriangleAreaDistortionMean and Max,
+        MaxPenetration, ContactPoints, SolveSeconds, SolveTimings, InvertedTets,
+        ClampedRestLengths and the linear blend's errors for comparison
+        (docs/method.md in the sources defines each). With "Use Time
         As Alpha" the filter offers time steps over [0, 1] and the animation plays
         the blend. TetGen is AGPL-3.0 licensed.
       </Documentation>
@@ -115,7 +118,10 @@
           Optional closed obstacle surfaces. Obstacles push the blend and never
           pull it: no output surface point ends deeper inside an obstacle than
           Contact Tolerance x the bounding-box diagonal, and points that leave an
-          obstacle are released.
+          obstacle are released. The push is a smooth one-sided penalty on the
+          depth d of each surface point inside: cubic (kappa d^3 / 6s) up to a
+          smoothing depth s of a quarter of the tolerance depth, quadratic beyond,
+          with a stiffness kappa that grows tenfold until the tolerance holds.
         </Documentation>
         <Hints>
           <Optional />

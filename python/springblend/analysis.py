@@ -1,7 +1,7 @@
 """Distortion analysis: the spring blend and the linear blend measured side by side.
 
 `analyze()` sweeps Alpha over [0, 1], measures both blends with vtkBlendDistortionFilter (the
-metrics of DESIGN.md, computed by the same C++ functions as the spring-blend filter's field
+metrics of docs/method.md, computed by the same C++ functions as the spring-blend filter's field
 data), and writes `distortion.csv`, `distortion.png` (errors over Alpha) and
 `distortion-map.png` (both blends at Alpha 0.5 coloured by per-triangle area distortion on one
 shared scale), rendered offscreen with matplotlib.

@@ -11,6 +11,7 @@
 // penalty (s = 0: kappa d^3 / 3) has a curvature that vanishes with the depth, and Newton
 // then converges only linearly (by 1/2 per iteration) for the points it holds lightly.
 // kappa is raised until no point is deeper than the contact tolerance (penalty continuation).
+// docs/method.md, section 7, gives the formulas and the continuation schedule.
 #pragma once
 
 #include "springblend/Types.h"

@@ -1,5 +1,6 @@
 // SpringBlend solver: the geometric measures and metrics used everywhere (filter, analysis,
-// tests, benchmarks). DESIGN.md defines each metric once; this header is that definition.
+// tests, benchmarks). docs/method.md (section 9) defines each metric once; this header is that
+// definition in code.
 #pragma once
 
 #include "springblend/Types.h"
@@ -37,8 +38,8 @@ Eigen::VectorXd WeightedSum(const std::vector<Eigen::VectorXd>& values, const st
 /// Linear blend of point sets: sum_k w_k P_k.
 Points LinearBlend(const std::vector<const Points*>& shapes, const std::vector<double>& weights);
 
-/// The global distortion metrics of DESIGN.md for one blended surface against the
-/// weighted references.
+/// The global distortion metrics (docs/method.md, section 9) of one blended surface against
+/// the weighted references.
 struct DistortionMetrics
 {
   double VolumeError = 0.0;               ///< V(x) / V* - 1
@@ -57,10 +58,10 @@ Eigen::VectorXd TriangleAreaDistortion(const Points& surface, const Triangles& t
   const std::vector<const Points*>& references, const std::vector<double>& weights);
 
 /// Per triangle, the area distortion a blend would have if its edges had exactly the
-/// interpolated lengths L* = sum_k w_k L_k: |Heron(L*) / A*_f - 1| (0 where the lengths
-/// form no triangle). The bound below which no method that interpolates edge lengths gets
-/// on this metric: where shapes stretch rather than rotate, it is close to the linear
-/// blend's distortion.
+/// interpolated lengths L* = sum_k w_k L_k: |Heron(L*) / A*_f - 1| (Heron's area is 0 where
+/// the lengths form no triangle, so the distortion is 1 there; 0 where A*_f is 0). The bound
+/// below which no method that interpolates edge lengths gets on this metric: where shapes
+/// stretch rather than rotate, it is close to the linear blend's distortion.
 Eigen::VectorXd InterpolatedLengthAreaDistortion(const Triangles& triangles,
   const std::vector<const Points*>& references, const std::vector<double>& weights);
 

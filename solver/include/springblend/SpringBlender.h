@@ -81,7 +81,7 @@ struct BlendResult
   /// is the nearest free blend solved before.
   Points FreeCoordinates;
   Eigen::VectorXd ContactDepth;  ///< per surface point, its final depth inside an obstacle
-  Eigen::VectorXd ContactForce;  ///< per surface point, the obstacle's push (kappa x depth^2)
+  Eigen::VectorXd ContactForce;  ///< per surface point, the push e'(depth) (docs/method.md, 7)
   double MaxPenetration = 0.0;   ///< largest depth / diagonal
   double ContactStiffness = 0.0; ///< the final penalty stiffness
   int ContactRounds = 0;         ///< penalty rounds solved
