@@ -28,14 +28,23 @@ def points_of(data):
     return vtk_to_numpy(data.GetPoints().GetData()).astype(float)
 
 
-def linear_blend(shapes, weights):
-    """The linear blend as vtkPolyData with the first shape's cells."""
-    coordinates = sum(w * points_of(s) for w, s in zip(weights, shapes))
+def linear_blend(spring_surface):
+    """The linear blend sum_k w_k x_k of the weights `spring_surface` was blended with, as
+    vtkPolyData with the source's cells.
+
+    `spring_surface` is vtkSpringBlendFilter's surface output (GetSurfaceOutput()); its point
+    data `Displacement` is the position minus the filter's linear blend (docs/method.md,
+    section 8), so the linear blend is taken from the filter rather than computed a second way.
+    """
+    displacement = spring_surface.GetPointData().GetArray("Displacement")
+    if displacement is None or spring_surface.GetNumberOfPoints() == 0:
+        raise RuntimeError("the spring blend has no Displacement to take the linear blend from")
+    coordinates = points_of(spring_surface) - vtk_to_numpy(displacement)
     points = vtkPoints()
     points.SetData(numpy_to_vtk(np.ascontiguousarray(coordinates), deep=True))
     blend = vtkPolyData()
     blend.SetPoints(points)
-    blend.SetPolys(shapes[0].GetPolys())
+    blend.SetPolys(spring_surface.GetPolys())
     return blend
 
 
@@ -83,7 +92,7 @@ def analyze(blend_filter, shapes, alphas, out_dir, stream=sys.stderr):
         fd = mesh.GetFieldData()
         spring, spring_map = measure(blend_filter.GetSurfaceOutput(), shapes, weights)
         t0 = time.perf_counter()
-        linear_surface = linear_blend(shapes, weights)
+        linear_surface = linear_blend(blend_filter.GetSurfaceOutput())
         linear_seconds = time.perf_counter() - t0
         linear, linear_map = measure(linear_surface, shapes, weights)
         rows.append(_row(alpha, "spring", spring, int(fd.GetArray("Iterations").GetValue(0)),
@@ -106,7 +115,8 @@ def analyze(blend_filter, shapes, alphas, out_dir, stream=sys.stderr):
         blend_filter.SetAlpha(0.5)
         blend_filter.Update()
         _, mid["spring"] = measure(blend_filter.GetSurfaceOutput(), shapes, (0.5, 0.5))
-        _, mid["linear"] = measure(linear_blend(shapes, (0.5, 0.5)), shapes, (0.5, 0.5))
+        linear_surface = linear_blend(blend_filter.GetSurfaceOutput())
+        _, mid["linear"] = measure(linear_surface, shapes, (0.5, 0.5))
         maps = mid
     plot_maps(maps, os.path.join(out_dir, "distortion-map.png"))
     return rows

@@ -16,7 +16,12 @@ def signed_volume(points, triangles):
 
 
 def test_linear_blend_volume_error_agrees_with_an_independent_computation(fingers):
-    blend = analysis.linear_blend(fingers, (0.5, 0.5))
+    spring = springblend.vtkSpringBlendFilter()
+    spring.SetSourceData(fingers[0])
+    spring.SetTargetData(fingers[1])
+    spring.SetAlpha(0.5)
+    spring.Update()
+    blend = analysis.linear_blend(spring.GetSurfaceOutput())
     f = springblend.vtkBlendDistortionFilter()
     f.SetBlendData(blend)
     for shape in fingers:
@@ -30,6 +35,9 @@ def test_linear_blend_volume_error_agrees_with_an_independent_computation(finger
         0.5 * signed_volume(p0, triangles) + 0.5 * signed_volume(p1, triangles)) - 1.0
     assert abs(measured - expected) < 1e-6
     assert expected < -0.05  # the linear blend of the bending finger loses volume
+    # The spring filter measured the same linear blend for its own field data.
+    linear = spring.GetSurfaceOutput().GetFieldData().GetArray("LinearVolumeError").GetValue(0)
+    assert abs(measured - linear) < 1e-12
 
 
 def test_analyze_writes_csv_plot_and_map(finger_paths, env, tmp_path):
