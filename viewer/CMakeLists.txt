@@ -1,6 +1,14 @@
 # Layer 4: the interactive viewer (GLFW window, VTK rendering through vtkGenericOpenGLRenderWindow).
 find_package(glfw3 3.3 REQUIRED)
-add_executable(springblend-viewer SpringBlendViewer.cxx)
+add_executable(springblend-viewer
+  SpringBlendViewer.cxx
+  BlendWorker.cxx
+  DragBenchmark.cxx
+  GlfwWindow.cxx
+  SurfaceReading.cxx
+  Viewer.cxx
+  ViewerOptions.cxx
+  ViewerScene.cxx)
 target_link_libraries(springblend-viewer PRIVATE
   SpringBlend::Filters glfw Eigen3::Eigen
   VTK::CommonCore VTK::FiltersSources VTK::IOImage VTK::IOLegacy VTK::IOPLY VTK::IOXML
