@@ -1,0 +1,42 @@
+"""Writes PLY surfaces as OBJ files into a folder (NAME.ply as FOLDER/NAME.obj), every face
+corner as v/vt: VTK's own OBJ reader would make one point per distinct corner, so only a
+reader that keeps the v list gets the PLY's points back.
+
+    write_obj.py FOLDER IN.ply...
+"""
+import os
+import sys
+
+from vtkmodules.vtkCommonCore import vtkIdList
+from vtkmodules.vtkIOPLY import vtkPLYReader
+
+
+def write_obj(source, path):
+    reader = vtkPLYReader()
+    reader.SetFileName(source)
+    reader.Update()
+    surface = reader.GetOutput()
+    lines = [f"# {source} as OBJ"]
+    lines += ["v %.17g %.17g %.17g" % surface.GetPoint(i)
+              for i in range(surface.GetNumberOfPoints())]
+    lines += ["vt 0 0", "vt 1 0", "vt 0 1"]
+    polys = surface.GetPolys()
+    polys.InitTraversal()
+    ids = vtkIdList()
+    while polys.GetNextCell(ids):
+        corners = [f"{ids.GetId(j) + 1}/{j % 3 + 1}" for j in range(ids.GetNumberOfIds())]
+        lines.append("f " + " ".join(corners))
+    with open(path, "w") as out:
+        out.write("\n".join(lines) + "\n")
+
+
+def main(folder, sources):
+    os.makedirs(folder, exist_ok=True)
+    for source in sources:
+        name = os.path.splitext(os.path.basename(source))[0]
+        write_obj(source, os.path.join(folder, name + ".obj"))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1], sys.argv[2:]))
