@@ -6,5 +6,8 @@ vtk_module_add_module(SpringBlend::Filters
     vtkSpringBlendOBJWriter
   PRIVATE_CLASSES
     vtkSpringBlendConversion
-    vtkSpringBlendObstacles)
+    vtkSpringBlendObstacles
+    vtkSpringBlendOutputs
+  PRIVATE_HEADERS
+    vtkSpringBlendWeights.h)
 vtk_module_link(SpringBlend::Filters PRIVATE SpringBlend::Solver)

@@ -1,6 +1,7 @@
 #include "vtkBlendDistortionFilter.h"
 
 #include "vtkSpringBlendConversion.h"
+#include "vtkSpringBlendWeights.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -52,49 +53,7 @@ void vtkBlendDistortionFilter::RemoveAllReferences()
   this->SetInputConnection(1, nullptr);
 }
 
-void vtkBlendDistortionFilter::SetWeights(const std::vector<double>& weights)
-{
-  if (weights != this->Weights)
-  {
-    this->Weights = weights;
-    this->Modified();
-  }
-}
-
-std::vector<double> vtkBlendDistortionFilter::GetWeights() const
-{
-  return this->Weights;
-}
-
-void vtkBlendDistortionFilter::SetNumberOfWeights(int count)
-{
-  std::vector<double> weights = this->Weights;
-  weights.resize(std::max(count, 0), 0.0);
-  this->SetWeights(weights);
-}
-
-void vtkBlendDistortionFilter::SetWeight(int index, double weight)
-{
-  if (index < 0)
-  {
-    vtkErrorMacro(<< "weight index " << index << " is negative");
-    return;
-  }
-  std::vector<double> weights = this->Weights;
-  weights.resize(std::max<size_t>(weights.size(), index + 1), 0.0);
-  weights[index] = weight;
-  this->SetWeights(weights);
-}
-
-int vtkBlendDistortionFilter::GetNumberOfWeights() const
-{
-  return static_cast<int>(this->Weights.size());
-}
-
-void vtkBlendDistortionFilter::RemoveAllWeights()
-{
-  this->SetWeights(std::vector<double>());
-}
+vtkSpringBlendCxxWeightsMacro(vtkBlendDistortionFilter, Weights);
 
 vtkTable* vtkBlendDistortionFilter::GetMetricsOutput()
 {
@@ -211,18 +170,8 @@ int vtkBlendDistortionFilter::RequestData(
   surface->SetPolys(polys);
   surface->GetCellData()->AddArray(cellDistortion);
   surface->GetCellData()->SetActiveScalars("AreaDistortion");
-  vtkNew<vtkDoubleArray> pointStrain;
-  pointStrain->SetName("EdgeStrain");
-  pointStrain->SetNumberOfTuples(points->GetNumberOfPoints());
-  pointStrain->Fill(0.0);
-  for (Eigen::Index e = 0; e < edges.rows(); ++e)
-  {
-    for (int c = 0; c < 2; ++c)
-    {
-      const vtkIdType p = edges(e, c);
-      pointStrain->SetValue(p, std::max(pointStrain->GetValue(p), std::abs(strains[e])));
-    }
-  }
+  const vtkSmartPointer<vtkDoubleArray> pointStrain = springblend_vtk::ToArray("EdgeStrain",
+    springblend::LargestAbsoluteAtPoints(edges, strains, points->GetNumberOfPoints()));
   surface->GetPointData()->AddArray(pointStrain);
   return 1;
 }

@@ -34,6 +34,7 @@
 
 #include <vector> // for std::vector
 
+class vtkDoubleArray;
 class vtkPolyData;
 class vtkTable;
 
@@ -62,6 +63,7 @@ public:
   ///@{
   /// One weight per reference, source first; overrides Alpha when set. Empty by default.
   void SetWeights(const std::vector<double>& weights);
+  void SetWeights(vtkDoubleArray* weights);
   std::vector<double> GetWeights() const;
   void SetNumberOfWeights(int count);
   void SetWeight(int index, double weight);

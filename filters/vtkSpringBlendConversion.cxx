@@ -3,6 +3,7 @@
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
 #include "vtkIdList.h"
 #include "vtkNew.h"
 #include "vtkPoints.h"
@@ -13,6 +14,18 @@
 
 namespace springblend_vtk
 {
+
+vtkSmartPointer<vtkDoubleArray> ToArray(const char* name, const Eigen::VectorXd& values)
+{
+  vtkNew<vtkDoubleArray> array;
+  array->SetName(name);
+  array->SetNumberOfTuples(values.size());
+  for (Eigen::Index i = 0; i < values.size(); ++i)
+  {
+    array->SetValue(i, values[i]);
+  }
+  return array;
+}
 
 std::string ExtractPoints(vtkPolyData* input, const std::string& name, springblend::Points& points)
 {

@@ -2,15 +2,21 @@
 #ifndef vtkSpringBlendConversion_h
 #define vtkSpringBlendConversion_h
 
+#include "vtkSmartPointer.h"
+
 #include "springblend/Types.h"
 
 #include <string>
 #include <vector>
 
+class vtkDoubleArray;
 class vtkPolyData;
 
 namespace springblend_vtk
 {
+
+/// A one-component array named `name` with the values of `values`.
+vtkSmartPointer<vtkDoubleArray> ToArray(const char* name, const Eigen::VectorXd& values);
 
 /// The points of `input`. Returns an empty string, or the fault (naming `name`).
 std::string ExtractPoints(vtkPolyData* input, const std::string& name, springblend::Points& points);

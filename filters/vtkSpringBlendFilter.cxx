@@ -1,35 +1,30 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// vtkSpringBlendFilter: the pipeline side. The network build and the solve are the solver's
+// (springblend::SpringBlender); the outputs are made in vtkSpringBlendOutputs.
 #include "vtkSpringBlendFilter.h"
 
 #include "vtkSpringBlendConversion.h"
 #include "vtkSpringBlendObstacles.h"
+#include "vtkSpringBlendOutputs.h"
+#include "vtkSpringBlendWeights.h"
 
-#include "vtkCellArray.h"
-#include "vtkCellData.h"
-#include "vtkDoubleArray.h"
-#include "vtkFieldData.h"
+#include "vtkDataObject.h"
 #include "vtkIdList.h"
 #include "vtkImplicitFunction.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
-#include "vtkIntArray.h"
-#include "vtkNew.h"
 #include "vtkObjectFactory.h"
-#include "vtkPointData.h"
-#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
-#include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 
-#include "springblend/Blend.h"
 #include "springblend/Geometry.h"
 #include "springblend/SpringBlender.h"
 
 #include <algorithm>
-#include <initializer_list>
-#include <cmath>
-#include <numeric>
-#include <sstream>
+#include <memory>
+#include <new>
+#include <string>
 
 vtkStandardNewMacro(vtkSpringBlendFilter);
 
@@ -52,18 +47,81 @@ struct NetworkParameters
   }
 };
 
-void AddFieldValue(vtkFieldData* fd, const char* name, double value)
+std::string InputName(size_t shape)
 {
-  vtkNew<vtkDoubleArray> array;
-  array->SetName(name);
-  array->SetNumberOfTuples(1);
-  array->SetValue(0, value);
-  fd->AddArray(array);
+  return shape == 0 ? std::string("the source") : "target " + std::to_string(shape);
 }
 
-std::string InputName(int port, int index)
+/// The source (input 0) and the targets (input 1), in weight order.
+std::vector<vtkPolyData*> CollectShapes(vtkInformationVector** inputVector)
 {
-  return port == 0 ? std::string("the source") : "target " + std::to_string(index + 1);
+  std::vector<vtkPolyData*> inputs = { vtkPolyData::GetData(inputVector[0], 0) };
+  const int targetCount = inputVector[1]->GetNumberOfInformationObjects();
+  if (targetCount == 0)
+  {
+    throw springblend::Error("no target shape: connect at least one to input 1");
+  }
+  for (int t = 0; t < targetCount; ++t)
+  {
+    inputs.push_back(vtkPolyData::GetData(inputVector[1], t));
+  }
+  return inputs;
+}
+
+/// The obstacle surfaces of input 2 and the obstacle function, each checked; none may hold
+/// the whole source (the blend would have nowhere to go).
+std::vector<std::unique_ptr<springblend::ObstacleField>> CollectObstacles(
+  vtkInformationVector* obstacleInputs, vtkImplicitFunction* function, const springblend::Points& source)
+{
+  std::vector<std::unique_ptr<springblend::ObstacleField>> obstacles;
+  std::vector<std::string> names;
+  for (int o = 0; o < obstacleInputs->GetNumberOfInformationObjects(); ++o)
+  {
+    std::unique_ptr<springblend_vtk::SurfaceObstacle> obstacle(new springblend_vtk::SurfaceObstacle);
+    names.push_back("obstacle " + std::to_string(o + 1));
+    const std::string fault = obstacle->SetSurface(vtkPolyData::GetData(obstacleInputs, o), names.back());
+    if (!fault.empty())
+    {
+      throw springblend::Error(fault);
+    }
+    obstacles.push_back(std::move(obstacle));
+  }
+  if (function)
+  {
+    obstacles.emplace_back(new springblend_vtk::ImplicitFunctionObstacle(function));
+    names.push_back("the obstacle function");
+  }
+  for (size_t o = 0; o < obstacles.size(); ++o)
+  {
+    bool inside = true;
+    for (Eigen::Index p = 0; p < source.rows() && inside; ++p)
+    {
+      Eigen::Vector3d normal;
+      inside = obstacles[o]->SignedDistance(source.row(p).transpose(), normal) < 0.0;
+    }
+    if (inside)
+    {
+      throw springblend::Error(names[o] + " contains the whole source shape: move it or make it smaller");
+    }
+  }
+  return obstacles;
+}
+
+/// Warnings on a blend that is the best the solver could do, not an exact one.
+void WarnAbout(vtkSpringBlendFilter* self, const springblend::BlendResult& blend)
+{
+  if (blend.ClampedRestLengths > 0)
+  {
+    vtkWarningWithObjectMacro(self, << "these weights extrapolate so far that " << blend.ClampedRestLengths
+                    << " rest lengths would be (nearly) negative; they are kept at 5 % of their "
+                       "shortest length in the shapes");
+  }
+  if (!blend.Report.Converged)
+  {
+    vtkWarningWithObjectMacro(self, << "the equilibrium did not converge in " << blend.Report.Iterations
+                    << " iterations (step " << blend.Report.Step << " of the diagonal, residual "
+                    << blend.Report.Residual << "): the output is the best iterate");
+  }
 }
 
 } // namespace
@@ -234,65 +292,7 @@ int vtkSpringBlendFilter::GetNumberOfTargets()
   return this->GetNumberOfInputConnections(1);
 }
 
-void vtkSpringBlendFilter::SetWeights(const std::vector<double>& weights)
-{
-  if (weights != this->Impl->Weights)
-  {
-    this->Impl->Weights = weights;
-    this->Modified();
-  }
-}
-
-void vtkSpringBlendFilter::SetWeights(vtkDoubleArray* weights)
-{
-  std::vector<double> values;
-  if (weights)
-  {
-    for (vtkIdType i = 0; i < weights->GetNumberOfValues(); ++i)
-    {
-      values.push_back(weights->GetValue(i));
-    }
-  }
-  this->SetWeights(values);
-}
-
-std::vector<double> vtkSpringBlendFilter::GetWeights() const
-{
-  return this->Impl->Weights;
-}
-
-void vtkSpringBlendFilter::SetNumberOfWeights(int count)
-{
-  std::vector<double> weights = this->Impl->Weights;
-  weights.resize(std::max(count, 0), 0.0);
-  this->SetWeights(weights);
-}
-
-void vtkSpringBlendFilter::SetWeight(int index, double weight)
-{
-  if (index < 0)
-  {
-    vtkErrorMacro(<< "weight index " << index << " is negative");
-    return;
-  }
-  std::vector<double> weights = this->Impl->Weights;
-  if (static_cast<size_t>(index) >= weights.size())
-  {
-    weights.resize(index + 1, 0.0);
-  }
-  weights[index] = weight;
-  this->SetWeights(weights);
-}
-
-int vtkSpringBlendFilter::GetNumberOfWeights() const
-{
-  return static_cast<int>(this->Impl->Weights.size());
-}
-
-void vtkSpringBlendFilter::RemoveAllWeights()
-{
-  this->SetWeights(std::vector<double>());
-}
+vtkSpringBlendCxxWeightsMacro(vtkSpringBlendFilter, Impl->Weights);
 
 vtkIdType vtkSpringBlendFilter::GetNumberOfNetworkPoints()
 {
@@ -370,52 +370,9 @@ int vtkSpringBlendFilter::RequestInformation(
   return 1;
 }
 
-int vtkSpringBlendFilter::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+void vtkSpringBlendFilter::UpdateNetwork(const std::vector<vtkPolyData*>& inputs)
 {
-  vtkUnstructuredGrid* mesh = vtkUnstructuredGrid::GetData(outputVector, 0);
-  vtkUnstructuredGrid* springs = vtkUnstructuredGrid::GetData(outputVector, 1);
-  vtkPolyData* surface = vtkPolyData::GetData(outputVector, 2);
-  mesh->Initialize();
-  springs->Initialize();
-  surface->Initialize();
   Internals& impl = *this->Impl;
-
-  // Inputs.
-  std::vector<vtkPolyData*> inputs;
-  inputs.push_back(vtkPolyData::GetData(inputVector[0], 0));
-  const int targetCount = inputVector[1]->GetNumberOfInformationObjects();
-  for (int t = 0; t < targetCount; ++t)
-  {
-    inputs.push_back(vtkPolyData::GetData(inputVector[1], t));
-  }
-  if (targetCount == 0)
-  {
-    vtkErrorMacro(<< "no target shape: connect at least one to input 1");
-    return 0;
-  }
-
-  // Weights.
-  double alpha = this->Alpha;
-  vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  if (this->UseTimeAsAlpha && outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
-  {
-    alpha = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
-  }
-  std::vector<double> weights;
-  const std::string weightFault =
-    springblend_vtk::ResolveWeights(impl.Weights, alpha, inputs.size(), weights);
-  if (!weightFault.empty())
-  {
-    vtkErrorMacro(<< weightFault);
-    return 0;
-  }
-  if (!impl.Weights.empty())
-  {
-    alpha = 1.0 - weights[0];
-  }
-
-  // The network: rebuilt only when an input or a network property changed.
   NetworkParameters parameters;
   parameters.Mode = this->NetworkMode;
   parameters.StructureStiffness = this->StructureStiffness;
@@ -428,375 +385,171 @@ int vtkSpringBlendFilter::RequestData(
   {
     inputTimes.push_back(input ? input->GetMTime() : 0);
   }
-  const bool rebuild = !impl.Built || inputObjects != impl.BuiltInputs ||
-    inputTimes != impl.BuiltInputTimes || !(parameters == impl.BuiltParameters);
-  if (rebuild)
+  if (impl.Built && inputObjects == impl.BuiltInputs && inputTimes == impl.BuiltInputTimes &&
+    parameters == impl.BuiltParameters)
   {
-    impl.Built = false;
-    std::vector<std::string> names;
-    for (size_t k = 0; k < inputs.size(); ++k)
-    {
-      names.push_back(InputName(k == 0 ? 0 : 1, static_cast<int>(k) - 1));
-    }
-    const std::string fault =
-      springblend_vtk::ExtractCorrespondingShapes(inputs, names, impl.Surfaces, impl.Triangles);
-    if (!fault.empty())
-    {
-      vtkErrorMacro(<< fault);
-      return 0;
-    }
-    springblend::BuildOptions options;
-    options.Mode = static_cast<springblend::NetworkMode>(this->NetworkMode);
-    options.Stiffness.Structure = this->StructureStiffness;
-    options.Stiffness.Bending = this->BendingStiffness;
-    options.Tetrahedralization.RadiusEdgeRatio = this->TetGenRadiusEdgeRatio;
-    options.Tetrahedralization.MaxVolumeFraction = this->MaxTetVolume;
-    options.Embedding.Tolerance = this->Tolerance;
-    options.Embedding.GradientTolerance = this->Tolerance;
-    options.Embedding.MaxIterations = this->MaxIterations;
-    this->UpdateProgress(0.0);
-    springblend::BuildReport report;
-    try
-    {
-      report = impl.Blender.Build(impl.Surfaces, impl.Triangles, options,
-        [this](double fraction)
-        {
-          this->UpdateProgress(0.5 * fraction);
-          return !this->GetAbortExecute();
-        });
-    }
-    catch (const springblend::Error& error)
-    {
-      vtkErrorMacro(<< error.what());
-      return 0;
-    }
-    for (const std::string& warning : report.Warnings)
-    {
-      vtkWarningMacro(<< warning);
-    }
-    impl.ShapeTetVolumes.clear();
-    for (const springblend::Points& shape : impl.Blender.ShapeCoordinates())
-    {
-      impl.ShapeTetVolumes.push_back(
-        springblend::TetrahedronVolumes(shape, impl.Blender.Network().Tets));
-    }
-    impl.Built = true;
-    impl.BuiltInputs = inputObjects;
-    impl.BuiltInputTimes = inputTimes;
-    impl.BuiltParameters = parameters;
-    ++this->NetworkBuildCount;
+    return;
   }
+  impl.Built = false;
+  std::vector<std::string> names;
+  for (size_t k = 0; k < inputs.size(); ++k)
+  {
+    names.push_back(InputName(k));
+  }
+  const std::string fault =
+    springblend_vtk::ExtractCorrespondingShapes(inputs, names, impl.Surfaces, impl.Triangles);
+  if (!fault.empty())
+  {
+    throw springblend::Error(fault);
+  }
+  springblend::BuildOptions options;
+  options.Mode = static_cast<springblend::NetworkMode>(this->NetworkMode);
+  options.Stiffness.Structure = this->StructureStiffness;
+  options.Stiffness.Bending = this->BendingStiffness;
+  options.Tetrahedralization.RadiusEdgeRatio = this->TetGenRadiusEdgeRatio;
+  options.Tetrahedralization.MaxVolumeFraction = this->MaxTetVolume;
+  options.Embedding.Tolerance = this->Tolerance;
+  options.Embedding.GradientTolerance = this->Tolerance;
+  options.Embedding.MaxIterations = this->MaxIterations;
+  this->UpdateProgress(0.0);
+  const springblend::BuildReport report = impl.Blender.Build(impl.Surfaces, impl.Triangles,
+    options,
+    [this](double fraction)
+    {
+      this->UpdateProgress(0.5 * fraction);
+      return !this->CheckAbort();
+    });
+  for (const std::string& warning : report.Warnings)
+  {
+    vtkWarningMacro(<< warning);
+  }
+  impl.ShapeTetVolumes.clear();
+  for (const springblend::Points& shape : impl.Blender.ShapeCoordinates())
+  {
+    impl.ShapeTetVolumes.push_back(
+      springblend::TetrahedronVolumes(shape, impl.Blender.Network().Tets));
+  }
+  impl.Built = true;
+  impl.BuiltInputs = inputObjects;
+  impl.BuiltInputTimes = inputTimes;
+  impl.BuiltParameters = parameters;
+  impl.WarnedDefaultAnchors = false;
+  ++this->NetworkBuildCount;
+}
 
-  // Obstacles: the surfaces on port 2 and the implicit function.
-  std::vector<std::unique_ptr<springblend::ObstacleField>> obstacles;
-  std::vector<std::string> obstacleNames;
-  for (int o = 0; o < inputVector[2]->GetNumberOfInformationObjects(); ++o)
-  {
-    auto obstacle = std::unique_ptr<springblend_vtk::SurfaceObstacle>(
-      new springblend_vtk::SurfaceObstacle);
-    const std::string name = "obstacle " + std::to_string(o + 1);
-    const std::string fault = obstacle->SetSurface(vtkPolyData::GetData(inputVector[2], o), name);
-    if (!fault.empty())
-    {
-      vtkErrorMacro(<< fault);
-      return 0;
-    }
-    obstacles.push_back(std::move(obstacle));
-    obstacleNames.push_back(name);
-  }
-  if (this->ObstacleFunction)
-  {
-    obstacles.emplace_back(new springblend_vtk::ImplicitFunctionObstacle(this->ObstacleFunction));
-    obstacleNames.push_back("the obstacle function");
-  }
-  for (size_t o = 0; o < obstacles.size(); ++o)
-  {
-    // An obstacle that holds the whole source leaves the blend nowhere to go.
-    const springblend::Points& source = impl.Surfaces[0];
-    bool inside = true;
-    for (Eigen::Index p = 0; p < source.rows() && inside; ++p)
-    {
-      Eigen::Vector3d normal;
-      inside = obstacles[o]->SignedDistance(source.row(p).transpose(), normal) < 0.0;
-    }
-    if (inside)
-    {
-      vtkErrorMacro(<< obstacleNames[o] << " contains the whole source shape: move it or make it "
-                                           "smaller");
-      return 0;
-    }
-  }
-
-  // Anchors.
+void vtkSpringBlendFilter::UpdateAnchors(bool obstacles)
+{
+  Internals& impl = *this->Impl;
   std::vector<int> anchors(impl.Anchors.begin(), impl.Anchors.end());
-  if (anchors.empty() && !obstacles.empty())
+  if (anchors.empty() && obstacles)
   {
     anchors = impl.Blender.LeastMovingPoints();
-    if (rebuild || !impl.WarnedDefaultAnchors)
+    if (!impl.WarnedDefaultAnchors)
     {
       vtkWarningMacro(<< "obstacles without AnchorPointIds: anchoring the " << anchors.size()
                       << " surface points that move least across the shapes");
       impl.WarnedDefaultAnchors = true;
     }
   }
-  try
-  {
-    impl.Blender.SetAnchors(anchors);
-  }
-  catch (const springblend::Error& error)
-  {
-    vtkErrorMacro(<< error.what());
-    return 0;
-  }
+  impl.Blender.SetAnchors(anchors);
+}
 
-  // The equilibrium.
+void vtkSpringBlendFilter::Blend(vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  Internals& impl = *this->Impl;
+  const std::vector<vtkPolyData*> inputs = CollectShapes(inputVector);
+  double alpha = this->Alpha;
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  if (this->UseTimeAsAlpha && outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
+  {
+    alpha = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
+  }
+  std::vector<double> weights;
+  const std::string weightFault =
+    springblend_vtk::ResolveWeights(impl.Weights, alpha, inputs.size(), weights);
+  if (!weightFault.empty())
+  {
+    throw springblend::Error(weightFault);
+  }
+  alpha = impl.Weights.empty() ? alpha : 1.0 - weights[0];
+
+  this->UpdateNetwork(inputs);
+  const auto obstacles = CollectObstacles(inputVector[2], this->ObstacleFunction, impl.Surfaces[0]);
+  this->UpdateAnchors(!obstacles.empty());
+
   springblend::EquilibriumOptions options;
   options.Tolerance = this->Tolerance;
   options.GradientTolerance = this->Tolerance;
   options.MaxIterations = this->MaxIterations;
   options.Hessian = this->UseExactHessian ? springblend::HessianMode::ExactWhereDefinite
                                           : springblend::HessianMode::Projected;
-  springblend::BlendResult blend;
-  try
+  springblend::ContactOptions contact;
+  contact.Tolerance = this->ContactTolerance;
+  for (const auto& obstacle : obstacles)
   {
-    springblend::ContactOptions contact;
-    contact.Tolerance = this->ContactTolerance;
-    for (const auto& obstacle : obstacles)
+    contact.Obstacles.push_back(obstacle.get());
+  }
+  const springblend::BlendResult blend = impl.Blender.Blend(
+    weights, options,
+    [this](double fraction)
     {
-      contact.Obstacles.push_back(obstacle.get());
-    }
-    blend = impl.Blender.Blend(
-      weights, options,
-      [this](double fraction)
-      {
-        this->UpdateProgress(0.5 + 0.45 * fraction);
-        return !this->GetAbortExecute();
-      },
-      obstacles.empty() ? nullptr : &contact);
-  }
-  catch (const springblend::Error& error)
+      this->UpdateProgress(0.5 + 0.45 * fraction);
+      return !this->CheckAbort();
+    },
+    obstacles.empty() ? nullptr : &contact);
+  if (blend.Report.Aborted)
   {
-    vtkErrorMacro(<< error.what());
-    return 0;
+    throw springblend::Aborted();
   }
-  if (blend.ClampedRestLengths > 0)
-  {
-    vtkWarningMacro(<< "these weights extrapolate so far that " << blend.ClampedRestLengths
-                    << " rest lengths would be (nearly) negative; they are kept at 5 % of their "
-                       "shortest length in the shapes");
-  }
-  if (!blend.Report.Converged)
-  {
-    vtkWarningMacro(<< "the equilibrium did not converge in " << blend.Report.Iterations
-                    << " iterations (step " << blend.Report.Step << " of the diagonal, residual "
-                    << blend.Report.Residual << "): the output is the best iterate");
-  }
-
-  // Output 0: the equilibrium mesh.
-  const springblend::SpringNetwork& network = impl.Blender.Network();
-  const vtkIdType pointCount = network.NumberOfPoints;
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(pointCount);
-  for (vtkIdType i = 0; i < pointCount; ++i)
-  {
-    points->SetPoint(i, blend.Coordinates(i, 0), blend.Coordinates(i, 1), blend.Coordinates(i, 2));
-  }
-  mesh->SetPoints(points);
-  if (network.IsVolumetric())
-  {
-    const Eigen::VectorXd volumes = springblend::TetrahedronVolumes(blend.Coordinates, network.Tets);
-    const Eigen::VectorXd reference = springblend::WeightedSum(impl.ShapeTetVolumes, weights);
-    vtkNew<vtkDoubleArray> volumeError;
-    volumeError->SetName("VolumeError");
-    volumeError->SetNumberOfTuples(network.Tets.rows());
-    vtkNew<vtkUnsignedCharArray> inverted;
-    inverted->SetName("Inverted");
-    inverted->SetNumberOfTuples(network.Tets.rows());
-    mesh->Allocate(network.Tets.rows());
-    for (Eigen::Index t = 0; t < network.Tets.rows(); ++t)
-    {
-      const vtkIdType ids[4] = { network.Tets(t, 0), network.Tets(t, 1), network.Tets(t, 2),
-        network.Tets(t, 3) };
-      mesh->InsertNextCell(VTK_TETRA, 4, ids);
-      volumeError->SetValue(t, volumes[t] / reference[t] - 1.0);
-      inverted->SetValue(t, volumes[t] <= 0.0 ? 1 : 0);
-    }
-    mesh->GetCellData()->AddArray(volumeError);
-    mesh->GetCellData()->AddArray(inverted);
-  }
-  else
-  {
-    mesh->Allocate(network.SurfaceTriangles.rows());
-    for (Eigen::Index f = 0; f < network.SurfaceTriangles.rows(); ++f)
-    {
-      const vtkIdType ids[3] = { network.SurfaceTriangles(f, 0), network.SurfaceTriangles(f, 1),
-        network.SurfaceTriangles(f, 2) };
-      mesh->InsertNextCell(VTK_TRIANGLE, 3, ids);
-    }
-  }
-
-  // Output 1: the springs.
-  const Eigen::VectorXd lengths = network.Lengths(blend.Coordinates);
-  springs->SetPoints(points);
-  springs->Allocate(network.NumberOfSprings());
-  vtkNew<vtkDoubleArray> strain, restLength, length, stiffness;
-  vtkNew<vtkIntArray> springType;
-  strain->SetName("Strain");
-  restLength->SetName("RestLength");
-  length->SetName("Length");
-  stiffness->SetName("Stiffness");
-  springType->SetName("SpringType");
-  for (vtkDoubleArray* array : { strain.Get(), restLength.Get(), length.Get(), stiffness.Get() })
-  {
-    array->SetNumberOfTuples(network.NumberOfSprings());
-  }
-  springType->SetNumberOfTuples(network.NumberOfSprings());
-  std::vector<double> pointStrain(pointCount, 0.0);
-  for (Eigen::Index s = 0; s < network.NumberOfSprings(); ++s)
-  {
-    const vtkIdType ids[2] = { network.Ends(s, 0), network.Ends(s, 1) };
-    springs->InsertNextCell(VTK_LINE, 2, ids);
-    const double e = (lengths[s] - blend.RestLengths[s]) / blend.RestLengths[s];
-    strain->SetValue(s, e);
-    restLength->SetValue(s, blend.RestLengths[s]);
-    length->SetValue(s, lengths[s]);
-    stiffness->SetValue(s, network.Stiffness[s]);
-    springType->SetValue(s, static_cast<int>(network.Types[s]));
-    for (vtkIdType id : ids)
-    {
-      pointStrain[id] = std::max(pointStrain[id], std::abs(e));
-    }
-  }
-  for (vtkDataArray* array : std::initializer_list<vtkDataArray*>{ strain.Get(), restLength.Get(),
-         length.Get(), springType.Get(), stiffness.Get() })
-  {
-    springs->GetCellData()->AddArray(array);
-  }
-
-  // Point data, shared by outputs 0 and 2.
-  vtkNew<vtkDoubleArray> pointStrainArray;
-  pointStrainArray->SetName("Strain");
-  pointStrainArray->SetNumberOfTuples(pointCount);
-  vtkNew<vtkDoubleArray> displacement;
-  displacement->SetName("Displacement");
-  displacement->SetNumberOfComponents(3);
-  displacement->SetNumberOfTuples(pointCount);
-  vtkNew<vtkUnsignedCharArray> contact;
-  contact->SetName("Contact");
-  contact->SetNumberOfTuples(pointCount);
-  vtkNew<vtkDoubleArray> contactForce;
-  contactForce->SetName("ContactForce");
-  contactForce->SetNumberOfTuples(pointCount);
-  for (vtkIdType i = 0; i < pointCount; ++i)
-  {
-    pointStrainArray->SetValue(i, pointStrain[i]);
-    const Eigen::RowVector3d d = blend.Coordinates.row(i) - blend.LinearCoordinates.row(i);
-    displacement->SetTuple3(i, d[0], d[1], d[2]);
-    const bool held = i < blend.ContactDepth.size() && blend.ContactDepth[i] > 0.0;
-    contact->SetValue(i, held ? 1 : 0);
-    contactForce->SetValue(i, held ? blend.ContactForce[i] : 0.0);
-  }
-  mesh->GetPointData()->AddArray(pointStrainArray);
-  mesh->GetPointData()->AddArray(displacement);
-  mesh->GetPointData()->AddArray(contact);
-  mesh->GetPointData()->AddArray(contactForce);
-  mesh->GetPointData()->SetActiveScalars("Strain");
-
-  // Output 2: the blended surface with the source's cells.
-  const vtkIdType surfaceCount = network.NumberOfSurfacePoints;
-  vtkNew<vtkPoints> surfacePoints;
-  surfacePoints->SetDataTypeToDouble();
-  surfacePoints->SetNumberOfPoints(surfaceCount);
-  for (vtkIdType i = 0; i < surfaceCount; ++i)
-  {
-    surfacePoints->SetPoint(i, points->GetPoint(i));
-  }
-  surface->SetPoints(surfacePoints);
-  surface->SetPolys(inputs[0]->GetPolys());
-  for (vtkDataArray* array : std::initializer_list<vtkDataArray*>{
-         pointStrainArray.Get(), displacement.Get(), contact.Get(), contactForce.Get() })
-  {
-    vtkSmartPointer<vtkDataArray> part = vtk::TakeSmartPointer(array->NewInstance());
-    part->SetName(array->GetName());
-    part->SetNumberOfComponents(array->GetNumberOfComponents());
-    part->SetNumberOfTuples(surfaceCount);
-    for (vtkIdType i = 0; i < surfaceCount; ++i)
-    {
-      part->SetTuple(i, i, array);
-    }
-    surface->GetPointData()->AddArray(part);
-  }
-  surface->GetPointData()->SetActiveScalars("Strain");
-
-  // Field data: the global metrics.
-  std::vector<const springblend::Points*> references;
-  for (const springblend::Points& shape : impl.Surfaces)
-  {
-    references.push_back(&shape);
-  }
-  const springblend::DistortionMetrics metrics =
-    springblend::ComputeDistortion(blend.Coordinates, impl.Triangles, references, weights);
-  const springblend::DistortionMetrics linear =
-    springblend::ComputeDistortion(blend.LinearCoordinates, impl.Triangles, references, weights);
-  int invertedTets = 0;
-  if (network.IsVolumetric())
-  {
-    invertedTets = springblend::CountInvertedTetrahedra(
-      springblend::TetrahedronVolumes(blend.Coordinates, network.Tets), impl.ShapeTetVolumes[0]);
-  }
-  vtkNew<vtkFieldData> fieldData;
-  AddFieldValue(fieldData, "Alpha", alpha);
-  vtkNew<vtkDoubleArray> weightArray;
-  weightArray->SetName("Weights");
-  for (double w : weights)
-  {
-    weightArray->InsertNextValue(w);
-  }
-  fieldData->AddArray(weightArray);
-  AddFieldValue(fieldData, "Converged", blend.Report.Converged ? 1.0 : 0.0);
-  AddFieldValue(fieldData, "Iterations", blend.TotalIterations);
-  AddFieldValue(fieldData, "Factorizations", blend.TotalFactorizations);
-  AddFieldValue(fieldData, "Residual", blend.Report.Residual);
-  AddFieldValue(fieldData, "Energy", blend.Report.Energy);
-  AddFieldValue(fieldData, "VolumeError", metrics.VolumeError);
-  AddFieldValue(fieldData, "AreaError", metrics.AreaError);
-  AddFieldValue(fieldData, "TriangleAreaDistortionMean", metrics.TriangleAreaDistortionMean);
-  AddFieldValue(fieldData, "TriangleAreaDistortionMax", metrics.TriangleAreaDistortionMax);
-  AddFieldValue(fieldData, "MaxPenetration", blend.MaxPenetration);
-  AddFieldValue(fieldData, "ContactPoints", (blend.ContactDepth.array() > 0.0).count());
-  AddFieldValue(fieldData, "SolveSeconds", blend.Seconds);
-  vtkNew<vtkDoubleArray> timings; // where SolveSeconds went
-  timings->SetName("SolveTimings");
-  timings->SetNumberOfComponents(5);
-  timings->SetComponentName(0, "Assembly");
-  timings->SetComponentName(1, "Factorization");
-  timings->SetComponentName(2, "Triangular");
-  timings->SetComponentName(3, "Energy");
-  timings->SetComponentName(4, "TriangularSolves");
-  const double timingValues[5] = { blend.TotalTimings.Assembly, blend.TotalTimings.Factorization,
-    blend.TotalTimings.Triangular, blend.TotalTimings.Energy,
-    static_cast<double>(blend.TotalTimings.TriangularSolves) };
-  timings->InsertNextTuple(timingValues);
-  fieldData->AddArray(timings);
-  AddFieldValue(fieldData, "InvertedTets", invertedTets);
-  AddFieldValue(fieldData, "ClampedRestLengths", blend.ClampedRestLengths);
-  AddFieldValue(fieldData, "LinearVolumeError", linear.VolumeError);
-  AddFieldValue(fieldData, "LinearAreaError", linear.AreaError);
-  AddFieldValue(fieldData, "LinearTriangleAreaDistortionMean", linear.TriangleAreaDistortionMean);
-  AddFieldValue(fieldData, "LinearTriangleAreaDistortionMax", linear.TriangleAreaDistortionMax);
-  mesh->SetFieldData(fieldData);
-  vtkNew<vtkFieldData> surfaceFieldData;
-  surfaceFieldData->DeepCopy(fieldData);
-  surface->SetFieldData(surfaceFieldData);
-
+  WarnAbout(this, blend);
+  springblend_vtk::WriteBlendOutputs(
+    { impl.Blender.Network(), blend, impl.Surfaces, impl.ShapeTetVolumes, impl.Triangles, weights,
+      alpha },
+    inputs[0]->GetPolys(), vtkUnstructuredGrid::GetData(outputVector, 0),
+    vtkUnstructuredGrid::GetData(outputVector, 1), vtkPolyData::GetData(outputVector, 2));
   if (this->UseTimeAsAlpha)
   {
     for (int port = 0; port < 3; ++port)
     {
-      vtkDataObject* output = vtkDataObject::GetData(outputVector, port);
-      output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), alpha);
+      vtkDataObject::GetData(outputVector, port)->GetInformation()->Set(
+        vtkDataObject::DATA_TIME_STEP(), alpha);
     }
+  }
+}
+
+int vtkSpringBlendFilter::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  auto clearOutputs = [&]
+  {
+    for (int port = 0; port < this->GetNumberOfOutputPorts(); ++port)
+    {
+      vtkDataObject::GetData(outputVector, port)->Initialize();
+    }
+  };
+  clearOutputs();
+  try
+  {
+    this->Blend(inputVector, outputVector);
+  }
+  catch (const springblend::Aborted&)
+  {
+    clearOutputs(); // the user stopped it: empty outputs, no error
+    return 1;
+  }
+  catch (const springblend::Error& error)
+  {
+    vtkErrorMacro(<< error.what());
+    clearOutputs();
+    return 0;
+  }
+  catch (const std::bad_alloc&)
+  {
+    vtkErrorMacro(<< "out of memory for a network of "
+                  << (this->Impl->Built ? this->Impl->Blender.Network().NumberOfPoints : 0)
+                  << " points: coarsen the shapes or raise TetGenRadiusEdgeRatio");
+    clearOutputs();
+    return 0;
   }
   this->UpdateProgress(1.0);
   return 1;

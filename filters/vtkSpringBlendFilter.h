@@ -265,6 +265,13 @@ protected:
   double ContactTolerance = 1e-3;
 
 private:
+  /// The steps of RequestData; each throws springblend::Error on a fault.
+  void Blend(vtkInformationVector** inputVector, vtkInformationVector* outputVector);
+  /// Rebuild the network when an input or a network property changed since the last build.
+  void UpdateNetwork(const std::vector<vtkPolyData*>& inputs);
+  /// AnchorPointIds, or with obstacles and no anchors the least moving surface points.
+  void UpdateAnchors(bool obstacles);
+
   vtkSpringBlendFilter(const vtkSpringBlendFilter&) = delete;
   void operator=(const vtkSpringBlendFilter&) = delete;
 

@@ -55,9 +55,7 @@ std::string SurfaceObstacle::SetSurface(vtkPolyData* surface, const std::string&
   const springblend::SurfaceTopology topology = springblend::AnalyzeTopology(triangles);
   if (!topology.IsClosedManifold())
   {
-    return name + " is not a closed surface (" + std::to_string(topology.BoundaryEdges) +
-      " boundary edges, " + std::to_string(topology.NonManifoldEdges) +
-      " non-manifold edges): an obstacle must enclose a volume";
+    return name + " " + topology.Describe() + ": an obstacle must enclose a volume";
   }
   vtkNew<vtkImplicitPolyDataDistance> distance;
   distance->SetInput(surface);

@@ -63,6 +63,24 @@ double ContactPenalty::Energy(const Points& points, Eigen::VectorXd* gradient) c
   return energy;
 }
 
+void ContactPenalty::ForEachHessianBlock(const Points& points,
+  const std::function<void(int point, const Eigen::Matrix3d& block)>& add) const
+{
+  for (int p = 0; p < NumberOfPoints; ++p)
+  {
+    const Eigen::Vector3d x = points.row(p).transpose();
+    for (const ObstacleField* obstacle : Obstacles)
+    {
+      Eigen::Vector3d normal;
+      const double phi = obstacle->SignedDistance(x, normal);
+      if (phi < 0.0)
+      {
+        add(p, Curvature(-phi) * normal * normal.transpose());
+      }
+    }
+  }
+}
+
 Eigen::VectorXd ContactPenalty::Penetrations(const Points& points) const
 {
   Eigen::VectorXd depth = Eigen::VectorXd::Zero(NumberOfPoints);

@@ -65,17 +65,44 @@ Eigen::VectorXd TetrahedronVolumes(const Points& points, const Tetrahedra& tets)
   return volumes;
 }
 
-int CountInvertedTetrahedra(const Eigen::VectorXd& volumes, const Eigen::VectorXd& reference)
+std::vector<bool> InvertedTetrahedra(const Eigen::VectorXd& volumes, const Eigen::VectorXd& reference)
 {
-  int inverted = 0;
+  std::vector<bool> inverted(volumes.size());
   for (Eigen::Index t = 0; t < volumes.size(); ++t)
   {
-    if (volumes[t] * reference[t] <= 0.0)
-    {
-      ++inverted;
-    }
+    inverted[t] = volumes[t] * reference[t] <= 0.0;
   }
   return inverted;
+}
+
+int CountInvertedTetrahedra(const Eigen::VectorXd& volumes, const Eigen::VectorXd& reference)
+{
+  const std::vector<bool> inverted = InvertedTetrahedra(volumes, reference);
+  return static_cast<int>(std::count(inverted.begin(), inverted.end(), true));
+}
+
+Eigen::VectorXd TetrahedronVolumeErrors(const Eigen::VectorXd& volumes, const Eigen::VectorXd& restVolumes)
+{
+  return (volumes.array() / restVolumes.array() - 1.0).matrix();
+}
+
+Eigen::VectorXd SpringStrains(const Eigen::VectorXd& lengths, const Eigen::VectorXd& restLengths)
+{
+  return ((lengths - restLengths).array() / restLengths.array()).matrix();
+}
+
+Eigen::VectorXd LargestAbsoluteAtPoints(const Eigen::Matrix<int, Eigen::Dynamic, 2, Eigen::RowMajor>& edges,
+  const Eigen::VectorXd& values, Eigen::Index pointCount)
+{
+  Eigen::VectorXd largest = Eigen::VectorXd::Zero(pointCount);
+  for (Eigen::Index e = 0; e < edges.rows(); ++e)
+  {
+    for (int end = 0; end < 2; ++end)
+    {
+      largest[edges(e, end)] = std::max(largest[edges(e, end)], std::abs(values[e]));
+    }
+  }
+  return largest;
 }
 
 Eigen::VectorXd WeightedSum(const std::vector<Eigen::VectorXd>& values, const std::vector<double>& w)

@@ -242,4 +242,24 @@ SurfaceTopology AnalyzeTopology(const Triangles& surface)
   return topology;
 }
 
+std::string SurfaceTopology::Describe() const
+{
+  if (BoundaryEdges > 0 || NonManifoldEdges > 0)
+  {
+    std::string text = "is not a closed surface (" + std::to_string(BoundaryEdges) +
+      " boundary edges, " + std::to_string(NonManifoldEdges) + " non-manifold edges";
+    if (InconsistentEdges > 0)
+    {
+      text += ", " + std::to_string(InconsistentEdges) + " inconsistently oriented edges";
+    }
+    return text + ")";
+  }
+  if (InconsistentEdges > 0)
+  {
+    return "is closed but inconsistently oriented (" + std::to_string(InconsistentEdges) +
+      " edges whose two triangles traverse them the same way)";
+  }
+  return "is a closed manifold surface";
+}
+
 } // namespace springblend

@@ -18,6 +18,7 @@
 
 #include <Eigen/Core>
 
+#include <functional>
 #include <vector>
 
 namespace springblend
@@ -48,6 +49,12 @@ struct ContactPenalty
 
   /// Energy of the term at `points`; adds its gradient to `gradient` (3#P) when given.
   double Energy(const Points& points, Eigen::VectorXd* gradient) const;
+
+  /// The term's Hessian at `points`, one 3 x 3 block per penetrating point and obstacle:
+  /// calls `add(point, block)` with the Gauss-Newton block e''(d) n n^T (the obstacle's
+  /// curvature is left out, which keeps it positive semi-definite).
+  void ForEachHessianBlock(const Points& points,
+    const std::function<void(int point, const Eigen::Matrix3d& block)>& add) const;
 
   /// Per point, the deepest penetration over the obstacles (0 where the point is outside
   /// every obstacle).

@@ -28,9 +28,23 @@ double SurfaceArea(const Points& points, const Triangles& triangles);
 /// #T signed volumes of the tetrahedra (positive for the orientation (b-a).((c-a)x(d-a)) > 0).
 Eigen::VectorXd TetrahedronVolumes(const Points& points, const Tetrahedra& tets);
 
-/// Number of tets whose signed volume has the opposite sign of (or is zero against) the
-/// reference volume of the same tet.
+/// Per tet, whether it is inverted: its signed volume has the opposite sign of (or is zero
+/// against) the reference volume of the same tet (the source's).
+std::vector<bool> InvertedTetrahedra(const Eigen::VectorXd& volumes, const Eigen::VectorXd& reference);
+
+/// Number of tets that InvertedTetrahedra flags.
 int CountInvertedTetrahedra(const Eigen::VectorXd& volumes, const Eigen::VectorXd& reference);
+
+/// Per tet volume error V_t / V*_t - 1 against the interpolated rest volumes V*_t.
+Eigen::VectorXd TetrahedronVolumeErrors(const Eigen::VectorXd& volumes, const Eigen::VectorXd& restVolumes);
+
+/// Per spring strain (L - r) / r of lengths L against rest lengths r.
+Eigen::VectorXd SpringStrains(const Eigen::VectorXd& lengths, const Eigen::VectorXd& restLengths);
+
+/// Per point, the largest |value| over the edges (#E by 2 point ids) that end at it; 0 at
+/// points on no edge. With spring strains: the point data `Strain`.
+Eigen::VectorXd LargestAbsoluteAtPoints(const Eigen::Matrix<int, Eigen::Dynamic, 2, Eigen::RowMajor>& edges,
+  const Eigen::VectorXd& values, Eigen::Index pointCount);
 
 /// Weighted sum of per-shape values: sum_k w_k values[k]. All vectors have the same size.
 Eigen::VectorXd WeightedSum(const std::vector<Eigen::VectorXd>& values, const std::vector<double>& w);

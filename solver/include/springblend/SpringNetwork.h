@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 
+#include <string>
 #include <vector>
 
 namespace springblend
@@ -64,6 +65,10 @@ struct SurfaceTopology
   {
     return BoundaryEdges == 0 && NonManifoldEdges == 0 && InconsistentEdges == 0;
   }
+  /// What the surface is, to follow its name in a message: "is not a closed surface (3
+  /// boundary edges, 0 non-manifold edges)", "is closed but inconsistently oriented (...)",
+  /// or "is a closed manifold surface". The one wording of this fault everywhere.
+  std::string Describe() const;
 };
 SurfaceTopology AnalyzeTopology(const Triangles& surface);
 

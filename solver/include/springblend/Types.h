@@ -27,4 +27,15 @@ public:
   }
 };
 
+/// Thrown when a progress callback asked to stop (a user's abort): not a fault of the input,
+/// so a caller reports no error for it.
+class Aborted : public Error
+{
+public:
+  Aborted()
+    : Error("aborted by the caller")
+  {
+  }
+};
+
 } // namespace springblend

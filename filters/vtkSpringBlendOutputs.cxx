@@ -1,0 +1,249 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Private to SpringBlend::Filters: vtkSpringBlendFilter's outputs.
+#include "vtkSpringBlendOutputs.h"
+
+#include "vtkSpringBlendConversion.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkUnstructuredGrid.h"
+
+#include "springblend/Geometry.h"
+
+#include <initializer_list>
+
+namespace springblend_vtk
+{
+
+namespace
+{
+
+void AddFieldValue(vtkFieldData* fd, const char* name, double value)
+{
+  vtkNew<vtkDoubleArray> array;
+  array->SetName(name);
+  array->SetNumberOfTuples(1);
+  array->SetValue(0, value);
+  fd->AddArray(array);
+}
+
+vtkSmartPointer<vtkPoints> ToPoints(const springblend::Points& coordinates)
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(coordinates.rows());
+  for (vtkIdType i = 0; i < coordinates.rows(); ++i)
+  {
+    points->SetPoint(i, coordinates(i, 0), coordinates(i, 1), coordinates(i, 2));
+  }
+  return points;
+}
+
+/// The tets (or triangles) of the network, with VolumeError and Inverted per tet.
+void AddMeshCells(const BlendOutputs& blend, vtkUnstructuredGrid* mesh)
+{
+  const springblend::SpringNetwork& network = blend.Network;
+  if (!network.IsVolumetric())
+  {
+    mesh->Allocate(network.SurfaceTriangles.rows());
+    for (Eigen::Index f = 0; f < network.SurfaceTriangles.rows(); ++f)
+    {
+      const vtkIdType ids[3] = { network.SurfaceTriangles(f, 0), network.SurfaceTriangles(f, 1),
+        network.SurfaceTriangles(f, 2) };
+      mesh->InsertNextCell(VTK_TRIANGLE, 3, ids);
+    }
+    return;
+  }
+  const Eigen::VectorXd volumes =
+    springblend::TetrahedronVolumes(blend.Blend.Coordinates, network.Tets);
+  const std::vector<bool> inverted = springblend::InvertedTetrahedra(volumes, blend.ShapeTetVolumes[0]);
+  vtkNew<vtkUnsignedCharArray> invertedArray;
+  invertedArray->SetName("Inverted");
+  invertedArray->SetNumberOfTuples(network.Tets.rows());
+  mesh->Allocate(network.Tets.rows());
+  for (Eigen::Index t = 0; t < network.Tets.rows(); ++t)
+  {
+    const vtkIdType ids[4] = { network.Tets(t, 0), network.Tets(t, 1), network.Tets(t, 2),
+      network.Tets(t, 3) };
+    mesh->InsertNextCell(VTK_TETRA, 4, ids);
+    invertedArray->SetValue(t, inverted[t] ? 1 : 0);
+  }
+  mesh->GetCellData()->AddArray(ToArray("VolumeError",
+    springblend::TetrahedronVolumeErrors(
+      volumes, springblend::WeightedSum(blend.ShapeTetVolumes, blend.Weights))));
+  mesh->GetCellData()->AddArray(invertedArray);
+}
+
+/// Output 1; returns the per-spring strains.
+Eigen::VectorXd WriteSprings(const BlendOutputs& blend, vtkPoints* points, vtkUnstructuredGrid* springs)
+{
+  const springblend::SpringNetwork& network = blend.Network;
+  const Eigen::VectorXd lengths = network.Lengths(blend.Blend.Coordinates);
+  const Eigen::VectorXd strains = springblend::SpringStrains(lengths, blend.Blend.RestLengths);
+  springs->SetPoints(points);
+  springs->Allocate(network.NumberOfSprings());
+  vtkNew<vtkIntArray> springType;
+  springType->SetName("SpringType");
+  springType->SetNumberOfTuples(network.NumberOfSprings());
+  for (Eigen::Index s = 0; s < network.NumberOfSprings(); ++s)
+  {
+    const vtkIdType ids[2] = { network.Ends(s, 0), network.Ends(s, 1) };
+    springs->InsertNextCell(VTK_LINE, 2, ids);
+    springType->SetValue(s, static_cast<int>(network.Types[s]));
+  }
+  vtkCellData* cellData = springs->GetCellData();
+  cellData->AddArray(ToArray("Strain", strains));
+  cellData->AddArray(ToArray("RestLength", blend.Blend.RestLengths));
+  cellData->AddArray(ToArray("Length", lengths));
+  cellData->AddArray(springType);
+  cellData->AddArray(ToArray("Stiffness", network.Stiffness));
+  return strains;
+}
+
+/// The point data of output 0 (the surface points' part of it goes to output 2).
+std::vector<vtkSmartPointer<vtkDataArray>> MakePointData(
+  const BlendOutputs& blend, const Eigen::VectorXd& springStrains)
+{
+  const springblend::BlendResult& result = blend.Blend;
+  const vtkIdType pointCount = blend.Network.NumberOfPoints;
+  vtkNew<vtkDoubleArray> displacement;
+  displacement->SetName("Displacement");
+  displacement->SetNumberOfComponents(3);
+  displacement->SetNumberOfTuples(pointCount);
+  vtkNew<vtkUnsignedCharArray> contact;
+  contact->SetName("Contact");
+  contact->SetNumberOfTuples(pointCount);
+  vtkNew<vtkDoubleArray> contactForce;
+  contactForce->SetName("ContactForce");
+  contactForce->SetNumberOfTuples(pointCount);
+  for (vtkIdType i = 0; i < pointCount; ++i)
+  {
+    const Eigen::RowVector3d d = result.Coordinates.row(i) - result.LinearCoordinates.row(i);
+    displacement->SetTuple3(i, d[0], d[1], d[2]);
+    const bool held = i < result.ContactDepth.size() && result.ContactDepth[i] > 0.0;
+    contact->SetValue(i, held ? 1 : 0);
+    contactForce->SetValue(i, held ? result.ContactForce[i] : 0.0);
+  }
+  const vtkSmartPointer<vtkDoubleArray> strain = ToArray(
+    "Strain", springblend::LargestAbsoluteAtPoints(blend.Network.Ends, springStrains, pointCount));
+  return { strain, displacement, contact, contactForce };
+}
+
+/// The first `count` tuples of each array.
+void AddLeadingTuples(const std::vector<vtkSmartPointer<vtkDataArray>>& arrays, vtkIdType count,
+  vtkPointData* pointData)
+{
+  for (vtkDataArray* array : arrays)
+  {
+    vtkSmartPointer<vtkDataArray> part = vtk::TakeSmartPointer(array->NewInstance());
+    part->SetName(array->GetName());
+    part->SetNumberOfComponents(array->GetNumberOfComponents());
+    part->SetNumberOfTuples(count);
+    for (vtkIdType i = 0; i < count; ++i)
+    {
+      part->SetTuple(i, i, array);
+    }
+    pointData->AddArray(part);
+  }
+}
+
+vtkSmartPointer<vtkDoubleArray> MakeTimings(const springblend::SolveTimings& timings)
+{
+  vtkNew<vtkDoubleArray> array; // where SolveSeconds went
+  array->SetName("SolveTimings");
+  array->SetNumberOfComponents(5);
+  array->SetComponentName(0, "Assembly");
+  array->SetComponentName(1, "Factorization");
+  array->SetComponentName(2, "Triangular");
+  array->SetComponentName(3, "Energy");
+  array->SetComponentName(4, "TriangularSolves");
+  const double values[5] = { timings.Assembly, timings.Factorization, timings.Triangular,
+    timings.Energy, static_cast<double>(timings.TriangularSolves) };
+  array->InsertNextTuple(values);
+  return array;
+}
+
+void AddDistortion(vtkFieldData* fieldData, const char* prefix, const springblend::DistortionMetrics& metrics)
+{
+  const std::string p = prefix;
+  AddFieldValue(fieldData, (p + "VolumeError").c_str(), metrics.VolumeError);
+  AddFieldValue(fieldData, (p + "AreaError").c_str(), metrics.AreaError);
+  AddFieldValue(fieldData, (p + "TriangleAreaDistortionMean").c_str(), metrics.TriangleAreaDistortionMean);
+  AddFieldValue(fieldData, (p + "TriangleAreaDistortionMax").c_str(), metrics.TriangleAreaDistortionMax);
+}
+
+vtkSmartPointer<vtkFieldData> MakeFieldData(const BlendOutputs& blend)
+{
+  const springblend::BlendResult& result = blend.Blend;
+  std::vector<const springblend::Points*> references;
+  for (const springblend::Points& shape : blend.Surfaces)
+  {
+    references.push_back(&shape);
+  }
+  int invertedTets = 0;
+  if (blend.Network.IsVolumetric())
+  {
+    invertedTets = springblend::CountInvertedTetrahedra(
+      springblend::TetrahedronVolumes(result.Coordinates, blend.Network.Tets),
+      blend.ShapeTetVolumes[0]);
+  }
+  vtkNew<vtkFieldData> fieldData;
+  AddFieldValue(fieldData, "Alpha", blend.Alpha);
+  fieldData->AddArray(ToArray("Weights",
+    Eigen::Map<const Eigen::VectorXd>(blend.Weights.data(), blend.Weights.size())));
+  AddFieldValue(fieldData, "Converged", result.Report.Converged ? 1.0 : 0.0);
+  AddFieldValue(fieldData, "Iterations", result.TotalIterations);
+  AddFieldValue(fieldData, "Factorizations", result.TotalFactorizations);
+  AddFieldValue(fieldData, "Residual", result.Report.Residual);
+  AddFieldValue(fieldData, "Energy", result.Report.Energy);
+  AddDistortion(fieldData, "", springblend::ComputeDistortion(
+    result.Coordinates, blend.Triangles, references, blend.Weights));
+  AddFieldValue(fieldData, "MaxPenetration", result.MaxPenetration);
+  AddFieldValue(fieldData, "ContactPoints", (result.ContactDepth.array() > 0.0).count());
+  AddFieldValue(fieldData, "SolveSeconds", result.Seconds);
+  fieldData->AddArray(MakeTimings(result.TotalTimings));
+  AddFieldValue(fieldData, "InvertedTets", invertedTets);
+  AddFieldValue(fieldData, "ClampedRestLengths", result.ClampedRestLengths);
+  AddDistortion(fieldData, "Linear", springblend::ComputeDistortion(
+    result.LinearCoordinates, blend.Triangles, references, blend.Weights));
+  return fieldData;
+}
+
+} // namespace
+
+void WriteBlendOutputs(const BlendOutputs& blend, vtkCellArray* sourcePolys,
+  vtkUnstructuredGrid* mesh, vtkUnstructuredGrid* springs, vtkPolyData* surface)
+{
+  const vtkSmartPointer<vtkPoints> points = ToPoints(blend.Blend.Coordinates);
+  mesh->SetPoints(points);
+  AddMeshCells(blend, mesh);
+  const Eigen::VectorXd strains = WriteSprings(blend, points, springs);
+  const std::vector<vtkSmartPointer<vtkDataArray>> pointData = MakePointData(blend, strains);
+  for (vtkDataArray* array : pointData)
+  {
+    mesh->GetPointData()->AddArray(array);
+  }
+  mesh->GetPointData()->SetActiveScalars("Strain");
+
+  const vtkIdType surfaceCount = blend.Network.NumberOfSurfacePoints;
+  surface->SetPoints(ToPoints(blend.Blend.Coordinates.topRows(surfaceCount)));
+  surface->SetPolys(sourcePolys);
+  AddLeadingTuples(pointData, surfaceCount, surface->GetPointData());
+  surface->GetPointData()->SetActiveScalars("Strain");
+
+  const vtkSmartPointer<vtkFieldData> fieldData = MakeFieldData(blend);
+  mesh->SetFieldData(fieldData);
+  vtkNew<vtkFieldData> surfaceFieldData;
+  surfaceFieldData->DeepCopy(fieldData);
+  surface->SetFieldData(surfaceFieldData);
+}
+
+} // namespace springblend_vtk

@@ -1,0 +1,74 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// SpringBlend solver: the free degrees of freedom of a network and the assembly of the
+// Hessian of the equilibrium's energy over them.
+//
+// The sparsity pattern (lower triangle, 3 x 3 blocks per spring and per point) is built once
+// per network and set of fixed points, with the place of every spring's 21 lower-triangle
+// entries in the value array, so that an assembly is a pass over the springs that adds into
+// fixed slots: no triplets, no sorting, the same pattern for the kept factorization's
+// symbolic analysis. The springs' blocks come from SpringEnergy.h, the contact term's from
+// Contact.h: each term owns its derivatives, this unit only places them.
+#pragma once
+
+#include "SparseCholesky.h"
+
+#include "springblend/Contact.h"
+#include "springblend/SpringNetwork.h"
+
+#include <Eigen/Core>
+
+#include <array>
+#include <vector>
+
+namespace springblend
+{
+
+/// Which points move: #P flags in, a numbering of the free points out.
+struct DegreesOfFreedom
+{
+  DegreesOfFreedom(int pointCount, const std::vector<bool>& fixed);
+
+  std::vector<int> FreeIndex; ///< per point, its index among the free points, or -1
+  int FreePoints = 0;
+
+  bool AllFree() const { return FreePoints == static_cast<int>(FreeIndex.size()); }
+  /// The 3#free entries of a 3#P vector that belong to free points.
+  Eigen::VectorXd Restrict(const Eigen::VectorXd& full) const;
+  /// x = from + t step on the free points (`step` has 3#free entries); fixed rows untouched.
+  void AddStep(Points& x, const Points& from, const Eigen::VectorXd& step, double t) const;
+};
+
+class HessianAssembly
+{
+public:
+  HessianAssembly(const SpringNetwork& network, const DegreesOfFreedom& dofs);
+
+  /// The Hessian of the springs (each block per-spring projected to be positive semi-definite
+  /// when `project`) and, when given, of the contact term at `x` (#P by 3), plus `shift` on
+  /// the diagonal.
+  void Assemble(const Eigen::VectorXd& restLengths, const Points& x, bool project, double shift,
+    const ContactPenalty* contact);
+
+  /// The lower triangle assembled last (its pattern is fixed at construction).
+  const SparseCholesky::Matrix& Lower() const { return this->Hessian; }
+
+  /// H v with the full symmetric matrix.
+  Eigen::VectorXd Multiply(const Eigen::VectorXd& v) const;
+
+private:
+  void BuildPattern();
+  int Slot(int row, int col) const;
+  void AddSprings(const Eigen::VectorXd& restLengths, const Points& x, bool project);
+  void AddPointBlock(int freePoint, const Eigen::Matrix3d& block);
+
+  const SpringNetwork& Network;
+  const DegreesOfFreedom& Dofs;
+  SparseCholesky::Matrix Hessian;
+  /// Per spring, where its 21 lower-triangle entries go in Hessian's values: 6 for (i,i), 6
+  /// for (j,j), 9 for the off-diagonal block; -1 where a point is fixed.
+  std::vector<std::array<int, 21>> SpringSlots;
+  std::vector<int> DiagonalSlots;             ///< per free DOF
+  std::vector<std::array<int, 6>> PointSlots; ///< per free point, its diagonal block's entries
+};
+
+} // namespace springblend

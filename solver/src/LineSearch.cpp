@@ -1,0 +1,28 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// SpringBlend solver: the backtracking (Armijo) line search.
+#include "LineSearch.h"
+
+namespace springblend
+{
+
+LineSearchResult BacktrackingLineSearch(const std::function<double(double t)>& energyAt,
+  double energy, double slope, bool acceptNoIncrease)
+{
+  LineSearchResult result;
+  result.Energy = energy;
+  double t = 1.0;
+  for (int halving = 0; halving < 40; ++halving, t *= 0.5)
+  {
+    result.Energy = energyAt(t);
+    if (result.Energy <= energy + 1e-4 * t * slope ||
+      (acceptNoIncrease && result.Energy <= energy))
+    {
+      result.Accepted = true;
+      result.Step = t;
+      return result;
+    }
+  }
+  return result;
+}
+
+} // namespace springblend

@@ -1,0 +1,161 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// SpringBlend solver: warm starts and the secant / quadratic predictor.
+#include "WarmStarts.h"
+
+#include "springblend/Geometry.h"
+#include "springblend/SpringEnergy.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace springblend
+{
+
+namespace
+{
+
+constexpr size_t MaxSolvedBlends = 64;
+
+/// The line w = last + t (last - before) through two solved blends' weights.
+struct WeightLine
+{
+  const std::vector<double>& Last;
+  const std::vector<double>& Before;
+
+  double SquaredLength() const
+  {
+    double dd = 0.0;
+    for (size_t k = 0; k < Last.size(); ++k)
+    {
+      dd += (Last[k] - Before[k]) * (Last[k] - Before[k]);
+    }
+    return dd;
+  }
+
+  /// The parameter t of `w` along the line, and in `offLine` how far `w` is off it.
+  double Along(const std::vector<double>& w, double& offLine) const
+  {
+    double t = 0.0;
+    for (size_t k = 0; k < w.size(); ++k)
+    {
+      t += (Last[k] - Before[k]) * (w[k] - Last[k]);
+    }
+    t /= SquaredLength();
+    offLine = 0.0;
+    for (size_t k = 0; k < w.size(); ++k)
+    {
+      offLine = std::max(offLine, std::abs(w[k] - Last[k] - t * (Last[k] - Before[k])));
+    }
+    return t;
+  }
+};
+
+/// `earlier` rigidly aligned to `last`: both are aligned to their own linear blends, and an
+/// extrapolation through them would otherwise stretch a rotation.
+Points AlignedTo(const Points& earlier, const Points& last)
+{
+  Points aligned = earlier;
+  FitRigidTransform(aligned, last, aligned.rows()).Apply(aligned);
+  return aligned;
+}
+
+} // namespace
+
+double WeightDistance(const std::vector<double>& a, const std::vector<double>& b)
+{
+  double largest = 0.0;
+  for (size_t k = 0; k < a.size(); ++k)
+  {
+    largest = std::max(largest, std::abs(a[k] - b[k]));
+  }
+  return largest;
+}
+
+void WarmStarts::Seed(const std::vector<Points>& shapes)
+{
+  Solved.clear();
+  ShapeCount = shapes.size();
+  for (size_t k = 0; k < shapes.size(); ++k)
+  {
+    std::vector<double> unit(shapes.size(), 0.0);
+    unit[k] = 1.0;
+    Solved.push_back({ unit, shapes[k] });
+  }
+}
+
+const SolvedBlend& WarmStarts::Nearest(const std::vector<double>& weights) const
+{
+  return *std::min_element(Solved.begin(), Solved.end(),
+    [&](const SolvedBlend& a, const SolvedBlend& b)
+    { return WeightDistance(a.Weights, weights) < WeightDistance(b.Weights, weights); });
+}
+
+void WarmStarts::Add(const std::vector<double>& weights, const Points& coordinates)
+{
+  if (Solved.size() >= ShapeCount + MaxSolvedBlends)
+  {
+    Solved.erase(Solved.begin() + static_cast<long>(ShapeCount));
+  }
+  Solved.push_back({ weights, coordinates });
+}
+
+std::vector<Points> WarmStarts::Extrapolations(const std::vector<double>& weights) const
+{
+  const SolvedBlend& last = Solved.back();
+  const SolvedBlend& before = Solved[Solved.size() - 2];
+  const WeightLine line{ last.Weights, before.Weights };
+  double offLine = 0.0;
+  const double s = line.SquaredLength() > 0.0 ? line.Along(weights, offLine) : 0.0;
+  if (!(s > 0.0 && s <= 2.0) || offLine > 1e-9)
+  {
+    return {};
+  }
+  const Points previous = AlignedTo(before.Coordinates, last.Coordinates);
+  std::vector<Points> candidates;
+  candidates.push_back(last.Coordinates + s * (last.Coordinates - previous));
+  // With a third solved blend on the same line: quadratic extrapolation (Lagrange through the
+  // three, at parameters t0, -1, 0 in units of the last step).
+  if (Solved.size() >= ShapeCount + 3)
+  {
+    const SolvedBlend& first = Solved[Solved.size() - 3];
+    double off = 0.0;
+    const double t0 = line.Along(first.Weights, off);
+    if (off <= 1e-9 && t0 < -1.0 - 1e-9 && t0 >= -4.0)
+    {
+      const Points earliest = AlignedTo(first.Coordinates, last.Coordinates);
+      const double t1 = -1.0, t2 = 0.0;
+      const double l0 = (s - t1) * (s - t2) / ((t0 - t1) * (t0 - t2));
+      const double l1 = (s - t0) * (s - t2) / ((t1 - t0) * (t1 - t2));
+      const double l2 = (s - t0) * (s - t1) / ((t2 - t0) * (t2 - t1));
+      candidates.push_back(l0 * earliest + l1 * previous + l2 * last.Coordinates);
+    }
+  }
+  return candidates;
+}
+
+void WarmStarts::Predict(const SpringNetwork& network, const std::vector<double>& weights,
+  const Eigen::VectorXd& restLengths, Points& start) const
+{
+  if (Solved.size() < ShapeCount + 2)
+  {
+    return; // fewer than two solved blends
+  }
+  const SolvedBlend& last = Solved.back();
+  if (WeightDistance(last.Weights, weights) > 0.0 &&
+    !(last.Coordinates.rows() == start.rows() && (last.Coordinates - start).isZero(0.0)))
+  {
+    return; // the warm start is not the last solved blend
+  }
+  double best = SpringEnergy(network, restLengths, start);
+  for (Points& candidate : Extrapolations(weights))
+  {
+    const double energy = SpringEnergy(network, restLengths, candidate);
+    if (energy < best)
+    {
+      best = energy;
+      start = std::move(candidate);
+    }
+  }
+}
+
+} // namespace springblend

@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// SpringBlend solver: the solved blends that start later solves, and the predictor along a
+// sweep.
+#pragma once
+
+#include "springblend/SpringNetwork.h"
+#include "springblend/Types.h"
+
+#include <Eigen/Core>
+
+#include <deque>
+#include <vector>
+
+namespace springblend
+{
+
+/// The largest change of any weight (for two shapes: the change of Alpha).
+double WeightDistance(const std::vector<double>& a, const std::vector<double>& b);
+
+/// The largest weight change solved in one go: farther blends are reached in substeps.
+constexpr double MaxWarmStartGap = 0.25;
+
+struct SolvedBlend
+{
+  std::vector<double> Weights;
+  Points Coordinates; ///< all network points, aligned to their linear blend
+};
+
+/// The shapes themselves (weight 1 on one shape each), then up to 64 solved blends, oldest
+/// first.
+class WarmStarts
+{
+public:
+  /// Forget the solved blends; keep the shapes as the first warm starts.
+  void Seed(const std::vector<Points>& shapes);
+  /// The solved blend (or shape) nearest to `weights` (WeightDistance).
+  const SolvedBlend& Nearest(const std::vector<double>& weights) const;
+  /// Keep a solved blend (the oldest solved one goes when there are 64).
+  void Add(const std::vector<double>& weights, const Points& coordinates);
+
+  /// Predictor along a sweep: when `weights` continue the line through the last two solved
+  /// blends, extrapolate their equilibria (linearly, and quadratically with a third one on
+  /// the line); `start` becomes the prediction with the least spring energy for
+  /// `restLengths` where that is less than its own.
+  void Predict(const SpringNetwork& network, const std::vector<double>& weights,
+    const Eigen::VectorXd& restLengths, Points& start) const;
+
+private:
+  std::vector<Points> Extrapolations(const std::vector<double>& weights) const;
+
+  size_t ShapeCount = 0;
+  std::deque<SolvedBlend> Solved;
+};
+
+} // namespace springblend
