@@ -68,45 +68,6 @@ std::vector<vtkPolyData*> CollectShapes(vtkInformationVector** inputVector)
   return inputs;
 }
 
-/// The obstacle surfaces of input 2 and the obstacle function, each checked; none may hold
-/// the whole source (the blend would have nowhere to go).
-std::vector<std::unique_ptr<springblend::ObstacleField>> CollectObstacles(
-  vtkInformationVector* obstacleInputs, vtkImplicitFunction* function, const springblend::Points& source)
-{
-  std::vector<std::unique_ptr<springblend::ObstacleField>> obstacles;
-  std::vector<std::string> names;
-  for (int o = 0; o < obstacleInputs->GetNumberOfInformationObjects(); ++o)
-  {
-    std::unique_ptr<springblend_vtk::SurfaceObstacle> obstacle(new springblend_vtk::SurfaceObstacle);
-    names.push_back("obstacle " + std::to_string(o + 1));
-    const std::string fault = obstacle->SetSurface(vtkPolyData::GetData(obstacleInputs, o), names.back());
-    if (!fault.empty())
-    {
-      throw springblend::Error(fault);
-    }
-    obstacles.push_back(std::move(obstacle));
-  }
-  if (function)
-  {
-    obstacles.emplace_back(new springblend_vtk::ImplicitFunctionObstacle(function));
-    names.push_back("the obstacle function");
-  }
-  for (size_t o = 0; o < obstacles.size(); ++o)
-  {
-    bool inside = true;
-    for (Eigen::Index p = 0; p < source.rows() && inside; ++p)
-    {
-      Eigen::Vector3d normal;
-      inside = obstacles[o]->SignedDistance(source.row(p).transpose(), normal) < 0.0;
-    }
-    if (inside)
-    {
-      throw springblend::Error(names[o] + " contains the whole source shape: move it or make it smaller");
-    }
-  }
-  return obstacles;
-}
-
 /// Warnings on a blend that is the best the solver could do, not an exact one.
 void WarnAbout(vtkSpringBlendFilter* self, const springblend::BlendResult& blend)
 {
@@ -474,7 +435,7 @@ void vtkSpringBlendFilter::Blend(vtkInformationVector** inputVector, vtkInformat
   alpha = impl.Weights.empty() ? alpha : 1.0 - weights[0];
 
   this->UpdateNetwork(inputs);
-  const auto obstacles = CollectObstacles(inputVector[2], this->ObstacleFunction, impl.Surfaces[0]);
+  const auto obstacles = springblend_vtk::CollectObstacles(inputVector[2], this->ObstacleFunction, impl.Surfaces[0]);
   this->UpdateAnchors(!obstacles.empty());
 
   springblend::EquilibriumOptions options;

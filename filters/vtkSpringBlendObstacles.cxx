@@ -1,8 +1,11 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Private to SpringBlend::Filters: VTK obstacles as the solver's signed distance fields.
 #include "vtkSpringBlendObstacles.h"
 
 #include "vtkSpringBlendConversion.h"
 
 #include "vtkImplicitPolyDataDistance.h"
+#include "vtkInformationVector.h"
 #include "vtkPolyData.h"
 
 #include "springblend/SpringNetwork.h"
@@ -92,6 +95,45 @@ double SurfaceObstacle::SignedDistance(const Eigen::Vector3d& point, Eigen::Vect
     gradient = Eigen::Vector3d(g[0], g[1], g[2]).normalized();
   }
   return value;
+}
+
+/// The obstacle surfaces of input 2 and the obstacle function, each checked; none may hold
+/// the whole source (the blend would have nowhere to go).
+std::vector<std::unique_ptr<springblend::ObstacleField>> CollectObstacles(
+  vtkInformationVector* obstacleInputs, vtkImplicitFunction* function, const springblend::Points& source)
+{
+  std::vector<std::unique_ptr<springblend::ObstacleField>> obstacles;
+  std::vector<std::string> names;
+  for (int o = 0; o < obstacleInputs->GetNumberOfInformationObjects(); ++o)
+  {
+    std::unique_ptr<springblend_vtk::SurfaceObstacle> obstacle(new springblend_vtk::SurfaceObstacle);
+    names.push_back("obstacle " + std::to_string(o + 1));
+    const std::string fault = obstacle->SetSurface(vtkPolyData::GetData(obstacleInputs, o), names.back());
+    if (!fault.empty())
+    {
+      throw springblend::Error(fault);
+    }
+    obstacles.push_back(std::move(obstacle));
+  }
+  if (function)
+  {
+    obstacles.emplace_back(new springblend_vtk::ImplicitFunctionObstacle(function));
+    names.push_back("the obstacle function");
+  }
+  for (size_t o = 0; o < obstacles.size(); ++o)
+  {
+    bool inside = true;
+    for (Eigen::Index p = 0; p < source.rows() && inside; ++p)
+    {
+      Eigen::Vector3d normal;
+      inside = obstacles[o]->SignedDistance(source.row(p).transpose(), normal) < 0.0;
+    }
+    if (inside)
+    {
+      throw springblend::Error(names[o] + " contains the whole source shape: move it or make it smaller");
+    }
+  }
+  return obstacles;
 }
 
 } // namespace springblend_vtk

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Private to SpringBlend::Filters: VTK obstacles as the solver's signed distance fields.
 #ifndef vtkSpringBlendObstacles_h
 #define vtkSpringBlendObstacles_h
@@ -7,8 +8,11 @@
 #include "vtkImplicitFunction.h"
 #include "vtkSmartPointer.h"
 
+#include <memory>
 #include <string>
+#include <vector>
 
+class vtkInformationVector;
 class vtkPolyData;
 
 namespace springblend_vtk
@@ -42,6 +46,12 @@ private:
   vtkSmartPointer<vtkImplicitFunction> Distance;
   Eigen::Vector3d Lower, Upper; ///< the surface's bounding box
 };
+
+/// The obstacle surfaces of `obstacleInputs` (the filter's input 2, named "obstacle k") and
+/// `function` (may be null), each checked. Throws springblend::Error naming the obstacle that
+/// is not a closed surface or that holds every point of `source` (#P by 3).
+std::vector<std::unique_ptr<springblend::ObstacleField>> CollectObstacles(
+  vtkInformationVector* obstacleInputs, vtkImplicitFunction* function, const springblend::Points& source);
 
 } // namespace springblend_vtk
 

@@ -72,6 +72,18 @@ struct EquilibriumSolver::Internals
     return Cholesky.Solve(b);
   }
 
+  /// The total energy (springs and contact) at `x`; its gradient into `g` when given.
+  double Energy(SolveState& state, const Points& x, Eigen::VectorXd* g) const
+  {
+    ScopedTimer timer(state.Report.Timings.Energy);
+    double e = SpringEnergy(Network, state.RestLengths, x, g);
+    if (state.Contact)
+    {
+      e += state.Contact->Energy(x, g);
+    }
+    return e;
+  }
+
   void Assemble(SolveState& state, const Points& points, bool project)
   {
     ScopedTimer timer(state.Report.Timings.Assembly);
@@ -80,6 +92,33 @@ struct EquilibriumSolver::Internals
 
   Eigen::VectorXd KrylovStep(SolveState& state, const Points& points, const Eigen::VectorXd& g);
   Eigen::VectorXd FactorizedStep(SolveState& state, const Points& points, const Eigen::VectorXd& g);
+
+  /// The Newton direction at `points` for the free gradient `g`: a truncated Newton step
+  /// with the kept factor when it is fresh enough (`krylov` true), else one with a new
+  /// factorization; without rigid motions when nothing holds the shape. Empty when nothing
+  /// sound came out.
+  Eigen::VectorXd Direction(
+    SolveState& state, const Points& points, const Eigen::VectorXd& g, bool& krylov)
+  {
+    Eigen::VectorXd step;
+    krylov = false;
+    if (!state.Refactor && state.Options.MaxKrylovIterations > 0)
+    {
+      step = KrylovStep(state, points, g);
+      krylov = step.size() > 0;
+      state.Report.KrylovSteps += krylov ? 1 : 0;
+      state.Refactor = state.Refactor || !krylov;
+    }
+    if (step.size() == 0)
+    {
+      step = FactorizedStep(state, points, g);
+    }
+    if (step.size() > 0 && !state.Contact && Dofs.AllFree())
+    {
+      RemoveRigidMotion(points, step); // an obstacle is not blind to rigid motion
+    }
+    return step;
+  }
 };
 
 /// Truncated Newton with the kept factor as the preconditioner: CG on the exact Hessian stops
@@ -193,18 +232,8 @@ EquilibriumReport EquilibriumSolver::Solve(const Eigen::VectorXd& restLengths, P
     network.Stiffness.maxCoeff() * (restLengths.size() ? restLengths.mean() : 1.0), 1e-300);
   impl.TriangularSeconds = 0.0;
   impl.TriangularSolves = 0;
-  auto totalEnergy = [&](const Points& x, Eigen::VectorXd* g)
-  {
-    ScopedTimer timer(report.Timings.Energy);
-    double e = SpringEnergy(network, restLengths, x, g);
-    if (contact)
-    {
-      e += contact->Energy(x, g);
-    }
-    return e;
-  };
   Eigen::VectorXd gradient;
-  double energy = totalEnergy(points, &gradient);
+  double energy = impl.Energy(state, points, &gradient);
   report.InitialEnergy = energy;
   if (options.RecordEnergies)
   {
@@ -235,26 +264,11 @@ EquilibriumReport EquilibriumSolver::Solve(const Eigen::VectorXd& restLengths, P
       break;
     }
 
-    Eigen::VectorXd step;
     bool krylov = false;
-    if (!state.Refactor && options.MaxKrylovIterations > 0)
-    {
-      step = impl.KrylovStep(state, points, g);
-      krylov = step.size() > 0;
-      report.KrylovSteps += krylov ? 1 : 0;
-      state.Refactor = state.Refactor || !krylov;
-    }
-    if (step.size() == 0)
-    {
-      step = impl.FactorizedStep(state, points, g);
-    }
+    const Eigen::VectorXd step = impl.Direction(state, points, g, krylov);
     if (step.size() == 0)
     {
       break; // even the projected Hessian failed: nothing sound to do
-    }
-    if (!contact && impl.Dofs.AllFree())
-    {
-      RemoveRigidMotion(points, step); // an obstacle is not blind to rigid motion
     }
     const double largestMove = LargestMove(step);
     const bool small = largestMove / diagonal < options.Tolerance &&
@@ -264,7 +278,7 @@ EquilibriumReport EquilibriumSolver::Solve(const Eigen::VectorXd& restLengths, P
       [&](double t)
       {
         impl.Dofs.AddStep(trial, points, step, t);
-        return totalEnergy(trial, &trialGradient);
+        return impl.Energy(state, trial, &trialGradient);
       },
       energy, step.dot(g), small);
     report.Iterations = iteration + 1;

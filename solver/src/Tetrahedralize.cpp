@@ -146,23 +146,24 @@ double WindingNumber(const Points& surface, const Triangles& triangles, const Ei
   return total / (4.0 * M_PI);
 }
 
-TetMesh TetrahedralizeByWindingNumber(const Points& surface, const Triangles& triangles)
+namespace
 {
-  const Eigen::Index surfaceCount = surface.rows();
+
+/// Interior points: a grid at about twice the surface's mean edge length, inside by winding
+/// number and not too close to a surface point (no slivers against the surface).
+std::vector<Eigen::RowVector3d> GridInteriorPoints(const Points& surface, const Triangles& triangles)
+{
   double edge = 0.0;
   for (Eigen::Index f = 0; f < triangles.rows(); ++f)
   {
     edge += (surface.row(triangles(f, 0)) - surface.row(triangles(f, 1))).norm();
   }
   edge /= std::max<Eigen::Index>(triangles.rows(), 1);
-
-  // Interior points: a grid at about twice the surface's edge length, inside by winding
-  // number and not too close to a surface point (no slivers against the surface).
   const Eigen::RowVector3d lower = surface.colwise().minCoeff();
   const Eigen::RowVector3d upper = surface.colwise().maxCoeff();
   double spacing = 2.0 * edge;
   const Eigen::RowVector3d extent = upper - lower;
-  while ((extent / spacing).array().floor().prod() > 4.0 * surfaceCount)
+  while ((extent / spacing).array().floor().prod() > 4.0 * surface.rows())
   {
     spacing *= 1.25;
   }
@@ -174,18 +175,24 @@ TetMesh TetrahedralizeByWindingNumber(const Points& surface, const Triangles& tr
       for (double z = lower.z() + 0.5 * spacing; z < upper.z(); z += spacing)
       {
         const Eigen::RowVector3d p(x, y, z);
-        if ((surface.rowwise() - p).rowwise().squaredNorm().minCoeff() < 0.25 * spacing * spacing)
-        {
-          continue;
-        }
-        if (WindingNumber(surface, triangles, p.transpose()) > 0.5)
+        if ((surface.rowwise() - p).rowwise().squaredNorm().minCoeff() >= 0.25 * spacing * spacing &&
+          WindingNumber(surface, triangles, p.transpose()) > 0.5)
         {
           interior.push_back(p);
         }
       }
     }
   }
+  return interior;
+}
 
+/// The Delaunay tetrahedralization of the surface points followed by `interior` (TetGen
+/// without constraints: it does not fail on a self-intersecting surface). Fills the points
+/// (same order) and the tets.
+void Delaunay(const Points& surface, const std::vector<Eigen::RowVector3d>& interior,
+  Points& coordinates, std::vector<std::array<int, 4>>& tets)
+{
+  const Eigen::Index surfaceCount = surface.rows();
   tetgenio in;
   in.firstnumber = 0;
   in.numberofpoints = static_cast<int>(surfaceCount + interior.size());
@@ -199,7 +206,7 @@ TetMesh TetrahedralizeByWindingNumber(const Points& surface, const Triangles& tr
     }
   }
   tetgenio out;
-  char switches[] = "Q"; // the Delaunay tetrahedralization of the points: it does not fail
+  char switches[] = "Q";
   try
   {
     tetrahedralize(switches, &in, &out);
@@ -212,29 +219,23 @@ TetMesh TetrahedralizeByWindingNumber(const Points& surface, const Triangles& tr
   {
     throw Error("TetGen merged duplicate surface points; remove them first");
   }
-  Points coordinates(out.numberofpoints, 3);
+  coordinates.resize(out.numberofpoints, 3);
   std::copy(out.pointlist, out.pointlist + 3 * out.numberofpoints, coordinates.data());
-
-  // Keep the tets inside; drop the interior points no kept tet uses.
-  std::vector<std::array<int, 4>> kept;
+  tets.resize(out.numberoftetrahedra);
   for (int t = 0; t < out.numberoftetrahedra; ++t)
   {
-    std::array<int, 4> tet;
-    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
     for (int c = 0; c < 4; ++c)
     {
-      tet[c] = out.tetrahedronlist[t * out.numberofcorners + c];
-      centroid += coordinates.row(tet[c]).transpose() / 4.0;
-    }
-    if (WindingNumber(surface, triangles, centroid) > 0.5)
-    {
-      kept.push_back(tet);
+      tets[t][c] = out.tetrahedronlist[t * out.numberofcorners + c];
     }
   }
-  if (kept.empty())
-  {
-    throw Error("no tetrahedron of the surface points lies inside the surface");
-  }
+}
+
+/// The tets of `kept` over the points they use: the first `surfaceCount` points keep their
+/// ids, the interior points no kept tet uses are dropped; every tet positively oriented.
+TetMesh Compact(const Points& coordinates, Eigen::Index surfaceCount,
+  const std::vector<std::array<int, 4>>& kept)
+{
   std::vector<int> renumber(coordinates.rows(), -1);
   for (Eigen::Index p = 0; p < surfaceCount; ++p)
   {
@@ -277,6 +278,34 @@ TetMesh TetrahedralizeByWindingNumber(const Points& surface, const Triangles& tr
     }
   }
   return mesh;
+}
+
+} // namespace
+
+TetMesh TetrahedralizeByWindingNumber(const Points& surface, const Triangles& triangles)
+{
+  Points coordinates;
+  std::vector<std::array<int, 4>> tets;
+  Delaunay(surface, GridInteriorPoints(surface, triangles), coordinates, tets);
+  // Keep the tets inside.
+  std::vector<std::array<int, 4>> kept;
+  for (const std::array<int, 4>& tet : tets)
+  {
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+    for (int v : tet)
+    {
+      centroid += coordinates.row(v).transpose() / 4.0;
+    }
+    if (WindingNumber(surface, triangles, centroid) > 0.5)
+    {
+      kept.push_back(tet);
+    }
+  }
+  if (kept.empty())
+  {
+    throw Error("no tetrahedron of the surface points lies inside the surface");
+  }
+  return Compact(coordinates, surface.rows(), kept);
 }
 
 } // namespace springblend
