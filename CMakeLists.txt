@@ -12,6 +12,8 @@ endif ()
 
 option(BUILD_SHARED_LIBS "Build shared libraries (the ParaView plugin must be a loadable .so)" ON)
 option(BUILD_TESTING "Build the tests" ON)
+# The benchmark needs no GoogleTest, only testing/; by default it comes with the tests, as before.
+option(SPRINGBLEND_BUILD_BENCHMARKS "Build the benchmark bench/springblend_bench" ${BUILD_TESTING})
 option(SPRINGBLEND_ENABLE_SANITIZERS "Build with AddressSanitizer and UBSan" OFF)
 option(SPRINGBLEND_ENABLE_FUZZING "Build the libFuzzer target (needs clang)" OFF)
 
@@ -125,7 +127,13 @@ add_subdirectory(viewer)
 
 add_subdirectory(examples)
 
+# testing/: the shapes and VTK helpers that the tests and the benchmark share.
+if (BUILD_TESTING OR SPRINGBLEND_BUILD_BENCHMARKS)
+  add_subdirectory(testing)
+endif ()
 if (BUILD_TESTING)
   add_subdirectory(tests)
-  add_subdirectory(bench) # uses the generated shapes of tests/common
+endif ()
+if (SPRINGBLEND_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
 endif ()

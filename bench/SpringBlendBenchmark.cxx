@@ -7,9 +7,13 @@
 //
 // --scaling blends a straight bar into a bent one (90 degrees) at growing resolutions and
 // prints the time per step against the size with the growth exponent between sizes.
-#include "FilterTestUtilities.h" // shapes as vtkPolyData, PLY reading, field data
+#include "TestPolyData.h" // shapes as vtkPolyData, PLY reading, field data (testing/)
 
 #include "vtkSpringBlendFilter.h"
+
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkNew.h"
 #include "vtkUnstructuredGrid.h"
 
 #include <sys/resource.h>

@@ -1,9 +1,9 @@
-# Tests, one folder per layer. Labels: solver, filters, python, examples; realdata for the
-# checks on ../shared/data (skipped where that folder is absent).
+# Tests, one folder per layer. Labels: solver, filters, python, plugin, viewer, install; realdata
+# for the checks on ../shared/data (skipped where that folder is absent). The shapes and VTK
+# helpers they share with the benchmark are in testing/.
 set(SPRINGBLEND_TEST_DATA "${PROJECT_SOURCE_DIR}/examples/data")
 get_filename_component(SPRINGBLEND_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" ABSOLUTE)
 include(GoogleTest)
-add_subdirectory(common)
 add_subdirectory(solver)
 add_subdirectory(filters)
 add_subdirectory(python)

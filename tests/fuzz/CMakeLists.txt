@@ -4,12 +4,12 @@ if (NOT SPRINGBLEND_ENABLE_FUZZING)
 endif ()
 add_executable(springblend_fuzz FuzzSpringBlender.cpp)
 target_link_options(springblend_fuzz PRIVATE -fsanitize=fuzzer)
-target_link_libraries(springblend_fuzz PRIVATE springblend_test_shapes)
+target_link_libraries(springblend_fuzz PRIVATE springblend_testing)
 
 # The same for the VTK filter: vtkPolyData inputs with the faults users feed in.
 add_executable(springblend_filter_fuzz FuzzSpringBlendFilter.cxx)
 target_link_options(springblend_filter_fuzz PRIVATE -fsanitize=fuzzer)
 target_include_directories(springblend_filter_fuzz PRIVATE "${PROJECT_SOURCE_DIR}/tests/filters")
 target_link_libraries(springblend_filter_fuzz PRIVATE
-  springblend_test_shapes SpringBlend::Filters
+  springblend_testing_vtk SpringBlend::Filters
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOPLY)

@@ -1,5 +1,5 @@
-// Shapes for the solver tests: generated ones (fast, exact) and a reader for the bundled
-// ASCII PLY pair.
+// Shapes for the tests and the benchmark: generated ones (fast, exact) and a reader for the
+// bundled ASCII PLY pair. VTK-free, like the solver (target springblend_testing).
 #pragma once
 
 #include "springblend/Types.h"
