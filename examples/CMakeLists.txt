@@ -1,4 +1,3 @@
-# The C++ example, built with the project (and run by the tests).
-add_executable(springblend_example_pipeline cpp/BlendPipeline.cxx)
-target_link_libraries(springblend_example_pipeline PRIVATE
-  SpringBlend::Filters VTK::IOPLY VTK::IOXML)
+# The C++ example, built with the project (and run by the tests); examples/cpp is also a
+# standalone project against an installed SpringBlend (the install test builds it that way).
+add_subdirectory(cpp)

@@ -19,11 +19,30 @@ add_library(springblend_solver STATIC
   src/Tetrahedralize.cpp
   src/WarmStarts.cpp)
 add_library(SpringBlend::Solver ALIAS springblend_solver)
-set_target_properties(springblend_solver PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# Exported as SpringBlend::Solver, in the export set that vtk_module_build installs.
+set_target_properties(springblend_solver PROPERTIES
+  POSITION_INDEPENDENT_CODE ON
+  EXPORT_NAME Solver)
 target_include_directories(springblend_solver PUBLIC
-  "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>")
+  "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>"
+  "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
 target_link_libraries(springblend_solver
   PUBLIC Eigen3::Eigen
-  PRIVATE TetGen::TetGen CHOLMOD::CHOLMOD)
+  PRIVATE TetGen::TetGen)
+# CHOLMOD where the top level found it and SPRINGBLEND_USE_CHOLMOD is on; else Eigen's
+# SimplicialLLT.
+if (SPRINGBLEND_CHOLMOD_ENABLED)
+  target_compile_definitions(springblend_solver PRIVATE SPRINGBLEND_HAVE_CHOLMOD)
+  target_link_libraries(springblend_solver PRIVATE CHOLMOD::CHOLMOD)
+endif ()
 target_compile_options(springblend_solver PRIVATE -Wall -Wextra)
-target_compile_definitions(springblend_solver PRIVATE SPRINGBLEND_HAVE_CHOLMOD)
+
+# <prefix>/lib/libspringblend_solver.a and <prefix>/include/springblend/*.h. A static library
+# passes its private dependencies on: SpringBlendConfig.cmake finds TetGen (and CHOLMOD).
+install(TARGETS springblend_solver
+  EXPORT SpringBlend
+  ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}" COMPONENT development)
+install(DIRECTORY include/springblend
+  DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}"
+  COMPONENT development
+  FILES_MATCHING PATTERN "*.h")
