@@ -40,9 +40,9 @@ double ContactPenalty::Curvature(double d) const
   return Stiffness * std::min(d / Smoothing, 1.0);
 }
 
-double ContactPenalty::Energy(const Points& points, Eigen::VectorXd* gradient) const
+void ContactPenalty::ForEachPenetration(const Points& points,
+  const std::function<void(int point, double depth, const Eigen::Vector3d& normal)>& visit) const
 {
-  double energy = 0.0;
   for (int p = 0; p < NumberOfPoints; ++p)
   {
     const Eigen::Vector3d x = points.row(p).transpose();
@@ -52,48 +52,41 @@ double ContactPenalty::Energy(const Points& points, Eigen::VectorXd* gradient) c
       const double phi = obstacle->SignedDistance(x, normal);
       if (phi < 0.0)
       {
-        energy += PointEnergy(-phi);
-        if (gradient)
-        {
-          gradient->segment<3>(3 * p) -= Force(-phi) * normal;
-        }
+        visit(p, -phi, normal);
       }
     }
   }
+}
+
+double ContactPenalty::Energy(const Points& points, Eigen::VectorXd* gradient) const
+{
+  double energy = 0.0;
+  ForEachPenetration(points,
+    [&](int p, double depth, const Eigen::Vector3d& normal)
+    {
+      energy += PointEnergy(depth);
+      if (gradient)
+      {
+        gradient->segment<3>(3 * p) -= Force(depth) * normal;
+      }
+    });
   return energy;
 }
 
 void ContactPenalty::ForEachHessianBlock(const Points& points,
   const std::function<void(int point, const Eigen::Matrix3d& block)>& add) const
 {
-  for (int p = 0; p < NumberOfPoints; ++p)
-  {
-    const Eigen::Vector3d x = points.row(p).transpose();
-    for (const ObstacleField* obstacle : Obstacles)
-    {
-      Eigen::Vector3d normal;
-      const double phi = obstacle->SignedDistance(x, normal);
-      if (phi < 0.0)
-      {
-        add(p, Curvature(-phi) * normal * normal.transpose());
-      }
-    }
-  }
+  ForEachPenetration(points,
+    [&](int p, double depth, const Eigen::Vector3d& normal)
+    { add(p, Curvature(depth) * normal * normal.transpose()); });
 }
 
 Eigen::VectorXd ContactPenalty::Penetrations(const Points& points) const
 {
-  Eigen::VectorXd depth = Eigen::VectorXd::Zero(NumberOfPoints);
-  for (int p = 0; p < NumberOfPoints; ++p)
-  {
-    const Eigen::Vector3d x = points.row(p).transpose();
-    for (const ObstacleField* obstacle : Obstacles)
-    {
-      Eigen::Vector3d normal;
-      depth[p] = std::max(depth[p], -obstacle->SignedDistance(x, normal));
-    }
-  }
-  return depth;
+  Eigen::VectorXd deepest = Eigen::VectorXd::Zero(NumberOfPoints);
+  ForEachPenetration(points,
+    [&](int p, double depth, const Eigen::Vector3d&) { deepest[p] = std::max(deepest[p], depth); });
+  return deepest;
 }
 
 } // namespace springblend

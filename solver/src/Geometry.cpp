@@ -20,15 +20,30 @@ double BoundingBoxDiagonal(const Points& points)
   return (points.colwise().maxCoeff() - points.colwise().minCoeff()).norm();
 }
 
+namespace
+{
+
+/// The N corners of cell `i` of `cells` (#cells by N point ids) as the columns of a matrix.
+template <int N, typename Cells>
+Eigen::Matrix<double, 3, N> Corners(const Points& points, const Cells& cells, Eigen::Index i)
+{
+  Eigen::Matrix<double, 3, N> corners;
+  for (int c = 0; c < N; ++c)
+  {
+    corners.col(c) = points.row(cells(i, c)).transpose();
+  }
+  return corners;
+}
+
+} // namespace
+
 double SignedVolume(const Points& points, const Triangles& triangles)
 {
   double volume = 0.0;
   for (Eigen::Index f = 0; f < triangles.rows(); ++f)
   {
-    const Eigen::Vector3d a = points.row(triangles(f, 0));
-    const Eigen::Vector3d b = points.row(triangles(f, 1));
-    const Eigen::Vector3d c = points.row(triangles(f, 2));
-    volume += a.dot(b.cross(c));
+    const Eigen::Matrix3d v = Corners<3>(points, triangles, f);
+    volume += v.col(0).dot(v.col(1).cross(v.col(2)));
   }
   return volume / 6.0;
 }
@@ -38,10 +53,8 @@ Eigen::VectorXd TriangleAreas(const Points& points, const Triangles& triangles)
   Eigen::VectorXd areas(triangles.rows());
   for (Eigen::Index f = 0; f < triangles.rows(); ++f)
   {
-    const Eigen::Vector3d a = points.row(triangles(f, 0));
-    const Eigen::Vector3d b = points.row(triangles(f, 1));
-    const Eigen::Vector3d c = points.row(triangles(f, 2));
-    areas[f] = 0.5 * (b - a).cross(c - a).norm();
+    const Eigen::Matrix3d v = Corners<3>(points, triangles, f);
+    areas[f] = 0.5 * (v.col(1) - v.col(0)).cross(v.col(2) - v.col(0)).norm();
   }
   return areas;
 }
@@ -56,11 +69,8 @@ Eigen::VectorXd TetrahedronVolumes(const Points& points, const Tetrahedra& tets)
   Eigen::VectorXd volumes(tets.rows());
   for (Eigen::Index t = 0; t < tets.rows(); ++t)
   {
-    const Eigen::Vector3d a = points.row(tets(t, 0));
-    const Eigen::Vector3d b = points.row(tets(t, 1));
-    const Eigen::Vector3d c = points.row(tets(t, 2));
-    const Eigen::Vector3d d = points.row(tets(t, 3));
-    volumes[t] = (b - a).dot((c - a).cross(d - a)) / 6.0;
+    const Eigen::Matrix<double, 3, 4> v = Corners<4>(points, tets, t);
+    volumes[t] = (v.col(1) - v.col(0)).dot((v.col(2) - v.col(0)).cross(v.col(3) - v.col(0))) / 6.0;
   }
   return volumes;
 }

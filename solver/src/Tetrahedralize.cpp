@@ -13,10 +13,46 @@
 #include <cmath>
 #include <cstdio>
 #include <sstream>
+#include <string>
 #include <vector>
 
 namespace springblend
 {
+
+namespace
+{
+
+/// The point list of `in`: the surface points, then `extra` points.
+void SetPoints(tetgenio& in, const Points& surface, const std::vector<Eigen::RowVector3d>& extra = {})
+{
+  in.firstnumber = 0;
+  in.numberofpoints = static_cast<int>(surface.rows() + extra.size());
+  in.pointlist = new REAL[3 * in.numberofpoints];
+  std::copy(surface.data(), surface.data() + surface.size(), in.pointlist);
+  for (size_t i = 0; i < extra.size(); ++i)
+  {
+    std::copy(extra[i].data(), extra[i].data() + 3, in.pointlist + surface.size() + 3 * i);
+  }
+}
+
+/// tetrahedralize() with `switches`; the int TetGen throws becomes Error(`failure`).
+void RunTetGen(std::string switches, tetgenio& in, tetgenio& out, const std::string& failure)
+{
+  try
+  {
+    tetrahedralize(&switches[0], &in, &out);
+  }
+  catch (int code)
+  {
+    throw Error(failure + " (error " + std::to_string(code) + ")");
+  }
+  catch (...)
+  {
+    throw Error(failure);
+  }
+}
+
+} // namespace
 
 TetMesh Tetrahedralize(
   const Points& surface, const Triangles& triangles, const TetrahedralizeOptions& options)
@@ -27,10 +63,7 @@ TetMesh Tetrahedralize(
       std::to_string(options.RadiusEdgeRatio));
   }
   tetgenio in;
-  in.firstnumber = 0;
-  in.numberofpoints = static_cast<int>(surface.rows());
-  in.pointlist = new REAL[3 * in.numberofpoints];
-  std::copy(surface.data(), surface.data() + 3 * in.numberofpoints, in.pointlist);
+  SetPoints(in, surface);
   in.numberoffacets = static_cast<int>(triangles.rows());
   in.facetlist = new tetgenio::facet[in.numberoffacets];
   for (int f = 0; f < in.numberoffacets; ++f)
@@ -54,15 +87,7 @@ TetMesh Tetrahedralize(
   // surface before the constrained mode can crash on it.
   {
     tetgenio detected;
-    char detect[] = "pdQ";
-    try
-    {
-      tetrahedralize(detect, &in, &detected);
-    }
-    catch (...)
-    {
-      throw Error("TetGen could not read the surface");
-    }
+    RunTetGen("pdQ", in, detected, "TetGen could not read the surface");
     if (detected.numberoftrifaces > 0)
     {
       throw SelfIntersectionError(detected.numberoftrifaces);
@@ -80,21 +105,8 @@ TetMesh Tetrahedralize(
     switches << "a" << std::scientific << options.MaxVolumeFraction * volume;
   }
   switches << "YQ";
-  std::string text = switches.str();
-
   tetgenio out;
-  try
-  {
-    tetrahedralize(text.data(), &in, &out);
-  }
-  catch (int code)
-  {
-    throw Error("TetGen could not tetrahedralize the surface (error " + std::to_string(code) + ")");
-  }
-  catch (...)
-  {
-    throw Error("TetGen could not tetrahedralize the surface");
-  }
+  RunTetGen(switches.str(), in, out, "TetGen could not tetrahedralize the surface");
   if (out.numberofpoints < in.numberofpoints || out.numberoftetrahedra == 0)
   {
     throw Error("TetGen produced no tetrahedra for the surface");
@@ -192,29 +204,10 @@ std::vector<Eigen::RowVector3d> GridInteriorPoints(const Points& surface, const 
 void Delaunay(const Points& surface, const std::vector<Eigen::RowVector3d>& interior,
   Points& coordinates, std::vector<std::array<int, 4>>& tets)
 {
-  const Eigen::Index surfaceCount = surface.rows();
   tetgenio in;
-  in.firstnumber = 0;
-  in.numberofpoints = static_cast<int>(surfaceCount + interior.size());
-  in.pointlist = new REAL[3 * in.numberofpoints];
-  std::copy(surface.data(), surface.data() + 3 * surfaceCount, in.pointlist);
-  for (size_t i = 0; i < interior.size(); ++i)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      in.pointlist[3 * (surfaceCount + i) + c] = interior[i][c];
-    }
-  }
+  SetPoints(in, surface, interior);
   tetgenio out;
-  char switches[] = "Q";
-  try
-  {
-    tetrahedralize(switches, &in, &out);
-  }
-  catch (...)
-  {
-    throw Error("TetGen could not tetrahedralize the surface points");
-  }
+  RunTetGen("Q", in, out, "TetGen could not tetrahedralize the surface points");
   if (out.numberofpoints != in.numberofpoints)
   {
     throw Error("TetGen merged duplicate surface points; remove them first");

@@ -47,6 +47,11 @@ struct ContactPenalty
   double Force(double depth) const;
   double Curvature(double depth) const;
 
+  /// Calls `visit(point, depth, normal)` for each of the first NumberOfPoints points inside an
+  /// obstacle (depth = -phi > 0), once per obstacle that holds it.
+  void ForEachPenetration(const Points& points,
+    const std::function<void(int point, double depth, const Eigen::Vector3d& normal)>& visit) const;
+
   /// Energy of the term at `points`; adds its gradient to `gradient` (3#P) when given.
   double Energy(const Points& points, Eigen::VectorXd* gradient) const;
 
