@@ -1,0 +1,246 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The assembled Hessian of the equilibrium's energy against finite differences of its
+// gradient: structure and bending springs, fixed points and the contact term; the projected
+// Hessian is positive semi-definite; the CG and the rigid-motion units do what they say.
+#include "TestShapes.h"
+
+// The solver's private units (solver/src) are tested directly.
+#include "ConjugateGradient.h"
+#include "HessianAssembly.h"
+#include "RigidMotion.h"
+
+#include "springblend/Contact.h"
+#include "springblend/SpringEnergy.h"
+#include "springblend/Tetrahedralize.h"
+
+#include <Eigen/Dense>
+#include <gtest/gtest.h>
+
+#include <random>
+
+using namespace springblend;
+
+namespace
+{
+
+/// A plane obstacle (no curvature: the contact term's Gauss-Newton block is its exact Hessian).
+class PlaneObstacle : public ObstacleField
+{
+public:
+  PlaneObstacle(const Eigen::Vector3d& point, const Eigen::Vector3d& normal)
+    : Point(point)
+    , Normal(normal.normalized())
+  {
+  }
+  double SignedDistance(const Eigen::Vector3d& x, Eigen::Vector3d& gradient) const override
+  {
+    gradient = Normal;
+    return (x - Point).dot(Normal);
+  }
+
+private:
+  Eigen::Vector3d Point, Normal;
+};
+
+struct Ball
+{
+  SpringNetwork Network;
+  Points Rest;
+};
+
+Ball MakeBall()
+{
+  const springblend_test::Surface sphere = springblend_test::MakeSphere(1);
+  const TetMesh mesh = Tetrahedralize(sphere.Points, sphere.Triangles);
+  Ball ball;
+  ball.Network = BuildVolumetricNetwork(static_cast<int>(mesh.Coordinates.rows()),
+    static_cast<int>(sphere.Points.rows()), mesh.Tets, sphere.Triangles, { 1.0, 0.3 });
+  ball.Rest = mesh.Coordinates;
+  return ball;
+}
+
+Points Perturbed(const Points& points, double amount, unsigned seed)
+{
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> noise(-amount, amount);
+  Points x = points;
+  for (Eigen::Index i = 0; i < x.size(); ++i)
+  {
+    x.data()[i] += noise(random);
+  }
+  return x;
+}
+
+/// The gradient of springs plus contact, restricted to the free points.
+Eigen::VectorXd FreeGradient(const SpringNetwork& network, const Eigen::VectorXd& rest,
+  const Points& x, const ContactPenalty* contact, const DegreesOfFreedom& dofs)
+{
+  Eigen::VectorXd g;
+  SpringEnergy(network, rest, x, &g);
+  if (contact)
+  {
+    contact->Energy(x, &g);
+  }
+  return dofs.Restrict(g);
+}
+
+/// Central differences of the free gradient, column by column.
+Eigen::MatrixXd FiniteDifferenceHessian(const SpringNetwork& network, const Eigen::VectorXd& rest,
+  const Points& x, const ContactPenalty* contact, const DegreesOfFreedom& dofs, double h)
+{
+  const int n = 3 * dofs.FreePoints;
+  Eigen::MatrixXd H(n, n);
+  for (int column = 0; column < n; ++column)
+  {
+    Eigen::VectorXd e = Eigen::VectorXd::Zero(n);
+    e[column] = h;
+    Points plus = x, minus = x;
+    dofs.AddStep(plus, x, e, 1.0);
+    dofs.AddStep(minus, x, e, -1.0);
+    H.col(column) = (FreeGradient(network, rest, plus, contact, dofs) -
+                      FreeGradient(network, rest, minus, contact, dofs)) /
+      (2.0 * h);
+  }
+  return H;
+}
+
+Eigen::MatrixXd Assembled(HessianAssembly& assembly, const Eigen::VectorXd& rest, const Points& x,
+  bool project, const ContactPenalty* contact)
+{
+  assembly.Assemble(rest, x, project, 0.0, contact);
+  const Eigen::MatrixXd lower = Eigen::MatrixXd(assembly.Lower());
+  return lower.selfadjointView<Eigen::Lower>();
+}
+
+} // namespace
+
+TEST(Hessian, SpringsMatchFiniteDifferencesOfTheGradient)
+{
+  const Ball ball = MakeBall();
+  // Rest lengths that are not the current ones: stretched and compressed springs alike, so
+  // the exact Hessian is indefinite somewhere and every term of the block is exercised.
+  const Points x = Perturbed(ball.Rest, 0.08, 7);
+  const Eigen::VectorXd rest = ball.Network.Lengths(Perturbed(ball.Rest, 0.08, 8));
+  const DegreesOfFreedom dofs(ball.Network.NumberOfPoints, {});
+  HessianAssembly assembly(ball.Network, dofs);
+  const Eigen::MatrixXd exact = Assembled(assembly, rest, x, false, nullptr);
+  const Eigen::MatrixXd reference = FiniteDifferenceHessian(ball.Network, rest, x, nullptr, dofs, 1e-6);
+  EXPECT_LT((exact - reference).lpNorm<Eigen::Infinity>(), 1e-6 * reference.lpNorm<Eigen::Infinity>());
+  EXPECT_LT((exact - exact.transpose()).lpNorm<Eigen::Infinity>(), 1e-12);
+  // Bending springs take part: the same with bending stiffness 0 differs.
+  SpringNetwork structureOnly = ball.Network;
+  for (Eigen::Index s = 0; s < structureOnly.NumberOfSprings(); ++s)
+  {
+    structureOnly.Stiffness[s] *= structureOnly.Types[s] == SpringType::Bending ? 0.0 : 1.0;
+  }
+  HessianAssembly structureAssembly(structureOnly, dofs);
+  EXPECT_GT((Assembled(structureAssembly, rest, x, false, nullptr) - exact).norm(), 1e-3);
+}
+
+TEST(Hessian, FixedPointsDropTheirRowsAndTheRestMatchesFiniteDifferences)
+{
+  const Ball ball = MakeBall();
+  std::vector<bool> fixed(ball.Network.NumberOfPoints, false);
+  for (int p = 0; p < ball.Network.NumberOfPoints; p += 3)
+  {
+    fixed[p] = true;
+  }
+  const DegreesOfFreedom dofs(ball.Network.NumberOfPoints, fixed);
+  ASSERT_LT(dofs.FreePoints, ball.Network.NumberOfPoints);
+  const Points x = Perturbed(ball.Rest, 0.05, 3);
+  const Eigen::VectorXd rest = ball.Network.Lengths(ball.Rest);
+  HessianAssembly assembly(ball.Network, dofs);
+  const Eigen::MatrixXd exact = Assembled(assembly, rest, x, false, nullptr);
+  ASSERT_EQ(exact.rows(), 3 * dofs.FreePoints);
+  const Eigen::MatrixXd reference = FiniteDifferenceHessian(ball.Network, rest, x, nullptr, dofs, 1e-6);
+  EXPECT_LT((exact - reference).lpNorm<Eigen::Infinity>(), 1e-6 * reference.lpNorm<Eigen::Infinity>());
+}
+
+TEST(Hessian, ContactTermMatchesFiniteDifferencesOfItsGradient)
+{
+  const Ball ball = MakeBall();
+  const Points x = Perturbed(ball.Rest, 0.02, 5);
+  const Eigen::VectorXd rest = ball.Network.Lengths(ball.Rest);
+  // A plane through the ball's middle: about half the surface points are inside, some in the
+  // cubic part of the penalty and some in the quadratic part.
+  const PlaneObstacle plane(Eigen::Vector3d(0.0, 0.0, 0.3), Eigen::Vector3d(0.2, 0.1, -1.0));
+  ContactPenalty contact;
+  contact.Obstacles = { &plane };
+  contact.Stiffness = 50.0;
+  contact.Smoothing = 0.2;
+  contact.NumberOfPoints = ball.Network.NumberOfSurfacePoints;
+  const Eigen::VectorXd depth = contact.Penetrations(x);
+  ASSERT_GT((depth.array() > contact.Smoothing).count(), 0);
+  ASSERT_GT(((depth.array() > 0.0) && (depth.array() < contact.Smoothing)).count(), 0);
+  const DegreesOfFreedom dofs(ball.Network.NumberOfPoints, {});
+  HessianAssembly assembly(ball.Network, dofs);
+  const Eigen::MatrixXd withContact = Assembled(assembly, rest, x, false, &contact);
+  const Eigen::MatrixXd springsOnly = Assembled(assembly, rest, x, false, nullptr);
+  const Eigen::MatrixXd reference = FiniteDifferenceHessian(ball.Network, rest, x, &contact, dofs, 1e-7);
+  EXPECT_LT((withContact - reference).lpNorm<Eigen::Infinity>(), 1e-5 * reference.lpNorm<Eigen::Infinity>());
+  EXPECT_GT((withContact - springsOnly).lpNorm<Eigen::Infinity>(), 1.0); // the term is there
+}
+
+TEST(Hessian, TheProjectedHessianIsPositiveSemiDefinite)
+{
+  const Ball ball = MakeBall();
+  const Points x = Perturbed(ball.Rest, 0.08, 11);
+  const Eigen::VectorXd rest = ball.Network.Lengths(Perturbed(ball.Rest, 0.08, 12));
+  const DegreesOfFreedom dofs(ball.Network.NumberOfPoints, {});
+  HessianAssembly assembly(ball.Network, dofs);
+  const Eigen::VectorXd exact =
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(Assembled(assembly, rest, x, false, nullptr))
+      .eigenvalues();
+  const Eigen::VectorXd projected =
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(Assembled(assembly, rest, x, true, nullptr))
+      .eigenvalues();
+  EXPECT_LT(exact.minCoeff(), -1e-6);    // compressed springs make the exact one indefinite ...
+  EXPECT_GT(projected.minCoeff(), -1e-9); // ... the projection never is
+  const Eigen::VectorXd v = Eigen::VectorXd::Random(exact.size());
+  EXPECT_LT((assembly.Multiply(v) - Assembled(assembly, rest, x, true, nullptr) * v).norm(), 1e-9 * v.norm());
+}
+
+TEST(ConjugateGradient, SolvesADefiniteSystemAndStopsAtNegativeCurvature)
+{
+  Eigen::MatrixXd A = Eigen::MatrixXd::Random(20, 20);
+  A = A * A.transpose() + 20.0 * Eigen::MatrixXd::Identity(20, 20);
+  const Eigen::VectorXd g = Eigen::VectorXd::Random(20);
+  const Eigen::VectorXd diagonal = A.diagonal();
+  const LinearOperator multiply = [&](const Eigen::VectorXd& v) -> Eigen::VectorXd { return A * v; };
+  const LinearOperator jacobi = [&](const Eigen::VectorXd& r) -> Eigen::VectorXd
+  { return r.cwiseQuotient(diagonal); };
+  Eigen::VectorXd x;
+  const KrylovResult solved = PreconditionedConjugateGradient(multiply, jacobi, g, 100, 1e-10, x);
+  EXPECT_EQ(solved.Status, KrylovStatus::Converged);
+  EXPECT_LT((A * x + g).norm(), 1e-9 * g.norm());
+
+  const Eigen::MatrixXd negative = -A;
+  const LinearOperator indefinite = [&](const Eigen::VectorXd& v) -> Eigen::VectorXd
+  { return negative * v; };
+  const KrylovResult stopped = PreconditionedConjugateGradient(indefinite, jacobi, g, 100, 1e-10, x);
+  EXPECT_EQ(stopped.Status, KrylovStatus::NegativeCurvature);
+  EXPECT_EQ(x.size(), 0); // no iterate before the first direction
+}
+
+TEST(RigidMotion, RemovesExactlyTheRigidPartOfAStep)
+{
+  const Ball ball = MakeBall();
+  const Points& x = ball.Rest;
+  const Eigen::Index n = x.rows();
+  // A rigid step: a translation plus a linearized rotation about an arbitrary axis.
+  const Eigen::Vector3d translation(0.3, -0.2, 0.1), axis(0.2, 0.7, -0.4);
+  Eigen::VectorXd rigid(3 * n);
+  for (Eigen::Index p = 0; p < n; ++p)
+  {
+    rigid.segment<3>(3 * p) = translation + axis.cross(x.row(p).transpose());
+  }
+  Eigen::VectorXd step = rigid;
+  RemoveRigidMotion(x, step);
+  EXPECT_LT(step.norm(), 1e-10 * rigid.norm());
+  // A step with no rigid part stays as it is.
+  Eigen::VectorXd deformation = Eigen::VectorXd::Random(3 * n);
+  RemoveRigidMotion(x, deformation);
+  Eigen::VectorXd again = deformation;
+  RemoveRigidMotion(x, again);
+  EXPECT_LT((again - deformation).norm(), 1e-10 * deformation.norm());
+}
