@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # SpringBlend: one configure builds the VTK-free solver, the VTK module SpringBlend::Filters
 # with its Python package `springblend`, the ParaView plugin, the viewer and the tests. The
 # plugin, the viewer and the Python package are each skipped, with a message, where their

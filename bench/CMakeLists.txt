@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The benchmark (springblend_bench): built with SPRINGBLEND_BUILD_BENCHMARKS, which follows
 # BUILD_TESTING unless set. It uses the shapes and VTK helpers of testing/, never tests/.
 add_executable(springblend_bench SpringBlendBenchmark.cxx)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // SpringBlend benchmark: network build, first update and per-step times of a warm-started
 // sweep on one filter instance, with Newton iterations and factorizations per step and the
 // peak memory. Prints figures; asserts nothing.
@@ -40,15 +41,15 @@ double Median(std::vector<double> v)
 /// The figures of one sweep over Alpha = 1/steps, ..., 1 on a fresh filter.
 struct Sweep
 {
-  double First = 0.0;          ///< the first update (network build and first solve), seconds
-  double Build = 0.0;          ///< the network build part of it, seconds
-  double MedianStep = 0.0;     ///< the later updates, seconds
+  double First = 0.0;      ///< the first update (network build and first solve), seconds
+  double Build = 0.0;      ///< the network build part of it, seconds
+  double MedianStep = 0.0; ///< the later updates, seconds
   double SlowestStep = 0.0;
-  double Iterations = 0.0;     ///< Newton iterations per later step
-  double Factorizations = 0.0; ///< per later step
-  double Solve = 0.0;          ///< per later step: the solver's share, seconds
+  double Iterations = 0.0;                         ///< Newton iterations per later step
+  double Factorizations = 0.0;                     ///< per later step
+  double Solve = 0.0;                              ///< per later step: the solver's share, seconds
   double Timings[5] = { 0.0, 0.0, 0.0, 0.0, 0.0 }; ///< ... of it: assembly, factorization,
-                                               ///< triangular solves, energy; solves
+                                                   ///< triangular solves, energy; solves
   vtkIdType Points = 0, Springs = 0;
 };
 
@@ -105,8 +106,8 @@ Sweep RunSweep(vtkPolyData* source, vtkPolyData* target, int steps, const std::s
 
 int Scaling(int steps, int largest)
 {
-  std::printf("%9s %9s %9s %9s %10s %10s %8s %8s %9s\n", "surface", "points", "springs",
-    "build_s", "first_s", "step_ms", "it/step", "fac/step", "exponent");
+  std::printf("%9s %9s %9s %9s %10s %10s %8s %8s %9s\n", "surface", "points", "springs", "build_s",
+    "first_s", "step_ms", "it/step", "fac/step", "exponent");
   double previousSize = 0.0, previousTime = 0.0;
   for (int around = 16;; around *= 2)
   {
@@ -115,7 +116,8 @@ int Scaling(int steps, int largest)
     {
       break;
     }
-    auto source = springblend_test::ToPolyData(springblend_test::MakeBar(around, along, 8.0, 1.0, 0.0));
+    auto source =
+      springblend_test::ToPolyData(springblend_test::MakeBar(around, along, 8.0, 1.0, 0.0));
     auto target =
       springblend_test::ToPolyData(springblend_test::MakeBar(around, along, 8.0, 1.0, M_PI / 2));
     const Sweep sweep = RunSweep(source, target, steps, "bar " + std::to_string(around));
@@ -204,8 +206,9 @@ int main(int argc, char* argv[])
       Median(firsts), 1000 * Median(medians), 1000 * Median(slowest), Median(iterations),
       Median(factorizations), usage.ru_maxrss / 1024.0);
     const double* t = sweep.Timings;
-    std::printf("  per later step (mean, last repetition): solver %.1f ms = assembly %.1f + "
-                "factorization %.1f + triangular solves %.1f (%.1f solves) + energy %.1f + other %.1f\n",
+    std::printf(
+      "  per later step (mean, last repetition): solver %.1f ms = assembly %.1f + "
+      "factorization %.1f + triangular solves %.1f (%.1f solves) + energy %.1f + other %.1f\n",
       1000 * sweep.Solve, 1000 * t[0], 1000 * t[1], 1000 * t[2], t[4], 1000 * t[3],
       1000 * (sweep.Solve - t[0] - t[1] - t[2] - t[3]));
   }

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # The SciPy-style reference (../shared/reference/refblend.py, not part of the product) and
 # springblend_bench on the same pair in the same run: per-step times and their ratio.
 #

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Finds TetGen 1.5 built as a library (Debian: libtet1.5-dev), as the imported target TetGen::TetGen.
 find_path(TetGen_INCLUDE_DIR NAMES tetgen.h)
 find_library(TetGen_LIBRARY NAMES tet tetgen)

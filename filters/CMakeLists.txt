@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 vtk_module_add_module(SpringBlend::Filters
   CLASSES
     vtkSpringBlendFilter

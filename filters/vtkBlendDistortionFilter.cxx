@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkBlendDistortionFilter.h"
 
 #include "vtkSpringBlendConversion.h"
@@ -105,8 +106,7 @@ int vtkBlendDistortionFilter::RequestData(
   }
   std::vector<springblend::Points> shapes;
   springblend::Triangles triangles;
-  std::string fault =
-    springblend_vtk::ExtractCorrespondingShapes(inputs, names, shapes, triangles);
+  std::string fault = springblend_vtk::ExtractCorrespondingShapes(inputs, names, shapes, triangles);
   std::vector<double> weights;
   if (fault.empty())
   {

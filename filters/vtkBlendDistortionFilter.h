@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkBlendDistortionFilter
  * @brief   area and volume distortion of a blended surface against its reference shapes

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkSpringBlendConversion.h"
 
 #include "vtkCellArray.h"
@@ -44,7 +45,8 @@ std::string ExtractPoints(vtkPolyData* input, const std::string& name, springble
   return std::string();
 }
 
-std::string ExtractTriangles(vtkPolyData* input, const std::string& name, springblend::Triangles& triangles)
+std::string ExtractTriangles(
+  vtkPolyData* input, const std::string& name, springblend::Triangles& triangles)
 {
   const vtkIdType others =
     input->GetNumberOfVerts() + input->GetNumberOfLines() + input->GetNumberOfStrips();
@@ -126,8 +128,8 @@ std::string ExtractCorrespondingShapes(const std::vector<vtkPolyData*>& inputs,
     {
       if (inputs[k]->GetNumberOfPoints() != inputs[0]->GetNumberOfPoints())
       {
-        fault = names[k] + " has " + std::to_string(inputs[k]->GetNumberOfPoints()) +
-          " points, " + names[0] + " has " + std::to_string(inputs[0]->GetNumberOfPoints());
+        fault = names[k] + " has " + std::to_string(inputs[k]->GetNumberOfPoints()) + " points, " +
+          names[0] + " has " + std::to_string(inputs[0]->GetNumberOfPoints());
       }
       else if (inputs[k]->GetNumberOfCells() != inputs[0]->GetNumberOfCells() ||
         !SamePolygons(inputs[0], inputs[k]))
@@ -144,8 +146,8 @@ std::string ExtractCorrespondingShapes(const std::vector<vtkPolyData*>& inputs,
   return std::string();
 }
 
-std::string ResolveWeights(const std::vector<double>& weights, double alpha, size_t shapes,
-  std::vector<double>& resolved)
+std::string ResolveWeights(
+  const std::vector<double>& weights, double alpha, size_t shapes, std::vector<double>& resolved)
 {
   if (!weights.empty())
   {

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Private to SpringBlend::Filters: moving shapes between VTK data and the solver's arrays.
 #ifndef vtkSpringBlendConversion_h
 #define vtkSpringBlendConversion_h
@@ -24,7 +25,8 @@ std::string ExtractPoints(vtkPolyData* input, const std::string& name, springble
 /// Triangulate the polygons of `input` without reordering points (quads and polygons as fans
 /// from their first point). Returns an empty string, or the fault (naming `name`): no
 /// polygons, or cells that are not polygons.
-std::string ExtractTriangles(vtkPolyData* input, const std::string& name, springblend::Triangles& triangles);
+std::string ExtractTriangles(
+  vtkPolyData* input, const std::string& name, springblend::Triangles& triangles);
 
 /// Whether the polygons of two inputs are the same cells in the same order.
 bool SamePolygons(vtkPolyData* a, vtkPolyData* b);
@@ -38,8 +40,8 @@ std::string ExtractCorrespondingShapes(const std::vector<vtkPolyData*>& inputs,
 
 /// The blend weights: `weights` when given (their number must be `shapes`), else
 /// (1 - alpha, alpha) for two shapes. Returns an empty string, or the fault.
-std::string ResolveWeights(const std::vector<double>& weights, double alpha, size_t shapes,
-  std::vector<double>& resolved);
+std::string ResolveWeights(
+  const std::vector<double>& weights, double alpha, size_t shapes, std::vector<double>& resolved);
 
 } // namespace springblend_vtk
 

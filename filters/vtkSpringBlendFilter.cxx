@@ -73,15 +73,17 @@ void WarnAbout(vtkSpringBlendFilter* self, const springblend::BlendResult& blend
 {
   if (blend.ClampedRestLengths > 0)
   {
-    vtkWarningWithObjectMacro(self, << "these weights extrapolate so far that " << blend.ClampedRestLengths
-                    << " rest lengths would be (nearly) negative; they are kept at 5 % of their "
-                       "shortest length in the shapes");
+    vtkWarningWithObjectMacro(
+      self, << "these weights extrapolate so far that " << blend.ClampedRestLengths
+            << " rest lengths would be (nearly) negative; they are kept at 5 % of their "
+               "shortest length in the shapes");
   }
   if (!blend.Report.Converged)
   {
-    vtkWarningWithObjectMacro(self, << "the equilibrium did not converge in " << blend.Report.Iterations
-                    << " iterations (step " << blend.Report.Step << " of the diagonal, residual "
-                    << blend.Report.Residual << "): the output is the best iterate");
+    vtkWarningWithObjectMacro(
+      self, << "the equilibrium did not converge in " << blend.Report.Iterations
+            << " iterations (step " << blend.Report.Step << " of the diagonal, residual "
+            << blend.Report.Residual << "): the output is the best iterate");
   }
 }
 
@@ -373,8 +375,7 @@ void vtkSpringBlendFilter::UpdateNetwork(const std::vector<vtkPolyData*>& inputs
   options.Embedding.GradientTolerance = this->Tolerance;
   options.Embedding.MaxIterations = this->MaxIterations;
   this->UpdateProgress(0.0);
-  const springblend::BuildReport report = impl.Blender.Build(impl.Surfaces, impl.Triangles,
-    options,
+  const springblend::BuildReport report = impl.Blender.Build(impl.Surfaces, impl.Triangles, options,
     [this](double fraction)
     {
       this->UpdateProgress(0.5 * fraction);
@@ -415,7 +416,8 @@ void vtkSpringBlendFilter::UpdateAnchors(bool obstacles)
   impl.Blender.SetAnchors(anchors);
 }
 
-void vtkSpringBlendFilter::Blend(vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+void vtkSpringBlendFilter::Blend(
+  vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   Internals& impl = *this->Impl;
   const std::vector<vtkPolyData*> inputs = CollectShapes(inputVector);
@@ -435,7 +437,8 @@ void vtkSpringBlendFilter::Blend(vtkInformationVector** inputVector, vtkInformat
   alpha = impl.Weights.empty() ? alpha : 1.0 - weights[0];
 
   this->UpdateNetwork(inputs);
-  const auto obstacles = springblend_vtk::CollectObstacles(inputVector[2], this->ObstacleFunction, impl.Surfaces[0]);
+  const auto obstacles =
+    springblend_vtk::CollectObstacles(inputVector[2], this->ObstacleFunction, impl.Surfaces[0]);
   this->UpdateAnchors(!obstacles.empty());
 
   springblend::EquilibriumOptions options;
@@ -463,17 +466,17 @@ void vtkSpringBlendFilter::Blend(vtkInformationVector** inputVector, vtkInformat
     throw springblend::Aborted();
   }
   WarnAbout(this, blend);
-  springblend_vtk::WriteBlendOutputs(
-    { impl.Blender.Network(), blend, impl.Surfaces, impl.ShapeTetVolumes, impl.Triangles, weights,
-      alpha },
+  springblend_vtk::WriteBlendOutputs({ impl.Blender.Network(), blend, impl.Surfaces,
+                                       impl.ShapeTetVolumes, impl.Triangles, weights, alpha },
     inputs[0]->GetPolys(), vtkUnstructuredGrid::GetData(outputVector, 0),
     vtkUnstructuredGrid::GetData(outputVector, 1), vtkPolyData::GetData(outputVector, 2));
   if (this->UseTimeAsAlpha)
   {
     for (int port = 0; port < 3; ++port)
     {
-      vtkDataObject::GetData(outputVector, port)->GetInformation()->Set(
-        vtkDataObject::DATA_TIME_STEP(), alpha);
+      vtkDataObject::GetData(outputVector, port)
+        ->GetInformation()
+        ->Set(vtkDataObject::DATA_TIME_STEP(), alpha);
     }
   }
 }

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkSpringBlendFilter
  * @brief   blend corresponding shapes as the equilibrium of a volumetric mass-spring network

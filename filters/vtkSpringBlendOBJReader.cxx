@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkSpringBlendOBJReader.h"
 
 #include "vtkCellArray.h"
@@ -78,7 +79,8 @@ int vtkSpringBlendOBJReader::RequestData(
         const long index = std::strtol(corner.c_str(), &end, 10);
         if (end == corner.c_str() || (*end != '\0' && *end != '/'))
         {
-          vtkErrorMacro(<< this->FileName << ":" << number << ": bad face corner '" << corner << "'");
+          vtkErrorMacro(<< this->FileName << ":" << number << ": bad face corner '" << corner
+                        << "'");
           return 0;
         }
         const vtkIdType id = index > 0 ? index - 1 : count + index;

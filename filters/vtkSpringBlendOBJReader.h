@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkSpringBlendOBJReader
  * @brief   read an OBJ surface with its `v` list as the points, in file order

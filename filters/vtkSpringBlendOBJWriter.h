@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkSpringBlendOBJWriter
  * @brief   write a surface as OBJ with its points as the `v` list, in order

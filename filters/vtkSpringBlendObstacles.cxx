@@ -18,7 +18,8 @@ ImplicitFunctionObstacle::ImplicitFunctionObstacle(vtkImplicitFunction* function
 {
 }
 
-double ImplicitFunctionObstacle::SignedDistance(const Eigen::Vector3d& point, Eigen::Vector3d& gradient) const
+double ImplicitFunctionObstacle::SignedDistance(
+  const Eigen::Vector3d& point, Eigen::Vector3d& gradient) const
 {
   double x[3] = { point.x(), point.y(), point.z() };
   double g[3];
@@ -68,10 +69,10 @@ std::string SurfaceObstacle::SetSurface(vtkPolyData* surface, const std::string&
   return std::string();
 }
 
-double SurfaceObstacle::SignedDistance(const Eigen::Vector3d& point, Eigen::Vector3d& gradient) const
+double SurfaceObstacle::SignedDistance(
+  const Eigen::Vector3d& point, Eigen::Vector3d& gradient) const
 {
-  const Eigen::Vector3d outside =
-    (point - this->Upper).cwiseMax(this->Lower - point).cwiseMax(0.0);
+  const Eigen::Vector3d outside = (point - this->Upper).cwiseMax(this->Lower - point).cwiseMax(0.0);
   if (outside.squaredNorm() > 0.0)
   {
     gradient.setZero();
@@ -100,15 +101,18 @@ double SurfaceObstacle::SignedDistance(const Eigen::Vector3d& point, Eigen::Vect
 /// The obstacle surfaces of input 2 and the obstacle function, each checked; none may hold
 /// the whole source (the blend would have nowhere to go).
 std::vector<std::unique_ptr<springblend::ObstacleField>> CollectObstacles(
-  vtkInformationVector* obstacleInputs, vtkImplicitFunction* function, const springblend::Points& source)
+  vtkInformationVector* obstacleInputs, vtkImplicitFunction* function,
+  const springblend::Points& source)
 {
   std::vector<std::unique_ptr<springblend::ObstacleField>> obstacles;
   std::vector<std::string> names;
   for (int o = 0; o < obstacleInputs->GetNumberOfInformationObjects(); ++o)
   {
-    std::unique_ptr<springblend_vtk::SurfaceObstacle> obstacle(new springblend_vtk::SurfaceObstacle);
+    std::unique_ptr<springblend_vtk::SurfaceObstacle> obstacle(
+      new springblend_vtk::SurfaceObstacle);
     names.push_back("obstacle " + std::to_string(o + 1));
-    const std::string fault = obstacle->SetSurface(vtkPolyData::GetData(obstacleInputs, o), names.back());
+    const std::string fault =
+      obstacle->SetSurface(vtkPolyData::GetData(obstacleInputs, o), names.back());
     if (!fault.empty())
     {
       throw springblend::Error(fault);
@@ -130,7 +134,8 @@ std::vector<std::unique_ptr<springblend::ObstacleField>> CollectObstacles(
     }
     if (inside)
     {
-      throw springblend::Error(names[o] + " contains the whole source shape: move it or make it smaller");
+      throw springblend::Error(
+        names[o] + " contains the whole source shape: move it or make it smaller");
     }
   }
   return obstacles;

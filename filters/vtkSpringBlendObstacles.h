@@ -51,7 +51,8 @@ private:
 /// `function` (may be null), each checked. Throws springblend::Error naming the obstacle that
 /// is not a closed surface or that holds every point of `source` (#P by 3).
 std::vector<std::unique_ptr<springblend::ObstacleField>> CollectObstacles(
-  vtkInformationVector* obstacleInputs, vtkImplicitFunction* function, const springblend::Points& source);
+  vtkInformationVector* obstacleInputs, vtkImplicitFunction* function,
+  const springblend::Points& source);
 
 } // namespace springblend_vtk
 

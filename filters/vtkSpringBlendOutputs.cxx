@@ -64,7 +64,8 @@ void AddMeshCells(const BlendOutputs& blend, vtkUnstructuredGrid* mesh)
   }
   const Eigen::VectorXd volumes =
     springblend::TetrahedronVolumes(blend.Blend.Coordinates, network.Tets);
-  const std::vector<bool> inverted = springblend::InvertedTetrahedra(volumes, blend.ShapeTetVolumes[0]);
+  const std::vector<bool> inverted =
+    springblend::InvertedTetrahedra(volumes, blend.ShapeTetVolumes[0]);
   vtkNew<vtkUnsignedCharArray> invertedArray;
   invertedArray->SetName("Inverted");
   invertedArray->SetNumberOfTuples(network.Tets.rows());
@@ -83,7 +84,8 @@ void AddMeshCells(const BlendOutputs& blend, vtkUnstructuredGrid* mesh)
 }
 
 /// Output 1; returns the per-spring strains.
-Eigen::VectorXd WriteSprings(const BlendOutputs& blend, vtkPoints* points, vtkUnstructuredGrid* springs)
+Eigen::VectorXd WriteSprings(
+  const BlendOutputs& blend, vtkPoints* points, vtkUnstructuredGrid* springs)
 {
   const springblend::SpringNetwork& network = blend.Network;
   const Eigen::VectorXd lengths = network.Lengths(blend.Blend.Coordinates);
@@ -171,13 +173,16 @@ vtkSmartPointer<vtkDoubleArray> MakeTimings(const springblend::SolveTimings& tim
   return array;
 }
 
-void AddDistortion(vtkFieldData* fieldData, const char* prefix, const springblend::DistortionMetrics& metrics)
+void AddDistortion(
+  vtkFieldData* fieldData, const char* prefix, const springblend::DistortionMetrics& metrics)
 {
   const std::string p = prefix;
   AddFieldValue(fieldData, (p + "VolumeError").c_str(), metrics.VolumeError);
   AddFieldValue(fieldData, (p + "AreaError").c_str(), metrics.AreaError);
-  AddFieldValue(fieldData, (p + "TriangleAreaDistortionMean").c_str(), metrics.TriangleAreaDistortionMean);
-  AddFieldValue(fieldData, (p + "TriangleAreaDistortionMax").c_str(), metrics.TriangleAreaDistortionMax);
+  AddFieldValue(
+    fieldData, (p + "TriangleAreaDistortionMean").c_str(), metrics.TriangleAreaDistortionMean);
+  AddFieldValue(
+    fieldData, (p + "TriangleAreaDistortionMax").c_str(), metrics.TriangleAreaDistortionMax);
 }
 
 vtkSmartPointer<vtkFieldData> MakeFieldData(const BlendOutputs& blend)
@@ -197,23 +202,24 @@ vtkSmartPointer<vtkFieldData> MakeFieldData(const BlendOutputs& blend)
   }
   vtkNew<vtkFieldData> fieldData;
   AddFieldValue(fieldData, "Alpha", blend.Alpha);
-  fieldData->AddArray(ToArray("Weights",
-    Eigen::Map<const Eigen::VectorXd>(blend.Weights.data(), blend.Weights.size())));
+  fieldData->AddArray(ToArray(
+    "Weights", Eigen::Map<const Eigen::VectorXd>(blend.Weights.data(), blend.Weights.size())));
   AddFieldValue(fieldData, "Converged", result.Report.Converged ? 1.0 : 0.0);
   AddFieldValue(fieldData, "Iterations", result.TotalIterations);
   AddFieldValue(fieldData, "Factorizations", result.TotalFactorizations);
   AddFieldValue(fieldData, "Residual", result.Report.Residual);
   AddFieldValue(fieldData, "Energy", result.Report.Energy);
-  AddDistortion(fieldData, "", springblend::ComputeDistortion(
-    result.Coordinates, blend.Triangles, references, blend.Weights));
+  AddDistortion(fieldData, "",
+    springblend::ComputeDistortion(result.Coordinates, blend.Triangles, references, blend.Weights));
   AddFieldValue(fieldData, "MaxPenetration", result.MaxPenetration);
   AddFieldValue(fieldData, "ContactPoints", (result.ContactDepth.array() > 0.0).count());
   AddFieldValue(fieldData, "SolveSeconds", result.Seconds);
   fieldData->AddArray(MakeTimings(result.TotalTimings));
   AddFieldValue(fieldData, "InvertedTets", invertedTets);
   AddFieldValue(fieldData, "ClampedRestLengths", result.ClampedRestLengths);
-  AddDistortion(fieldData, "Linear", springblend::ComputeDistortion(
-    result.LinearCoordinates, blend.Triangles, references, blend.Weights));
+  AddDistortion(fieldData, "Linear",
+    springblend::ComputeDistortion(
+      result.LinearCoordinates, blend.Triangles, references, blend.Weights));
   return fieldData;
 }
 

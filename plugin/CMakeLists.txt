@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The ParaView plugin: server-manager XML over the SpringBlend::Filters module that the top level
 # already builds (ParaView's ComplexPluginArchitecture pattern). Listing the module under MODULES,
 # without MODULE_FILES, makes paraview_add_plugin wrap that same library for ParaView's

@@ -1,3 +1,4 @@
+<!-- SPDX-License-Identifier: BSD-3-Clause -->
 <ServerManagerConfiguration>
   <!--
     SpringBlend plugin: the "Spring Blend" filter (vtkSpringBlendFilter) and the "Blend

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The VTK-free numerical core. Static and position independent: it is linked into the VTK
 # module's shared library (and so into the Python package and the plugin) and into the tests.
 add_library(springblend_solver STATIC

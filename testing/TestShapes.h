@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Shapes for the tests and the benchmark: generated ones (fast, exact) and a reader for the
 // bundled ASCII PLY pair. VTK-free, like the solver (target springblend_testing).
 #pragma once

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Tests, one folder per layer. Labels: solver, filters, python, plugin, viewer, install; realdata
 # for the checks on ../shared/data (skipped where that folder is absent). The shapes and VTK
 # helpers they share with the benchmark are in testing/.

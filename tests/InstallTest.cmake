@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Installs the build into a fresh prefix, then builds the standalone C++ example
 # (examples/cpp) against the installed CMake package and runs it on the finger pair; with the
 # Python package (WITH_PYTHON), checks that the installed package imports in /usr/bin/python3

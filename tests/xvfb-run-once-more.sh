@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Runs a command under xvfb-run; if it failed because the X server was not usable (Xvfb did
 # not start, or the GLX connection was refused), tries once more. Any other failure is
 # reported as is.

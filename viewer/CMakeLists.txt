@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Layer 4: the interactive viewer (GLFW window, VTK rendering through vtkGenericOpenGLRenderWindow).
 find_package(glfw3 3.3 REQUIRED)
 add_executable(springblend-viewer

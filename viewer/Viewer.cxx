@@ -23,8 +23,7 @@ namespace
 
 /// Where the obstacle sphere of `radius` starts: beside the tip of the largest motion from
 /// `source` to `target`, where dragging it in dents the blend.
-void StartingSphereCenter(vtkPolyData* source, vtkPolyData* target, double radius,
-  double center[3])
+void StartingSphereCenter(vtkPolyData* source, vtkPolyData* target, double radius, double center[3])
 {
   vtkIdType tip = 0;
   double most = -1.0;

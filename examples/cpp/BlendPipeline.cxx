@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Blend the bundled finger pair at Alpha 0.5 in a C++ VTK pipeline and compare with the
 // linear blend.
 //

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Play the spring blend of the bundled finger pair as a ParaView animation, headless.
 
     xvfb-run -a pvbatch examples/paraview/blend_animation.py [--plugin SpringBlend.so] [-o OUT]

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: BSD-3-Clause
 """Blend the bundled finger pair at Alpha 0.5 in a VTK pipeline and compare with the linear blend.
 
     PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 examples/python/blend_pipeline.py [OUT.vtu]

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """SpringBlend: physically plausible shape blending for VTK and ParaView.
 
 The blend of corresponding shapes is the equilibrium of a volumetric mass-spring network whose

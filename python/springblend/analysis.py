@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Distortion analysis: the spring blend and the linear blend measured side by side.
 
 `analyze()` sweeps Alpha over [0, 1], measures both blends with vtkBlendDistortionFilter (the

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The SpringBlend command-line tool.
 
     python3 -m springblend blend SOURCE TARGET [--steps N | --alpha A] [--obstacle F]... [--anchors IDS|FILE] -o DIR

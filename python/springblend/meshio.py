@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Reading and writing surfaces without breaking the vertex correspondence.
 
 Blendshapes are only meaningful when every shape has the same points in the same order. PLY,

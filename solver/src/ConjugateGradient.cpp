@@ -6,8 +6,8 @@ namespace springblend
 {
 
 KrylovResult PreconditionedConjugateGradient(const LinearOperator& multiply,
-  const LinearOperator& precondition, const Eigen::VectorXd& g, int maxIterations,
-  double tolerance, Eigen::VectorXd& x)
+  const LinearOperator& precondition, const Eigen::VectorXd& g, int maxIterations, double tolerance,
+  Eigen::VectorXd& x)
 {
   KrylovResult result;
   x = Eigen::VectorXd::Zero(g.size());

@@ -31,7 +31,7 @@ using LinearOperator = std::function<Eigen::VectorXd(const Eigen::VectorXd&)>;
 /// On a direction of negative curvature it stops with the iterate so far (empty when there
 /// is none yet): that iterate still descends, the truncated Newton step of Steihaug and Toint.
 KrylovResult PreconditionedConjugateGradient(const LinearOperator& multiply,
-  const LinearOperator& precondition, const Eigen::VectorXd& g, int maxIterations,
-  double tolerance, Eigen::VectorXd& x);
+  const LinearOperator& precondition, const Eigen::VectorXd& g, int maxIterations, double tolerance,
+  Eigen::VectorXd& x);
 
 } // namespace springblend

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "springblend/Embedding.h"
 
 #include "springblend/Geometry.h"
@@ -13,7 +14,8 @@ namespace
 
 /// Interior positions: source positions plus the harmonic extension (uniform graph Laplacian
 /// over the structure springs) of the surface displacement.
-Points HarmonicGuess(const SpringNetwork& network, const Points& source, const Points& targetSurface)
+Points HarmonicGuess(
+  const SpringNetwork& network, const Points& source, const Points& targetSurface)
 {
   const int surfaceCount = network.NumberOfSurfacePoints;
   const int interiorCount = network.NumberOfPoints - surfaceCount;

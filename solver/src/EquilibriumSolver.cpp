@@ -128,8 +128,7 @@ Eigen::VectorXd EquilibriumSolver::Internals::KrylovStep(
   SolveState& state, const Points& points, const Eigen::VectorXd& g)
 {
   const EquilibriumOptions& options = state.Options;
-  const LinearOperator multiply = [this](const Eigen::VectorXd& v)
-  { return Assembly.Multiply(v); };
+  const LinearOperator multiply = [this](const Eigen::VectorXd& v) { return Assembly.Multiply(v); };
   const LinearOperator precondition = [this](const Eigen::VectorXd& r)
   { return SolveWithFactor(r); };
   Eigen::VectorXd step;
@@ -225,8 +224,7 @@ EquilibriumReport EquilibriumSolver::Solve(const Eigen::VectorXd& restLengths, P
     contact = nullptr;
   }
   SolveState state{ restLengths, options, contact,
-    options.Regularization * network.Stiffness.mean(), contact ? contact->Stiffness : 0.0,
-    report };
+    options.Regularization * network.Stiffness.mean(), contact ? contact->Stiffness : 0.0, report };
   const double diagonal = std::max(BoundingBoxDiagonal(points), 1e-300);
   const double forceScale = std::max(
     network.Stiffness.maxCoeff() * (restLengths.size() ? restLengths.mean() : 1.0), 1e-300);
@@ -271,8 +269,8 @@ EquilibriumReport EquilibriumSolver::Solve(const Eigen::VectorXd& restLengths, P
       break; // even the projected Hessian failed: nothing sound to do
     }
     const double largestMove = LargestMove(step);
-    const bool small = largestMove / diagonal < options.Tolerance &&
-      report.Residual < options.GradientTolerance;
+    const bool small =
+      largestMove / diagonal < options.Tolerance && report.Residual < options.GradientTolerance;
 
     const LineSearchResult search = BacktrackingLineSearch(
       [&](double t)

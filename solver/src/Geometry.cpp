@@ -1,11 +1,12 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "springblend/Geometry.h"
 
 #include <Eigen/Dense>
 #include <Eigen/SVD>
 
 #include <algorithm>
-#include <functional>
 #include <cmath>
+#include <functional>
 #include <utility>
 
 namespace springblend
@@ -75,7 +76,8 @@ Eigen::VectorXd TetrahedronVolumes(const Points& points, const Tetrahedra& tets)
   return volumes;
 }
 
-std::vector<bool> InvertedTetrahedra(const Eigen::VectorXd& volumes, const Eigen::VectorXd& reference)
+std::vector<bool> InvertedTetrahedra(
+  const Eigen::VectorXd& volumes, const Eigen::VectorXd& reference)
 {
   std::vector<bool> inverted(volumes.size());
   for (Eigen::Index t = 0; t < volumes.size(); ++t)
@@ -91,7 +93,8 @@ int CountInvertedTetrahedra(const Eigen::VectorXd& volumes, const Eigen::VectorX
   return static_cast<int>(std::count(inverted.begin(), inverted.end(), true));
 }
 
-Eigen::VectorXd TetrahedronVolumeErrors(const Eigen::VectorXd& volumes, const Eigen::VectorXd& restVolumes)
+Eigen::VectorXd TetrahedronVolumeErrors(
+  const Eigen::VectorXd& volumes, const Eigen::VectorXd& restVolumes)
 {
   return (volumes.array() / restVolumes.array() - 1.0).matrix();
 }
@@ -101,7 +104,8 @@ Eigen::VectorXd SpringStrains(const Eigen::VectorXd& lengths, const Eigen::Vecto
   return ((lengths - restLengths).array() / restLengths.array()).matrix();
 }
 
-Eigen::VectorXd LargestAbsoluteAtPoints(const Eigen::Matrix<int, Eigen::Dynamic, 2, Eigen::RowMajor>& edges,
+Eigen::VectorXd LargestAbsoluteAtPoints(
+  const Eigen::Matrix<int, Eigen::Dynamic, 2, Eigen::RowMajor>& edges,
   const Eigen::VectorXd& values, Eigen::Index pointCount)
 {
   Eigen::VectorXd largest = Eigen::VectorXd::Zero(pointCount);
@@ -115,7 +119,8 @@ Eigen::VectorXd LargestAbsoluteAtPoints(const Eigen::Matrix<int, Eigen::Dynamic,
   return largest;
 }
 
-Eigen::VectorXd WeightedSum(const std::vector<Eigen::VectorXd>& values, const std::vector<double>& w)
+Eigen::VectorXd WeightedSum(
+  const std::vector<Eigen::VectorXd>& values, const std::vector<double>& w)
 {
   Eigen::VectorXd sum = Eigen::VectorXd::Zero(values.empty() ? 0 : values[0].size());
   for (size_t k = 0; k < values.size(); ++k)

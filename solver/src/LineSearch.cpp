@@ -14,8 +14,7 @@ LineSearchResult BacktrackingLineSearch(const std::function<double(double t)>& e
   for (int halving = 0; halving < 40; ++halving, t *= 0.5)
   {
     result.Energy = energyAt(t);
-    if (result.Energy <= energy + 1e-4 * t * slope ||
-      (acceptNoIncrease && result.Energy <= energy))
+    if (result.Energy <= energy + 1e-4 * t * slope || (acceptNoIncrease && result.Energy <= energy))
     {
       result.Accepted = true;
       result.Step = t;

@@ -35,8 +35,7 @@ void ValidateCounts(const std::vector<Points>& shapes, const Triangles& triangle
     if (shapes[k].rows() != count)
     {
       std::ostringstream message;
-      message << ShapeName(k) << " has " << shapes[k].rows() << " points, the source has "
-              << count;
+      message << ShapeName(k) << " has " << shapes[k].rows() << " points, the source has " << count;
       throw Error(message.str());
     }
     if (!shapes[k].allFinite())

@@ -45,8 +45,8 @@ bool ChooseVolumetric(NetworkMode mode, const Triangles& triangles, BuildReport&
 
 /// The source's tet mesh: TetGen's constrained tetrahedralization, or the winding-number
 /// fallback (with a warning) where the surface intersects itself.
-TetMesh TetrahedralizeSource(
-  const Points& source, const Triangles& triangles, const BuildOptions& options, BuildReport& report)
+TetMesh TetrahedralizeSource(const Points& source, const Triangles& triangles,
+  const BuildOptions& options, BuildReport& report)
 {
   try
   {
@@ -131,8 +131,8 @@ struct SpringBlender::Internals
 
   void EmbedTargets(const std::vector<Points>& shapes, const Points& source, bool volumetric,
     const BuildOptions& options, const ProgressCallback& progress, BuildReport& report);
-  int FirstBlendSubsteps(const std::vector<double>& weights, std::vector<double>& from,
-    Points& coordinates) const;
+  int FirstBlendSubsteps(
+    const std::vector<double>& weights, std::vector<double>& from, Points& coordinates) const;
   void SolveFreeBlend(const std::vector<double>& weights, const EquilibriumOptions& options,
     const ProgressCallback& progress, BlendedRestLengths& rest, BlendResult& result);
 
@@ -158,9 +158,9 @@ struct SpringBlender::Internals
 
 /// The interior points of every target (the source's network embedded), each shape's rest
 /// lengths, and the inverted tets the embeddings leave.
-void SpringBlender::Internals::EmbedTargets(const std::vector<Points>& shapes,
-  const Points& source, bool volumetric, const BuildOptions& options,
-  const ProgressCallback& progress, BuildReport& report)
+void SpringBlender::Internals::EmbedTargets(const std::vector<Points>& shapes, const Points& source,
+  bool volumetric, const BuildOptions& options, const ProgressCallback& progress,
+  BuildReport& report)
 {
   Shapes.push_back(source);
   report.InvertedTets.push_back(0);
@@ -202,8 +202,8 @@ int SpringBlender::Internals::FirstBlendSubsteps(
   const SolvedBlend& nearest = Solved.Nearest(weights);
   from = nearest.Weights;
   coordinates = nearest.Coordinates;
-  const int substeps =
-    std::max(1, static_cast<int>(std::ceil(WeightDistance(from, weights) / MaxWarmStartGap - 1e-9)));
+  const int substeps = std::max(
+    1, static_cast<int>(std::ceil(WeightDistance(from, weights) / MaxWarmStartGap - 1e-9)));
   if (substeps == 1)
   {
     return 1;
@@ -329,8 +329,8 @@ std::vector<int> SpringBlender::LeastMovingPoints(double fraction) const
     }
     movement.emplace_back(largest, p);
   }
-  const size_t count = std::min<size_t>(movement.size(),
-    std::max<size_t>(4, static_cast<size_t>(std::ceil(fraction * surfaceCount))));
+  const size_t count = std::min<size_t>(
+    movement.size(), std::max<size_t>(4, static_cast<size_t>(std::ceil(fraction * surfaceCount))));
   std::partial_sort(movement.begin(), movement.begin() + static_cast<long>(count), movement.end());
   std::vector<int> ids;
   for (size_t i = 0; i < count; ++i)
@@ -358,8 +358,8 @@ BuildReport SpringBlender::Build(const std::vector<Points>& shapes, const Triang
   if (report.Volumetric)
   {
     TetMesh mesh = TetrahedralizeSource(shapes[0], triangles, options, report);
-    impl.Network = BuildVolumetricNetwork(static_cast<int>(mesh.Coordinates.rows()),
-      surfaceCount, mesh.Tets, triangles, options.Stiffness);
+    impl.Network = BuildVolumetricNetwork(static_cast<int>(mesh.Coordinates.rows()), surfaceCount,
+      mesh.Tets, triangles, options.Stiffness);
     source = std::move(mesh.Coordinates);
   }
   else

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "springblend/SpringNetwork.h"
 
 #include <algorithm>
@@ -91,9 +92,9 @@ SpringNetwork Assemble(int numberOfPoints, int numberOfSurfacePoints, const Tria
     structureKeys.insert(Key(p));
   }
   // A bending pair that is also a structure edge adds nothing a structure spring lacks.
-  bending.erase(std::remove_if(bending.begin(), bending.end(),
-                  [&](const Pair& p)
-                  { return p.first == p.second || structureKeys.count(Key(p)) > 0; }),
+  bending.erase(
+    std::remove_if(bending.begin(), bending.end(),
+      [&](const Pair& p) { return p.first == p.second || structureKeys.count(Key(p)) > 0; }),
     bending.end());
   if (stiffness.Bending <= 0.0)
   {

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "springblend/Tetrahedralize.h"
 
 #include "springblend/Geometry.h"
@@ -23,7 +24,8 @@ namespace
 {
 
 /// The point list of `in`: the surface points, then `extra` points.
-void SetPoints(tetgenio& in, const Points& surface, const std::vector<Eigen::RowVector3d>& extra = {})
+void SetPoints(
+  tetgenio& in, const Points& surface, const std::vector<Eigen::RowVector3d>& extra = {})
 {
   in.firstnumber = 0;
   in.numberofpoints = static_cast<int>(surface.rows() + extra.size());
@@ -141,7 +143,8 @@ TetMesh Tetrahedralize(
   return mesh;
 }
 
-double WindingNumber(const Points& surface, const Triangles& triangles, const Eigen::Vector3d& point)
+double WindingNumber(
+  const Points& surface, const Triangles& triangles, const Eigen::Vector3d& point)
 {
   double total = 0.0;
   for (Eigen::Index f = 0; f < triangles.rows(); ++f)
@@ -163,7 +166,8 @@ namespace
 
 /// Interior points: a grid at about twice the surface's mean edge length, inside by winding
 /// number and not too close to a surface point (no slivers against the surface).
-std::vector<Eigen::RowVector3d> GridInteriorPoints(const Points& surface, const Triangles& triangles)
+std::vector<Eigen::RowVector3d> GridInteriorPoints(
+  const Points& surface, const Triangles& triangles)
 {
   double edge = 0.0;
   for (Eigen::Index f = 0; f < triangles.rows(); ++f)
@@ -187,7 +191,8 @@ std::vector<Eigen::RowVector3d> GridInteriorPoints(const Points& surface, const 
       for (double z = lower.z() + 0.5 * spacing; z < upper.z(); z += spacing)
       {
         const Eigen::RowVector3d p(x, y, z);
-        if ((surface.rowwise() - p).rowwise().squaredNorm().minCoeff() >= 0.25 * spacing * spacing &&
+        if ((surface.rowwise() - p).rowwise().squaredNorm().minCoeff() >=
+            0.25 * spacing * spacing &&
           WindingNumber(surface, triangles, p.transpose()) > 0.5)
         {
           interior.push_back(p);
@@ -226,8 +231,8 @@ void Delaunay(const Points& surface, const std::vector<Eigen::RowVector3d>& inte
 
 /// The tets of `kept` over the points they use: the first `surfaceCount` points keep their
 /// ids, the interior points no kept tet uses are dropped; every tet positively oriented.
-TetMesh Compact(const Points& coordinates, Eigen::Index surfaceCount,
-  const std::vector<std::array<int, 4>>& kept)
+TetMesh Compact(
+  const Points& coordinates, Eigen::Index surfaceCount, const std::vector<std::array<int, 4>>& kept)
 {
   std::vector<int> renumber(coordinates.rows(), -1);
   for (Eigen::Index p = 0; p < surfaceCount; ++p)

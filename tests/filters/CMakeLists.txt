@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 add_executable(springblend_filter_tests TestSpringBlendFilter.cxx TestBlendDistortionFilter.cxx TestContact.cxx)
 target_link_libraries(springblend_filter_tests PRIVATE
   SpringBlend::Filters springblend_testing_vtk VTK::IOPLY VTK::FiltersCore VTK::CommonCore GTest::gtest_main)

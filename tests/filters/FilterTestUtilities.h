@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Helpers for the vtkSpringBlendFilter tests: an observer that collects errors and warnings,
 // with the shared VTK helpers of testing/ (shapes as vtkPolyData, PLY reading, field data).
 #pragma once

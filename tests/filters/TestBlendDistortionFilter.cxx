@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkBlendDistortionFilter on shapes with known answers.
 #include "FilterTestUtilities.h"
 
@@ -27,8 +28,8 @@ Surface Cube()
   cube.Points.resize(8, 3);
   cube.Points << 0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 0, 0, 1, 1, 0, 1, 1, 1, 1, 0, 1, 1;
   cube.Triangles.resize(12, 3);
-  cube.Triangles << 0, 2, 1, 0, 3, 2, 4, 5, 6, 4, 6, 7, 0, 1, 5, 0, 5, 4, 1, 2, 6, 1, 6, 5, 2,
-    3, 7, 2, 7, 6, 3, 0, 4, 3, 4, 7;
+  cube.Triangles << 0, 2, 1, 0, 3, 2, 4, 5, 6, 4, 6, 7, 0, 1, 5, 0, 5, 4, 1, 2, 6, 1, 6, 5, 2, 3, 7,
+    2, 7, 6, 3, 0, 4, 3, 4, 7;
   return cube;
 }
 
@@ -74,24 +75,24 @@ TEST(BlendDistortionFilter, TheReferenceBlendAgainstTwoScalesIsExactlyWeighted)
   EXPECT_NEAR(Metric(filter, "VolumeError"), 0.0, 1e-12);
   EXPECT_GT(std::abs(Metric(filter, "AreaError")), 1e-3); // area does not scale the same way
   // Interpolated edge lengths scale the cube by 1.25: area 1.5625 against A* = 1.75.
-  EXPECT_NEAR(Metric(filter, "InterpolatedLengthTriangleAreaDistortionMean"),
-    1.0 - 1.5625 / 1.75, 1e-12);
+  EXPECT_NEAR(
+    Metric(filter, "InterpolatedLengthTriangleAreaDistortionMean"), 1.0 - 1.5625 / 1.75, 1e-12);
 }
 
 TEST(BlendDistortionFilter, ARigidlyMovedShapeHasNoDistortion)
 {
   const Surface bar = MakeBar(10, 12, 4.0, 0.5, 0.8);
   Surface moved = bar;
-  moved.Points = RigidlyMoved(bar.Points, 1.3, Eigen::Vector3d(0.2, 1.0, 0.4),
-    Eigen::Vector3d(5.0, -2.0, 1.0));
+  moved.Points =
+    RigidlyMoved(bar.Points, 1.3, Eigen::Vector3d(0.2, 1.0, 0.4), Eigen::Vector3d(5.0, -2.0, 1.0));
   vtkNew<vtkBlendDistortionFilter> filter;
   filter->SetBlendData(ToPolyData(moved));
   filter->AddReferenceData(ToPolyData(bar));
   filter->AddReferenceData(ToPolyData(bar));
   filter->Update();
-  for (const char* name : { "VolumeError", "AreaError", "TriangleAreaDistortionMean",
-         "TriangleAreaDistortionMax", "EdgeStrainMean", "EdgeStrainMax",
-         "InterpolatedLengthTriangleAreaDistortionMean" })
+  for (const char* name :
+    { "VolumeError", "AreaError", "TriangleAreaDistortionMean", "TriangleAreaDistortionMax",
+      "EdgeStrainMean", "EdgeStrainMax", "InterpolatedLengthTriangleAreaDistortionMean" })
   {
     EXPECT_NEAR(Metric(filter, name), 0.0, 1e-12) << name;
   }
@@ -106,6 +107,7 @@ TEST(BlendDistortionFilter, MismatchedReferenceIsAnError)
   filter->AddReferenceData(ToPolyData(MakeSphere(1)));
   filter->AddReferenceData(ToPolyData(Cube()));
   filter->Update();
-  EXPECT_TRUE(messages->HasError("reference 0 has 42 points, the blend has 8")) << messages->AllErrors();
+  EXPECT_TRUE(messages->HasError("reference 0 has 42 points, the blend has 8"))
+    << messages->AllErrors();
   EXPECT_EQ(filter->GetMetricsOutput()->GetNumberOfColumns(), 0);
 }

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Contact: the finger bending into a sphere and into a plane, a moving obstacle, release,
 // and bad obstacles.
 #include "FilterTestUtilities.h"
@@ -7,8 +8,8 @@
 #include "vtkIdList.h"
 #include "vtkImplicitPolyDataDistance.h"
 #include "vtkPlane.h"
-#include "vtkSphere.h"
 #include "vtkPointData.h"
+#include "vtkSphere.h"
 #include "vtkUnstructuredGrid.h"
 
 #include "springblend/Geometry.h"
@@ -30,9 +31,9 @@ struct Scene
 {
   vtkSmartPointer<vtkPolyData> Source, Target;
   double Diagonal = 0.0;
-  Eigen::Vector3d Passing;  ///< where the free blend's most-moved point is at Alpha 0.75
-  Eigen::Vector3d Motion;   ///< its direction of motion there
-  Eigen::Vector3d Chord;    ///< the direction from where it starts to where it is then
+  Eigen::Vector3d Passing; ///< where the free blend's most-moved point is at Alpha 0.75
+  Eigen::Vector3d Motion;  ///< its direction of motion there
+  Eigen::Vector3d Chord;   ///< the direction from where it starts to where it is then
   vtkSmartPointer<vtkIdList> Anchors;
 };
 
@@ -216,7 +217,8 @@ TEST(Contact, FingerBendsIntoAPlaneGivenAsAnImplicitFunction)
     lowest = std::max(lowest, down.dot(Point(scene.Source, i)));
   }
   // At Alpha 0.75 the free tip is 3 % of the diagonal below the table.
-  const double level = std::max(lowest + 1e-3 * scene.Diagonal, down.dot(scene.Passing) - 0.03 * scene.Diagonal);
+  const double level =
+    std::max(lowest + 1e-3 * scene.Diagonal, down.dot(scene.Passing) - 0.03 * scene.Diagonal);
   const Eigen::Vector3d origin = scene.Passing + (level - down.dot(scene.Passing)) * down;
   vtkNew<vtkPlane> plane;
   plane->SetOrigin(origin.data());
@@ -266,8 +268,8 @@ TEST(Contact, AMovingObstacleReRunsContactNotTheNetworkAndReleases)
   auto free = MakeFilter(scene, freeMessages);
   free->SetAlpha(0.75);
   free->Update();
-  EXPECT_LT(LargestDeviation(filter->GetSurfaceOutput(), free->GetSurfaceOutput()),
-    1e-5 * scene.Diagonal);
+  EXPECT_LT(
+    LargestDeviation(filter->GetSurfaceOutput(), free->GetSurfaceOutput()), 1e-5 * scene.Diagonal);
   EXPECT_EQ(filter->GetNetworkBuildCount(), 1) << "moving an obstacle rebuilt the network";
   EXPECT_TRUE(messages->Errors.empty()) << messages->AllErrors();
 }
@@ -327,6 +329,6 @@ TEST(Contact, AnchorIdsOutOfRangeAreAnError)
   ids->InsertNextId(1000000);
   filter->SetAnchorPointIds(ids);
   filter->Update();
-  EXPECT_TRUE(messages->HasError("anchor point id 1000000 is not a point")) << messages->AllErrors();
+  EXPECT_TRUE(messages->HasError("anchor point id 1000000 is not a point"))
+    << messages->AllErrors();
 }
-

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkSpringBlendFilter: outputs, arrays, caching, time, progress, and bad input.
 #include "FilterTestUtilities.h"
 
@@ -122,8 +123,8 @@ TEST(SpringBlendFilter, FingerBlendKeepsVolumeAndAreaWithAllOutputs)
     }
   }
   // Alpha 1 reproduces the target up to rigid motion.
-  EXPECT_LT(springblend::RigidDeviation(
-              ToPoints(filter->GetSurfaceOutput()), ToPoints(fingers.Target), n),
+  EXPECT_LT(
+    springblend::RigidDeviation(ToPoints(filter->GetSurfaceOutput()), ToPoints(fingers.Target), n),
     1e-4 * Diagonal(fingers.Source));
 }
 
@@ -255,8 +256,8 @@ TEST_F(BadInput, MismatchedPointCounts)
   fewer.Triangles.conservativeResize(fewer.Triangles.rows() - 10, 3);
   filter->SetTargetData(ToPolyData(fewer));
   const vtkIdType n = bars.Source->GetNumberOfPoints();
-  Expect(filter, "target 1 has " + std::to_string(n - 1) + " points, the source has " +
-      std::to_string(n));
+  Expect(filter,
+    "target 1 has " + std::to_string(n - 1) + " points, the source has " + std::to_string(n));
 }
 
 TEST_F(BadInput, SameCountsDifferentCells)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # libFuzzer target (clang only: cmake -DCMAKE_CXX_COMPILER=clang++ -DSPRINGBLEND_ENABLE_FUZZING=ON).
 if (NOT SPRINGBLEND_ENABLE_FUZZING)
   return ()

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The fuzzer's bytes read as numbers and choices, for the libFuzzer targets. Past the end of
 // the input every byte reads as 0.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // libFuzzer target for vtkSpringBlendFilter: small vtkPolyData made from the fuzzer's bytes,
 // with the faults users feed in: non-finite, duplicate and collinear points, line and vertex
 // cells, holes, targets with other point counts or other cells, weights of the wrong number or
@@ -29,7 +30,6 @@ using springblend_fuzz::Bytes;
 
 namespace
 {
-
 
 /// A copy of everything a filter may not change: points and cells.
 struct Snapshot
@@ -89,9 +89,10 @@ vtkSmartPointer<vtkPolyData> Mutated(const springblend_test::Surface& base, Byte
   }
   if (bytes.OneIn(12))
   {
-    const auto f = static_cast<Eigen::Index>(bytes.Choice(static_cast<int>(surface.Triangles.rows())));
-    surface.Points.row(surface.Triangles(f, 2)) =
-      0.5 * (surface.Points.row(surface.Triangles(f, 0)) + surface.Points.row(surface.Triangles(f, 1)));
+    const auto f =
+      static_cast<Eigen::Index>(bytes.Choice(static_cast<int>(surface.Triangles.rows())));
+    surface.Points.row(surface.Triangles(f, 2)) = 0.5 *
+      (surface.Points.row(surface.Triangles(f, 0)) + surface.Points.row(surface.Triangles(f, 1)));
   }
   if (bytes.OneIn(8))
   {

@@ -1,11 +1,12 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // libFuzzer target for the solver: small meshes (an icosphere, cut open or not, with points
 // moved by the fuzzer's bytes), several targets, weights and stiffnesses from the bytes. The
 // solver must either blend or throw springblend::Error: never crash, hang or return non-finite
 // coordinates.
 //
 //   build-fuzz/bin/springblend_fuzz -max_total_time=60
-#include "TestShapes.h"
 #include "FuzzBytes.h"
+#include "TestShapes.h"
 
 #include "springblend/SpringBlender.h"
 

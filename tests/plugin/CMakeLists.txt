@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Headless checks of the ParaView plugin, label "plugin": pvpython loads it and checks the blend
 # and its time steps; pvbatch under Xvfb renders it coloured by Strain and plays the example
 # animation. Skipped when the plugin is not built (PARAVIEW_PLUGIN_ENABLE_SpringBlend=OFF) or the

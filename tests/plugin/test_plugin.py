@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Headless check of the SpringBlend ParaView plugin.
 
     pvpython --force-offscreen-rendering tests/plugin/test_plugin.py PLUGIN.so DATA_DIR

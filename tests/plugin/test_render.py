@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Render check of the SpringBlend ParaView plugin (pvbatch needs an X display).
 
     xvfb-run -a pvbatch tests/plugin/test_render.py PLUGIN.so DATA_DIR OUT.png

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The pytest suite, run by /usr/bin/python3 (Debian's, which sees VTK) on the build tree.
 set(springblend_pythonpath "${CMAKE_BINARY_DIR}/${SPRINGBLEND_PYTHON_DESTINATION}")
 add_test(NAME python

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Shared fixtures: where the sources, the build and the bundled shapes are."""
 import os
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Distortion analysis: vtkBlendDistortionFilter from Python and `springblend analyze`."""
 import csv
 import subprocess

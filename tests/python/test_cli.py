@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The command-line tool: `python3 -m springblend blend|demo`."""
 import csv
 import os

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The examples a user copies really run."""
 import os
 import subprocess

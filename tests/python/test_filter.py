@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """vtkSpringBlendFilter from Python: the blend, weights as a sequence, errors as messages."""
 import math
 

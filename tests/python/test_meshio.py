@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Reading and writing surfaces without breaking the vertex correspondence."""
 import os
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 add_executable(springblend_realdata_tests TestRealData.cxx)
 target_include_directories(springblend_realdata_tests PRIVATE "${PROJECT_SOURCE_DIR}/tests/filters")
 target_link_libraries(springblend_realdata_tests PRIVATE

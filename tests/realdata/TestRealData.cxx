@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Acceptance checks on the real shapes of ../shared/data (skipped where it is absent):
 // cactus0 -> cactus15 in nine steps on one filter instance.
 #include "FilterTestUtilities.h"
@@ -64,14 +65,15 @@ TEST_F(RealData, CactusThreeShapesWithWeights)
   Filter->SetWeights(std::vector<double>{ 0.0, 1.0, 0.0 });
   Filter->Update();
   ASSERT_TRUE(Messages->Errors.empty()) << Messages->AllErrors();
-  EXPECT_LT(springblend::RigidDeviation(ToPoints(Filter->GetSurfaceOutput()), ToPoints(middle),
-              middle->GetNumberOfPoints()),
+  EXPECT_LT(springblend::RigidDeviation(
+              ToPoints(Filter->GetSurfaceOutput()), ToPoints(middle), middle->GetNumberOfPoints()),
     1e-3 * std::sqrt(middle->GetLength2()));
   Filter->SetWeights(std::vector<double>{ 1.0 / 3, 1.0 / 3, 1.0 / 3 });
   Filter->Update();
   EXPECT_EQ(Field(Filter->GetMeshOutput(), "Converged"), 1.0);
   EXPECT_LT(std::abs(Field(Filter->GetMeshOutput(), "VolumeError")), 0.005);
-  std::cout << "cactus (1/3, 1/3, 1/3): volume error " << Field(Filter->GetMeshOutput(), "VolumeError")
-            << " (linear " << Field(Filter->GetMeshOutput(), "LinearVolumeError") << "), "
+  std::cout << "cactus (1/3, 1/3, 1/3): volume error "
+            << Field(Filter->GetMeshOutput(), "VolumeError") << " (linear "
+            << Field(Filter->GetMeshOutput(), "LinearVolumeError") << "), "
             << Field(Filter->GetMeshOutput(), "Iterations") << " iterations\n";
 }

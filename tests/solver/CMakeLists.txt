@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 add_executable(springblend_solver_tests
   TestBlend.cpp
   TestBlender.cpp

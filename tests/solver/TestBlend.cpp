@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Rest lengths blended by weights.
 #include "springblend/Blend.h"
 #include "springblend/Types.h"
@@ -8,7 +9,8 @@ using namespace springblend;
 
 TEST(BlendRestLengths, AffineCombinationOfTheShapes)
 {
-  const std::vector<Eigen::VectorXd> shapes = { Eigen::Vector3d(1, 2, 3), Eigen::Vector3d(3, 2, 1) };
+  const std::vector<Eigen::VectorXd> shapes = { Eigen::Vector3d(1, 2, 3),
+    Eigen::Vector3d(3, 2, 1) };
   const BlendedRestLengths blend = BlendRestLengths(shapes, AlphaWeights(0.25));
   EXPECT_TRUE(blend.RestLengths.isApprox(Eigen::Vector3d(1.5, 2.0, 2.5)));
   EXPECT_EQ(blend.Clamped, 0);
@@ -33,8 +35,8 @@ TEST(BlendRestLengths, WrongNumberOfWeightsIsAnError)
   }
   catch (const Error& error)
   {
-    EXPECT_NE(std::string(error.what()).find("one weight per shape (2 shapes), got 3"),
-      std::string::npos)
+    EXPECT_NE(
+      std::string(error.what()).find("one weight per shape (2 shapes), got 3"), std::string::npos)
       << error.what();
   }
 }

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The whole method on generated and real shapes: the end shapes are reproduced, rigid motion
 // of the inputs moves the result the same way, and volume is kept where the linear blend
 // loses it.
@@ -5,9 +6,9 @@
 
 #include "springblend/Blend.h"
 #include "springblend/Embedding.h"
-#include "springblend/Tetrahedralize.h"
 #include "springblend/Geometry.h"
 #include "springblend/SpringBlender.h"
+#include "springblend/Tetrahedralize.h"
 
 #include <gtest/gtest.h>
 
@@ -226,8 +227,8 @@ TEST(SpringBlender, ASelfIntersectingSurfaceBlendsThroughTheWindingNumberFallbac
   const Points swung = springblend_test::RigidlyMoved(both.bottomRows(n), 25.0 * M_PI / 180.0,
     Eigen::Vector3d(0.0, 0.0, 1.0), Eigen::Vector3d::Zero());
   const Eigen::RowVector3d joint(0.5, 0.05, 0.0);
-  const Points jointMoved = springblend_test::RigidlyMoved(joint, 25.0 * M_PI / 180.0,
-    Eigen::Vector3d(0.0, 0.0, 1.0), Eigen::Vector3d::Zero());
+  const Points jointMoved = springblend_test::RigidlyMoved(
+    joint, 25.0 * M_PI / 180.0, Eigen::Vector3d(0.0, 0.0, 1.0), Eigen::Vector3d::Zero());
   apart << a.Points, (swung.rowwise() + (joint - jointMoved.row(0)));
   Triangles triangles(2 * a.Triangles.rows(), 3);
   triangles << a.Triangles, (a.Triangles.array() + static_cast<int>(n));
@@ -240,7 +241,8 @@ TEST(SpringBlender, ASelfIntersectingSurfaceBlendsThroughTheWindingNumberFallbac
   EXPECT_GT(blender.Network().NumberOfPoints, 2 * n) << "no interior points";
   // The kept tets fill the union of the two unit balls (about 5.9 for these centres), not
   // their sum (8.4): the overlap is counted once.
-  const double filled = TetrahedronVolumes(blender.ShapeCoordinates()[0], blender.Network().Tets).sum();
+  const double filled =
+    TetrahedronVolumes(blender.ShapeCoordinates()[0], blender.Network().Tets).sum();
   EXPECT_GT(filled, 4.5);
   EXPECT_LT(filled, 7.0);
   // Interior points embed sensibly: the tets that invert are (almost all) slivers spanned by
@@ -274,8 +276,9 @@ TEST(Embedding, TheEquilibriumUndoesTheHarmonicMapsInversions)
   const SpringNetwork network = BuildVolumetricNetwork(static_cast<int>(mesh.Coordinates.rows()),
     static_cast<int>(straight.Points.rows()), mesh.Tets, straight.Triangles, {});
   const EmbeddingResult embedding = EmbedInterior(network, mesh.Coordinates, folded.Points);
-  std::cout << "harmonic: " << embedding.HarmonicInvertedTets << " inverted, equilibrium: "
-            << embedding.InvertedTets << " of " << network.Tets.rows() << "\n";
+  std::cout << "harmonic: " << embedding.HarmonicInvertedTets
+            << " inverted, equilibrium: " << embedding.InvertedTets << " of " << network.Tets.rows()
+            << "\n";
   EXPECT_TRUE(embedding.Report.Converged);
   EXPECT_GT(embedding.HarmonicInvertedTets, 0);
   EXPECT_LT(embedding.InvertedTets, embedding.HarmonicInvertedTets);

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The spring energy: its gradient and Hessian blocks against finite differences.
 #include "TestShapes.h"
 
@@ -31,7 +32,8 @@ TEST(SpringEnergy, GradientMatchesFiniteDifferences)
     Points plus = x, minus = x;
     plus.data()[d] += h;
     minus.data()[d] -= h;
-    const double fd = (SpringEnergy(network, rest, plus) - SpringEnergy(network, rest, minus)) / (2 * h);
+    const double fd =
+      (SpringEnergy(network, rest, plus) - SpringEnergy(network, rest, minus)) / (2 * h);
     EXPECT_NEAR(gradient[d], fd, 1e-6 * (1.0 + std::abs(fd))) << "entry " << d;
   }
 }
@@ -57,7 +59,7 @@ TEST(SpringEnergy, HessianBlockMatchesFiniteDifferencesAndProjectionIsSemiDefini
     }
     EXPECT_LT((SpringHessianBlock(d, rest, k, false) - fd).norm(), 1e-6 * (1.0 + fd.norm()));
     const Eigen::Matrix3d projected = SpringHessianBlock(d, rest, k, true);
-    EXPECT_GE(Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(projected).eigenvalues().minCoeff(),
-      -1e-12);
+    EXPECT_GE(
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(projected).eigenvalues().minCoeff(), -1e-12);
   }
 }

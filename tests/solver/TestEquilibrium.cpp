@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The equilibrium solver: energy never increases, equilibria are reached, rest stays at rest,
 // fixed points stay fixed.
 #include "TestShapes.h"
@@ -182,8 +183,8 @@ TEST(Equilibrium, ReusedFactorizationsReachThePlainNewtonEquilibriumWithFewerFac
   const Sweep a = SquashBall(ball, 0.7, 5, plain);
   const Sweep b = SquashBall(ball, 0.7, 5, reused);
   EXPECT_LT(b.Factorizations, a.Factorizations);
-  EXPECT_LT(RigidDeviation(b.Result, a.Result, a.Result.rows()),
-    1e-5 * BoundingBoxDiagonal(ball.Rest));
+  EXPECT_LT(
+    RigidDeviation(b.Result, a.Result, a.Result.rows()), 1e-5 * BoundingBoxDiagonal(ball.Rest));
 }
 
 TEST(Equilibrium, TruncatedNewtonOnTheExactHessianNeedsFewerIterationsThanOnTheProjectedOne)
@@ -194,8 +195,8 @@ TEST(Equilibrium, TruncatedNewtonOnTheExactHessianNeedsFewerIterationsThanOnTheP
   const Sweep a = SquashBall(ball, 0.6, 8, projected);
   const Sweep b = SquashBall(ball, 0.6, 8, exact);
   EXPECT_LT(b.Iterations, a.Iterations);
-  EXPECT_LT(RigidDeviation(b.Result, a.Result, a.Result.rows()),
-    1e-5 * BoundingBoxDiagonal(ball.Rest));
+  EXPECT_LT(
+    RigidDeviation(b.Result, a.Result, a.Result.rows()), 1e-5 * BoundingBoxDiagonal(ball.Rest));
 }
 
 TEST(Equilibrium, WithoutFixedPointsTheStepsDoNotMoveTheCentroid)

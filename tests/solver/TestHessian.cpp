@@ -124,8 +124,10 @@ TEST(Hessian, SpringsMatchFiniteDifferencesOfTheGradient)
   const DegreesOfFreedom dofs(ball.Network.NumberOfPoints, {});
   HessianAssembly assembly(ball.Network, dofs);
   const Eigen::MatrixXd exact = Assembled(assembly, rest, x, false, nullptr);
-  const Eigen::MatrixXd reference = FiniteDifferenceHessian(ball.Network, rest, x, nullptr, dofs, 1e-6);
-  EXPECT_LT((exact - reference).lpNorm<Eigen::Infinity>(), 1e-6 * reference.lpNorm<Eigen::Infinity>());
+  const Eigen::MatrixXd reference =
+    FiniteDifferenceHessian(ball.Network, rest, x, nullptr, dofs, 1e-6);
+  EXPECT_LT(
+    (exact - reference).lpNorm<Eigen::Infinity>(), 1e-6 * reference.lpNorm<Eigen::Infinity>());
   EXPECT_LT((exact - exact.transpose()).lpNorm<Eigen::Infinity>(), 1e-12);
   // Bending springs take part: the same with bending stiffness 0 differs.
   SpringNetwork structureOnly = ball.Network;
@@ -152,8 +154,10 @@ TEST(Hessian, FixedPointsDropTheirRowsAndTheRestMatchesFiniteDifferences)
   HessianAssembly assembly(ball.Network, dofs);
   const Eigen::MatrixXd exact = Assembled(assembly, rest, x, false, nullptr);
   ASSERT_EQ(exact.rows(), 3 * dofs.FreePoints);
-  const Eigen::MatrixXd reference = FiniteDifferenceHessian(ball.Network, rest, x, nullptr, dofs, 1e-6);
-  EXPECT_LT((exact - reference).lpNorm<Eigen::Infinity>(), 1e-6 * reference.lpNorm<Eigen::Infinity>());
+  const Eigen::MatrixXd reference =
+    FiniteDifferenceHessian(ball.Network, rest, x, nullptr, dofs, 1e-6);
+  EXPECT_LT(
+    (exact - reference).lpNorm<Eigen::Infinity>(), 1e-6 * reference.lpNorm<Eigen::Infinity>());
 }
 
 TEST(Hessian, ContactTermMatchesFiniteDifferencesOfItsGradient)
@@ -176,8 +180,10 @@ TEST(Hessian, ContactTermMatchesFiniteDifferencesOfItsGradient)
   HessianAssembly assembly(ball.Network, dofs);
   const Eigen::MatrixXd withContact = Assembled(assembly, rest, x, false, &contact);
   const Eigen::MatrixXd springsOnly = Assembled(assembly, rest, x, false, nullptr);
-  const Eigen::MatrixXd reference = FiniteDifferenceHessian(ball.Network, rest, x, &contact, dofs, 1e-7);
-  EXPECT_LT((withContact - reference).lpNorm<Eigen::Infinity>(), 1e-5 * reference.lpNorm<Eigen::Infinity>());
+  const Eigen::MatrixXd reference =
+    FiniteDifferenceHessian(ball.Network, rest, x, &contact, dofs, 1e-7);
+  EXPECT_LT((withContact - reference).lpNorm<Eigen::Infinity>(),
+    1e-5 * reference.lpNorm<Eigen::Infinity>());
   EXPECT_GT((withContact - springsOnly).lpNorm<Eigen::Infinity>(), 1.0); // the term is there
 }
 
@@ -194,10 +200,11 @@ TEST(Hessian, TheProjectedHessianIsPositiveSemiDefinite)
   const Eigen::VectorXd projected =
     Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(Assembled(assembly, rest, x, true, nullptr))
       .eigenvalues();
-  EXPECT_LT(exact.minCoeff(), -1e-6);    // compressed springs make the exact one indefinite ...
+  EXPECT_LT(exact.minCoeff(), -1e-6);     // compressed springs make the exact one indefinite ...
   EXPECT_GT(projected.minCoeff(), -1e-9); // ... the projection never is
   const Eigen::VectorXd v = Eigen::VectorXd::Random(exact.size());
-  EXPECT_LT((assembly.Multiply(v) - Assembled(assembly, rest, x, true, nullptr) * v).norm(), 1e-9 * v.norm());
+  EXPECT_LT((assembly.Multiply(v) - Assembled(assembly, rest, x, true, nullptr) * v).norm(),
+    1e-9 * v.norm());
 }
 
 TEST(ConjugateGradient, SolvesADefiniteSystemAndStopsAtNegativeCurvature)
@@ -206,7 +213,8 @@ TEST(ConjugateGradient, SolvesADefiniteSystemAndStopsAtNegativeCurvature)
   A = A * A.transpose() + 20.0 * Eigen::MatrixXd::Identity(20, 20);
   const Eigen::VectorXd g = Eigen::VectorXd::Random(20);
   const Eigen::VectorXd diagonal = A.diagonal();
-  const LinearOperator multiply = [&](const Eigen::VectorXd& v) -> Eigen::VectorXd { return A * v; };
+  const LinearOperator multiply = [&](const Eigen::VectorXd& v) -> Eigen::VectorXd
+  { return A * v; };
   const LinearOperator jacobi = [&](const Eigen::VectorXd& r) -> Eigen::VectorXd
   { return r.cwiseQuotient(diagonal); };
   Eigen::VectorXd x;
@@ -217,7 +225,8 @@ TEST(ConjugateGradient, SolvesADefiniteSystemAndStopsAtNegativeCurvature)
   const Eigen::MatrixXd negative = -A;
   const LinearOperator indefinite = [&](const Eigen::VectorXd& v) -> Eigen::VectorXd
   { return negative * v; };
-  const KrylovResult stopped = PreconditionedConjugateGradient(indefinite, jacobi, g, 100, 1e-10, x);
+  const KrylovResult stopped =
+    PreconditionedConjugateGradient(indefinite, jacobi, g, 100, 1e-10, x);
   EXPECT_EQ(stopped.Status, KrylovStatus::NegativeCurvature);
   EXPECT_EQ(x.size(), 0); // no iterate before the first direction
 }

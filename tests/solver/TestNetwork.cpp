@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The spring network: structure springs on tet edges, bending springs across interior faces
 // and surface edges; topology analysis.
 #include "TestShapes.h"
@@ -38,8 +39,8 @@ TEST(SpringNetwork, TwoTetsShareOneFaceAndOneBendingSpring)
 TEST(SpringNetwork, SurfaceNetworkOfAClosedSphere)
 {
   const springblend_test::Surface sphere = springblend_test::MakeSphere(2);
-  const SpringNetwork network = BuildSurfaceNetwork(
-    static_cast<int>(sphere.Points.rows()), sphere.Triangles, { 1.0, 0.5 });
+  const SpringNetwork network =
+    BuildSurfaceNetwork(static_cast<int>(sphere.Points.rows()), sphere.Triangles, { 1.0, 0.5 });
   // Euler: E = 3F/2 edges; one bending spring per edge (none coincide with an edge on an
   // icosphere of this resolution).
   const long edges = 3 * sphere.Triangles.rows() / 2;

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Runs a command that must fail: checks its exit code and that its stderr holds a message.
 
     check_error.py CODE MESSAGE COMMAND...

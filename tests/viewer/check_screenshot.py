@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Checks a viewer screenshot: a PNG of at least 320x240 where the shape covers a visible part
 of the frame (neither blank nor uniform).
 

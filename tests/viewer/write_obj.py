@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Writes PLY surfaces as OBJ files into a folder (NAME.ply as FOLDER/NAME.obj), every face
 corner as v/vt: VTK's own OBJ reader would make one point per distinct corner, so only a
 reader that keeps the v list gets the PLY's points back.

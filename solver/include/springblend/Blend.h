@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // SpringBlend solver: per-shape rest lengths and their blend by weights.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // SpringBlend solver: obstacles and the one-sided contact penalty.
 //
 // An obstacle is a signed distance field, negative inside. The contact energy is a sum over
@@ -38,9 +39,9 @@ public:
 struct ContactPenalty
 {
   std::vector<const ObstacleField*> Obstacles;
-  double Stiffness = 0.0;   ///< kappa (force per depth beyond the smoothing depth)
-  double Smoothing = 0.0;   ///< s, a length; 0: the purely cubic kappa d^3 / 3
-  int NumberOfPoints = 0;   ///< the first points (the surface) take part
+  double Stiffness = 0.0; ///< kappa (force per depth beyond the smoothing depth)
+  double Smoothing = 0.0; ///< s, a length; 0: the purely cubic kappa d^3 / 3
+  int NumberOfPoints = 0; ///< the first points (the surface) take part
 
   /// e(d), its derivative (the push) and second derivative at depth d >= 0.
   double PointEnergy(double depth) const;

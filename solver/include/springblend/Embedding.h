@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // SpringBlend solver: embedding the source's interior points in a target shape.
 //
 // The target surface is held and the interior points find the equilibrium of the source's
@@ -14,8 +15,8 @@ namespace springblend
 
 struct EmbeddingResult
 {
-  Points Coordinates;         ///< all points: the target surface, then the embedded interior
-  int InvertedTets = 0;       ///< tets whose orientation flipped against the source
+  Points Coordinates;           ///< all points: the target surface, then the embedded interior
+  int InvertedTets = 0;         ///< tets whose orientation flipped against the source
   int HarmonicInvertedTets = 0; ///< the same for the harmonic starting guess
   EquilibriumReport Report;
 };

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // SpringBlend solver: the static equilibrium of a spring network for given rest lengths.
 //
 // Newton's method on SpringEnergy with a sparse Cholesky factorization (CHOLMOD, supernodal)
@@ -90,17 +91,17 @@ struct SolveTimings
 struct EquilibriumReport
 {
   bool Converged = false;
-  int Iterations = 0;           ///< Newton steps taken
-  int Factorizations = 0;       ///< numeric factorizations, including failed ones
-  int ProjectedFallbacks = 0;   ///< factorizations where the exact Hessian was not used
-  int KrylovSteps = 0;          ///< steps solved by preconditioned conjugate gradients
-  int KrylovIterations = 0;     ///< their conjugate-gradient iterations
+  int Iterations = 0;         ///< Newton steps taken
+  int Factorizations = 0;     ///< numeric factorizations, including failed ones
+  int ProjectedFallbacks = 0; ///< factorizations where the exact Hessian was not used
+  int KrylovSteps = 0;        ///< steps solved by preconditioned conjugate gradients
+  int KrylovIterations = 0;   ///< their conjugate-gradient iterations
   double InitialEnergy = 0.0;
   double Energy = 0.0;          ///< at the returned configuration
   double Step = 0.0;            ///< the last step's largest point move / diagonal
   double Residual = 0.0;        ///< the last gradient's largest entry / force scale
   bool Aborted = false;         ///< the progress callback asked to stop
-  SolveTimings Timings;          ///< where the time went
+  SolveTimings Timings;         ///< where the time went
   std::vector<double> Energies; ///< after each iteration (RecordEnergies), first is initial
 };
 

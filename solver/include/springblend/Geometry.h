@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // SpringBlend solver: the geometric measures and metrics used everywhere (filter, analysis,
 // tests, benchmarks). docs/method.md (section 9) defines each metric once; this header is that
 // definition in code.
@@ -30,24 +31,28 @@ Eigen::VectorXd TetrahedronVolumes(const Points& points, const Tetrahedra& tets)
 
 /// Per tet, whether it is inverted: its signed volume has the opposite sign of (or is zero
 /// against) the reference volume of the same tet (the source's).
-std::vector<bool> InvertedTetrahedra(const Eigen::VectorXd& volumes, const Eigen::VectorXd& reference);
+std::vector<bool> InvertedTetrahedra(
+  const Eigen::VectorXd& volumes, const Eigen::VectorXd& reference);
 
 /// Number of tets that InvertedTetrahedra flags.
 int CountInvertedTetrahedra(const Eigen::VectorXd& volumes, const Eigen::VectorXd& reference);
 
 /// Per tet volume error V_t / V*_t - 1 against the interpolated rest volumes V*_t.
-Eigen::VectorXd TetrahedronVolumeErrors(const Eigen::VectorXd& volumes, const Eigen::VectorXd& restVolumes);
+Eigen::VectorXd TetrahedronVolumeErrors(
+  const Eigen::VectorXd& volumes, const Eigen::VectorXd& restVolumes);
 
 /// Per spring strain (L - r) / r of lengths L against rest lengths r.
 Eigen::VectorXd SpringStrains(const Eigen::VectorXd& lengths, const Eigen::VectorXd& restLengths);
 
 /// Per point, the largest |value| over the edges (#E by 2 point ids) that end at it; 0 at
 /// points on no edge. With spring strains: the point data `Strain`.
-Eigen::VectorXd LargestAbsoluteAtPoints(const Eigen::Matrix<int, Eigen::Dynamic, 2, Eigen::RowMajor>& edges,
+Eigen::VectorXd LargestAbsoluteAtPoints(
+  const Eigen::Matrix<int, Eigen::Dynamic, 2, Eigen::RowMajor>& edges,
   const Eigen::VectorXd& values, Eigen::Index pointCount);
 
 /// Weighted sum of per-shape values: sum_k w_k values[k]. All vectors have the same size.
-Eigen::VectorXd WeightedSum(const std::vector<Eigen::VectorXd>& values, const std::vector<double>& w);
+Eigen::VectorXd WeightedSum(
+  const std::vector<Eigen::VectorXd>& values, const std::vector<double>& w);
 
 /// Linear blend of point sets: sum_k w_k P_k.
 Points LinearBlend(const std::vector<const Points*>& shapes, const std::vector<double>& weights);
@@ -56,8 +61,8 @@ Points LinearBlend(const std::vector<const Points*>& shapes, const std::vector<d
 /// the weighted references.
 struct DistortionMetrics
 {
-  double VolumeError = 0.0;               ///< V(x) / V* - 1
-  double AreaError = 0.0;                 ///< A(x) / A* - 1
+  double VolumeError = 0.0;                ///< V(x) / V* - 1
+  double AreaError = 0.0;                  ///< A(x) / A* - 1
   double TriangleAreaDistortionMean = 0.0; ///< mean |A_f(x) / A*_f - 1|
   double TriangleAreaDistortionMax = 0.0;  ///< max |A_f(x) / A*_f - 1|
 };

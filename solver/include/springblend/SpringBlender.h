@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // SpringBlend solver: the whole method of Ma et al. on plain arrays.
 //
 // Build() makes the network once for a set of corresponding shapes (tetrahedralizes the source,
@@ -38,9 +39,9 @@ struct BuildOptions
 struct BuildReport
 {
   bool Volumetric = false;
-  bool Fallback = false;              ///< tetrahedralized by winding number, not by TetGen's -p
-  std::vector<int> InvertedTets;      ///< per shape (source first: always 0)
-  std::vector<std::string> Warnings;  ///< things the user should hear about
+  bool Fallback = false;             ///< tetrahedralized by winding number, not by TetGen's -p
+  std::vector<int> InvertedTets;     ///< per shape (source first: always 0)
+  std::vector<std::string> Warnings; ///< things the user should hear about
   double TetrahedralizeSeconds = 0.0;
   double EmbedSeconds = 0.0;
 };

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // SpringBlend solver: the spring energy E(x) = sum_s 1/2 k_s (|x_i - x_j| - r_s)^2 and its
 // derivatives.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // SpringBlend solver: the mass-spring network of Ma et al. over a tet mesh or a surface.
 //
 // Structure springs sit on every tet edge (every surface edge for a surface network). Bending
@@ -58,8 +59,8 @@ SpringNetwork BuildSurfaceNetwork(
 /// Topology facts a caller needs to choose the network and to report faults.
 struct SurfaceTopology
 {
-  long BoundaryEdges = 0;    ///< edges with one triangle
-  long NonManifoldEdges = 0; ///< edges with more than two triangles
+  long BoundaryEdges = 0;     ///< edges with one triangle
+  long NonManifoldEdges = 0;  ///< edges with more than two triangles
   long InconsistentEdges = 0; ///< edges whose two triangles traverse them the same way
   bool IsClosedManifold() const
   {

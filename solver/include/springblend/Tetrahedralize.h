@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // SpringBlend solver: the TetGen adapter that fills a closed surface with tetrahedra.
 #pragma once
 
@@ -52,6 +53,7 @@ TetMesh TetrahedralizeByWindingNumber(const Points& surface, const Triangles& tr
 
 /// Generalized winding number of the closed (or not) triangle surface at `point`: 1 inside,
 /// 0 outside, fractional near holes and self-intersections.
-double WindingNumber(const Points& surface, const Triangles& triangles, const Eigen::Vector3d& point);
+double WindingNumber(
+  const Points& surface, const Triangles& triangles, const Eigen::Vector3d& point);
 
 } // namespace springblend

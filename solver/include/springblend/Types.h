@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // SpringBlend solver: basic types shared by every unit of the VTK-free core.
 #pragma once
 
