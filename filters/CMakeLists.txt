@@ -5,6 +5,9 @@ vtk_module_add_module(SpringBlend::Filters
     vtkBlendDistortionFilter
     vtkSpringBlendOBJReader
     vtkSpringBlendOBJWriter
+    vtkSpringBlendOFFReader
+    vtkSpringBlendOFFWriter
+    vtkSpringBlendOutputWindow
   PRIVATE_CLASSES
     vtkSpringBlendConversion
     vtkSpringBlendObstacles

@@ -6,6 +6,12 @@
  * The counterpart of vtkSpringBlendOBJReader: point i becomes the (i+1)-th `v` line and every
  * polygon an `f` line with 1-based indices, so a blend written back keeps the artist's vertex
  * count, order and faces. Vertex, line and strip cells are not written.
+ *
+ * With a TemplateFileName (the source shape's OBJ file), the template's text is written with
+ * only the coordinates of its `v` lines replaced, in order, by the points: texture coordinates
+ * (`vt`), normals (`vn`), face corners (`f v/vt/vn`), groups, materials, comments and anything
+ * after a vertex's third coordinate (vertex colours) are kept byte for byte, so a textured
+ * character comes back textured. The template must have one `v` line per point.
  */
 #ifndef vtkSpringBlendOBJWriter_h
 #define vtkSpringBlendOBJWriter_h
@@ -30,13 +36,23 @@ public:
   vtkGetCharFromStdStringMacro(FileName);
   ///@}
 
+  ///@{
+  /// The OBJ file whose text is copied with only its `v` coordinates replaced (empty, the
+  /// default: write the `v` list and the faces alone).
+  vtkSetStdStringFromCharMacro(TemplateFileName);
+  vtkGetCharFromStdStringMacro(TemplateFileName);
+  ///@}
+
 protected:
   vtkSpringBlendOBJWriter() = default;
   ~vtkSpringBlendOBJWriter() override = default;
   void WriteData() override;
+  /// The template's lines with the `v` coordinates replaced; false after an error.
+  bool WriteFromTemplate(vtkPolyData* input, FILE* file);
   int FillInputPortInformation(int port, vtkInformation* info) override;
 
   std::string FileName;
+  std::string TemplateFileName;
 
 private:
   vtkSpringBlendOBJWriter(const vtkSpringBlendOBJWriter&) = delete;
