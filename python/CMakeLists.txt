@@ -6,7 +6,8 @@ set(springblend_python_files
   __main__.py
   analysis.py
   cli.py
-  meshio.py)
+  meshio.py
+  messages.py)
 set(springblend_python_outputs)
 foreach (file IN LISTS springblend_python_files)
   set(output "${CMAKE_BINARY_DIR}/${SPRINGBLEND_PYTHON_DESTINATION}/springblend/${file}")
@@ -35,7 +36,8 @@ configure_file(springblend-launcher.in "${CMAKE_CURRENT_BINARY_DIR}/springblend-
 install(PROGRAMS "${CMAKE_CURRENT_BINARY_DIR}/springblend-installed"
   DESTINATION "${CMAKE_INSTALL_BINDIR}" RENAME springblend)
 
-# _paths.py: the bundled data's folders, installed share/ first, then the source tree.
+# _paths.py: the bundled data's folders, installed share/ first, then the source tree, and
+# the version.
 set(SPRINGBLEND_DATA_DIRS
   "\"${CMAKE_INSTALL_FULL_DATADIR}/springblend/data/finger\", \"${PROJECT_SOURCE_DIR}/examples/data/finger\"")
 configure_file(springblend/_paths.py.in

@@ -78,49 +78,58 @@ def _row(alpha, method, m, iterations, seconds):
                 seconds=f"{seconds:.4f}")
 
 
-def analyze(blend_filter, shapes, alphas, out_dir, stream=sys.stderr):
-    """Sweep `blend_filter` (a configured vtkSpringBlendFilter) over `alphas`; returns the rows."""
+def _status_line(text):
+    sys.stderr.write("\r" + text)
+    sys.stderr.flush()
+
+
+def analyze(blend_filter, shapes, alphas, out_dir, status=None):
+    """Sweep `blend_filter` (a configured vtkSpringBlendFilter) over `alphas`; returns the rows.
+
+    The maps show Alpha 0.5, or the one alpha when `alphas` holds one. `status(text)` shows the
+    progress line of each step (default: redrawn on stderr)."""
+    status = status or _status_line
     os.makedirs(out_dir, exist_ok=True)
+    map_alpha = alphas[0] if len(alphas) == 1 else 0.5
     rows, maps = [], {}
     start = time.perf_counter()
     for i, alpha in enumerate(alphas):
-        weights = (1.0 - alpha, alpha)
-        blend_filter.SetAlpha(alpha)
-        blend_filter.Update()
-        mesh = blend_filter.GetMeshOutput()
-        if mesh.GetNumberOfPoints() == 0:
-            raise RuntimeError(f"the spring blend failed at alpha {alpha}")
-        fd = mesh.GetFieldData()
-        spring, spring_map = measure(blend_filter.GetSurfaceOutput(), shapes, weights)
-        t0 = time.perf_counter()
-        linear_surface = linear_blend(blend_filter.GetSurfaceOutput())
-        linear_seconds = time.perf_counter() - t0
-        linear, linear_map = measure(linear_surface, shapes, weights)
+        spring, linear, pair = _measure_both(blend_filter, shapes, alpha)
+        fd = blend_filter.GetMeshOutput().GetFieldData()
         rows.append(_row(alpha, "spring", spring, int(fd.GetArray("Iterations").GetValue(0)),
                          fd.GetArray("SolveSeconds").GetValue(0)))
-        rows.append(_row(alpha, "linear", linear, 0, linear_seconds))
-        if abs(alpha - 0.5) < 1e-9:
-            maps = {"spring": spring_map, "linear": linear_map}
-        stream.write(f"\r[{i + 1:3d}/{len(alphas)}] alpha {alpha:6.3f}  volume error: spring "
-                     f"{100 * spring['VolumeError']:+7.3f} %  linear "
-                     f"{100 * linear['VolumeError']:+7.3f} %")
-        stream.flush()
-    stream.write(f"\n{len(alphas)} blends in {time.perf_counter() - start:.2f} s\n")
+        rows.append(_row(alpha, "linear", linear, 0, pair["linear_seconds"]))
+        if abs(alpha - map_alpha) < 1e-9:
+            maps = pair
+        status(f"[{i + 1:3d}/{len(alphas)}] alpha {alpha:6.3f}  volume error: spring "
+               f"{100 * spring['VolumeError']:+7.3f} %  linear {100 * linear['VolumeError']:+7.3f} %")
+    status(f"{len(alphas)} blends in {time.perf_counter() - start:.2f} s")
     with open(os.path.join(out_dir, "distortion.csv"), "w", newline="", encoding="utf-8") as f:
         writer = csv.DictWriter(f, fieldnames=COLUMNS)
         writer.writeheader()
         writer.writerows(rows)
     plot_errors(rows, os.path.join(out_dir, "distortion.png"))
     if not maps:
-        mid = {"spring": None, "linear": None}
-        blend_filter.SetAlpha(0.5)
-        blend_filter.Update()
-        _, mid["spring"] = measure(blend_filter.GetSurfaceOutput(), shapes, (0.5, 0.5))
-        linear_surface = linear_blend(blend_filter.GetSurfaceOutput())
-        _, mid["linear"] = measure(linear_surface, shapes, (0.5, 0.5))
-        maps = mid
-    plot_maps(maps, os.path.join(out_dir, "distortion-map.png"))
+        _, _, maps = _measure_both(blend_filter, shapes, map_alpha)
+    plot_maps(maps, os.path.join(out_dir, "distortion-map.png"), map_alpha)
     return rows
+
+
+def _measure_both(blend_filter, shapes, alpha):
+    """The spring blend at `alpha` and its linear blend, measured: both metric dicts, and the
+    coloured surfaces {"spring", "linear"} (with "linear_seconds")."""
+    weights = (1.0 - alpha, alpha)
+    blend_filter.SetAlpha(alpha)
+    blend_filter.Update()
+    if blend_filter.GetMeshOutput().GetNumberOfPoints() == 0:
+        raise RuntimeError(f"the spring blend failed at alpha {alpha}")
+    spring, spring_map = measure(blend_filter.GetSurfaceOutput(), shapes, weights)
+    t0 = time.perf_counter()
+    linear_surface = linear_blend(blend_filter.GetSurfaceOutput())
+    linear_seconds = time.perf_counter() - t0
+    linear, linear_map = measure(linear_surface, shapes, weights)
+    return spring, linear, {"spring": spring_map, "linear": linear_map,
+                            "linear_seconds": linear_seconds}
 
 
 def summary(rows):
@@ -175,23 +184,40 @@ def _triangles(surface):
     return cells
 
 
-def plot_maps(maps, path):
-    """Both blends side by side, coloured by per-triangle area distortion on one scale."""
+def view_axes(points):
+    """The rows of a rotation that shows `points` (#P by 3) upright: row 0 (horizontal) along
+    the principal axis of the largest extent, row 1 (vertical) along the second, row 2 toward
+    the viewer (right-handed). Each in-plane axis points the way of the world axis it follows
+    most (a model with +Y up stays upright when its height is its second extent)."""
+    centered = points - points.mean(axis=0)
+    _, _, axes = np.linalg.svd(centered, full_matrices=False)
+    extents = np.ptp(centered @ axes.T, axis=0)
+    axes = axes[np.argsort(-extents, kind="stable")]
+    for row in range(2):
+        dominant = int(np.argmax(np.abs(axes[row])))
+        if axes[row, dominant] < 0:
+            axes[row] = -axes[row]
+    axes[2] = np.cross(axes[0], axes[1])
+    return axes
+
+
+def map_figure(maps, alpha=0.5):
+    """The figure of plot_maps: both blends, one colour scale, the bar beside the panels."""
     plt = _pyplot()
     from matplotlib.collections import PolyCollection
     spring_points = points_of(maps["spring"])
     center = spring_points.mean(axis=0)
-    # View along the smallest principal axis of the spring blend.
-    _, _, axes = np.linalg.svd(spring_points - center, full_matrices=False)
+    axes = view_axes(spring_points)
     values = [vtk_to_numpy(maps[m].GetCellData().GetArray("AreaDistortion")) for m in ("spring", "linear")]
     vmax = max(float(np.percentile(np.concatenate(values), 99)), 1e-6)
-    fig, panels = plt.subplots(2, 1, figsize=(9, 7.5))
+    # Constrained layout keeps the colour bar beside the panels, clear of the titles.
+    fig, panels = plt.subplots(2, 1, figsize=(9, 7.5), layout="constrained")
     collection = None
     for ax, method, value in zip(panels, ("spring", "linear"), values):
         p = (points_of(maps[method]) - center) @ axes.T
         tris = _triangles(maps[method])
         depth = p[tris, 2].mean(axis=1)
-        order = np.argsort(depth)  # far to near
+        order = np.argsort(depth)  # far to near: the viewer is on +row 2
         polygons = p[tris[order]][:, :, :2]
         collection = PolyCollection(polygons, array=100 * value[order], cmap="viridis",
                                     edgecolors="none")
@@ -200,8 +226,16 @@ def plot_maps(maps, path):
         ax.autoscale_view()
         ax.set_aspect("equal")
         ax.set_axis_off()
-        ax.set_title(f"{method} blend at Alpha 0.5: triangle area distortion mean "
+        ax.set_title(f"{method} blend at Alpha {alpha:g}: triangle area distortion mean "
                      f"{100 * value.mean():.2f} %, max {100 * value.max():.1f} %")
-    fig.colorbar(collection, ax=list(panels), shrink=0.8, label="triangle area distortion (%)")
+    fig.colorbar(collection, ax=list(panels), shrink=0.8, location="right",
+                 label="triangle area distortion (%)")
+    return fig
+
+
+def plot_maps(maps, path, alpha=0.5):
+    """Both blends side by side, coloured by per-triangle area distortion on one scale."""
+    plt = _pyplot()
+    fig = map_figure(maps, alpha)
     fig.savefig(path, dpi=110)
     plt.close(fig)

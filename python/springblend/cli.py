@@ -4,73 +4,107 @@
     python3 -m springblend blend SOURCE TARGET [--steps N | --alpha A] [--obstacle F]... [--anchors IDS|FILE] -o DIR
     python3 -m springblend blend SOURCE TARGET1 TARGET2 ... --weights W0,W1,W2,... -o DIR
     python3 -m springblend demo [-o DIR] [--steps N]
-    python3 -m springblend analyze SOURCE TARGET [--steps N] [--obstacle F]... -o DIR
+    python3 -m springblend analyze SOURCE TARGET [--steps N | --alpha A] [--obstacle F]... -o DIR
 
 `blend` writes one .vtu per step with a .pvd collection (ParaView opens it as an animation),
-the blended surface of each step in the source's format (same points and cells), and
-report.csv with the global metrics of the spring blend and of the linear blend per step.
-`analyze` measures the distortion of both blends over Alpha and writes distortion.csv,
-distortion.png and distortion-map.png.
+the blended surface of each step in the source's format (same points and cells; an OBJ source's
+vt, vn and f lines are kept), and report.csv with the global metrics of the spring blend and of
+the linear blend per step. `analyze` measures the distortion of both blends over Alpha and
+writes distortion.csv, distortion.png and distortion-map.png.
+
+A refusal is one line `springblend: error: FILE: what is wrong` and exit status 1, before any
+output folder is made; a bad option is refused by the argument parser (exit status 2).
 """
 import argparse
 import csv
+import math
 import os
+import shutil
 import sys
 import time
 
-from vtkmodules.util.misc import calldata_type
-from vtkmodules.vtkCommonCore import VTK_STRING, vtkCommand
+from vtkmodules.vtkCommonCore import vtkCommand, vtkIdList
 from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridWriter
 
 from . import meshio
-from .SpringBlendFilters import vtkSpringBlendFilter
+from .messages import SpringBlendError, install
 
-REPORT_COLUMNS = ["step", "alpha", "method", "converged", "iterations", "seconds",
+REPORT_COLUMNS = ["step", "alpha", "weights", "method", "converged", "iterations", "seconds",
                   "volume_error", "area_error", "tri_area_mean", "tri_area_max", "inverted_tets",
                   "max_penetration", "contact_points"]
 
+# The options that take a value: a value that looks like a negative number ("-0.2,0.7,0.5")
+# is that value, not an option.
+_VALUE_OPTIONS = ("--weights", "--alpha", "--steps", "--tolerance", "--max-iterations",
+                  "--bending-stiffness", "--anchors", "--obstacle")
 
-def _field(data, name):
+
+def _field(data, name, default=float("nan")):
     array = data.GetFieldData().GetArray(name)
-    return array.GetValue(0) if array is not None else float("nan")
+    return array.GetValue(0) if array is not None else default
 
 
-class _ErrorCollector:
-    """Collects the filter's error and warning messages instead of letting VTK print them."""
+# ---------------------------------------------------------------------------------------------
+# Option values, checked by the argument parser before anything runs.
 
-    def __init__(self, algorithm):
-        self.errors, self.warnings = [], []
-
-        @calldata_type(VTK_STRING)
-        def on_error(obj, event, message):
-            self.errors.append(str(message).strip())
-
-        @calldata_type(VTK_STRING)
-        def on_warning(obj, event, message):
-            self.warnings.append(str(message).strip())
-
-        algorithm.AddObserver(vtkCommand.ErrorEvent, on_error)
-        algorithm.AddObserver(vtkCommand.WarningEvent, on_warning)
+def _number(text):
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number, got '{text}'")
+    if not math.isfinite(value):
+        raise argparse.ArgumentTypeError(f"expected a finite number, got '{text}'")
+    return value
 
 
-def _short(message):
-    """The message without VTK's 'ERROR: In file, line N ... vtkClass (0x..): ' prefix."""
-    return message.strip().splitlines()[-1].split("): ", 1)[-1] if message else message
+def _number_in(low, high, low_open=False):
+    def parse(text):
+        value = _number(text)
+        if value < low or value > high or (low_open and value == low):
+            bounds = f"({low:g}, {high:g}]" if low_open else f"[{low:g}, {high:g}]"
+            raise argparse.ArgumentTypeError(f"expected a number in {bounds}, got '{text}'")
+        return value
+    return parse
 
 
-def _alphas(args):
-    if args.alpha is not None:
-        return [args.alpha]
-    return [i / args.steps for i in range(args.steps + 1)]
+def _integer_in(low, high):
+    def parse(text):
+        try:
+            value = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"expected an integer, got '{text}'")
+        if value < low or value > high:
+            raise argparse.ArgumentTypeError(f"expected an integer in [{low}, {high}], got '{text}'")
+        return value
+    return parse
 
 
-def _write_pvd(path, entries):
-    with open(path, "w", encoding="utf-8") as stream:
-        stream.write('<?xml version="1.0"?>\n<VTKFile type="Collection" version="0.1">\n'
-                     "  <Collection>\n")
-        for alpha, name in entries:
-            stream.write(f'    <DataSet timestep="{alpha:.6g}" part="0" file="{name}"/>\n')
-        stream.write("  </Collection>\n</VTKFile>\n")
+def _weights(text):
+    try:
+        values = [float(w) for w in text.split(",")]
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected numbers separated by commas, got '{text}'")
+    if len(values) < 2 or not all(math.isfinite(w) for w in values):
+        raise argparse.ArgumentTypeError(
+            f"expected one finite number per shape, source first, got '{text}'")
+    return values
+
+
+def _join_negative_values(argv):
+    """`--weights -0.2,0.7,0.5` as `--weights=-0.2,0.7,0.5` (argparse takes a word that starts
+    with '-' for an option)."""
+    out, i = [], 0
+    while i < len(argv):
+        word = argv[i]
+        following = argv[i + 1] if i + 1 < len(argv) else ""
+        if (word in _VALUE_OPTIONS and len(following) > 1 and following[0] == "-"
+                and (following[1].isdigit() or following[1] == ".")):
+            out.append(f"{word}={following}")
+            i += 2
+            continue
+        out.append(word)
+        i += 1
+    return out
 
 
 def parse_anchors(text):
@@ -83,123 +117,314 @@ def parse_anchors(text):
     try:
         return [int(t) for t in text.replace(",", " ").split()]
     except ValueError:
-        raise RuntimeError(f"--anchors: expected point ids or a file of them, got '{text[:40]}'")
+        raise SpringBlendError(f"--anchors: expected point ids or a file of them, got '{text[:40]}'")
 
 
-def make_filter(source, targets, options):
-    """A vtkSpringBlendFilter set up from the command-line options, and its message collector."""
+# ---------------------------------------------------------------------------------------------
+# The terminal: one progress line, redrawn, with warnings and the results above it.
+
+class Progress:
+    """The progress line on stderr. On a terminal it is redrawn in place and erased when the
+    run is refused; in a log, a step's line appears only once the step has taken `interval`
+    seconds, then at most once per interval (a quick refusal prints its error line alone)."""
+
+    def __init__(self, stream=None, interval=2.0):
+        self.stream = stream or sys.stderr
+        self.tty = self.stream.isatty()
+        self.interval = interval
+        self.text, self.width = "", 0
+        self.started = self.drawn_at = time.perf_counter()
+
+    def restart(self):
+        """A new step: its clock starts now."""
+        self.started = time.perf_counter()
+
+    def show(self, text, force=False, result=False):
+        """Show `text` as the progress line: a phase change (`force`) at once on a terminal,
+        a step's `result` at once everywhere, anything else at most once per interval."""
+        now = time.perf_counter()
+        if not result:
+            waited = now - self.drawn_at >= self.interval
+            if self.tty and not (force or waited):
+                return
+            if not self.tty and (now - self.started < self.interval or not waited):
+                return
+        self.text, self.drawn_at = text, now
+        if self.tty:
+            self.stream.write("\r" + text.ljust(self.width))
+            self.width = len(text)
+        else:
+            self.stream.write(text + "\n")
+        self.stream.flush()
+
+    def say(self, line):
+        """A line of its own above the progress line (a warning)."""
+        if self.tty and self.width:
+            self.stream.write("\r" + " " * self.width + "\r")
+        self.stream.write(line + "\n")
+        if self.tty and self.width:
+            self.stream.write(self.text)
+        self.stream.flush()
+
+    def finish(self, line=None, erase=False):
+        """The progress line stays (or is erased); `line` below it."""
+        if self.tty and self.width:
+            self.stream.write("\r" + " " * self.width + "\r" if erase else "\n")
+        self.width = 0
+        if line:
+            self.stream.write(line + "\n")
+        self.stream.flush()
+
+
+def _watch(blend, progress, label):
+    """Show the filter's phase while it works: building the network, then solving."""
+    phase_shown = {"phase": None}
+
+    def on_progress(obj, event):
+        fraction = obj.GetProgress()
+        phase = "building the spring network" if fraction < 0.5 else "solving the equilibrium"
+        changed = phase != phase_shown["phase"]
+        phase_shown["phase"] = phase
+        done = fraction / 0.5 if fraction < 0.5 else (fraction - 0.5) / 0.5
+        progress.show(f"{label()}  {phase} {100 * min(done, 1.0):3.0f} %  "
+                      f"{time.perf_counter() - progress.started:6.1f} s", force=changed)
+
+    blend.AddObserver(vtkCommand.ProgressEvent, on_progress)
+
+    def restart():
+        progress.restart()
+        phase_shown["phase"] = None
+
+    return restart
+
+
+# ---------------------------------------------------------------------------------------------
+# The output folder: made only once the inputs are accepted, removed again on failure.
+
+class OutputFolder:
+    def __init__(self, path):
+        if os.path.exists(path) and not os.path.isdir(path):
+            raise SpringBlendError(f"{path}: exists and is not a folder (-o names the output folder)")
+        self.path, self.created, self.written = path, False, []
+
+    def make(self):
+        if not os.path.isdir(self.path):
+            os.makedirs(self.path)
+            self.created = True
+
+    def file(self, name):
+        path = os.path.join(self.path, name)
+        self.written.append(path)
+        return path
+
+    def discard(self):
+        """What this run made: the folder it created, or the files it wrote into one there."""
+        if self.created:
+            shutil.rmtree(self.path, ignore_errors=True)
+        else:
+            for path in self.written:
+                if os.path.isfile(path):
+                    os.remove(path)
+
+
+# ---------------------------------------------------------------------------------------------
+# blend
+
+def make_filter(source, targets, options, obstacles=()):
+    """A vtkSpringBlendFilter set up from the command-line options."""
+    from .SpringBlendFilters import vtkSpringBlendFilter
     blend = vtkSpringBlendFilter()
     blend.SetSourceData(source)
-    for target in targets if isinstance(targets, (list, tuple)) else [targets]:
+    for target in targets:
         blend.AddTargetData(target)
     blend.SetTolerance(options.tolerance)
     blend.SetMaxIterations(options.max_iterations)
     blend.SetBendingStiffness(options.bending_stiffness)
-    for path in getattr(options, "obstacle", None) or []:
-        blend.AddObstacleData(meshio.read_surface(path))
+    for obstacle in obstacles:
+        blend.AddObstacleData(obstacle)
     anchors = parse_anchors(getattr(options, "anchors", None))
     if anchors:
-        from vtkmodules.vtkCommonCore import vtkIdList
         ids = vtkIdList()
         for a in anchors:
             ids.InsertNextId(a)
         blend.SetAnchorPointIds(ids)
-    return blend, _ErrorCollector(blend)
+    return blend
 
 
-def run_blend(source_path, target_paths, out_dir, alphas, options, stream=sys.stderr,
-              weights=None):
-    """Blend SOURCE into the TARGETs at each alpha (or once with `weights`); returns the rows."""
-    source = meshio.read_surface(source_path)
-    if isinstance(target_paths, str):
-        target_paths = [target_paths]
-    targets = [meshio.read_surface(p) for p in target_paths]
-    os.makedirs(out_dir, exist_ok=True)
-    blend, messages = make_filter(source, targets, options)
+def read_inputs(source_path, target_paths, obstacle_paths, messages):
+    """The shapes and obstacles, every path checked first; messages name them by their files."""
+    for path in [source_path, *target_paths, *obstacle_paths]:
+        meshio.check_readable(path)
+    messages.name_inputs(source_path, target_paths, obstacle_paths)
+    return (meshio.read_surface(source_path), [meshio.read_surface(p) for p in target_paths],
+            [meshio.read_surface(p) for p in obstacle_paths])
+
+
+def _weights_text(weights):
+    return ", ".join(f"{w:g}" for w in weights)
+
+
+def _report_rows(step, alpha, weights, mesh):
+    common = dict(step=step, alpha="" if alpha is None else f"{alpha:.6g}",
+                  weights=" ".join(f"{w:.6g}" for w in weights),
+                  **{f"weight_{k}": f"{w:.6g}" for k, w in enumerate(weights)})
+    inverted = _field(mesh, "InvertedTets", None)
+    linear_inverted = _field(mesh, "LinearInvertedTets", None)
+    spring = dict(common, method="spring", converged=int(_field(mesh, "Converged")),
+                  iterations=int(_field(mesh, "Iterations")),
+                  seconds=f"{_field(mesh, 'SolveSeconds'):.4f}",
+                  volume_error=f"{_field(mesh, 'VolumeError'):.6e}",
+                  area_error=f"{_field(mesh, 'AreaError'):.6e}",
+                  tri_area_mean=f"{_field(mesh, 'TriangleAreaDistortionMean'):.6e}",
+                  tri_area_max=f"{_field(mesh, 'TriangleAreaDistortionMax'):.6e}",
+                  inverted_tets="" if inverted is None else int(inverted),
+                  max_penetration=f"{_field(mesh, 'MaxPenetration'):.3e}",
+                  contact_points=int(_field(mesh, "ContactPoints", 0)))
+    linear = dict(common, method="linear", converged=1, iterations=0, seconds="0",
+                  volume_error=f"{_field(mesh, 'LinearVolumeError'):.6e}",
+                  area_error=f"{_field(mesh, 'LinearAreaError'):.6e}",
+                  tri_area_mean=f"{_field(mesh, 'LinearTriangleAreaDistortionMean'):.6e}",
+                  tri_area_max=f"{_field(mesh, 'LinearTriangleAreaDistortionMax'):.6e}",
+                  inverted_tets="" if linear_inverted is None else int(linear_inverted),
+                  max_penetration="", contact_points="")
+    return [spring, linear]
+
+
+def _write_pvd(path, entries):
+    with open(path, "w", encoding="utf-8") as stream:
+        stream.write('<?xml version="1.0"?>\n<VTKFile type="Collection" version="0.1">\n'
+                     "  <Collection>\n")
+        for time_value, name in entries:
+            stream.write(f'    <DataSet timestep="{time_value:.6g}" part="0" file="{name}"/>\n')
+        stream.write("  </Collection>\n</VTKFile>\n")
+
+
+def run_blend(source_path, target_paths, out_dir, alphas, options, weights=None, progress=None):
+    """Blend SOURCE into the TARGETs at each alpha (or once with `weights`); returns the rows.
+
+    Raises SpringBlendError (nothing written) when an input or an option is refused."""
+    messages = install()
+    progress = progress or Progress()
+    messages.on_warning = lambda line: progress.say(f"springblend: warning: {line}")
+    obstacle_paths = list(getattr(options, "obstacle", None) or [])
+    output = OutputFolder(out_dir)
+    source, targets, obstacles = read_inputs(source_path, target_paths, obstacle_paths, messages)
+    blend = make_filter(source, targets, options, obstacles)
     if weights is not None:
         blend.SetWeights(weights)
-        alphas = [1.0 - weights[0]]
-    ext = os.path.splitext(source_path)[1].lower()
-    rows, entries = [], []
+        # Alpha means something only for one target: the weight of that target.
+        alphas = [weights[1] if len(weights) == 2 else None]
+    ext = os.path.splitext(source_path)[1]
+    template = source_path if ext.lower() == ".obj" else None
     writer = vtkXMLUnstructuredGridWriter()
     # Inline binary: Debian 12's VTK 9.2 cannot read back an appended-mode file that carries
     # field data (it reads an empty grid), and ParaView 5.11 on Debian is that VTK.
     writer.SetDataModeToBinary()
-    start = time.perf_counter()
-    for step, alpha in enumerate(alphas):
-        if weights is None:
-            blend.SetAlpha(alpha)
-        blend.Update()
-        if messages.errors:
-            raise RuntimeError(_short(messages.errors[-1]))
-        mesh = blend.GetMeshOutput()
-        surface = blend.GetSurfaceOutput()
-        name = f"blend_{step:03d}.vtu"
-        writer.SetFileName(os.path.join(out_dir, name))
-        writer.SetInputData(mesh)
-        writer.Write()
-        entries.append((alpha, name))
-        meshio.write_surface(os.path.join(out_dir, f"surface_{step:03d}{ext}"), surface)
-        common = dict(step=step, alpha=f"{alpha:.6g}")
-        rows.append(dict(common, method="spring", converged=int(_field(mesh, "Converged")),
-                         iterations=int(_field(mesh, "Iterations")),
-                         seconds=f"{_field(mesh, 'SolveSeconds'):.4f}",
-                         volume_error=f"{_field(mesh, 'VolumeError'):.6e}",
-                         area_error=f"{_field(mesh, 'AreaError'):.6e}",
-                         tri_area_mean=f"{_field(mesh, 'TriangleAreaDistortionMean'):.6e}",
-                         tri_area_max=f"{_field(mesh, 'TriangleAreaDistortionMax'):.6e}",
-                         inverted_tets=int(_field(mesh, "InvertedTets")),
-                         max_penetration=f"{_field(mesh, 'MaxPenetration'):.3e}",
-                         contact_points=int(_field(mesh, "ContactPoints"))))
-        rows.append(dict(common, method="linear", converged=1, iterations=0, seconds="0",
-                         volume_error=f"{_field(mesh, 'LinearVolumeError'):.6e}",
-                         area_error=f"{_field(mesh, 'LinearAreaError'):.6e}",
-                         tri_area_mean=f"{_field(mesh, 'LinearTriangleAreaDistortionMean'):.6e}",
-                         tri_area_max=f"{_field(mesh, 'LinearTriangleAreaDistortionMax'):.6e}",
-                         inverted_tets=0, max_penetration="", contact_points=""))
-        stream.write(
-            f"\r[{step + 1:3d}/{len(alphas)}] alpha {alpha:6.3f}  "
-            f"{int(_field(mesh, 'Iterations')):3d} it  {1000 * _field(mesh, 'SolveSeconds'):7.1f} ms  "
-            f"volume error: spring {100 * _field(mesh, 'VolumeError'):+7.3f} %  "
-            f"linear {100 * _field(mesh, 'LinearVolumeError'):+7.3f} %")
-        stream.flush()
-    stream.write(f"\n{blend.GetNumberOfNetworkPoints()} points "
-                 f"({source.GetNumberOfPoints()} on the surface), {blend.GetNumberOfTets()} tets, "
-                 f"{blend.GetNumberOfSprings()} springs; {len(alphas)} steps in "
-                 f"{time.perf_counter() - start:.2f} s\n")
-    for warning in dict.fromkeys(messages.warnings):
-        stream.write(f"warning: {_short(warning)}\n")
-    _write_pvd(os.path.join(out_dir, "blend.pvd"), entries)
-    with open(os.path.join(out_dir, "report.csv"), "w", newline="", encoding="utf-8") as f:
-        w = csv.DictWriter(f, fieldnames=REPORT_COLUMNS)
-        w.writeheader()
-        w.writerows(rows)
+    rows, entries, start = [], [], time.perf_counter()
+    step_label = {"text": ""}
+    restart_clock = _watch(blend, progress, lambda: step_label["text"])
+    try:
+        for step, alpha in enumerate(alphas):
+            step_weights = weights if weights is not None else [1.0 - alpha, alpha]
+            what = (f"alpha {alpha:6.3f}" if weights is None
+                    else f"weights {_weights_text(step_weights)}")
+            step_label["text"] = f"[{step + 1:3d}/{len(alphas)}] {what}"
+            restart_clock()
+            if weights is None:
+                blend.SetAlpha(alpha)
+            blend.Update()
+            messages.check()
+            output.make()  # the inputs are accepted: now there is something to write
+            mesh = blend.GetMeshOutput()
+            name = f"blend_{step:03d}.vtu"
+            writer.SetFileName(output.file(name))
+            writer.SetInputData(mesh)
+            writer.Write()
+            entries.append((alpha if alpha is not None else step, name))
+            meshio.write_surface(output.file(f"surface_{step:03d}{ext}"), blend.GetSurfaceOutput(),
+                                 template=template)
+            messages.check()
+            rows += _report_rows(step, alpha, step_weights, mesh)
+            progress.show(
+                f"{step_label['text']}  {int(_field(mesh, 'Iterations')):3d} it  "
+                f"{1000 * _field(mesh, 'SolveSeconds'):7.1f} ms  volume error: spring "
+                f"{100 * _field(mesh, 'VolumeError'):+7.3f} %  linear "
+                f"{100 * _field(mesh, 'LinearVolumeError'):+7.3f} %", result=True)
+        progress.finish(f"{blend.GetNumberOfNetworkPoints()} points "
+                        f"({source.GetNumberOfPoints()} on the surface), {blend.GetNumberOfTets()} "
+                        f"tets, {blend.GetNumberOfSprings()} springs; {len(alphas)} steps in "
+                        f"{time.perf_counter() - start:.2f} s")
+        _write_pvd(output.file("blend.pvd"), entries)
+        columns = REPORT_COLUMNS[:3] + [f"weight_{k}" for k in range(len(targets) + 1)] \
+            + REPORT_COLUMNS[3:]
+        with open(output.file("report.csv"), "w", newline="", encoding="utf-8") as f:
+            w = csv.DictWriter(f, fieldnames=columns)
+            w.writeheader()
+            w.writerows(rows)
+    except BaseException:
+        progress.finish(erase=True)
+        output.discard()
+        raise
     return rows
 
 
-def run_analyze(args):
+def summary(rows):
+    """The end-of-run lines: per method the worst volume error and triangle over the steps, the
+    inverted tets where the filter counts them, and the steps that did not converge."""
+    lines = []
+    for method in ("spring", "linear"):
+        r = [x for x in rows if x["method"] == method]
+        if not r:
+            continue
+        volume = max(abs(float(x["volume_error"])) for x in r)
+        triangle = max(float(x["tri_area_max"]) for x in r)
+        text = (f"{method} blend: largest |volume error| {100 * volume:.3f} %, worst triangle "
+                f"area distortion {100 * triangle:.2f} %")
+        inverted = [int(x["inverted_tets"]) for x in r if x["inverted_tets"] != ""]
+        if inverted:
+            text += f", inverted tets {max(inverted)}"
+        failed = sum(1 for x in r if str(x["converged"]) != "1")
+        if failed:
+            text += f"; {failed} of {len(r)} steps did not converge"
+        lines.append(text)
+    return "\n".join(lines)
+
+
+# ---------------------------------------------------------------------------------------------
+# analyze
+
+def run_analyze(args, progress=None):
     from . import analysis
-    source = meshio.read_surface(args.source)
-    target = meshio.read_surface(args.target)
-    blend, messages = make_filter(source, target, args)
-    alphas = [i / args.steps for i in range(args.steps + 1)]
+    messages = install()
+    progress = progress or Progress()
+    messages.on_warning = lambda line: progress.say(f"springblend: warning: {line}")
+    output = OutputFolder(args.output)
+    source, targets, obstacles = read_inputs(args.source, [args.target], args.obstacle or [],
+                                             messages)
+    blend = make_filter(source, targets, args, obstacles)
+    alphas = [args.alpha] if args.alpha is not None else [i / args.steps for i in range(args.steps + 1)]
+    restart_clock = _watch(blend, progress, lambda: f"[  1/{len(alphas)}] alpha {alphas[0]:6.3f}")
     try:
-        rows = analysis.analyze(blend, [source, target], alphas, args.output)
-    except RuntimeError as error:
-        raise RuntimeError(_short(messages.errors[-1]) if messages.errors else str(error))
+        restart_clock()
+        blend.SetAlpha(alphas[0])
+        blend.Update()  # the inputs are checked before the folder is made
+        messages.check()
+        output.make()
+        rows = analysis.analyze(blend, [source] + targets, alphas, output.path,
+                                status=lambda text: progress.show(text, result=True))
+        messages.check()
+    except BaseException:
+        progress.finish(erase=True)
+        output.discard()
+        raise
+    progress.finish()
     print(analysis.summary(rows))
     print(f"wrote {args.output}/distortion.csv, distortion.png and distortion-map.png")
     return 0
 
 
-def _summary(rows, stream):
-    worst = {}
-    for row in rows:
-        m = row["method"]
-        worst[m] = max(worst.get(m, 0.0), abs(float(row["volume_error"])))
-    stream.write("largest |volume error| over the steps: " +
-                 ", ".join(f"{m} {100 * v:.3f} %" for m, v in worst.items()) + "\n")
-
+# ---------------------------------------------------------------------------------------------
+# The command line
 
 def demo_data_dir():
     """The bundled finger pair: installed share/ folder or the source tree."""
@@ -210,8 +435,20 @@ def demo_data_dir():
     for folder in [os.path.normpath(installed)] + list(_paths.DATA_DIRS):
         if os.path.isfile(os.path.join(folder, "finger0.ply")):
             return folder
-    raise FileNotFoundError("the bundled example shapes were not found in "
-                            + ", ".join([installed] + list(_paths.DATA_DIRS)))
+    raise SpringBlendError("the bundled example shapes were not found in "
+                           + ", ".join([installed] + list(_paths.DATA_DIRS)))
+
+
+def _add_alpha_options(parser, weights):
+    group = parser.add_mutually_exclusive_group()
+    group.add_argument("--steps", type=_integer_in(1, 100000), default=10,
+                       help="steps from alpha 0 to 1 (default 10)")
+    group.add_argument("--alpha", type=_number,
+                       help="one blend at this alpha (outside [0, 1] extrapolates)")
+    if weights:
+        group.add_argument("--weights", type=_weights, metavar="W0,W1,...",
+                           help="one blend with one weight per shape, source first (summing to "
+                                "1; negative weights extrapolate); needed with several targets")
 
 
 def _add_contact_options(parser):
@@ -223,51 +460,50 @@ def _add_contact_options(parser):
 
 
 def _add_solver_options(parser):
-    parser.add_argument("--tolerance", type=float, default=1e-6,
-                        help="convergence tolerance relative to the diagonal (default 1e-6)")
-    parser.add_argument("--max-iterations", type=int, default=1000,
-                        help="Newton iterations at most per solve (default 1000)")
-    parser.add_argument("--bending-stiffness", type=float, default=0.1,
+    parser.add_argument("--tolerance", type=_number_in(0.0, 0.1, low_open=True), default=1e-6,
+                        help="convergence tolerance relative to the diagonal, in (0, 0.1] "
+                             "(default 1e-6)")
+    parser.add_argument("--max-iterations", type=_integer_in(1, 100000), default=1000,
+                        help="Newton iterations at most per solve, in [1, 100000] (default 1000)")
+    parser.add_argument("--bending-stiffness", type=_number_in(0.0, 1e12), default=0.1,
                         help="bending spring stiffness, structure springs have 1 (default 0.1)")
 
 
-def main(argv=None):
-    parser = argparse.ArgumentParser(prog="springblend", description=__doc__.split("\n\n")[0])
-    commands = parser.add_subparsers(dest="command", required=True)
-    blend = commands.add_parser("blend", help="blend a source shape into a target shape")
-    blend.add_argument("source", help="source surface (.ply, .obj, .vtp, .vtk)")
+SHAPE_HELP = "surface (" + ", ".join(meshio.SURFACE_EXTENSIONS) + ")"
+
+
+def make_parser():
+    from ._paths import VERSION
+    parser = argparse.ArgumentParser(prog="springblend", description=__doc__.split("\n\n")[0],
+                                     allow_abbrev=False)
+    parser.add_argument("--version", action="version", version=f"springblend {VERSION}")
+    commands = parser.add_subparsers(dest="command", metavar="{blend,analyze,demo}")
+    blend = commands.add_parser("blend", help="blend a source shape into target shapes",
+                                allow_abbrev=False)
+    blend.add_argument("source", help="source " + SHAPE_HELP)
     blend.add_argument("targets", nargs="+", metavar="TARGET",
                        help="target surface(s) with the source's points and cells")
-    group = blend.add_mutually_exclusive_group()
-    group.add_argument("--steps", type=int, default=10, help="steps from alpha 0 to 1 (default 10)")
-    group.add_argument("--alpha", type=float, help="one blend at this alpha")
-    group.add_argument("--weights", metavar="W0,W1,...",
-                       help="one blend with one weight per shape, source first (summing to 1); "
-                            "needed with several targets")
+    _add_alpha_options(blend, weights=True)
     blend.add_argument("-o", "--output", required=True, help="output folder")
     _add_contact_options(blend)
     _add_solver_options(blend)
-    demo = commands.add_parser("demo", help="blend the bundled finger pair")
-    demo.add_argument("--steps", type=int, default=10, help="steps from alpha 0 to 1 (default 10)")
-    demo.add_argument("-o", "--output", default="springblend-demo", help="output folder")
-    _add_solver_options(demo)
     analyze = commands.add_parser("analyze", help="measure the distortion of the spring blend "
-                                  "and the linear blend over alpha")
-    analyze.add_argument("source", help="source surface (.ply, .obj, .vtp, .vtk)")
+                                  "and the linear blend over alpha", allow_abbrev=False)
+    analyze.add_argument("source", help="source " + SHAPE_HELP)
     analyze.add_argument("target", help="target surface with the source's points and cells")
-    analyze.add_argument("--steps", type=int, default=10, help="steps from alpha 0 to 1 (default 10)")
+    _add_alpha_options(analyze, weights=False)
     analyze.add_argument("-o", "--output", required=True, help="output folder")
     _add_contact_options(analyze)
     _add_solver_options(analyze)
-    args = parser.parse_args(argv)
-    if getattr(args, "steps", 1) is not None and getattr(args, "steps", 1) < 1:
-        parser.error("--steps must be at least 1")
-    if args.command == "analyze":
-        try:
-            return run_analyze(args)
-        except (meshio.MeshIOError, RuntimeError) as error:
-            sys.stderr.write(f"springblend: error: {error}\n")
-            return 1
+    demo = commands.add_parser("demo", help="blend the bundled finger pair", allow_abbrev=False)
+    demo.add_argument("--steps", type=_integer_in(1, 100000), default=10,
+                      help="steps from alpha 0 to 1 (default 10)")
+    demo.add_argument("-o", "--output", default="springblend-demo", help="output folder")
+    _add_solver_options(demo)
+    return parser
+
+
+def _blend_command(args, parser):
     weights = None
     if args.command == "demo":
         folder = demo_data_dir()
@@ -275,19 +511,36 @@ def main(argv=None):
         args.targets = [os.path.join(folder, "finger1.ply")]
         args.alpha = None
     elif args.weights is not None:
-        try:
-            weights = [float(w) for w in args.weights.split(",")]
-        except ValueError:
-            parser.error(f"--weights: expected numbers separated by commas, got '{args.weights}'")
+        weights = args.weights
+        if len(weights) != len(args.targets) + 1:
+            parser.error(f"--weights: {len(weights)} weights for {len(args.targets) + 1} shapes "
+                         "(one per shape, source first)")
     elif len(args.targets) > 1:
         parser.error("with several targets, give --weights (one per shape, source first)")
-    try:
-        rows = run_blend(args.source, args.targets, args.output, _alphas(args), args,
-                         weights=weights)
-    except (meshio.MeshIOError, RuntimeError, FileNotFoundError) as error:
-        sys.stderr.write(f"springblend: error: {error}\n")
-        return 1
-    _summary(rows, sys.stdout)
+    alphas = [args.alpha] if args.alpha is not None else [i / args.steps for i in range(args.steps + 1)]
+    rows = run_blend(args.source, args.targets, args.output, alphas, args, weights=weights)
+    print(summary(rows))
     print(f"wrote {args.output}/blend.pvd (open it in ParaView), the blended surfaces and "
           f"{args.output}/report.csv")
     return 0
+
+
+def main(argv=None):
+    parser = make_parser()
+    args = parser.parse_args(_join_negative_values(sys.argv[1:] if argv is None else list(argv)))
+    if args.command is None:
+        parser.print_help(sys.stderr)
+        return 2
+    try:
+        if args.command == "analyze":
+            return run_analyze(args)
+        return _blend_command(args, parser)
+    except SpringBlendError as error:
+        sys.stderr.write(f"springblend: error: {error}\n")
+    except OSError as error:
+        where = f"{error.filename}: " if error.filename else ""
+        sys.stderr.write(f"springblend: error: {where}{error.strerror or error}\n")
+    except KeyboardInterrupt:
+        sys.stderr.write("springblend: interrupted\n")
+        return 130
+    return 1

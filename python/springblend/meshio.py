@@ -4,8 +4,12 @@
 Blendshapes are only meaningful when every shape has the same points in the same order. PLY,
 VTP and legacy VTK files keep their vertex lists. VTK's OBJ reader makes one point per distinct
 v/vt/vn corner, which destroys the correspondence, so OBJ is read and written with SpringBlend's
-vtkSpringBlendOBJReader and vtkSpringBlendOBJWriter: the `v` list as the points, in file order.
-STL cannot carry a correspondence at all and is refused.
+vtkSpringBlendOBJReader and vtkSpringBlendOBJWriter (the `v` list as the points, in file order),
+and OFF (the format of TOSCA and many research sets) with vtkSpringBlendOFFReader and
+vtkSpringBlendOFFWriter. A blend written as OBJ with the source's file as `template` differs
+from the source file only in its `v` lines: texture coordinates, normals and face corners are
+carried through unchanged. STL cannot carry a correspondence at all and is refused.
+Extensions are matched in any case (`.PLY` is PLY).
 """
 import os
 
@@ -14,76 +18,77 @@ from vtkmodules.vtkIOLegacy import vtkPolyDataReader, vtkPolyDataWriter
 from vtkmodules.vtkIOPLY import vtkPLYReader, vtkPLYWriter
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLPolyDataWriter
 
-SURFACE_EXTENSIONS = (".ply", ".obj", ".vtp", ".vtk")
+from . import messages
+
+SURFACE_EXTENSIONS = (".ply", ".obj", ".off", ".vtp", ".vtk")
+FORMATS = "PLY, OBJ, OFF, VTP or legacy VTK"
+
+# Formats a user may try, and why they cannot be blended.
+_REFUSED = {
+    ".stl": "STL files cannot carry a vertex correspondence (every triangle has its own three "
+            "corners); use " + FORMATS,
+    ".vtu": "a .vtu file is a volume grid (what `springblend blend` writes); give the surface, "
+            "in " + FORMATS,
+}
 
 
-class MeshIOError(RuntimeError):
+class MeshIOError(messages.SpringBlendError):
     """A file that cannot be read or written as a corresponding surface."""
 
 
 def _extension(path):
     ext = os.path.splitext(path)[1].lower()
-    if ext == ".stl":
-        raise MeshIOError(f"{path}: STL files cannot carry a vertex correspondence; "
-                          "use PLY, OBJ or VTP")
+    if ext in _REFUSED:
+        raise MeshIOError(f"{path}: {_REFUSED[ext]}")
     if ext not in SURFACE_EXTENSIONS:
-        raise MeshIOError(f"{path}: unsupported surface format '{ext}' "
-                          f"(supported: {', '.join(SURFACE_EXTENSIONS)})")
+        raise MeshIOError(f"{path}: not a surface format SpringBlend reads "
+                          f"('{ext or 'no extension'}'; it reads {', '.join(SURFACE_EXTENSIONS)})")
     return ext
 
 
-def _run_reporting_errors(algorithm, path):
-    """Run a VTK reader or writer; raise MeshIOError with its error message, if any."""
-    from vtkmodules.util.misc import calldata_type
-    from vtkmodules.vtkCommonCore import VTK_STRING, vtkCommand
-    errors = []
-
-    @calldata_type(VTK_STRING)
-    def on_error(obj, event, message):
-        errors.append(str(message).strip().splitlines()[-1].split("): ", 1)[-1])
-
-    algorithm.AddObserver(vtkCommand.ErrorEvent, on_error)
-    if hasattr(algorithm, "Write"):
-        algorithm.Write()
-    else:
-        algorithm.Update()
-    if errors:
-        raise MeshIOError(errors[-1])
+def _run(algorithm, path):
+    """Run a VTK reader or writer; raise MeshIOError naming `path` with its first error."""
+    with messages.collecting() as collected:
+        ok = algorithm.Write() if hasattr(algorithm, "Write") else algorithm.Update()
+        try:
+            collected.check(MeshIOError)
+        except MeshIOError as error:
+            text = str(error)
+            raise MeshIOError(text if path in text else f"{path}: {text}") from None
+    if hasattr(algorithm, "Write") and ok != 1:
+        raise MeshIOError(f"{path}: could not be written")
 
 
-def read_obj(path):
-    """An OBJ file's `v` list as points, in file order, and its faces as polygons
-    (vtkSpringBlendOBJReader: `v`, `v/vt`, `v//vn`, `v/vt/vn` corners, negative indices)."""
-    from .SpringBlendFilters import vtkSpringBlendOBJReader
-    reader = vtkSpringBlendOBJReader()
-    reader.SetFileName(path)
-    _run_reporting_errors(reader, path)
-    surface = vtkPolyData()
-    surface.ShallowCopy(reader.GetOutput())
-    return surface
+def _readers():
+    from .SpringBlendFilters import vtkSpringBlendOBJReader, vtkSpringBlendOFFReader
+    return {".ply": vtkPLYReader, ".obj": vtkSpringBlendOBJReader, ".off": vtkSpringBlendOFFReader,
+            ".vtp": vtkXMLPolyDataReader, ".vtk": vtkPolyDataReader}
 
 
-def write_obj(path, surface):
-    """Write the points as the `v` list, in order, and the polygons as faces."""
-    from .SpringBlendFilters import vtkSpringBlendOBJWriter
-    writer = vtkSpringBlendOBJWriter()
-    writer.SetFileName(path)
-    writer.SetInputData(surface)
-    _run_reporting_errors(writer, path)
+def _writers():
+    from .SpringBlendFilters import vtkSpringBlendOBJWriter, vtkSpringBlendOFFWriter
+    return {".ply": vtkPLYWriter, ".obj": vtkSpringBlendOBJWriter, ".off": vtkSpringBlendOFFWriter,
+            ".vtp": vtkXMLPolyDataWriter, ".vtk": vtkPolyDataWriter}
+
+
+def check_readable(path):
+    """Raise MeshIOError unless `path` is a file in a format SpringBlend reads."""
+    if os.path.isdir(path):
+        raise MeshIOError(f"{path}: is a folder, not a surface file")
+    if not os.path.exists(path):
+        raise MeshIOError(f"{path}: no such file")
+    _extension(path)
 
 
 def read_surface(path):
-    """Read a surface as vtkPolyData with the file's vertex list as its points, in order."""
-    if not os.path.isfile(path):
-        raise MeshIOError(f"{path}: no such file")
-    ext = _extension(path)
-    if ext == ".obj":
-        return read_obj(path)
-    reader = {".ply": vtkPLYReader, ".vtp": vtkXMLPolyDataReader, ".vtk": vtkPolyDataReader}[ext]()
-    if ext == ".ply" and hasattr(reader, "DuplicatePointsForFaceTextureOff"):
+    """Read a surface as vtkPolyData with the file's vertex list as its points, in order
+    (.ply, .obj, .off, .vtp, .vtk in any case)."""
+    check_readable(path)
+    reader = _readers()[_extension(path)]()
+    if isinstance(reader, vtkPLYReader) and hasattr(reader, "DuplicatePointsForFaceTextureOff"):
         reader.DuplicatePointsForFaceTextureOff()  # one point per vertex, not per corner
     reader.SetFileName(path)
-    reader.Update()
+    _run(reader, path)
     output = reader.GetOutput()
     if output is None or output.GetNumberOfPoints() == 0:
         raise MeshIOError(f"{path}: no points could be read")
@@ -92,14 +97,19 @@ def read_surface(path):
     return surface
 
 
-def write_surface(path, surface):
-    """Write a surface in the format its extension names, keeping points and cells."""
+def write_surface(path, surface, template=None):
+    """Write a surface in the format its extension names, keeping points and cells. With
+    `template`, an OBJ file with the surface's points as its `v` list, the OBJ is that file with
+    only its `v` coordinates replaced (its vt, vn, f, groups and materials kept)."""
     ext = _extension(path)
-    if ext == ".obj":
-        write_obj(path, surface)
-        return
-    writer = {".ply": vtkPLYWriter, ".vtp": vtkXMLPolyDataWriter, ".vtk": vtkPolyDataWriter}[ext]()
-    writer.SetFileName(path)
+    writer = _writers()[ext]()
+    # VTK's PLY writer appends ".ply" to a name that does not end so (x.PLY -> x.PLY.ply).
+    target = path + ".ply" if ext == ".ply" and not path.endswith(".ply") else path
+    writer.SetFileName(target)
     writer.SetInputData(surface)
-    if writer.Write() != 1:
-        raise MeshIOError(f"{path}: could not be written")
+    if ext == ".obj" and template is not None and os.path.splitext(template)[1].lower() == ".obj":
+        writer.SetTemplateFileName(template)
+    _run(writer, path)
+    if target != path:
+        os.replace(target, path)
+

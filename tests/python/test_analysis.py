@@ -57,3 +57,51 @@ def test_analyze_writes_csv_plot_and_map(finger_paths, env, tmp_path):
         data = (tmp_path / name).read_bytes()
         assert data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 10000
     assert "max |volume|" in result.stdout
+
+
+def rotation(seed):
+    q, _ = np.linalg.qr(np.random.default_rng(seed).normal(size=(3, 3)))
+    return q * np.sign(np.linalg.det(q))
+
+
+def test_map_view_puts_the_largest_extent_across_and_keeps_the_shape_upright():
+    # A box 6 long (x), 3 high (y), 1 deep (z), with a bump on top (+y) to tell up from down.
+    rng = np.random.default_rng(3)
+    box = rng.uniform(-0.5, 0.5, size=(4000, 3)) * [6, 3, 1]
+    bump = rng.uniform(-0.5, 0.5, size=(400, 3)) * [1, 0.4, 1] + [2.0, 1.7, 0]
+    points = np.vstack([box, bump])
+    axes = analysis.view_axes(points)
+    assert np.allclose(axes @ axes.T, np.eye(3), atol=1e-9)
+    assert np.linalg.det(axes) > 0  # right-handed: the viewer looks from +row 2
+    extents = np.ptp((points - points.mean(axis=0)) @ axes.T, axis=0)
+    assert extents[0] > extents[1] > extents[2]
+    assert abs(axes[0] @ [1, 0, 0]) > 0.99 and axes[1] @ [0, 1, 0] > 0.99  # +y stays up
+    # Whatever the rotation of the shape's world, its up stays up relative to that world.
+    for seed in range(5):
+        r = rotation(seed)
+        turned = analysis.view_axes(points @ r.T)
+        assert abs(turned[0] @ r[:, 0]) > 0.99 and abs(turned[1] @ r[:, 1]) > 0.99
+
+
+def test_map_colour_bar_is_clear_of_the_titles(fingers):
+    spring = springblend.vtkSpringBlendFilter()
+    spring.SetSourceData(fingers[0])
+    spring.SetTargetData(fingers[1])
+    spring.SetAlpha(0.0)  # the source itself: no solve
+    spring.Update()
+    _, _, maps = analysis._measure_both(spring, list(fingers), 0.0)
+    fig = analysis.map_figure(maps, 0.0)
+    fig.canvas.draw()
+    renderer = fig.canvas.get_renderer()
+    bar = next(ax for ax in fig.axes if ax.get_label() == "<colorbar>")
+    bar_box = bar.get_tightbbox(renderer)
+    titles = [ax.title for ax in fig.axes if ax is not bar and ax.get_title()]
+    assert len(titles) == 2
+    for title in titles:
+        box = title.get_window_extent(renderer)
+        overlap = min(box.x1, bar_box.x1) - max(box.x0, bar_box.x0) > 0 and \
+            min(box.y1, bar_box.y1) - max(box.y0, bar_box.y0) > 0
+        assert not overlap, (title.get_text(), box, bar_box)
+        assert box.x0 >= 0 and box.x1 <= fig.bbox.x1  # inside the figure
+    import matplotlib.pyplot as plt
+    plt.close(fig)

@@ -43,11 +43,12 @@ def test_blend_writes_the_animation_surfaces_and_report(finger_paths, env, tmp_p
     assert surface.GetNumberOfPolys() == source.GetNumberOfPolys()
 
 
-def test_one_alpha(finger_paths, env, tmp_path):
-    result = run(["blend", *finger_paths, "--alpha", "0.3", "-o", str(tmp_path)], env)
+def test_one_alpha(ball_pair, env, tmp_path):
+    result = run(["blend", *ball_pair, "--alpha", "0.3", "-o", str(tmp_path / "out")], env)
     assert result.returncode == 0, result.stderr
-    rows = list(csv.DictReader(open(tmp_path / "report.csv")))
+    rows = list(csv.DictReader(open(tmp_path / "out" / "report.csv")))
     assert {r["alpha"] for r in rows} == {"0.3"}
+    assert {r["weights"] for r in rows} == {"0.7 0.3"}
 
 
 def test_demo_runs_on_the_bundled_pair(env, tmp_path):
@@ -69,9 +70,12 @@ def test_bad_input_is_a_clear_error_and_exit_code(finger_paths, env, tmp_path):
 
 def test_mismatched_shapes_report_the_filter_error(finger_paths, env, tmp_path):
     other = os.path.join(os.path.dirname(__file__), "data", "tetra.obj")
-    result = run(["blend", finger_paths[0], other, "-o", str(tmp_path)], env)
+    result = run(["blend", finger_paths[0], other, "-o", str(tmp_path / "out")], env)
     assert result.returncode == 1
-    assert "target 1 has 4 points, the source has 2046" in result.stderr
+    # The filter's "target 1" and "the source" are the files the user typed.
+    assert result.stderr == (f"springblend: error: {other}: has 4 points, the source "
+                             f"{finger_paths[0]} has 2046\n")
+    assert not (tmp_path / "out").exists()
 
 
 def test_launcher_in_the_build_tree(env, tmp_path):
@@ -121,18 +125,18 @@ def test_obstacle_and_anchors_from_the_command_line(finger_paths, env, tmp_path)
     assert row["converged"] == "1"
     assert float(row["max_penetration"]) <= 1e-3
     assert int(row["contact_points"]) > 0
-    result = run(["blend", *finger_paths, "--alpha", "1", "--anchors", "1,x", "-o", str(out)], env)
+    result = run(["blend", *finger_paths, "--alpha", "1", "--anchors", "1,x", "-o", str(tmp_path / "o2")], env)
     assert result.returncode == 1 and "--anchors: expected point ids" in result.stderr
 
 
-def test_several_targets_with_weights(finger_paths, env, tmp_path):
-    source, target = finger_paths
-    result = run(["blend", source, target, target, "--weights", "0.2,0.5,0.3", "-o", str(tmp_path)], env)
+def test_several_targets_with_weights(ball_pair, env, tmp_path):
+    source, target = ball_pair
+    out = tmp_path / "out"
+    result = run(["blend", source, target, target, "--weights", "0.2,0.5,0.3", "-o", str(out)], env)
     assert result.returncode == 0, result.stderr
-    rows = list(csv.DictReader(open(tmp_path / "report.csv")))
+    rows = list(csv.DictReader(open(out / "report.csv")))
     assert rows[0]["method"] == "spring" and rows[0]["converged"] == "1"
-    assert rows[0]["alpha"] == "0.8"
-    result = run(["blend", source, target, target, "-o", str(tmp_path)], env)
+    result = run(["blend", source, target, target, "-o", str(out)], env)
     assert result.returncode == 2 and "give --weights" in result.stderr
-    result = run(["blend", source, target, "--weights", "0.2,0.5", "-o", str(tmp_path)], env)
+    result = run(["blend", source, target, "--weights", "0.2,0.5", "-o", str(out)], env)
     assert result.returncode == 1 and "the weights sum to 0.7, not 1" in result.stderr
