@@ -6,7 +6,9 @@
 //   springblend-viewer SOURCE TARGET... [--obstacle sphere|FILE] [--alpha A]
 //                      [--screenshot OUT.png] [--size W H] [--drag-benchmark N]
 //
-// The shapes are PLY, VTP, legacy VTK or OBJ surfaces with the same points and cells.
+// The shapes are PLY, OBJ, OFF, VTP or legacy VTK surfaces with the same points and cells.
+// VTK's messages come as one line each, `springblend-viewer: error: FILE: ...`
+// (vtkSpringBlendOutputWindow, the springblend tool's message path).
 // --drag-benchmark N drags the obstacle (or Alpha) through N frames and prints the frame rate.
 //
 // Keys: Left/Right or the wheel change Alpha, 1..9 pick the target, drag (left) orbits, drag
@@ -21,6 +23,8 @@
 #include "GlfwWindow.h"
 #include "Viewer.h"
 #include "ViewerOptions.h"
+
+#include "vtkSpringBlendOutputWindow.h"
 
 using namespace springblend_viewer;
 
@@ -53,6 +57,16 @@ int main(int argc, char* argv[])
   if (!ParseViewerOptions(argc, argv, options, exitCode))
   {
     return exitCode;
+  }
+  vtkSpringBlendOutputWindow* messages = vtkSpringBlendOutputWindow::Install("springblend-viewer");
+  messages->AddInputName("the source", options.Files[0].c_str());
+  for (size_t k = 1; k < options.Files.size(); ++k)
+  {
+    messages->AddInputName(("target " + std::to_string(k)).c_str(), options.Files[k].c_str());
+  }
+  if (!options.Obstacle.empty() && options.Obstacle != "sphere")
+  {
+    messages->AddInputName("obstacle 1", options.Obstacle.c_str());
   }
   GlfwWindow window; // declared first: it outlives the viewer's renderer
   Viewer viewer;

@@ -3,6 +3,7 @@
 #include "SurfaceReading.h"
 
 #include "vtkSpringBlendOBJReader.h"
+#include "vtkSpringBlendOFFReader.h"
 
 #include "vtkNew.h"
 #include "vtkPLYReader.h"
@@ -11,8 +12,8 @@
 
 #include <algorithm>
 #include <cctype>
-#include <fstream>
 #include <iostream>
+#include <sys/stat.h>
 
 namespace springblend_viewer
 {
@@ -41,9 +42,16 @@ std::string LowerCaseExtension(const std::string& path)
 
 vtkSmartPointer<vtkPolyData> ReadSurface(const std::string& path)
 {
-  if (!std::ifstream(path))
+  const char* error = "springblend-viewer: error: ";
+  struct stat status;
+  if (stat(path.c_str(), &status) != 0)
   {
-    std::cerr << "springblend-viewer: cannot open " << path << "\n";
+    std::cerr << error << path << ": no such file\n";
+    return nullptr;
+  }
+  if (S_ISDIR(status.st_mode))
+  {
+    std::cerr << error << path << ": is a folder, not a surface file\n";
     return nullptr;
   }
   const std::string ext = LowerCaseExtension(path);
@@ -51,6 +59,14 @@ vtkSmartPointer<vtkPolyData> ReadSurface(const std::string& path)
   if (ext == "ply")
   {
     surface = ReadWith<vtkPLYReader>(path);
+  }
+  else if (ext == "obj")
+  {
+    surface = ReadWith<vtkSpringBlendOBJReader>(path);
+  }
+  else if (ext == "off")
+  {
+    surface = ReadWith<vtkSpringBlendOFFReader>(path);
   }
   else if (ext == "vtp")
   {
@@ -60,19 +76,23 @@ vtkSmartPointer<vtkPolyData> ReadSurface(const std::string& path)
   {
     surface = ReadWith<vtkPolyDataReader>(path);
   }
-  else if (ext == "obj")
+  else if (ext == "stl")
   {
-    surface = ReadWith<vtkSpringBlendOBJReader>(path);
+    std::cerr << error << path
+              << ": STL files cannot carry a vertex correspondence (every triangle has its own "
+                 "three corners); use PLY, OBJ, OFF, VTP or legacy VTK\n";
+    return nullptr;
   }
   else
   {
-    std::cerr << "springblend-viewer: cannot read " << path
-              << ": not a surface file the viewer knows (.ply, .vtp, .vtk or .obj)\n";
+    std::cerr << error << path
+              << ": not a surface format the viewer reads (.ply, .obj, .off, .vtp or .vtk)\n";
     return nullptr;
   }
   if (!surface || surface->GetNumberOfPoints() == 0)
   {
-    std::cerr << "springblend-viewer: cannot read " << path << ": it holds no surface points\n";
+    // A reader's own error (printed above, naming the line) says why.
+    std::cerr << error << path << ": no surface points could be read\n";
     return nullptr;
   }
   return surface;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// springblend-viewer's shape files: one surface read by its extension (PLY, VTP, legacy VTK,
-// or OBJ through vtkSpringBlendOBJReader, which keeps the `v` list as the points).
+// springblend-viewer's shape files: one surface read by its extension with the readers the
+// springblend tool uses (PLY, VTP, legacy VTK, OBJ through vtkSpringBlendOBJReader, which keeps
+// the `v` list as the points, and OFF through vtkSpringBlendOFFReader).
 #ifndef SurfaceReading_h
 #define SurfaceReading_h
 
@@ -12,8 +13,9 @@
 namespace springblend_viewer
 {
 
-/// The surface in `path` (.ply, .vtp, .vtk or .obj, in any case). Null, after a message on
-/// stderr that names the file, when the extension is none of these or the file gives no points.
+/// The surface in `path` (.ply, .obj, .off, .vtp or .vtk, in any case). Null, after a message
+/// `springblend-viewer: error: PATH: ...` on stderr, when the file is missing, a folder, of
+/// another format (STL is refused with the reason) or gives no points.
 vtkSmartPointer<vtkPolyData> ReadSurface(const std::string& path);
 
 } // namespace springblend_viewer

@@ -107,11 +107,11 @@ bool Viewer::ShowFirstBlend()
   std::unique_ptr<Frame> first = this->SolveNow();
   if (!first)
   {
-    std::cerr << "springblend-viewer: the blend failed (see the error above)\n";
+    std::cerr << "springblend-viewer: error: no blend to show (the error above says why)\n";
     return false;
   }
   this->Show(std::move(first));
-  this->Scene.LookAtBend(this->Worker.GetShapes()[0]);
+  this->Scene.LookAtBend(this->Worker.GetShapes());
   return true;
 }
 
@@ -164,7 +164,7 @@ void Viewer::ToggleLinear()
   {
     this->Scene.ShowFrame(*this->Shown);
   }
-  this->Scene.ResetCamera();
+  this->Scene.FitView();
 }
 
 void Viewer::Render()

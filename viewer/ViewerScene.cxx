@@ -107,8 +107,18 @@ void ViewerScene::SetText(const std::string& text)
   this->Text->SetInput(text.c_str());
 }
 
-void ViewerScene::LookAtBend(vtkPolyData* shape)
+namespace
 {
+
+// The part of the window (normalized, origin bottom left) that the shapes may cover: the
+// colour bar starts at x = 0.9, the text fills the bottom left up to y = 0.18.
+constexpr double FreeLeft = 0.02, FreeRight = 0.87, FreeBottom = 0.2, FreeTop = 0.97;
+
+} // namespace
+
+void ViewerScene::LookAtBend(const std::vector<vtkSmartPointer<vtkPolyData>>& shapes)
+{
+  vtkPolyData* shape = shapes.front();
   Eigen::MatrixXd points(shape->GetNumberOfPoints(), 3);
   for (vtkIdType i = 0; i < shape->GetNumberOfPoints(); ++i)
   {
@@ -125,13 +135,72 @@ void ViewerScene::LookAtBend(vtkPolyData* shape)
   camera->SetFocalPoint(center[0], center[1], center[2]);
   camera->SetPosition(center[0] + normal[0], center[1] + normal[1], center[2] + normal[2]);
   camera->SetViewUp(up.data());
-  this->ResetCamera();
+  this->Framed = shapes;
+  this->FitView();
 }
 
-void ViewerScene::ResetCamera()
+void ViewerScene::FitView()
 {
-  this->Renderer->ResetCamera();
-  this->Renderer->GetActiveCamera()->Zoom(1.3);
+  vtkCamera* camera = this->Renderer->GetActiveCamera();
+  double up[3], direction[3], right[3];
+  camera->OrthogonalizeViewUp();
+  camera->GetViewUp(up);
+  camera->GetDirectionOfProjection(direction);
+  vtkMath::Cross(direction, up, right);
+  // The box of the shapes in the camera's axes (right, up, direction).
+  double low[3] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX };
+  double high[3] = { -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+  const double* axes[3] = { right, up, direction };
+  for (vtkPolyData* shape : this->Framed)
+  {
+    for (int copy = 0; copy < (this->ShowLinear ? 2 : 1); ++copy)
+    {
+      const double* offset = copy == 0 ? nullptr : this->LinearActor->GetPosition();
+      for (vtkIdType i = 0; i < shape->GetNumberOfPoints(); ++i)
+      {
+        double p[3];
+        shape->GetPoint(i, p);
+        for (int c = 0; offset && c < 3; ++c)
+        {
+          p[c] += offset[c];
+        }
+        for (int a = 0; a < 3; ++a)
+        {
+          const double v = vtkMath::Dot(p, axes[a]);
+          low[a] = std::min(low[a], v);
+          high[a] = std::max(high[a], v);
+        }
+      }
+    }
+  }
+  if (this->Framed.empty() || low[0] > high[0])
+  {
+    return;
+  }
+  const int* size = this->Renderer->GetRenderWindow()->GetSize();
+  const double aspect = size[1] > 0 ? static_cast<double>(size[0]) / size[1] : 1.0;
+  const double t = std::tan(vtkMath::RadiansFromDegrees(0.5 * camera->GetViewAngle()));
+  const double width = std::max(high[0] - low[0], 1e-12);
+  const double height = std::max(high[1] - low[1], 1e-12);
+  // The box's near face must fit the free part of the view.
+  const double distance = 0.5 * (high[2] - low[2]) +
+    std::max(
+      height / (2 * t * (FreeTop - FreeBottom)), width / (2 * t * aspect * (FreeRight - FreeLeft)));
+  // The box's centre lands on the free part's centre.
+  const double along[3] = {
+    0.5 * (low[0] + high[0]) - (0.5 * (FreeLeft + FreeRight) - 0.5) * 2 * distance * t * aspect,
+    0.5 * (low[1] + high[1]) - (0.5 * (FreeBottom + FreeTop) - 0.5) * 2 * distance * t,
+    0.5 * (low[2] + high[2]),
+  };
+  double focal[3], position[3];
+  for (int c = 0; c < 3; ++c)
+  {
+    focal[c] = along[0] * right[c] + along[1] * up[c] + along[2] * direction[c];
+    position[c] = focal[c] - distance * direction[c];
+  }
+  camera->SetFocalPoint(focal);
+  camera->SetPosition(position);
+  this->Renderer->ResetCameraClippingRange();
 }
 
 void ViewerScene::Orbit(double dx, double dy)

@@ -14,6 +14,7 @@
 #include "vtkTextActor.h"
 
 #include <string>
+#include <vector>
 
 class vtkPolyData;
 class vtkRenderWindow;
@@ -62,10 +63,13 @@ public:
 
   void SetText(const std::string& text);
 
-  /// Look along the smallest principal axis of `shape`: a bending shape bends in the view.
-  void LookAtBend(vtkPolyData* shape);
-  /// Reset the camera to everything shown, a little closer.
-  void ResetCamera();
+  /// Look along the smallest principal axis of the first of `shapes` (a bending shape bends
+  /// in the view), with all of them in frame (FitView).
+  void LookAtBend(const std::vector<vtkSmartPointer<vtkPolyData>>& shapes);
+  /// Move the camera along its view so that every shape (and the linear blend beside, when
+  /// shown) lies in the part of the window the text and the colour bar leave free: a blend
+  /// between the shapes, Alpha 0 included, stays in frame and off the colour bar.
+  void FitView();
   /// Orbit the camera by a mouse drag of (dx, dy) pixels.
   void Orbit(double dx, double dy);
   /// The motion in the view plane, at the focal point, of a mouse drag of (dx, dy) pixels.
@@ -79,6 +83,7 @@ private:
   vtkNew<vtkTextActor> Text;
   vtkNew<vtkScalarBarActor> ScalarBar;
   vtkNew<vtkLookupTable> Colors;
+  std::vector<vtkSmartPointer<vtkPolyData>> Framed; ///< the shapes FitView keeps in frame
   bool ColorByArea = false;
   bool ShowLinear = false;
 };
