@@ -28,6 +28,26 @@
                        file_description="OBJ with vertex correspondence (SpringBlend)" />
       </Hints>
     </SourceProxy>
+    <SourceProxy name="SpringBlendOFFReader"
+                 label="SpringBlend OFF Reader"
+                 class="vtkSpringBlendOFFReader">
+      <Documentation short_help="Reads OFF with its vertex list as the points, in file order.">
+        Reads an OFF surface (Object File Format: OFF, COFF, NOFF headers; 0-based faces), the
+        format of TOSCA and many research shape sets, with its vertex list as the points in
+        file order and its faces as polygons.
+      </Documentation>
+      <StringVectorProperty name="FileName"
+                            command="SetFileName"
+                            number_of_elements="1"
+                            animateable="0">
+        <FileListDomain name="files" />
+        <Documentation>The OFF file to read.</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <ReaderFactory extensions="off"
+                       file_description="OFF surface (SpringBlend)" />
+      </Hints>
+    </SourceProxy>
   </ProxyGroup>
 
   <ProxyGroup name="filters">
@@ -258,15 +278,28 @@
                          label="Max Iterations"
                          command="SetMaxIterations"
                          number_of_elements="1"
-                         default_values="100"
+                         default_values="1000"
                          panel_visibility="advanced">
         <IntRangeDomain name="range" min="1" max="100000" />
         <Documentation>
-          Newton iterations at most per update, default 100, in [1, 100000]. A
+          Newton iterations at most per update, default 1000, in [1, 100000]. A
           solve that does not converge outputs its best iterate with Converged =
           0 and a warning.
         </Documentation>
       </IntVectorProperty>
+
+      <DoubleVectorProperty name="VolumeStiffness"
+                            label="Volume Stiffness"
+                            command="SetVolumeStiffness"
+                            number_of_elements="1"
+                            default_values="1.0">
+        <DoubleRangeDomain name="range" min="0.0" />
+        <Documentation>
+          Stiffness of the volume term, which pulls every tet's volume to the
+          blend of its volumes in the shapes (default 1.0, at least 0; 0 is the
+          paper's pure spring network). Volumetric networks only.
+        </Documentation>
+      </DoubleVectorProperty>
 
       <IntVectorProperty name="UseExactHessian"
                          label="Use Exact Hessian"
@@ -403,6 +436,7 @@
       </PropertyGroup>
       <PropertyGroup label="Network">
         <Property name="StructureStiffness" />
+        <Property name="VolumeStiffness" />
         <Property name="BendingStiffness" />
         <Property name="NetworkMode" />
         <Property name="TetGenRadiusEdgeRatio" />

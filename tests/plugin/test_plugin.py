@@ -123,15 +123,16 @@ def main(argv):
     except Exception as error:  # a proxy whose class is missing fails in many ways
         check(False, "Blend Distortion failed: %s" % error)
 
-    # The plugin's OBJ reader keeps the v list (VTK's would make one point per v/vt/vn corner).
-    obj = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python", "data",
-                       "tetra.obj")
-    reader = ns["SpringBlendOBJReader"](FileName=obj)
-    reader.UpdatePipeline()
-    tetra = fetch(reader, 0)
-    check(tetra.GetNumberOfPoints() == 4 and tetra.GetNumberOfPolys() == 4,
-          "the OBJ reader gave %d points and %d polygons, not 4 and 4"
-          % (tetra.GetNumberOfPoints(), tetra.GetNumberOfPolys()))
+    # The plugin's OBJ and OFF readers keep the vertex list (VTK's OBJ reader would make one
+    # point per v/vt/vn corner).
+    data = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python", "data")
+    for kind in ("OBJ", "OFF"):
+        reader = ns["SpringBlend%sReader" % kind](FileName=os.path.join(data, "tetra." + kind.lower()))
+        reader.UpdatePipeline()
+        tetra = fetch(reader, 0)
+        check(tetra.GetNumberOfPoints() == 4 and tetra.GetNumberOfPolys() == 4,
+              "the %s reader gave %d points and %d polygons, not 4 and 4"
+              % (kind, tetra.GetNumberOfPoints(), tetra.GetNumberOfPolys()))
 
     if FAILURES:
         print("%d check(s) failed" % len(FAILURES), file=sys.stderr)
