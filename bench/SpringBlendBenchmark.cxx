@@ -3,7 +3,7 @@
 // sweep on one filter instance, with Newton iterations and factorizations per step and the
 // peak memory. Prints figures; asserts nothing.
 //
-//   springblend_bench [--steps N] [--repetitions R] SOURCE TARGET [SOURCE TARGET ...]
+//   springblend_bench [--steps N] [--repetitions R] [--volume-stiffness K] SOURCE TARGET [...]
 //   springblend_bench --scaling [--steps N] [--largest SURFACE_POINTS]
 //
 // --scaling blends a straight bar into a bent one (90 degrees) at growing resolutions and
@@ -53,9 +53,16 @@ struct Sweep
   vtkIdType Points = 0, Springs = 0;
 };
 
+/// The filter's VolumeStiffness for every sweep; negative: the filter's default.
+double VolumeStiffness = -1.0;
+
 Sweep RunSweep(vtkPolyData* source, vtkPolyData* target, int steps, const std::string& name)
 {
   vtkNew<vtkSpringBlendFilter> filter;
+  if (VolumeStiffness >= 0.0)
+  {
+    filter->SetVolumeStiffness(VolumeStiffness);
+  }
   filter->SetSourceData(source);
   filter->SetTargetData(target);
   Sweep sweep;
@@ -158,6 +165,10 @@ int main(int argc, char* argv[])
     {
       repetitions = std::atoi(argv[++i]);
     }
+    else if (!std::strcmp(argv[i], "--volume-stiffness") && i + 1 < argc)
+    {
+      VolumeStiffness = std::atof(argv[++i]);
+    }
     else if (!std::strcmp(argv[i], "--scaling"))
     {
       scaling = true;
@@ -177,7 +188,9 @@ int main(int argc, char* argv[])
   }
   if (files.size() < 2 || files.size() % 2)
   {
-    std::fprintf(stderr, "usage: %s [--steps N] [--repetitions R] SOURCE TARGET [...]\n", argv[0]);
+    std::fprintf(stderr,
+      "usage: %s [--steps N] [--repetitions R] [--volume-stiffness K] SOURCE TARGET [...]\n",
+      argv[0]);
     return 2;
   }
   std::printf("%-28s %7s %7s %8s %9s %9s %9s %7s %7s %8s\n", "shape", "points", "springs",

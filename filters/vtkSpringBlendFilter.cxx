@@ -103,7 +103,6 @@ struct vtkSpringBlendFilter::Internals
   NetworkParameters BuiltParameters;
   springblend::Triangles Triangles;
   std::vector<springblend::Points> Surfaces; ///< per shape, the surface points
-  std::vector<Eigen::VectorXd> ShapeTetVolumes;
 };
 
 vtkSpringBlendFilter::vtkSpringBlendFilter()
@@ -371,9 +370,9 @@ void vtkSpringBlendFilter::UpdateNetwork(const std::vector<vtkPolyData*>& inputs
   options.Stiffness.Bending = this->BendingStiffness;
   options.Tetrahedralization.RadiusEdgeRatio = this->TetGenRadiusEdgeRatio;
   options.Tetrahedralization.MaxVolumeFraction = this->MaxTetVolume;
-  options.Embedding.Tolerance = this->Tolerance;
-  options.Embedding.GradientTolerance = this->Tolerance;
-  options.Embedding.MaxIterations = this->MaxIterations;
+  options.Embedding.Equilibrium.Tolerance = this->Tolerance;
+  options.Embedding.Equilibrium.GradientTolerance = this->Tolerance;
+  options.Embedding.Equilibrium.MaxIterations = this->MaxIterations;
   this->UpdateProgress(0.0);
   const springblend::BuildReport report = impl.Blender.Build(impl.Surfaces, impl.Triangles, options,
     [this](double fraction)
@@ -384,12 +383,6 @@ void vtkSpringBlendFilter::UpdateNetwork(const std::vector<vtkPolyData*>& inputs
   for (const std::string& warning : report.Warnings)
   {
     vtkWarningMacro(<< warning);
-  }
-  impl.ShapeTetVolumes.clear();
-  for (const springblend::Points& shape : impl.Blender.ShapeCoordinates())
-  {
-    impl.ShapeTetVolumes.push_back(
-      springblend::TetrahedronVolumes(shape, impl.Blender.Network().Tets));
   }
   impl.Built = true;
   impl.BuiltInputs = inputObjects;
@@ -440,6 +433,7 @@ void vtkSpringBlendFilter::Blend(
   const auto obstacles =
     springblend_vtk::CollectObstacles(inputVector[2], this->ObstacleFunction, impl.Surfaces[0]);
   this->UpdateAnchors(!obstacles.empty());
+  impl.Blender.SetVolumeStiffness(this->VolumeStiffness);
 
   springblend::EquilibriumOptions options;
   options.Tolerance = this->Tolerance;
@@ -466,8 +460,9 @@ void vtkSpringBlendFilter::Blend(
     throw springblend::Aborted();
   }
   WarnAbout(this, blend);
-  springblend_vtk::WriteBlendOutputs({ impl.Blender.Network(), blend, impl.Surfaces,
-                                       impl.ShapeTetVolumes, impl.Triangles, weights, alpha },
+  springblend_vtk::WriteBlendOutputs(
+    { impl.Blender.Network(), blend, impl.Surfaces, impl.Blender.ShapeTetVolumes(), impl.Triangles,
+      weights, alpha },
     inputs[0]->GetPolys(), vtkUnstructuredGrid::GetData(outputVector, 0),
     vtkUnstructuredGrid::GetData(outputVector, 1), vtkPolyData::GetData(outputVector, 2));
   if (this->UseTimeAsAlpha)
@@ -537,6 +532,7 @@ void vtkSpringBlendFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Tolerance: " << this->Tolerance << "\n";
   os << indent << "MaxIterations: " << this->MaxIterations << "\n";
   os << indent << "UseExactHessian: " << this->UseExactHessian << "\n";
+  os << indent << "VolumeStiffness: " << this->VolumeStiffness << "\n";
   os << indent << "UseTimeAsAlpha: " << this->UseTimeAsAlpha << "\n";
   os << indent << "NumberOfTimeSteps: " << this->NumberOfTimeSteps << "\n";
   os << indent << "ObstacleFunction: " << this->ObstacleFunction << "\n";

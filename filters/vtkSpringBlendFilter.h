@@ -158,6 +158,14 @@ public:
   ///@}
 
   ///@{
+  /// Stiffness k_V of the volume term, which pulls every tet's volume to the blend of its
+  /// volumes in the shapes (docs/method.md): default 1.0, >= 0; 0 is the paper's pure spring
+  /// network. Volumetric networks only. A change re-solves without rebuilding the network.
+  vtkSetClampMacro(VolumeStiffness, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(VolumeStiffness, double);
+  ///@}
+
+  ///@{
   /// Stiffness of the structure springs (tet edges), default 1.0, > 0, and of the bending
   /// springs (across faces and surface edges), default 0.1, >= 0 (0 drops them).
   vtkSetClampMacro(StructureStiffness, double, 1e-12, VTK_DOUBLE_MAX);
@@ -259,6 +267,7 @@ protected:
   double Tolerance = 1e-6;
   int MaxIterations = 1000;
   bool UseExactHessian = false;
+  double VolumeStiffness = 1.0;
   bool UseTimeAsAlpha = false;
   int NumberOfTimeSteps = 11;
   int NetworkBuildCount = 0;

@@ -69,6 +69,23 @@ void AddMeshCells(const BlendOutputs& blend, vtkUnstructuredGrid* mesh)
   vtkNew<vtkUnsignedCharArray> invertedArray;
   invertedArray->SetName("Inverted");
   invertedArray->SetNumberOfTuples(network.Tets.rows());
+  // Where an embedding left a tet inverted: the target surface did not allow it there.
+  vtkNew<vtkUnsignedCharArray> embeddingInverted;
+  embeddingInverted->SetName("EmbeddingInverted");
+  embeddingInverted->SetNumberOfTuples(network.Tets.rows());
+  embeddingInverted->Fill(0);
+  for (size_t k = 1; k < blend.ShapeTetVolumes.size(); ++k)
+  {
+    const std::vector<bool> inShape =
+      springblend::InvertedTetrahedra(blend.ShapeTetVolumes[k], blend.ShapeTetVolumes[0]);
+    for (Eigen::Index t = 0; t < network.Tets.rows(); ++t)
+    {
+      if (inShape[t])
+      {
+        embeddingInverted->SetValue(t, 1);
+      }
+    }
+  }
   mesh->Allocate(network.Tets.rows());
   for (Eigen::Index t = 0; t < network.Tets.rows(); ++t)
   {
@@ -81,6 +98,7 @@ void AddMeshCells(const BlendOutputs& blend, vtkUnstructuredGrid* mesh)
     springblend::TetrahedronVolumeErrors(
       volumes, springblend::WeightedSum(blend.ShapeTetVolumes, blend.Weights))));
   mesh->GetCellData()->AddArray(invertedArray);
+  mesh->GetCellData()->AddArray(embeddingInverted);
 }
 
 /// Output 1; returns the per-spring strains.
@@ -183,6 +201,9 @@ void AddDistortion(
     fieldData, (p + "TriangleAreaDistortionMean").c_str(), metrics.TriangleAreaDistortionMean);
   AddFieldValue(
     fieldData, (p + "TriangleAreaDistortionMax").c_str(), metrics.TriangleAreaDistortionMax);
+  // The worst triangle, under the name the summaries use.
+  AddFieldValue(
+    fieldData, (p + "MaxTriangleDistortion").c_str(), metrics.TriangleAreaDistortionMax);
 }
 
 vtkSmartPointer<vtkFieldData> MakeFieldData(const BlendOutputs& blend)
@@ -193,12 +214,23 @@ vtkSmartPointer<vtkFieldData> MakeFieldData(const BlendOutputs& blend)
   {
     references.push_back(&shape);
   }
-  int invertedTets = 0;
+  // Inverted tets of the result, of the linear blend and of the embeddings (any target).
+  int invertedTets = 0, linearInvertedTets = 0, embeddingInvertedTets = 0;
   if (blend.Network.IsVolumetric())
   {
-    invertedTets = springblend::CountInvertedTetrahedra(
-      springblend::TetrahedronVolumes(result.Coordinates, blend.Network.Tets),
-      blend.ShapeTetVolumes[0]);
+    const Eigen::VectorXd& sourceVolumes = blend.ShapeTetVolumes[0];
+    auto inverted = [&](const springblend::Points& x)
+    {
+      return springblend::CountInvertedTetrahedra(
+        springblend::TetrahedronVolumes(x, blend.Network.Tets), sourceVolumes);
+    };
+    invertedTets = inverted(result.Coordinates);
+    linearInvertedTets = inverted(result.LinearCoordinates);
+    for (size_t k = 1; k < blend.ShapeTetVolumes.size(); ++k)
+    {
+      embeddingInvertedTets +=
+        springblend::CountInvertedTetrahedra(blend.ShapeTetVolumes[k], sourceVolumes);
+    }
   }
   vtkNew<vtkFieldData> fieldData;
   AddFieldValue(fieldData, "Alpha", blend.Alpha);
@@ -216,6 +248,8 @@ vtkSmartPointer<vtkFieldData> MakeFieldData(const BlendOutputs& blend)
   AddFieldValue(fieldData, "SolveSeconds", result.Seconds);
   fieldData->AddArray(MakeTimings(result.TotalTimings));
   AddFieldValue(fieldData, "InvertedTets", invertedTets);
+  AddFieldValue(fieldData, "LinearInvertedTets", linearInvertedTets);
+  AddFieldValue(fieldData, "EmbeddingInvertedTets", embeddingInvertedTets);
   AddFieldValue(fieldData, "ClampedRestLengths", result.ClampedRestLengths);
   AddDistortion(fieldData, "Linear",
     springblend::ComputeDistortion(

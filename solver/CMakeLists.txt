@@ -10,6 +10,7 @@ add_library(springblend_solver STATIC
   src/EquilibriumSolver.cpp
   src/Geometry.cpp
   src/HessianAssembly.cpp
+  src/InversionBarrier.cpp
   src/LineSearch.cpp
   src/RigidMotion.cpp
   src/ShapeValidation.cpp
@@ -18,6 +19,8 @@ add_library(springblend_solver STATIC
   src/SpringEnergy.cpp
   src/SpringNetwork.cpp
   src/Tetrahedralize.cpp
+  src/TetrahedronDerivatives.cpp
+  src/VolumeTerm.cpp
   src/WarmStarts.cpp)
 add_library(SpringBlend::Solver ALIAS springblend_solver)
 # Exported as SpringBlend::Solver, in the export set that vtk_module_build installs.

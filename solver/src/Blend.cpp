@@ -41,6 +41,27 @@ BlendedRestLengths BlendRestLengths(const std::vector<Eigen::VectorXd>& shapeRes
   return blend;
 }
 
+Eigen::VectorXd BlendRestVolumes(const std::vector<Eigen::VectorXd>& shapeVolumes,
+  const std::vector<double>& weights, double minimumFraction)
+{
+  BlendedRestLengths blend = BlendRestLengths(shapeVolumes, weights, minimumFraction);
+  for (Eigen::Index t = 0; t < blend.RestLengths.size(); ++t)
+  {
+    bool valid = true;
+    double sum = 0.0;
+    for (size_t k = 0; k < weights.size(); ++k)
+    {
+      valid = valid && shapeVolumes[k][t] > 0.0;
+      sum += weights[k] * shapeVolumes[k][t];
+    }
+    if (!valid)
+    {
+      blend.RestLengths[t] = sum;
+    }
+  }
+  return blend.RestLengths;
+}
+
 std::vector<double> AlphaWeights(double alpha)
 {
   return { 1.0 - alpha, alpha };

@@ -74,12 +74,11 @@ double ContactPenalty::Energy(const Points& points, Eigen::VectorXd* gradient) c
   return energy;
 }
 
-void ContactPenalty::ForEachHessianBlock(const Points& points,
-  const std::function<void(int point, const Eigen::Matrix3d& block)>& add) const
+void ContactPenalty::AddHessian(const Points& points, bool, HessianSink& add) const
 {
   ForEachPenetration(points,
     [&](int p, double depth, const Eigen::Vector3d& normal)
-    { add(p, Curvature(depth) * normal * normal.transpose()); });
+    { add.Add(p, p, Curvature(depth) * normal * normal.transpose()); });
 }
 
 Eigen::VectorXd ContactPenalty::Penetrations(const Points& points) const

@@ -63,7 +63,8 @@ void ContactContinuation::Resume(
 
 void ContactContinuation::Press(EquilibriumSolver& solver, const SpringNetwork& network,
   const std::vector<double>& weights, bool resumed, const Eigen::VectorXd& restLengths,
-  const ContactOptions& contact, const EquilibriumOptions& options, BlendResult& result)
+  const EnergyTerm* volume, const ContactOptions& contact, const EquilibriumOptions& options,
+  BlendResult& result)
 {
   const int surfaceCount = network.NumberOfSurfacePoints;
   const double diagonal = BoundingBoxDiagonal(result.Coordinates.topRows(surfaceCount));
@@ -105,7 +106,12 @@ void ContactContinuation::Press(EquilibriumSolver& solver, const SpringNetwork& 
     {
       penalty.Stiffness *= 10.0;
     }
-    result.Report = solver.Solve(restLengths, result.Coordinates, pressOptions, {}, &penalty);
+    std::vector<const EnergyTerm*> terms = { &penalty };
+    if (volume)
+    {
+      terms.push_back(volume);
+    }
+    result.Report = solver.Solve(restLengths, result.Coordinates, pressOptions, {}, terms);
     result.TotalIterations += result.Report.Iterations;
     result.TotalFactorizations += result.Report.Factorizations;
     result.TotalTimings += result.Report.Timings;

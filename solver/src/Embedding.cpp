@@ -2,9 +2,12 @@
 #include "springblend/Embedding.h"
 
 #include "springblend/Geometry.h"
+#include "springblend/VolumeTerm.h"
 
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
+
+#include <algorithm>
 
 namespace springblend
 {
@@ -69,24 +72,48 @@ Points HarmonicGuess(
 } // namespace
 
 EmbeddingResult EmbedInterior(const SpringNetwork& network, const Points& source,
-  const Points& targetSurface, const EquilibriumOptions& options)
+  const Points& targetSurface, const EmbeddingOptions& options)
 {
   EmbeddingResult result;
-  result.Coordinates = HarmonicGuess(network, source, targetSurface);
-  if (network.NumberOfPoints == network.NumberOfSurfacePoints)
+  const int surfaceCount = network.NumberOfSurfacePoints;
+  if (network.NumberOfPoints == surfaceCount)
   {
+    result.Coordinates = targetSurface;
     result.Report.Converged = true;
     return result;
   }
   const Eigen::VectorXd sourceVolumes = TetrahedronVolumes(source, network.Tets);
-  result.HarmonicInvertedTets =
-    CountInvertedTetrahedra(TetrahedronVolumes(result.Coordinates, network.Tets), sourceVolumes);
+  result.HarmonicInvertedTets = CountInvertedTetrahedra(
+    TetrahedronVolumes(HarmonicGuess(network, source, targetSurface), network.Tets), sourceVolumes);
   std::vector<bool> fixed(network.NumberOfPoints, false);
-  std::fill(fixed.begin(), fixed.begin() + network.NumberOfSurfacePoints, true);
+  std::fill(fixed.begin(), fixed.begin() + surfaceCount, true);
   EquilibriumSolver solver(network, fixed);
-  result.Report = solver.Solve(network.Lengths(source), result.Coordinates, options);
+  solver.SetInversionBarrier({ source });
+  const Eigen::VectorXd restLengths = network.Lengths(source);
+  const double sourceVolume = sourceVolumes.sum();
+  // The surface reaches the target in Substeps steps, each from the last one's interior.
+  result.Coordinates = source;
+  const int substeps = std::max(1, options.Substeps);
+  for (int step = 1; step <= substeps; ++step)
+  {
+    const double t = static_cast<double>(step) / substeps;
+    const Points surface = (1.0 - t) * source.topRows(surfaceCount) + t * targetSurface;
+    result.Coordinates = HarmonicGuess(network, result.Coordinates, surface);
+    // The tets keep the source's shape; their volumes follow the enclosed volume's change.
+    const double scale = TetrahedronVolumes(result.Coordinates, network.Tets).sum() / sourceVolume;
+    const VolumeTerm volume(network.Tets, scale * sourceVolumes, source, options.VolumeStiffness);
+    std::vector<const EnergyTerm*> terms;
+    if (options.VolumeStiffness > 0.0)
+    {
+      terms.push_back(&volume);
+    }
+    result.Report = solver.Solve(restLengths, result.Coordinates, options.Equilibrium, {}, terms);
+    result.TotalIterations += result.Report.Iterations;
+  }
+  result.Inverted =
+    InvertedTetrahedra(TetrahedronVolumes(result.Coordinates, network.Tets), sourceVolumes);
   result.InvertedTets =
-    CountInvertedTetrahedra(TetrahedronVolumes(result.Coordinates, network.Tets), sourceVolumes);
+    static_cast<int>(std::count(result.Inverted.begin(), result.Inverted.end(), true));
   return result;
 }
 

@@ -4,13 +4,17 @@
 
 #include "ConjugateGradient.h"
 #include "HessianAssembly.h"
+#include "InversionBarrier.h"
 #include "LineSearch.h"
 #include "RigidMotion.h"
 #include "SparseCholesky.h"
+#include "TetrahedronDerivatives.h"
 #include "Timing.h"
 
 #include "springblend/Geometry.h"
 #include "springblend/SpringEnergy.h"
+
+#include <limits>
 
 #include <algorithm>
 #include <cmath>
@@ -26,13 +30,27 @@ struct SolveState
 {
   const Eigen::VectorXd& RestLengths;
   const EquilibriumOptions& Options;
-  const ContactPenalty* Contact; ///< null without obstacles
-  double Shift = 0.0;            ///< the diagonal regularization
-  double ContactStiffness = 0.0; ///< of Contact, 0 without
+  std::vector<const EnergyTerm*> Terms; ///< beside the springs
+  double Shift = 0.0;                   ///< the diagonal regularization
+  std::vector<double> CurvatureScales;  ///< of the terms
   EquilibriumReport& Report;
   bool Refactor = false;    ///< the next step needs a new factorization
   bool ExactFailed = false; ///< once indefinite here, the exact Hessian waits for the end
 };
+
+/// Whether a tet flagged in `valid` is inverted (zero or negative volume) at `points`.
+bool InvertsAny(const std::vector<bool>& valid, const Points& points, const Tetrahedra& tets)
+{
+  const Eigen::VectorXd volumes = TetrahedronVolumes(points, tets);
+  for (Eigen::Index t = 0; t < volumes.size(); ++t)
+  {
+    if (valid[t] && !(volumes[t] > 0.0))
+    {
+      return true;
+    }
+  }
+  return false;
+}
 
 /// The largest point move of a 3#free step.
 double LargestMove(const Eigen::VectorXd& step)
@@ -53,8 +71,11 @@ struct EquilibriumSolver::Internals
   DegreesOfFreedom Dofs;
   HessianAssembly Assembly;
   SparseCholesky Cholesky;
-  double FactorContactStiffness = 0.0; ///< the kept factor's contact stiffness (0: none)
-  double TriangularSeconds = 0.0;      ///< time in SolveWithFactor, this solve
+  std::vector<double> FactorCurvatureScales; ///< the kept factor's terms' CurvatureScale
+  std::vector<bool> GuardedTets;             ///< the inversion barrier's tets ...
+  Eigen::VectorXd BarrierSizes;              ///< ... their sizes (empty: no barrier) ...
+  Eigen::VectorXd BarrierReaches;            ///< ... and reaches
+  double TriangularSeconds = 0.0;            ///< time in SolveWithFactor, this solve
   int TriangularSolves = 0;
 
   Internals(const SpringNetwork& network, const std::vector<bool>& fixed)
@@ -72,14 +93,14 @@ struct EquilibriumSolver::Internals
     return Cholesky.Solve(b);
   }
 
-  /// The total energy (springs and contact) at `x`; its gradient into `g` when given.
+  /// The total energy (springs and the other terms) at `x`; its gradient into `g` when given.
   double Energy(SolveState& state, const Points& x, Eigen::VectorXd* g) const
   {
     ScopedTimer timer(state.Report.Timings.Energy);
     double e = SpringEnergy(Network, state.RestLengths, x, g);
-    if (state.Contact)
+    for (const EnergyTerm* term : state.Terms)
     {
-      e += state.Contact->Energy(x, g);
+      e += term->Energy(x, g);
     }
     return e;
   }
@@ -87,9 +108,12 @@ struct EquilibriumSolver::Internals
   void Assemble(SolveState& state, const Points& points, bool project)
   {
     ScopedTimer timer(state.Report.Timings.Assembly);
-    Assembly.Assemble(state.RestLengths, points, project, state.Shift, state.Contact);
+    Assembly.Assemble(state.RestLengths, points, project, state.Shift, state.Terms);
   }
 
+  EquilibriumReport Minimize(const Eigen::VectorXd& restLengths, Points& points,
+    const EquilibriumOptions& options, const IterationCallback& callback,
+    const std::vector<const EnergyTerm*>& terms);
   Eigen::VectorXd KrylovStep(SolveState& state, const Points& points, const Eigen::VectorXd& g);
   Eigen::VectorXd FactorizedStep(SolveState& state, const Points& points, const Eigen::VectorXd& g);
 
@@ -113,7 +137,9 @@ struct EquilibriumSolver::Internals
     {
       step = FactorizedStep(state, points, g);
     }
-    if (step.size() > 0 && !state.Contact && Dofs.AllFree())
+    const bool rigidlyInvariant = std::all_of(state.Terms.begin(), state.Terms.end(),
+      [](const EnergyTerm* term) { return term->IsRigidlyInvariant(); });
+    if (step.size() > 0 && rigidlyInvariant && Dofs.AllFree())
     {
       RemoveRigidMotion(points, step); // an obstacle is not blind to rigid motion
     }
@@ -176,7 +202,7 @@ Eigen::VectorXd EquilibriumSolver::Internals::FactorizedStep(
     ++report.Factorizations;
     if (factored)
     {
-      FactorContactStiffness = state.ContactStiffness;
+      FactorCurvatureScales = state.CurvatureScales;
       step = SolveWithFactor(-g);
       if (step.allFinite() && step.dot(g) < 0.0)
       {
@@ -207,24 +233,47 @@ EquilibriumSolver::EquilibriumSolver(const SpringNetwork& network, std::vector<b
 
 EquilibriumSolver::~EquilibriumSolver() = default;
 
+void EquilibriumSolver::SetInversionBarrier(const std::vector<Points>& shapes)
+{
+  Internals& impl = *this->Impl;
+  const Tetrahedra& tets = impl.Network.Tets;
+  if (shapes.empty())
+  {
+    throw Error("the inversion barrier needs the shapes");
+  }
+  impl.BarrierSizes = RegularTetrahedronVolumes(tets, shapes[0]);
+  impl.BarrierReaches = Eigen::VectorXd::Constant(tets.rows(), InversionBarrier::MaximumReach);
+  impl.GuardedTets.assign(tets.rows(), true);
+  for (const Points& shape : shapes)
+  {
+    const Eigen::VectorXd volumes = TetrahedronVolumes(shape, tets);
+    for (Eigen::Index t = 0; t < tets.rows(); ++t)
+    {
+      impl.GuardedTets[t] = impl.GuardedTets[t] && volumes[t] > 0.0;
+      impl.BarrierReaches[t] =
+        std::min(impl.BarrierReaches[t], 0.5 * volumes[t] / impl.BarrierSizes[t]);
+    }
+  }
+}
+
 int EquilibriumSolver::NumberOfFreeDegreesOfFreedom() const
 {
   return 3 * this->Impl->Dofs.FreePoints;
 }
 
-EquilibriumReport EquilibriumSolver::Solve(const Eigen::VectorXd& restLengths, Points& points,
-  const EquilibriumOptions& options, const IterationCallback& callback,
-  const ContactPenalty* contact)
+EquilibriumReport EquilibriumSolver::Internals::Minimize(const Eigen::VectorXd& restLengths,
+  Points& points, const EquilibriumOptions& options, const IterationCallback& callback,
+  const std::vector<const EnergyTerm*>& terms)
 {
-  Internals& impl = *this->Impl;
+  Internals& impl = *this;
   const SpringNetwork& network = impl.Network;
   EquilibriumReport report;
-  if (contact && (contact->Obstacles.empty() || contact->Stiffness <= 0.0))
+  SolveState state{ restLengths, options, terms, options.Regularization * network.Stiffness.mean(),
+    {}, report, {} };
+  for (const EnergyTerm* term : terms)
   {
-    contact = nullptr;
+    state.CurvatureScales.push_back(term->CurvatureScale());
   }
-  SolveState state{ restLengths, options, contact,
-    options.Regularization * network.Stiffness.mean(), contact ? contact->Stiffness : 0.0, report };
   const double diagonal = std::max(BoundingBoxDiagonal(points), 1e-300);
   const double forceScale = std::max(
     network.Stiffness.maxCoeff() * (restLengths.size() ? restLengths.mean() : 1.0), 1e-300);
@@ -248,10 +297,10 @@ EquilibriumReport EquilibriumSolver::Solve(const Eigen::VectorXd& restLengths, P
   Eigen::VectorXd trialGradient;
   // A factorization kept from an earlier iteration or an earlier solve preconditions conjugate
   // gradients on the current Hessian: a Newton step for a few triangular solves. It is reused
-  // across solves only with the same contact term (or none): the penalty changes the energy
-  // itself, not just the rest lengths.
+  // across solves only with the same terms (their CurvatureScale): a contact penalty changes
+  // the energy itself, not just the rest lengths.
   state.Refactor = !(options.ReuseFactorization && impl.Cholesky.HasFactor() &&
-    impl.FactorContactStiffness == state.ContactStiffness);
+    impl.FactorCurvatureScales == state.CurvatureScales);
   for (int iteration = 0; iteration < options.MaxIterations; ++iteration)
   {
     const Eigen::VectorXd g = impl.Dofs.Restrict(gradient);
@@ -319,6 +368,48 @@ EquilibriumReport EquilibriumSolver::Solve(const Eigen::VectorXd& restLengths, P
   report.Timings.Triangular = impl.TriangularSeconds;
   report.Timings.TriangularSolves = impl.TriangularSolves;
   return report;
+}
+
+EquilibriumReport EquilibriumSolver::Solve(const Eigen::VectorXd& restLengths, Points& points,
+  const EquilibriumOptions& options, const IterationCallback& callback,
+  const std::vector<const EnergyTerm*>& terms)
+{
+  Internals& impl = *this->Impl;
+  const Tetrahedra& tets = impl.Network.Tets;
+  // The tets to keep valid: guarded and valid at the start.
+  std::vector<bool> valid;
+  if (options.PreventInversion && impl.BarrierSizes.size() == tets.rows())
+  {
+    const Eigen::VectorXd volumes = TetrahedronVolumes(points, tets);
+    valid.resize(volumes.size());
+    for (Eigen::Index t = 0; t < volumes.size(); ++t)
+    {
+      valid[t] = impl.GuardedTets[t] && volumes[t] > 0.0;
+    }
+  }
+  const Points start = valid.empty() ? Points() : points;
+  EquilibriumReport report = impl.Minimize(restLengths, points, options, callback, terms);
+  if (valid.empty() || report.Aborted || !InvertsAny(valid, points, tets))
+  {
+    return report;
+  }
+  // The equilibrium inverted a tet that was valid: solve again from the start with the
+  // barrier, which keeps every such tet valid. Most solves never need it (the volume term
+  // alone keeps the tets valid), and the barrier's stiffness near the wall costs iterations.
+  const InversionBarrier barrier(tets, valid, impl.BarrierSizes, impl.BarrierReaches);
+  std::vector<const EnergyTerm*> withBarrier = terms;
+  withBarrier.push_back(&barrier);
+  points = start;
+  EquilibriumReport again = impl.Minimize(restLengths, points, options, callback, withBarrier);
+  again.InitialEnergy = report.InitialEnergy;
+  again.Iterations += report.Iterations;
+  again.Factorizations += report.Factorizations;
+  again.ProjectedFallbacks += report.ProjectedFallbacks;
+  again.KrylovSteps += report.KrylovSteps;
+  again.KrylovIterations += report.KrylovIterations;
+  again.Timings += report.Timings;
+  again.BarrierSolves = 1;
+  return again;
 }
 
 } // namespace springblend

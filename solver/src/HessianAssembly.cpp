@@ -7,6 +7,7 @@
 #include <Eigen/SparseCore>
 
 #include <algorithm>
+#include <string>
 
 namespace springblend
 {
@@ -14,6 +15,13 @@ namespace springblend
 namespace
 {
 constexpr int NotStored = -1;
+
+/// The index of the corner pair (a, b), a != b, of a tet among its six pairs.
+int TetPair(int a, int b)
+{
+  const int high = std::max(a, b), low = std::min(a, b);
+  return high * (high - 1) / 2 + low; // (1,0) 0, (2,0) 1, (2,1) 2, (3,0) 3, (3,1) 4, (3,2) 5
+}
 
 /// Lower-triangle entries of a diagonal 3x3 block: (r, c) with r >= c.
 constexpr int DiagonalEntries[6][2] = { { 0, 0 }, { 1, 0 }, { 2, 0 }, { 1, 1 }, { 2, 1 },
@@ -63,6 +71,7 @@ HessianAssembly::HessianAssembly(const SpringNetwork& network, const DegreesOfFr
   , Dofs(dofs)
 {
   this->BuildPattern();
+  this->BuildTetPairSlots();
 }
 
 int HessianAssembly::Slot(int row, int col) const
@@ -160,6 +169,28 @@ void HessianAssembly::BuildPattern()
   }
 }
 
+void HessianAssembly::BuildTetPairSlots()
+{
+  TetPairSlots.resize(Network.Tets.rows());
+  for (Eigen::Index t = 0; t < Network.Tets.rows(); ++t)
+  {
+    TetPairSlots[t].fill(NotStored);
+    for (int a = 1; a < 4; ++a)
+    {
+      for (int b = 0; b < a; ++b)
+      {
+        const int i = Network.Tets(t, a), j = Network.Tets(t, b);
+        const int fi = Dofs.FreeIndex[i], fj = Dofs.FreeIndex[j];
+        if (fi >= 0 && fj >= 0)
+        {
+          const std::array<int, 3> slots = BlockSlots(std::max(fi, fj), std::min(fi, fj), i, j);
+          std::copy(slots.begin(), slots.end(), TetPairSlots[t].begin() + 3 * TetPair(a, b));
+        }
+      }
+    }
+  }
+}
+
 void HessianAssembly::AddSprings(const Eigen::VectorXd& restLengths, const Points& x, bool project)
 {
   double* values = Hessian.valuePtr();
@@ -199,8 +230,75 @@ void HessianAssembly::AddPointBlock(int freePoint, const Eigen::Matrix3d& block)
   }
 }
 
+std::array<int, 3> HessianAssembly::BlockSlots(int row, int col, int i, int j) const
+{
+  std::array<int, 3> slots;
+  for (int c = 0; c < 3; ++c)
+  {
+    slots[c] = Slot(3 * row, 3 * col + c);
+    if (slots[c] >= Hessian.outerIndexPtr()[3 * col + c + 1] ||
+      Hessian.innerIndexPtr()[slots[c]] != 3 * row)
+    {
+      throw Error("an energy term coupled points " + std::to_string(i) + " and " +
+        std::to_string(j) + ", which no spring couples");
+    }
+  }
+  return slots;
+}
+
+void HessianAssembly::AddLowerBlock(const int* slots, const Eigen::Matrix3d& lower)
+{
+  // In each of the block's three columns its rows are contiguous.
+  double* values = Hessian.valuePtr();
+  for (int c = 0; c < 3; ++c)
+  {
+    for (int r = 0; r < 3; ++r)
+    {
+      values[slots[c] + r] += lower(r, c);
+    }
+  }
+}
+
+void HessianAssembly::Add(int i, int j, const Eigen::Matrix3d& block)
+{
+  const int a = Dofs.FreeIndex[i];
+  const int b = Dofs.FreeIndex[j];
+  if (a < 0 || b < 0)
+  {
+    return;
+  }
+  if (a == b)
+  {
+    this->AddPointBlock(a, block);
+    return;
+  }
+  // The lower triangle holds the block of (row, col) = (larger, smaller) free index.
+  const std::array<int, 3> slots = BlockSlots(std::max(a, b), std::min(a, b), i, j);
+  this->AddLowerBlock(slots.data(), a > b ? block : Eigen::Matrix3d(block.transpose()));
+}
+
+void HessianAssembly::AddTetBlock(Eigen::Index t, int a, int b, const Eigen::Matrix3d& block)
+{
+  if (a == b)
+  {
+    const int f = Dofs.FreeIndex[Network.Tets(t, a)];
+    if (f >= 0)
+    {
+      this->AddPointBlock(f, block);
+    }
+    return;
+  }
+  const int* slots = TetPairSlots[t].data() + 3 * TetPair(a, b);
+  if (slots[0] == NotStored)
+  {
+    return;
+  }
+  const bool rowIsA = Dofs.FreeIndex[Network.Tets(t, a)] > Dofs.FreeIndex[Network.Tets(t, b)];
+  this->AddLowerBlock(slots, rowIsA ? block : Eigen::Matrix3d(block.transpose()));
+}
+
 void HessianAssembly::Assemble(const Eigen::VectorXd& restLengths, const Points& x, bool project,
-  double shift, const ContactPenalty* contact)
+  double shift, const std::vector<const EnergyTerm*>& terms)
 {
   double* values = Hessian.valuePtr();
   std::fill(values, values + Hessian.nonZeros(), 0.0);
@@ -209,17 +307,9 @@ void HessianAssembly::Assemble(const Eigen::VectorXd& restLengths, const Points&
   {
     values[slot] += shift;
   }
-  if (contact)
+  for (const EnergyTerm* term : terms)
   {
-    contact->ForEachHessianBlock(x,
-      [this](int point, const Eigen::Matrix3d& block)
-      {
-        const int f = Dofs.FreeIndex[point];
-        if (f >= 0)
-        {
-          this->AddPointBlock(f, block);
-        }
-      });
+    term->AddHessian(x, project, *this);
   }
 }
 

@@ -12,7 +12,7 @@
 
 #include "SparseCholesky.h"
 
-#include "springblend/Contact.h"
+#include "springblend/EnergyTerm.h"
 #include "springblend/SpringNetwork.h"
 
 #include <Eigen/Core>
@@ -38,16 +38,16 @@ struct DegreesOfFreedom
   void AddStep(Points& x, const Points& from, const Eigen::VectorXd& step, double t) const;
 };
 
-class HessianAssembly
+class HessianAssembly : private HessianSink
 {
 public:
   HessianAssembly(const SpringNetwork& network, const DegreesOfFreedom& dofs);
 
-  /// The Hessian of the springs (each block per-spring projected to be positive semi-definite
-  /// when `project`) and, when given, of the contact term at `x` (#P by 3), plus `shift` on
-  /// the diagonal.
+  /// The Hessian at `x` (#P by 3) of the springs (each block per-spring projected to be
+  /// positive semi-definite when `project`) and of the other `terms` (each projected its own
+  /// way when `project`), plus `shift` on the diagonal.
   void Assemble(const Eigen::VectorXd& restLengths, const Points& x, bool project, double shift,
-    const ContactPenalty* contact);
+    const std::vector<const EnergyTerm*>& terms);
 
   /// The lower triangle assembled last (its pattern is fixed at construction).
   const SparseCholesky::Matrix& Lower() const { return this->Hessian; }
@@ -57,9 +57,18 @@ public:
 
 private:
   void BuildPattern();
+  void BuildTetPairSlots();
   int Slot(int row, int col) const;
   void AddSprings(const Eigen::VectorXd& restLengths, const Points& x, bool project);
   void AddPointBlock(int freePoint, const Eigen::Matrix3d& block);
+  // HessianSink: the other terms' blocks; fixed points drop out.
+  void Add(int i, int j, const Eigen::Matrix3d& block) override;
+  void AddTetBlock(Eigen::Index t, int a, int b, const Eigen::Matrix3d& block) override;
+  /// Adds an off-diagonal block of free points (row > col as blocks) given in row orientation
+  /// at the three column starts `slots`.
+  void AddLowerBlock(const int* slots, const Eigen::Matrix3d& lower);
+  /// The three column starts of the lower-triangle block of free points (row, col), row > col.
+  std::array<int, 3> BlockSlots(int row, int col, int i, int j) const;
 
   const SpringNetwork& Network;
   const DegreesOfFreedom& Dofs;
@@ -69,6 +78,9 @@ private:
   std::vector<std::array<int, 21>> SpringSlots;
   std::vector<int> DiagonalSlots;             ///< per free DOF
   std::vector<std::array<int, 6>> PointSlots; ///< per free point, its diagonal block's entries
+  /// Per tet and pair of corners (a > b, in the order of TetPair), the three column starts of
+  /// the pair's block (-1 where a corner is fixed).
+  std::vector<std::array<int, 18>> TetPairSlots;
 };
 
 } // namespace springblend

@@ -12,6 +12,7 @@
 #include "springblend/Embedding.h"
 #include "springblend/Geometry.h"
 #include "springblend/SpringEnergy.h"
+#include "springblend/VolumeTerm.h"
 
 #include <algorithm>
 #include <chrono>
@@ -81,6 +82,8 @@ struct SpringBlender::Internals
   SpringNetwork Network;
   std::vector<Points> Shapes;
   std::vector<Eigen::VectorXd> RestLengths;
+  std::vector<Eigen::VectorXd> TetVolumes;
+  double VolumeStiffness = SpringBlender::DefaultVolumeStiffness;
   std::unique_ptr<EquilibriumSolver> Solver;
   WarmStarts Solved; ///< the shapes themselves first, then solved blends
   ContactContinuation Pressed;
@@ -98,6 +101,10 @@ struct SpringBlender::Internals
       }
     }
     Solver.reset(new EquilibriumSolver(Network, fixed));
+    if (Network.IsVolumetric())
+    {
+      Solver->SetInversionBarrier(Shapes);
+    }
   }
 
   void SeedWarmStarts()
@@ -136,6 +143,18 @@ struct SpringBlender::Internals
   void SolveFreeBlend(const std::vector<double>& weights, const EquilibriumOptions& options,
     const ProgressCallback& progress, BlendedRestLengths& rest, BlendResult& result);
 
+  /// The volume term at `weights` (null without one): V*_t blended like the rest lengths, and
+  /// kept positive the same way where the weights extrapolate.
+  std::unique_ptr<VolumeTerm> MakeVolumeTerm(const std::vector<double>& weights) const
+  {
+    if (VolumeStiffness <= 0.0 || !Network.IsVolumetric())
+    {
+      return nullptr;
+    }
+    return std::unique_ptr<VolumeTerm>(new VolumeTerm(
+      Network.Tets, BlendRestVolumes(TetVolumes, weights), Shapes[0], VolumeStiffness));
+  }
+
   /// One equilibrium solve at `weights` from `coordinates`, aligned to the linear blend and
   /// kept as a warm start.
   EquilibriumReport SolveAt(const std::vector<double>& weights, Points& coordinates,
@@ -144,7 +163,14 @@ struct SpringBlender::Internals
     rest = BlendRestLengths(RestLengths, weights);
     Solved.Predict(Network, weights, rest.RestLengths, coordinates);
     HoldAnchors(weights, coordinates);
-    EquilibriumReport report = Solver->Solve(rest.RestLengths, coordinates, options, callback);
+    const std::unique_ptr<VolumeTerm> volume = MakeVolumeTerm(weights);
+    std::vector<const EnergyTerm*> terms;
+    if (volume)
+    {
+      terms.push_back(volume.get());
+    }
+    EquilibriumReport report =
+      Solver->Solve(rest.RestLengths, coordinates, options, callback, terms);
     if (Anchors.empty())
     {
       // The energy is blind to rigid motion: align to the linear blend so it never drifts.
@@ -189,6 +215,7 @@ void SpringBlender::Internals::EmbedTargets(const std::vector<Points>& shapes, c
   for (const Points& shape : Shapes)
   {
     RestLengths.push_back(Network.Lengths(shape));
+    TetVolumes.push_back(TetrahedronVolumes(shape, Network.Tets));
   }
 }
 
@@ -278,6 +305,30 @@ const std::vector<Eigen::VectorXd>& SpringBlender::ShapeRestLengths() const
   return this->Impl->RestLengths;
 }
 
+const std::vector<Eigen::VectorXd>& SpringBlender::ShapeTetVolumes() const
+{
+  return this->Impl->TetVolumes;
+}
+
+void SpringBlender::SetVolumeStiffness(double stiffness)
+{
+  if (!(stiffness >= 0.0) || !std::isfinite(stiffness))
+  {
+    throw Error(
+      "the volume stiffness must be a finite number >= 0, got " + std::to_string(stiffness));
+  }
+  if (stiffness != this->Impl->VolumeStiffness)
+  {
+    this->Impl->VolumeStiffness = stiffness;
+    this->Impl->SeedWarmStarts();
+  }
+}
+
+double SpringBlender::VolumeStiffness() const
+{
+  return this->Impl->VolumeStiffness;
+}
+
 void SpringBlender::ClearWarmStarts()
 {
   this->Impl->SeedWarmStarts();
@@ -348,6 +399,7 @@ BuildReport SpringBlender::Build(const std::vector<Points>& shapes, const Triang
   impl.Solver.reset();
   impl.Shapes.clear();
   impl.RestLengths.clear();
+  impl.TetVolumes.clear();
   ValidateShapes(shapes, triangles);
 
   BuildReport report;
@@ -412,8 +464,9 @@ BlendResult SpringBlender::Blend(const std::vector<double>& weights,
   result.LinearCoordinates = impl.LinearCoordinates(weights);
   if (pressing && !result.Report.Aborted)
   {
+    const std::unique_ptr<VolumeTerm> volume = impl.MakeVolumeTerm(weights);
     impl.Pressed.Press(*impl.Solver, impl.Network, weights, resumeContact, rest.RestLengths,
-      *contact, options, result);
+      volume.get(), *contact, options, result);
   }
   result.RestLengths = std::move(rest.RestLengths);
   result.ClampedRestLengths = rest.Clamped;

@@ -5,6 +5,7 @@
 
 #include "vtkSpringBlendFilter.h"
 
+#include "vtkCellData.h"
 #include "vtkIdList.h"
 #include "vtkImplicitPolyDataDistance.h"
 #include "vtkPlane.h"
@@ -193,6 +194,68 @@ TEST(Contact, FingerBendsIntoASphere)
     {
       EXPECT_LT(std::abs((Point(surface, i) - center).norm() - radius), 2e-3 * scene.Diagonal);
     }
+  }
+  EXPECT_TRUE(messages->Errors.empty()) << messages->AllErrors();
+}
+
+/// The number of the result's inverted tets that the embedding did not leave inverted (the
+/// target surface decides those).
+int NewlyInvertedTets(vtkSpringBlendFilter* filter)
+{
+  vtkDataArray* inverted = filter->GetMeshOutput()->GetCellData()->GetArray("Inverted");
+  vtkDataArray* embedding = filter->GetMeshOutput()->GetCellData()->GetArray("EmbeddingInverted");
+  int count = 0;
+  for (vtkIdType t = 0; t < inverted->GetNumberOfTuples(); ++t)
+  {
+    count += inverted->GetTuple1(t) > 0 && embedding->GetTuple1(t) == 0 ? 1 : 0;
+  }
+  return count;
+}
+
+TEST(Contact, AFingerPressedByABlockingSphereKeepsItsVolumeAndItsTets)
+{
+  // The viewer's default obstacle: a sphere of 8 % of the diagonal beside the tip of the
+  // largest motion, which blocks the finger's way (without the volume term it lost 7.6 % of
+  // its volume at Alpha 0.75 and inverted 1,130 tets).
+  const Scene& scene = Fingers();
+  vtkIdType tip = 0;
+  for (vtkIdType i = 0; i < scene.Source->GetNumberOfPoints(); ++i)
+  {
+    if ((Point(scene.Target, i) - Point(scene.Source, i)).norm() >
+      (Point(scene.Target, tip) - Point(scene.Source, tip)).norm())
+    {
+      tip = i;
+    }
+  }
+  const Eigen::Vector3d a = Point(scene.Source, tip), b = Point(scene.Target, tip);
+  const double radius = 0.08 * scene.Diagonal;
+  const Eigen::Vector3d center = 0.5 * (a + b) + 0.5 * radius * (b - a).normalized();
+  vtkNew<vtkSphere> sphere;
+  sphere->SetCenter(center.data());
+  sphere->SetRadius(radius);
+  vtkNew<MessageObserver> messages;
+  vtkNew<vtkSpringBlendFilter> filter;
+  filter->SetSourceData(scene.Source);
+  filter->SetTargetData(scene.Target);
+  filter->SetObstacleFunction(sphere);
+  messages->Observe(filter);
+  for (double alpha : { 0.75, 1.0 })
+  {
+    filter->SetAlpha(alpha);
+    filter->Update();
+    vtkPolyData* surface = filter->GetSurfaceOutput();
+    ASSERT_GT(surface->GetNumberOfPoints(), 0) << messages->AllErrors();
+    EXPECT_EQ(Field(surface, "Converged"), 1.0) << alpha;
+    EXPECT_GT(Field(surface, "ContactPoints"), 0) << "the sphere does not block at " << alpha;
+    EXPECT_LT(std::abs(Field(surface, "VolumeError")), 0.005) << alpha;
+    EXPECT_LE(Field(surface, "MaxPenetration"), 1e-3) << alpha;
+    double deepest = 0.0; // measured here, not by the filter's distance field
+    for (vtkIdType i = 0; i < surface->GetNumberOfPoints(); ++i)
+    {
+      deepest = std::max(deepest, radius - (Point(surface, i) - center).norm());
+    }
+    EXPECT_LE(deepest, 1e-3 * scene.Diagonal) << alpha;
+    EXPECT_EQ(NewlyInvertedTets(filter), 0) << alpha;
   }
   EXPECT_TRUE(messages->Errors.empty()) << messages->AllErrors();
 }

@@ -87,10 +87,16 @@ TEST(SpringBlendFilter, FingerBlendKeepsVolumeAndAreaWithAllOutputs)
     }
     EXPECT_GT(mesh->GetNumberOfPoints(), n) << "no interior points";
     EXPECT_EQ(mesh->GetCellType(0), VTK_TETRA);
-    for (const char* name : { "VolumeError", "Inverted" })
+    for (const char* name : { "VolumeError", "Inverted", "EmbeddingInverted" })
     {
       EXPECT_NE(mesh->GetCellData()->GetArray(name), nullptr) << name;
     }
+    for (const char* name : { "InvertedTets", "LinearInvertedTets", "EmbeddingInvertedTets",
+           "MaxTriangleDistortion", "LinearMaxTriangleDistortion" })
+    {
+      EXPECT_NE(mesh->GetFieldData()->GetArray(name), nullptr) << name;
+    }
+    EXPECT_EQ(Field(mesh, "MaxTriangleDistortion"), Field(mesh, "TriangleAreaDistortionMax"));
     for (const char* name : { "Strain", "Displacement", "Contact" })
     {
       EXPECT_NE(mesh->GetPointData()->GetArray(name), nullptr) << name;
@@ -126,6 +132,30 @@ TEST(SpringBlendFilter, FingerBlendKeepsVolumeAndAreaWithAllOutputs)
   EXPECT_LT(
     springblend::RigidDeviation(ToPoints(filter->GetSurfaceOutput()), ToPoints(fingers.Target), n),
     1e-4 * Diagonal(fingers.Source));
+}
+
+TEST(SpringBlendFilter, TheVolumeTermKeepsTheVolumeWithinATenthOfAPercent)
+{
+  // Finger at Alpha 0.5 (linear blend: -6.5 %): within 0.1 % with the default volume term, and
+  // closer than the pure spring network of the paper (VolumeStiffness 0), with no more
+  // triangle distortion on average. Changing VolumeStiffness re-solves, it does not rebuild.
+  const Pair fingers = Fingers();
+  vtkNew<MessageObserver> messages;
+  auto filter = MakeFilter(fingers, messages);
+  filter->SetAlpha(0.5);
+  filter->Update();
+  const double withTerm = Field(filter->GetMeshOutput(), "VolumeError");
+  const double distortion = Field(filter->GetMeshOutput(), "TriangleAreaDistortionMean");
+  filter->SetVolumeStiffness(0.0);
+  filter->Update();
+  const double springsOnly = Field(filter->GetMeshOutput(), "VolumeError");
+  EXPECT_EQ(filter->GetNetworkBuildCount(), 1);
+  EXPECT_LT(std::abs(withTerm), 1e-3);
+  EXPECT_LT(std::abs(withTerm), 0.75 * std::abs(springsOnly));
+  EXPECT_LE(distortion, Field(filter->GetMeshOutput(), "TriangleAreaDistortionMean"));
+  EXPECT_LT(distortion, 9e-4);
+  EXPECT_EQ(Field(filter->GetMeshOutput(), "InvertedTets"), 0.0);
+  EXPECT_TRUE(messages->Errors.empty()) << messages->AllErrors();
 }
 
 TEST(SpringBlendFilter, ChangingAlphaReusesTheNetworkAndChangingAnInputRebuildsIt)

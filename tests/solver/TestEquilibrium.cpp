@@ -9,6 +9,7 @@
 #include "springblend/SpringEnergy.h"
 #include "springblend/Tetrahedralize.h"
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
 #include <random>
@@ -231,6 +232,64 @@ TEST(Contact, ThePenaltysForceAndCurvatureAreItsDerivativesAndContinuous)
     {
       // Beyond the smoothing depth the curvature is the stiffness itself.
       EXPECT_DOUBLE_EQ(penalty.Curvature(0.5), penalty.Stiffness);
+    }
+  }
+}
+
+TEST(Equilibrium, TheInversionBarrierKeepsValidTetsValid)
+{
+  // Rest lengths of a folded ball: one interior point mirrored through the plane of a face of
+  // one of its tets, so the rest shape has inverted tets. From the valid ball, the plain solve
+  // goes to the folded shape (zero energy); with the barrier no valid tet inverts.
+  const Fixture ball = MakeBall();
+  const Tetrahedra& tets = ball.Network.Tets;
+  // The first interior point, and a tet it is a corner of.
+  const int moved = ball.Network.NumberOfSurfacePoints;
+  ASSERT_LT(moved, ball.Network.NumberOfPoints);
+  Eigen::Index t = 0;
+  while (t < tets.rows() && (tets.row(t).array() != moved).all())
+  {
+    ++t;
+  }
+  ASSERT_LT(t, tets.rows());
+  int corner = 0;
+  while (tets(t, corner) != moved)
+  {
+    ++corner;
+  }
+  const Eigen::Vector3d a = ball.Rest.row(tets(t, (corner + 1) % 4));
+  const Eigen::Vector3d b = ball.Rest.row(tets(t, (corner + 2) % 4));
+  const Eigen::Vector3d c = ball.Rest.row(tets(t, (corner + 3) % 4));
+  const Eigen::Vector3d normal = (b - a).cross(c - a).normalized();
+  Points folded = ball.Rest;
+  const Eigen::Vector3d p = folded.row(moved);
+  folded.row(moved) = (p - 2.0 * (p - a).dot(normal) * normal).transpose();
+  const Eigen::VectorXd restVolumes = TetrahedronVolumes(ball.Rest, tets);
+  ASSERT_GT(CountInvertedTetrahedra(TetrahedronVolumes(folded, tets), restVolumes), 0);
+  const Eigen::VectorXd rest = ball.Network.Lengths(folded);
+  // Only the moved point is free: the rest of the ball holds it in place.
+  std::vector<bool> fixed(ball.Network.NumberOfPoints, true);
+  fixed[moved] = false;
+  for (const bool prevent : { false, true })
+  {
+    EquilibriumSolver solver(ball.Network, fixed);
+    solver.SetInversionBarrier({ ball.Rest });
+    EquilibriumOptions options;
+    options.PreventInversion = prevent;
+    options.MaxIterations = 1000; // against the wall, the barrier solve slides slowly
+    Points x = ball.Rest;
+    const EquilibriumReport report = solver.Solve(rest, x, options);
+    EXPECT_TRUE(report.Converged) << "PreventInversion " << prevent << ": " << report.Iterations
+                                  << " iterations, residual " << report.Residual;
+    const int inverted = CountInvertedTetrahedra(TetrahedronVolumes(x, tets), restVolumes);
+    if (prevent)
+    {
+      EXPECT_EQ(inverted, 0);
+      EXPECT_EQ(report.BarrierSolves, 1);
+    }
+    else
+    {
+      EXPECT_GT(inverted, 0) << "the plain solve should fold the ball, or this test shows nothing";
     }
   }
 }

@@ -7,11 +7,15 @@
 // The solver's private units (solver/src) are tested directly.
 #include "ConjugateGradient.h"
 #include "HessianAssembly.h"
+#include "InversionBarrier.h"
 #include "RigidMotion.h"
+#include "TetrahedronDerivatives.h"
 
 #include "springblend/Contact.h"
+#include "springblend/Geometry.h"
 #include "springblend/SpringEnergy.h"
 #include "springblend/Tetrahedralize.h"
+#include "springblend/VolumeTerm.h"
 
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
@@ -73,20 +77,21 @@ Points Perturbed(const Points& points, double amount, unsigned seed)
 
 /// The gradient of springs plus contact, restricted to the free points.
 Eigen::VectorXd FreeGradient(const SpringNetwork& network, const Eigen::VectorXd& rest,
-  const Points& x, const ContactPenalty* contact, const DegreesOfFreedom& dofs)
+  const Points& x, const std::vector<const EnergyTerm*>& terms, const DegreesOfFreedom& dofs)
 {
   Eigen::VectorXd g;
   SpringEnergy(network, rest, x, &g);
-  if (contact)
+  for (const EnergyTerm* term : terms)
   {
-    contact->Energy(x, &g);
+    term->Energy(x, &g);
   }
   return dofs.Restrict(g);
 }
 
 /// Central differences of the free gradient, column by column.
 Eigen::MatrixXd FiniteDifferenceHessian(const SpringNetwork& network, const Eigen::VectorXd& rest,
-  const Points& x, const ContactPenalty* contact, const DegreesOfFreedom& dofs, double h)
+  const Points& x, const std::vector<const EnergyTerm*>& terms, const DegreesOfFreedom& dofs,
+  double h)
 {
   const int n = 3 * dofs.FreePoints;
   Eigen::MatrixXd H(n, n);
@@ -97,17 +102,17 @@ Eigen::MatrixXd FiniteDifferenceHessian(const SpringNetwork& network, const Eige
     Points plus = x, minus = x;
     dofs.AddStep(plus, x, e, 1.0);
     dofs.AddStep(minus, x, e, -1.0);
-    H.col(column) = (FreeGradient(network, rest, plus, contact, dofs) -
-                      FreeGradient(network, rest, minus, contact, dofs)) /
+    H.col(column) = (FreeGradient(network, rest, plus, terms, dofs) -
+                      FreeGradient(network, rest, minus, terms, dofs)) /
       (2.0 * h);
   }
   return H;
 }
 
 Eigen::MatrixXd Assembled(HessianAssembly& assembly, const Eigen::VectorXd& rest, const Points& x,
-  bool project, const ContactPenalty* contact)
+  bool project, const std::vector<const EnergyTerm*>& terms)
 {
-  assembly.Assemble(rest, x, project, 0.0, contact);
+  assembly.Assemble(rest, x, project, 0.0, terms);
   const Eigen::MatrixXd lower = Eigen::MatrixXd(assembly.Lower());
   return lower.selfadjointView<Eigen::Lower>();
 }
@@ -123,9 +128,8 @@ TEST(Hessian, SpringsMatchFiniteDifferencesOfTheGradient)
   const Eigen::VectorXd rest = ball.Network.Lengths(Perturbed(ball.Rest, 0.08, 8));
   const DegreesOfFreedom dofs(ball.Network.NumberOfPoints, {});
   HessianAssembly assembly(ball.Network, dofs);
-  const Eigen::MatrixXd exact = Assembled(assembly, rest, x, false, nullptr);
-  const Eigen::MatrixXd reference =
-    FiniteDifferenceHessian(ball.Network, rest, x, nullptr, dofs, 1e-6);
+  const Eigen::MatrixXd exact = Assembled(assembly, rest, x, false, {});
+  const Eigen::MatrixXd reference = FiniteDifferenceHessian(ball.Network, rest, x, {}, dofs, 1e-6);
   EXPECT_LT(
     (exact - reference).lpNorm<Eigen::Infinity>(), 1e-6 * reference.lpNorm<Eigen::Infinity>());
   EXPECT_LT((exact - exact.transpose()).lpNorm<Eigen::Infinity>(), 1e-12);
@@ -136,7 +140,7 @@ TEST(Hessian, SpringsMatchFiniteDifferencesOfTheGradient)
     structureOnly.Stiffness[s] *= structureOnly.Types[s] == SpringType::Bending ? 0.0 : 1.0;
   }
   HessianAssembly structureAssembly(structureOnly, dofs);
-  EXPECT_GT((Assembled(structureAssembly, rest, x, false, nullptr) - exact).norm(), 1e-3);
+  EXPECT_GT((Assembled(structureAssembly, rest, x, false, {}) - exact).norm(), 1e-3);
 }
 
 TEST(Hessian, FixedPointsDropTheirRowsAndTheRestMatchesFiniteDifferences)
@@ -152,10 +156,9 @@ TEST(Hessian, FixedPointsDropTheirRowsAndTheRestMatchesFiniteDifferences)
   const Points x = Perturbed(ball.Rest, 0.05, 3);
   const Eigen::VectorXd rest = ball.Network.Lengths(ball.Rest);
   HessianAssembly assembly(ball.Network, dofs);
-  const Eigen::MatrixXd exact = Assembled(assembly, rest, x, false, nullptr);
+  const Eigen::MatrixXd exact = Assembled(assembly, rest, x, false, {});
   ASSERT_EQ(exact.rows(), 3 * dofs.FreePoints);
-  const Eigen::MatrixXd reference =
-    FiniteDifferenceHessian(ball.Network, rest, x, nullptr, dofs, 1e-6);
+  const Eigen::MatrixXd reference = FiniteDifferenceHessian(ball.Network, rest, x, {}, dofs, 1e-6);
   EXPECT_LT(
     (exact - reference).lpNorm<Eigen::Infinity>(), 1e-6 * reference.lpNorm<Eigen::Infinity>());
 }
@@ -178,13 +181,82 @@ TEST(Hessian, ContactTermMatchesFiniteDifferencesOfItsGradient)
   ASSERT_GT(((depth.array() > 0.0) && (depth.array() < contact.Smoothing)).count(), 0);
   const DegreesOfFreedom dofs(ball.Network.NumberOfPoints, {});
   HessianAssembly assembly(ball.Network, dofs);
-  const Eigen::MatrixXd withContact = Assembled(assembly, rest, x, false, &contact);
-  const Eigen::MatrixXd springsOnly = Assembled(assembly, rest, x, false, nullptr);
+  const Eigen::MatrixXd withContact = Assembled(assembly, rest, x, false, { &contact });
+  const Eigen::MatrixXd springsOnly = Assembled(assembly, rest, x, false, {});
   const Eigen::MatrixXd reference =
-    FiniteDifferenceHessian(ball.Network, rest, x, &contact, dofs, 1e-7);
+    FiniteDifferenceHessian(ball.Network, rest, x, { &contact }, dofs, 1e-7);
   EXPECT_LT((withContact - reference).lpNorm<Eigen::Infinity>(),
     1e-5 * reference.lpNorm<Eigen::Infinity>());
   EXPECT_GT((withContact - springsOnly).lpNorm<Eigen::Infinity>(), 1.0); // the term is there
+}
+
+TEST(Hessian, VolumeTermMatchesFiniteDifferencesOfItsGradient)
+{
+  const Ball ball = MakeBall();
+  const Points x = Perturbed(ball.Rest, 0.06, 21);
+  const Eigen::VectorXd rest = ball.Network.Lengths(ball.Rest);
+  // Rest volumes 30 % larger than the current ones: the term's second-derivative part (the
+  // volume excess times d^2 V) is large, so an error in it shows.
+  const VolumeTerm volume(
+    ball.Network.Tets, 1.3 * TetrahedronVolumes(ball.Rest, ball.Network.Tets), ball.Rest, 2.0);
+  const DegreesOfFreedom dofs(ball.Network.NumberOfPoints, {});
+  HessianAssembly assembly(ball.Network, dofs);
+  const Eigen::MatrixXd withVolume = Assembled(assembly, rest, x, false, { &volume });
+  const Eigen::MatrixXd springsOnly = Assembled(assembly, rest, x, false, {});
+  const Eigen::MatrixXd reference =
+    FiniteDifferenceHessian(ball.Network, rest, x, { &volume }, dofs, 1e-6);
+  EXPECT_LT(
+    (withVolume - reference).lpNorm<Eigen::Infinity>(), 1e-6 * reference.lpNorm<Eigen::Infinity>());
+  EXPECT_GT((withVolume - springsOnly).lpNorm<Eigen::Infinity>(), 0.1); // the term is there
+  // Its projection is the Gauss-Newton part: positive semi-definite.
+  const Eigen::MatrixXd projectedTerm =
+    Assembled(assembly, rest, x, true, { &volume }) - Assembled(assembly, rest, x, true, {});
+  EXPECT_GT(
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(projectedTerm).eigenvalues().minCoeff(), -1e-9);
+  // The term vanishes at its rest volumes and is blind to rigid motion.
+  const VolumeTerm atRest(
+    ball.Network.Tets, TetrahedronVolumes(ball.Rest, ball.Network.Tets), ball.Rest, 2.0);
+  EXPECT_EQ(atRest.Energy(ball.Rest, nullptr), 0.0);
+  const Eigen::Matrix3d rotation =
+    Eigen::AngleAxisd(0.7, Eigen::Vector3d(1.0, 2.0, 3.0).normalized()).toRotationMatrix();
+  const Points rotated = (x * rotation.transpose()).rowwise() + Eigen::RowVector3d(1.0, -2.0, 0.5);
+  EXPECT_NEAR(
+    volume.Energy(rotated, nullptr), volume.Energy(x, nullptr), 1e-12 * volume.Energy(x, nullptr));
+}
+
+TEST(Hessian, InversionBarrierMatchesFiniteDifferencesNearTheWall)
+{
+  const Ball ball = MakeBall();
+  const Eigen::VectorXd rest = ball.Network.Lengths(ball.Rest);
+  const Eigen::VectorXd sizes = RegularTetrahedronVolumes(ball.Network.Tets, ball.Rest);
+  // Flatten one interior point's tets: move it most of the way onto the plane of one of its
+  // tets' opposite faces, so that tet is inside the barrier's reach (but still valid).
+  const Eigen::Index t = 0;
+  const Tetrahedra& tets = ball.Network.Tets;
+  Points x = ball.Rest;
+  const Eigen::Vector3d a = x.row(tets(t, 1)), b = x.row(tets(t, 2)), c = x.row(tets(t, 3));
+  const Eigen::Vector3d normal = (b - a).cross(c - a).normalized();
+  const Eigen::Vector3d p = x.row(tets(t, 0));
+  x.row(tets(t, 0)) = (p - 0.97 * (p - a).dot(normal) * normal).transpose();
+  const InversionBarrier barrier(tets, std::vector<bool>(tets.rows(), true), sizes,
+    Eigen::VectorXd::Constant(tets.rows(), InversionBarrier::MaximumReach), 3.0);
+  const double s = TetrahedronVolumes(x, tets)[t] / sizes[t];
+  ASSERT_GT(s, 0.0);
+  ASSERT_LT(s, InversionBarrier::MaximumReach);
+  ASSERT_GT(barrier.Energy(x, nullptr), 0.0);
+  EXPECT_EQ(barrier.Energy(ball.Rest, nullptr), 0.0); // no tet of the rest shape is near the wall
+  const DegreesOfFreedom dofs(ball.Network.NumberOfPoints, {});
+  HessianAssembly assembly(ball.Network, dofs);
+  const Eigen::MatrixXd withBarrier = Assembled(assembly, rest, x, false, { &barrier });
+  const Eigen::MatrixXd reference =
+    FiniteDifferenceHessian(ball.Network, rest, x, { &barrier }, dofs, 1e-7);
+  EXPECT_LT((withBarrier - reference).lpNorm<Eigen::Infinity>(),
+    1e-5 * reference.lpNorm<Eigen::Infinity>());
+  EXPECT_GT((withBarrier - Assembled(assembly, rest, x, false, {})).norm(), 1e-3);
+  // Through the wall the energy is infinite: a line search never crosses it.
+  Points crossed = x;
+  crossed.row(tets(t, 0)) = (p - 1.2 * (p - a).dot(normal) * normal).transpose();
+  EXPECT_TRUE(std::isinf(barrier.Energy(crossed, nullptr)));
 }
 
 TEST(Hessian, TheProjectedHessianIsPositiveSemiDefinite)
@@ -195,16 +267,16 @@ TEST(Hessian, TheProjectedHessianIsPositiveSemiDefinite)
   const DegreesOfFreedom dofs(ball.Network.NumberOfPoints, {});
   HessianAssembly assembly(ball.Network, dofs);
   const Eigen::VectorXd exact =
-    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(Assembled(assembly, rest, x, false, nullptr))
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(Assembled(assembly, rest, x, false, {}))
       .eigenvalues();
   const Eigen::VectorXd projected =
-    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(Assembled(assembly, rest, x, true, nullptr))
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(Assembled(assembly, rest, x, true, {}))
       .eigenvalues();
   EXPECT_LT(exact.minCoeff(), -1e-6);     // compressed springs make the exact one indefinite ...
   EXPECT_GT(projected.minCoeff(), -1e-9); // ... the projection never is
   const Eigen::VectorXd v = Eigen::VectorXd::Random(exact.size());
-  EXPECT_LT((assembly.Multiply(v) - Assembled(assembly, rest, x, true, nullptr) * v).norm(),
-    1e-9 * v.norm());
+  EXPECT_LT(
+    (assembly.Multiply(v) - Assembled(assembly, rest, x, true, {}) * v).norm(), 1e-9 * v.norm());
 }
 
 TEST(ConjugateGradient, SolvesADefiniteSystemAndStopsAtNegativeCurvature)

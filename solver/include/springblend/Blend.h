@@ -21,6 +21,11 @@ struct BlendedRestLengths
 BlendedRestLengths BlendRestLengths(const std::vector<Eigen::VectorXd>& shapeRestLengths,
   const std::vector<double>& weights, double minimumFraction = 0.05);
 
+/// V* = sum_k w_k V_k for per-tet volumes, clamped like the rest lengths where the tet is valid
+/// (positive) in every shape; a tet inverted in a shape is blended as it is.
+Eigen::VectorXd BlendRestVolumes(const std::vector<Eigen::VectorXd>& shapeVolumes,
+  const std::vector<double>& weights, double minimumFraction = 0.05);
+
 /// Two shapes: the weights (1 - alpha, alpha).
 std::vector<double> AlphaWeights(double alpha);
 

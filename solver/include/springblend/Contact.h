@@ -15,6 +15,7 @@
 // docs/method.md, section 7, gives the formulas and the continuation schedule.
 #pragma once
 
+#include "springblend/EnergyTerm.h"
 #include "springblend/Types.h"
 
 #include <Eigen/Core>
@@ -36,7 +37,7 @@ public:
 };
 
 /// The contact term of the equilibrium.
-struct ContactPenalty
+struct ContactPenalty : public EnergyTerm
 {
   std::vector<const ObstacleField*> Obstacles;
   double Stiffness = 0.0; ///< kappa (force per depth beyond the smoothing depth)
@@ -54,13 +55,15 @@ struct ContactPenalty
     const std::function<void(int point, double depth, const Eigen::Vector3d& normal)>& visit) const;
 
   /// Energy of the term at `points`; adds its gradient to `gradient` (3#P) when given.
-  double Energy(const Points& points, Eigen::VectorXd* gradient) const;
+  double Energy(const Points& points, Eigen::VectorXd* gradient) const override;
 
-  /// The term's Hessian at `points`, one 3 x 3 block per penetrating point and obstacle:
-  /// calls `add(point, block)` with the Gauss-Newton block e''(d) n n^T (the obstacle's
-  /// curvature is left out, which keeps it positive semi-definite).
-  void ForEachHessianBlock(const Points& points,
-    const std::function<void(int point, const Eigen::Matrix3d& block)>& add) const;
+  /// The term's Hessian at `points`: one diagonal block per penetrating point and obstacle,
+  /// the Gauss-Newton block e''(d) n n^T (the obstacle's curvature is left out, which keeps it
+  /// positive semi-definite, so `project` changes nothing).
+  void AddHessian(const Points& points, bool project, HessianSink& add) const override;
+  /// An obstacle holds the shape where it is: not blind to rigid motion.
+  bool IsRigidlyInvariant() const override { return false; }
+  double CurvatureScale() const override { return Stiffness; }
 
   /// Per point, the deepest penetration over the obstacles (0 where the point is outside
   /// every obstacle).

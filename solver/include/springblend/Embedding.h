@@ -2,28 +2,46 @@
 // SpringBlend solver: embedding the source's interior points in a target shape.
 //
 // The target surface is held and the interior points find the equilibrium of the source's
-// springs (source rest lengths), starting from a harmonic extension of the surface
-// displacement. The harmonic map alone inverts tets under large rotations; the equilibrium,
-// with its bending springs across every interior face, undoes most of that.
+// springs (source rest lengths) and of a stiff volume term (every tet pulled to its source
+// volume, scaled by the change of the enclosed volume), starting from the harmonic extension
+// of the surface displacement; the line search lets no valid tet invert. The harmonic map
+// alone inverts tets under large rotations (a tet next to the surface flips when its surface
+// corners sweep past its interior corner); the springs alone undo some of that, the volume
+// term, which pulls a flipped tet back through zero volume, most of the rest (finger: 12
+// harmonic, 4 springs only, 1 with the term; cactus: 7, 4, 0).
 #pragma once
 
 #include "springblend/EquilibriumSolver.h"
 #include "springblend/SpringNetwork.h"
 
+#include <vector>
+
 namespace springblend
 {
+
+struct EmbeddingOptions
+{
+  EquilibriumOptions Equilibrium; ///< each substep's solve
+  /// The surface reaches the target in this many steps along the straight line (1: at once,
+  /// which was best on the finger and the cactus: the straight path of a bending surface folds
+  /// its inner side and flips tets there in every small step).
+  int Substeps = 1;
+  double VolumeStiffness = 10.0; ///< k_V of the volume term (VolumeTerm.h)
+};
 
 struct EmbeddingResult
 {
   Points Coordinates;           ///< all points: the target surface, then the embedded interior
   int InvertedTets = 0;         ///< tets whose orientation flipped against the source
-  int HarmonicInvertedTets = 0; ///< the same for the harmonic starting guess
-  EquilibriumReport Report;
+  int HarmonicInvertedTets = 0; ///< the same for the harmonic map in one step (for comparison)
+  std::vector<bool> Inverted;   ///< per tet, whether it is inverted in the result
+  EquilibriumReport Report;     ///< the last substep's solve
+  int TotalIterations = 0;      ///< over the substeps
 };
 
-/// `source` holds all network points of the source; `targetSurface` the target's
-/// NumberOfSurfacePoints surface points in the same order.
+/// `source` holds all network points of the source (#P by 3); `targetSurface` the target's
+/// NumberOfSurfacePoints surface points in the same order. Returns all #P points of the target.
 EmbeddingResult EmbedInterior(const SpringNetwork& network, const Points& source,
-  const Points& targetSurface, const EquilibriumOptions& options = {});
+  const Points& targetSurface, const EmbeddingOptions& options = {});
 
 } // namespace springblend

@@ -13,7 +13,7 @@
 // component along rigid motions, so the shift changes the steps, not the equilibrium.
 #pragma once
 
-#include "springblend/Contact.h"
+#include "springblend/EnergyTerm.h"
 #include "springblend/SpringNetwork.h"
 
 #include <Eigen/Core>
@@ -65,6 +65,12 @@ struct EquilibriumOptions
   bool KrylovExactHessian = true;
   /// A step that needed more iterations than this is taken, then the Hessian is refactored.
   int RefactorKrylovIterations = 12;
+  /// With SetInversionBarrier: the equilibrium inverts none of the guarded tets that are valid
+  /// at the start of the solve. Where the solve without it inverted one, it is redone from the
+  /// start with a clamped log barrier (InversionBarrier.h) on them, which is zero unless a tet
+  /// comes within 5 % of its size to zero volume. Tets already inverted at the start are free
+  /// to come back.
+  bool PreventInversion = true;
   /// Keep the energy after every iteration in the report.
   bool RecordEnergies = false;
 };
@@ -96,6 +102,7 @@ struct EquilibriumReport
   int ProjectedFallbacks = 0; ///< factorizations where the exact Hessian was not used
   int KrylovSteps = 0;        ///< steps solved by preconditioned conjugate gradients
   int KrylovIterations = 0;   ///< their conjugate-gradient iterations
+  int BarrierSolves = 0;      ///< 1 where the solve was redone with the inversion barrier
   double InitialEnergy = 0.0;
   double Energy = 0.0;          ///< at the returned configuration
   double Step = 0.0;            ///< the last step's largest point move / diagonal
@@ -118,14 +125,21 @@ public:
   EquilibriumSolver(const EquilibriumSolver&) = delete;
   EquilibriumSolver& operator=(const EquilibriumSolver&) = delete;
 
-  /// Minimize the energy for `restLengths` (plus the contact term, when given), starting from
-  /// and writing into `points`. Fixed points keep their rows of `points`. Returns the best
-  /// iterate when it does not converge.
+  /// Minimize the energy of the springs for `restLengths` (#S) plus the other `terms` (the
+  /// volume term, contact), starting from and writing into `points` (#P by 3). Fixed points
+  /// keep their rows of `points`. Returns the best iterate when it does not converge.
   EquilibriumReport Solve(const Eigen::VectorXd& restLengths, Points& points,
     const EquilibriumOptions& options = {}, const IterationCallback& callback = {},
-    const ContactPenalty* contact = nullptr);
+    const std::vector<const EnergyTerm*>& terms = {});
 
   int NumberOfFreeDegreesOfFreedom() const;
+
+  /// The inversion barrier (PreventInversion) over `shapes` (all network points of each shape,
+  /// source first): it keeps valid the tets that are valid in every shape (a blend towards a
+  /// shape in which a tet is inverted must be free to invert it), and it reaches no shape: a
+  /// tet feels it only below half its smallest volume in the shapes. Without it (the default)
+  /// no barrier is added.
+  void SetInversionBarrier(const std::vector<Points>& shapes);
 
 private:
   struct Internals;

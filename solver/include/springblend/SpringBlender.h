@@ -8,6 +8,7 @@
 #pragma once
 
 #include "springblend/Contact.h"
+#include "springblend/Embedding.h"
 #include "springblend/EquilibriumSolver.h"
 #include "springblend/SpringNetwork.h"
 #include "springblend/Tetrahedralize.h"
@@ -32,8 +33,8 @@ struct BuildOptions
   NetworkMode Mode = NetworkMode::Auto;
   StiffnessOptions Stiffness;
   TetrahedralizeOptions Tetrahedralization;
-  /// The equilibrium that embeds the interior points in every target.
-  EquilibriumOptions Embedding;
+  /// How the interior points are embedded in every target (Embedding.h).
+  EmbeddingOptions Embedding;
 };
 
 struct BuildReport
@@ -113,6 +114,14 @@ public:
   /// Forget solved blends (they are the warm starts of later ones).
   void ClearWarmStarts();
 
+  /// k_V of the volume term (VolumeTerm.h), which pulls every tet's volume to the blend of its
+  /// volumes in the shapes; 0 is the paper's pure spring network. Volumetric networks only.
+  /// Default DefaultVolumeStiffness. Throws Error for a negative or non-finite value. Clears
+  /// the warm starts when it changes.
+  void SetVolumeStiffness(double stiffness);
+  double VolumeStiffness() const;
+  static constexpr double DefaultVolumeStiffness = 1.0;
+
   /// Points that follow the linear blend (for example the root of a finger). Empty (the
   /// default): none, and the result is rigidly aligned to the linear blend instead. Throws
   /// Error for an id that is not a network point. Clears the warm starts.
@@ -128,6 +137,8 @@ public:
   const std::vector<Points>& ShapeCoordinates() const;
   /// Rest lengths of each shape.
   const std::vector<Eigen::VectorXd>& ShapeRestLengths() const;
+  /// Tet volumes of each shape (empty vectors for a surface network).
+  const std::vector<Eigen::VectorXd>& ShapeTetVolumes() const;
 
 private:
   struct Internals;

@@ -1,0 +1,49 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// SpringBlend solver: a term of the equilibrium's energy beside the springs (contact, the
+// volume term): each term owns its energy, its gradient and its Hessian blocks.
+#pragma once
+
+#include "springblend/Types.h"
+
+#include <Eigen/Core>
+
+namespace springblend
+{
+
+/// Receives a term's Hessian, 3 x 3 block by block (the solver's assembly is one).
+class HessianSink
+{
+public:
+  virtual ~HessianSink() = default;
+  /// H(i, j) += block and, for i != j, H(j, i) += block^T, for network points i and j; an
+  /// off-diagonal block must couple two points that a spring couples (the Hessian's sparsity
+  /// pattern is the springs').
+  virtual void Add(int i, int j, const Eigen::Matrix3d& block) = 0;
+  /// The same for corners a and b (0..3) of the network's tet t: a term over the tets takes
+  /// this faster path, which needs no search for where the block goes.
+  virtual void AddTetBlock(Eigen::Index t, int a, int b, const Eigen::Matrix3d& block) = 0;
+};
+
+class EnergyTerm
+{
+public:
+  virtual ~EnergyTerm() = default;
+
+  /// The term's energy at `points` (#P by 3); adds its gradient to `gradient` (3#P) when given.
+  virtual double Energy(const Points& points, Eigen::VectorXd* gradient) const = 0;
+
+  /// The term's Hessian at `points`, block by block; with `project`, a positive semi-definite
+  /// approximation of it (the Newton steps' fallback where the exact Hessian is indefinite).
+  virtual void AddHessian(const Points& points, bool project, HessianSink& add) const = 0;
+
+  /// Whether the energy is blind to rigid motions of the whole shape (the solver then removes
+  /// them from its steps and the result is aligned afterwards).
+  virtual bool IsRigidlyInvariant() const = 0;
+
+  /// A factorization kept from solves with other terms or other values of this one is reused
+  /// as a preconditioner only while this value stays the same (a stiffer contact penalty
+  /// changes the Hessian too much for the old factor to help).
+  virtual double CurvatureScale() const = 0;
+};
+
+} // namespace springblend

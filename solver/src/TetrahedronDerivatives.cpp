@@ -1,0 +1,28 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// SpringBlend solver: tet sizes for the volume terms.
+#include "TetrahedronDerivatives.h"
+
+#include <cmath>
+
+namespace springblend
+{
+
+Eigen::VectorXd RegularTetrahedronVolumes(const Tetrahedra& tets, const Points& points)
+{
+  Eigen::VectorXd volumes(tets.rows());
+  for (Eigen::Index t = 0; t < tets.rows(); ++t)
+  {
+    double edge = 0.0;
+    for (int a = 0; a < 4; ++a)
+    {
+      for (int b = a + 1; b < 4; ++b)
+      {
+        edge += (points.row(tets(t, a)) - points.row(tets(t, b))).norm() / 6.0;
+      }
+    }
+    volumes[t] = edge * edge * edge / (6.0 * std::sqrt(2.0));
+  }
+  return volumes;
+}
+
+} // namespace springblend

@@ -1,0 +1,76 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// SpringBlend solver: the volume term's energy, gradient and Hessian.
+#include "springblend/VolumeTerm.h"
+
+#include "TetrahedronDerivatives.h"
+
+#include <Eigen/Dense>
+
+#include <array>
+#include <cmath>
+
+namespace springblend
+{
+
+VolumeTerm::VolumeTerm(
+  const Tetrahedra& tets, Eigen::VectorXd restVolumes, const Points& source, double stiffness)
+  : Tets(tets)
+  , RestVolumes(std::move(restVolumes))
+  , Stiffness(stiffness)
+{
+  const Eigen::VectorXd regular = RegularTetrahedronVolumes(Tets, source);
+  Weights.resize(Tets.rows());
+  for (Eigen::Index t = 0; t < Tets.rows(); ++t)
+  {
+    Weights[t] = regular[t] > 0.0 ? Stiffness * std::pow(regular[t], -4.0 / 3.0) : 0.0;
+  }
+}
+
+double VolumeTerm::Energy(const Points& points, Eigen::VectorXd* gradient) const
+{
+  double energy = 0.0;
+  for (Eigen::Index t = 0; t < Tets.rows(); ++t)
+  {
+    const Tet tet(points, Tets, t);
+    const double excess = tet.Volume() - RestVolumes[t];
+    energy += 0.5 * Weights[t] * excess * excess;
+    if (gradient)
+    {
+      const std::array<Eigen::Vector3d, 4> g = tet.Gradient();
+      for (int c = 0; c < 4; ++c)
+      {
+        gradient->segment<3>(3 * tet.Ids[c]) += Weights[t] * excess * g[c];
+      }
+    }
+  }
+  return energy;
+}
+
+void VolumeTerm::AddHessian(const Points& points, bool project, HessianSink& add) const
+{
+  for (Eigen::Index t = 0; t < Tets.rows(); ++t)
+  {
+    const Tet tet(points, Tets, t);
+    const double excess = tet.Volume() - RestVolumes[t];
+    const std::array<Eigen::Vector3d, 4> g = tet.Gradient();
+    std::array<Eigen::Matrix3d, 6> second;
+    if (!project)
+    {
+      second = tet.SecondDerivatives();
+    }
+    for (int i = 0, pair = 0; i < 4; ++i)
+    {
+      for (int j = 0; j <= i; ++j)
+      {
+        Eigen::Matrix3d block = Weights[t] * g[i] * g[j].transpose();
+        if (!project && i != j)
+        {
+          block += Weights[t] * excess * second[pair++];
+        }
+        add.AddTetBlock(t, i, j, block);
+      }
+    }
+  }
+}
+
+} // namespace springblend
