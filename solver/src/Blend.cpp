@@ -48,15 +48,13 @@ Eigen::VectorXd BlendRestVolumes(const std::vector<Eigen::VectorXd>& shapeVolume
   for (Eigen::Index t = 0; t < blend.RestLengths.size(); ++t)
   {
     bool valid = true;
-    double sum = 0.0;
     for (size_t k = 0; k < weights.size(); ++k)
     {
       valid = valid && shapeVolumes[k][t] > 0.0;
-      sum += weights[k] * shapeVolumes[k][t];
     }
     if (!valid)
     {
-      blend.RestLengths[t] = sum;
+      blend.RestLengths[t] = 0.0;
     }
   }
   return blend.RestLengths;

@@ -22,7 +22,9 @@ VolumeTerm::VolumeTerm(
   Weights.resize(Tets.rows());
   for (Eigen::Index t = 0; t < Tets.rows(); ++t)
   {
-    Weights[t] = regular[t] > 0.0 ? Stiffness * std::pow(regular[t], -4.0 / 3.0) : 0.0;
+    // A tet without a positive rest volume is left to the springs.
+    Weights[t] =
+      regular[t] > 0.0 && RestVolumes[t] > 0.0 ? Stiffness * std::pow(regular[t], -4.0 / 3.0) : 0.0;
   }
 }
 

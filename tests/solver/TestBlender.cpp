@@ -262,6 +262,18 @@ TEST(SpringBlender, ASelfIntersectingSurfaceBlendsThroughTheWindingNumberFallbac
   EXPECT_LT(withInterior, network.Tets.rows() / 50);
   const BlendResult result = blender.Blend(AlphaWeights(0.5));
   EXPECT_TRUE(result.Report.Converged);
+  // No worse than the linear blend on the mean triangle distortion. (The largest is worse:
+  // 10.9 % against 4.6 %, on the sheet of one ball buried in the other, which the fallback's
+  // tets tie to the other ball's volume; see issue 15's note.)
+  const std::vector<Points> surfaces = { both, apart };
+  const DistortionMetrics spring =
+    ComputeDistortion(result.Coordinates, triangles, Pointers(surfaces), AlphaWeights(0.5));
+  const DistortionMetrics linear =
+    ComputeDistortion(result.LinearCoordinates, triangles, Pointers(surfaces), AlphaWeights(0.5));
+  std::cout << "triangle distortion mean " << spring.TriangleAreaDistortionMean << " (linear "
+            << linear.TriangleAreaDistortionMean << "), max " << spring.TriangleAreaDistortionMax
+            << " (linear " << linear.TriangleAreaDistortionMax << ")\n";
+  EXPECT_LE(spring.TriangleAreaDistortionMean, linear.TriangleAreaDistortionMean);
   EXPECT_LT(RigidDeviation(blender.Blend(AlphaWeights(1.0)).Coordinates, apart, 2 * n),
     1e-5 * BoundingBoxDiagonal(apart));
 }

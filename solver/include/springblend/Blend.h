@@ -21,8 +21,9 @@ struct BlendedRestLengths
 BlendedRestLengths BlendRestLengths(const std::vector<Eigen::VectorXd>& shapeRestLengths,
   const std::vector<double>& weights, double minimumFraction = 0.05);
 
-/// V* = sum_k w_k V_k for per-tet volumes, clamped like the rest lengths where the tet is valid
-/// (positive) in every shape; a tet inverted in a shape is blended as it is.
+/// V* = sum_k w_k V_k for per-tet volumes, clamped like the rest lengths; 0 for a tet that is
+/// inverted (not positive) in a shape: it has no rest volume to keep (the volume term leaves
+/// it to the springs).
 Eigen::VectorXd BlendRestVolumes(const std::vector<Eigen::VectorXd>& shapeVolumes,
   const std::vector<double>& weights, double minimumFraction = 0.05);
 

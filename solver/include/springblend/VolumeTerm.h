@@ -25,7 +25,8 @@ class VolumeTerm : public EnergyTerm
 {
 public:
   /// `tets`: #T by 4 corner ids (kept by reference); `restVolumes`: #T interpolated rest
-  /// volumes V*_t; `source`: the source's points (for U_t); `stiffness`: k_V >= 0.
+  /// volumes V*_t (a tet whose V*_t is not positive is left out); `source`: the source's points
+  /// (for U_t); `stiffness`: k_V >= 0.
   VolumeTerm(
     const Tetrahedra& tets, Eigen::VectorXd restVolumes, const Points& source, double stiffness);
 
