@@ -12,11 +12,15 @@ add_library(springblend_solver STATIC
   src/HessianAssembly.cpp
   src/InversionBarrier.cpp
   src/LineSearch.cpp
+  src/QuasiNewton.cpp
+  src/RigWeights.cpp
   src/RigidMotion.cpp
   src/ShapeValidation.cpp
   src/SparseCholesky.cpp
   src/SpringBlender.cpp
   src/SpringEnergy.cpp
+  src/SpringLaplacian.cpp
+  src/ShellNetwork.cpp
   src/SpringNetwork.cpp
   src/Tetrahedralize.cpp
   src/TetrahedronDerivatives.cpp

@@ -4,6 +4,7 @@
 #include "springblend/SpringBlender.h"
 
 #include "ContactContinuation.h"
+#include "RigWeights.h"
 #include "ShapeValidation.h"
 #include "Timing.h"
 #include "WarmStarts.h"
@@ -25,11 +26,18 @@ namespace springblend
 namespace
 {
 
-/// Whether the network is volumetric, with a warning where Auto falls back to a surface
-/// network; throws where Volumetric was asked for a surface that cannot have one.
+/// Whether the network is volumetric (report.Shell: a shell, for Shell and for Auto on an open,
+/// consistently oriented surface), with a warning where Auto falls back to a surface network;
+/// throws where Volumetric was asked for a surface that cannot have one.
 bool ChooseVolumetric(NetworkMode mode, const Triangles& triangles, BuildReport& report)
 {
   const SurfaceTopology topology = AnalyzeTopology(triangles);
+  report.Shell = mode == NetworkMode::Shell ||
+    (mode == NetworkMode::Auto && !topology.IsClosedManifold() && topology.InconsistentEdges == 0);
+  if (report.Shell)
+  {
+    return true;
+  }
   if (mode == NetworkMode::Auto && !topology.IsClosedManifold())
   {
     report.Warnings.push_back("the source surface " + topology.Describe() +
@@ -88,6 +96,9 @@ struct SpringBlender::Internals
   WarmStarts Solved; ///< the shapes themselves first, then solved blends
   ContactContinuation Pressed;
   std::vector<int> Anchors;
+  std::unique_ptr<Shell> ShellGeometry; ///< the shell of an open source, carried into every target
+  RigWeights Rig;             ///< weight maps and in-betweens (SetWeightMaps, SetInBetweens)
+  EmbeddingOptions Embedding; ///< how the targets were embedded, for the in-betweens
 
   void MakeSolver()
   {
@@ -103,7 +114,12 @@ struct SpringBlender::Internals
     Solver.reset(new EquilibriumSolver(Network, fixed));
     if (Network.IsVolumetric())
     {
-      Solver->SetInversionBarrier(Shapes);
+      std::vector<Points> guarded = Shapes;
+      for (Points& shape : Rig.InBetweenCoordinates())
+      {
+        guarded.push_back(std::move(shape));
+      }
+      Solver->SetInversionBarrier(guarded);
     }
   }
 
@@ -115,6 +131,10 @@ struct SpringBlender::Internals
 
   Points LinearCoordinates(const std::vector<double>& weights) const
   {
+    if (!Rig.IsPlain())
+    {
+      return Rig.Linear(Shapes, weights);
+    }
     std::vector<const Points*> shapes;
     for (const Points& shape : Shapes)
     {
@@ -138,6 +158,7 @@ struct SpringBlender::Internals
 
   void EmbedTargets(const std::vector<Points>& shapes, const Points& source, bool volumetric,
     const BuildOptions& options, const ProgressCallback& progress, BuildReport& report);
+  void DropTetsTheSurfacesInvert(const StiffnessOptions& stiffness, BuildReport& report);
   int FirstBlendSubsteps(
     const std::vector<double>& weights, std::vector<double>& from, Points& coordinates) const;
   void SolveFreeBlend(const std::vector<double>& weights, const EquilibriumOptions& options,
@@ -152,7 +173,7 @@ struct SpringBlender::Internals
       return nullptr;
     }
     return std::unique_ptr<VolumeTerm>(new VolumeTerm(
-      Network.Tets, BlendRestVolumes(TetVolumes, weights), Shapes[0], VolumeStiffness));
+      Network.Tets, Rig.RestVolumes(TetVolumes, weights), Shapes[0], VolumeStiffness));
   }
 
   /// One equilibrium solve at `weights` from `coordinates`, aligned to the linear blend and
@@ -160,7 +181,7 @@ struct SpringBlender::Internals
   EquilibriumReport SolveAt(const std::vector<double>& weights, Points& coordinates,
     BlendedRestLengths& rest, const EquilibriumOptions& options, const IterationCallback& callback)
   {
-    rest = BlendRestLengths(RestLengths, weights);
+    rest = Rig.RestLengths(RestLengths, weights);
     Solved.Predict(Network, weights, rest.RestLengths, coordinates);
     HoldAnchors(weights, coordinates);
     const std::unique_ptr<VolumeTerm> volume = MakeVolumeTerm(weights);
@@ -189,34 +210,72 @@ void SpringBlender::Internals::EmbedTargets(const std::vector<Points>& shapes, c
   BuildReport& report)
 {
   Shapes.push_back(source);
-  report.InvertedTets.push_back(0);
   for (size_t k = 1; k < shapes.size(); ++k)
   {
-    if (volumetric)
-    {
-      EmbeddingResult embedding = EmbedInterior(Network, source, shapes[k], options.Embedding);
-      report.InvertedTets.push_back(embedding.InvertedTets);
-      if (embedding.InvertedTets > 0)
-      {
-        std::ostringstream message;
-        message << "embedding the interior in " << ShapeName(k) << " left "
-                << embedding.InvertedTets << " of " << Network.Tets.rows() << " tets inverted";
-        report.Warnings.push_back(message.str());
-      }
-      Shapes.push_back(std::move(embedding.Coordinates));
-    }
-    else
-    {
-      report.InvertedTets.push_back(0);
-      Shapes.push_back(shapes[k]);
-    }
+    Shapes.push_back(ShellGeometry
+        ? CarryShell(*ShellGeometry, shapes[k], Network.SurfaceTriangles)
+        : volumetric ? EmbedInterior(Network, source, shapes[k], options.Embedding).Coordinates
+                     : shapes[k]);
     Report(progress, 0.2 + 0.8 * static_cast<double>(k) / (shapes.size() - 1));
   }
-  for (const Points& shape : Shapes)
+  if (volumetric)
   {
-    RestLengths.push_back(Network.Lengths(shape));
-    TetVolumes.push_back(TetrahedronVolumes(shape, Network.Tets));
+    DropTetsTheSurfacesInvert(options.Stiffness, report);
   }
+  const Eigen::VectorXd sourceVolumes = TetrahedronVolumes(source, Network.Tets);
+  for (size_t k = 0; k < Shapes.size(); ++k)
+  {
+    RestLengths.push_back(Network.Lengths(Shapes[k]));
+    TetVolumes.push_back(TetrahedronVolumes(Shapes[k], Network.Tets));
+    report.InvertedTets.push_back(CountInvertedTetrahedra(TetVolumes.back(), sourceVolumes));
+    if (report.InvertedTets.back() > 0)
+    {
+      std::ostringstream message;
+      message << "embedding the interior in " << ShapeName(k) << " left "
+              << report.InvertedTets.back() << " of " << Network.Tets.rows() << " tets inverted";
+      report.Warnings.push_back(message.str());
+    }
+  }
+}
+
+/// Tets spanned by surface points alone that a target's surface inverts: the held target
+/// surface decides them, and they span where the surface intersects itself (two fused parts
+/// that move apart) or folds. Kept, they would make every blend towards that target pass them
+/// through zero volume and drag the triangles around them along; the network is rebuilt
+/// without them (the surface edges stay springs).
+void SpringBlender::Internals::DropTetsTheSurfacesInvert(
+  const StiffnessOptions& stiffness, BuildReport& report)
+{
+  const Eigen::VectorXd sourceVolumes = TetrahedronVolumes(Shapes[0], Network.Tets);
+  std::vector<bool> drop(Network.Tets.rows(), false);
+  for (size_t k = 1; k < Shapes.size(); ++k)
+  {
+    const std::vector<bool> inverted =
+      InvertedTetrahedra(TetrahedronVolumes(Shapes[k], Network.Tets), sourceVolumes);
+    for (Eigen::Index t = 0; t < Network.Tets.rows(); ++t)
+    {
+      drop[t] = drop[t] ||
+        (inverted[t] && Network.Tets.row(t).maxCoeff() < Network.NumberOfSurfacePoints);
+    }
+  }
+  const long dropped = std::count(drop.begin(), drop.end(), true);
+  if (dropped == 0)
+  {
+    return;
+  }
+  Tetrahedra kept(Network.Tets.rows() - dropped, 4);
+  for (Eigen::Index t = 0, next = 0; t < Network.Tets.rows(); ++t)
+  {
+    if (!drop[t])
+    {
+      kept.row(next++) = Network.Tets.row(t);
+    }
+  }
+  Network = BuildVolumetricNetwork(Network.NumberOfPoints, Network.NumberOfSurfacePoints, kept,
+    Network.SurfaceTriangles, stiffness);
+  report.Warnings.push_back("dropped " + std::to_string(dropped) +
+    " tets spanned by surface points alone that a target's surface inverts (where the surface "
+    "intersects itself or folds)");
 }
 
 /// The start of a blend: the nearest solved blend, reached in substeps of at most
@@ -235,7 +294,7 @@ int SpringBlender::Internals::FirstBlendSubsteps(
   {
     return 1;
   }
-  const Eigen::VectorXd target = BlendRestLengths(RestLengths, weights).RestLengths;
+  const Eigen::VectorXd target = Rig.RestLengths(RestLengths, weights).RestLengths;
   Points linear = LinearCoordinates(weights);
   if (SpringEnergy(Network, target, linear) < SpringEnergy(Network, target, coordinates))
   {
@@ -366,6 +425,55 @@ const std::vector<int>& SpringBlender::Anchors() const
   return this->Impl->Anchors;
 }
 
+void SpringBlender::SetWeightMaps(const std::vector<Eigen::VectorXd>& perTargetSurfaceScale)
+{
+  Internals& impl = *this->Impl;
+  if (!impl.Solver)
+  {
+    throw Error("the blend network has not been built");
+  }
+  if (impl.Rig.SetWeightMaps(impl.Network, impl.Shapes[0], perTargetSurfaceScale))
+  {
+    impl.SeedWarmStarts();
+  }
+}
+
+const std::vector<Eigen::VectorXd>& SpringBlender::WeightMaps() const
+{
+  return this->Impl->Rig.WeightMaps();
+}
+
+std::vector<int> SpringBlender::SetInBetweens(int target, const std::vector<InBetween>& inBetweens)
+{
+  Internals& impl = *this->Impl;
+  if (!impl.Solver)
+  {
+    throw Error("the blend network has not been built");
+  }
+  std::vector<EmbeddedInBetween> embedded;
+  std::vector<int> inverted;
+  for (const InBetween& shape : inBetweens)
+  {
+    inverted.push_back(0);
+    if (impl.ShellGeometry && shape.Surface.rows() == impl.Network.NumberOfSurfacePoints)
+    {
+      // A shell network carries its shell into an in-between as into a target.
+      embedded.push_back({ shape.Position,
+        CarryShell(*impl.ShellGeometry, shape.Surface, impl.Network.SurfaceTriangles) });
+      embedded.back().RestLengths = impl.Network.Lengths(embedded.back().Coordinates);
+      embedded.back().TetVolumes =
+        TetrahedronVolumes(embedded.back().Coordinates, impl.Network.Tets);
+      continue;
+    }
+    embedded.push_back(EmbedInBetween(impl.Network, impl.Shapes[0], shape.Position, shape.Surface,
+      impl.Embedding, inverted.back()));
+  }
+  impl.Rig.SetInBetweens(target, std::move(embedded));
+  impl.MakeSolver(); // the inversion barrier guards the in-betweens too
+  impl.SeedWarmStarts();
+  return inverted;
+}
+
 std::vector<int> SpringBlender::LeastMovingPoints(double fraction) const
 {
   const Internals& impl = *this->Impl;
@@ -400,6 +508,7 @@ BuildReport SpringBlender::Build(const std::vector<Points>& shapes, const Triang
   impl.Shapes.clear();
   impl.RestLengths.clear();
   impl.TetVolumes.clear();
+  impl.ShellGeometry.reset();
   ValidateShapes(shapes, triangles);
 
   BuildReport report;
@@ -407,7 +516,18 @@ BuildReport SpringBlender::Build(const std::vector<Points>& shapes, const Triang
   report.Volumetric = ChooseVolumetric(options.Mode, triangles, report);
   auto start = std::chrono::steady_clock::now();
   Points source;
-  if (report.Volumetric)
+  if (report.Shell)
+  {
+    impl.ShellGeometry.reset(new Shell(BuildShell(shapes, triangles, options.Shell)));
+    impl.Network = BuildShellNetwork(*impl.ShellGeometry, triangles, options.Stiffness);
+    report.ShellThinnedPoints = impl.ShellGeometry->ThinnedPoints;
+    if (!impl.ShellGeometry->Warning.empty())
+    {
+      report.Warnings.push_back(impl.ShellGeometry->Warning);
+    }
+    source = impl.ShellGeometry->Coordinates;
+  }
+  else if (report.Volumetric)
   {
     TetMesh mesh = TetrahedralizeSource(shapes[0], triangles, options, report);
     impl.Network = BuildVolumetricNetwork(static_cast<int>(mesh.Coordinates.rows()), surfaceCount,
@@ -426,6 +546,8 @@ BuildReport SpringBlender::Build(const std::vector<Points>& shapes, const Triang
   impl.EmbedTargets(shapes, source, report.Volumetric, options, progress, report);
   report.EmbedSeconds = SecondsSince(start);
   impl.Anchors.clear();
+  impl.Embedding = options.Embedding;
+  impl.Rig.Clear(static_cast<int>(impl.Shapes.size()) - 1);
   impl.MakeSolver();
   impl.SeedWarmStarts();
   return report;
@@ -443,6 +565,13 @@ BlendResult SpringBlender::Blend(const std::vector<double>& weights,
   ValidateWeights(weights, impl.Shapes.size());
 
   const auto start = std::chrono::steady_clock::now();
+  if (!impl.Network.IsVolumetric())
+  {
+    // A surface network has several equilibria: which one a warm start finds depends on the
+    // history, so every blend is solved cold (from the shapes, with a fresh factorization).
+    impl.MakeSolver();
+    impl.SeedWarmStarts();
+  }
   BlendResult result;
   BlendedRestLengths rest;
   const bool pressing = contact && !contact->Obstacles.empty();
@@ -454,7 +583,7 @@ BlendResult SpringBlender::Blend(const std::vector<double>& weights,
   {
     std::vector<double> from; // the nearest free blend: FreeCoordinates
     impl.FirstBlendSubsteps(weights, from, result.Coordinates);
-    rest = BlendRestLengths(impl.RestLengths, weights);
+    rest = impl.Rig.RestLengths(impl.RestLengths, weights);
     result.Report.Converged = true;
   }
   else

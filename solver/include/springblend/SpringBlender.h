@@ -10,6 +10,7 @@
 #include "springblend/Contact.h"
 #include "springblend/Embedding.h"
 #include "springblend/EquilibriumSolver.h"
+#include "springblend/ShellNetwork.h"
 #include "springblend/SpringNetwork.h"
 #include "springblend/Tetrahedralize.h"
 
@@ -23,9 +24,10 @@ namespace springblend
 
 enum class NetworkMode : int
 {
-  Auto = 0,       ///< volumetric for a closed manifold surface, surface network otherwise
+  Auto = 0,       ///< volumetric for a closed manifold surface, a shell for an open one
   Volumetric = 1, ///< tet network; an error on a surface that is not closed
   Surface = 2,    ///< structure and bending springs on the surface only
+  Shell = 3,      ///< a volumetric shell behind the surface (ShellNetwork.h), open or closed
 };
 
 struct BuildOptions
@@ -35,12 +37,16 @@ struct BuildOptions
   TetrahedralizeOptions Tetrahedralization;
   /// How the interior points are embedded in every target (Embedding.h).
   EmbeddingOptions Embedding;
+  /// The shell of an open surface (ShellNetwork.h).
+  ShellOptions Shell;
 };
 
 struct BuildReport
 {
   bool Volumetric = false;
   bool Fallback = false;             ///< tetrahedralized by winding number, not by TetGen's -p
+  bool Shell = false;                ///< a shell behind an open surface (ShellNetwork.h)
+  int ShellThinnedPoints = 0;        ///< surface points where the shell was made thinner
   std::vector<int> InvertedTets;     ///< per shape (source first: always 0)
   std::vector<std::string> Warnings; ///< things the user should hear about
   double TetrahedralizeSeconds = 0.0;
@@ -89,6 +95,14 @@ struct BlendResult
   int ContactRounds = 0;         ///< penalty rounds solved
 };
 
+/// An in-between shape of a target (Maya's in-betweens): the shape the blend takes at
+/// `Position` (0 < Position < 1) of the target's weight.
+struct InBetween
+{
+  double Position = 0.5;
+  Points Surface; ///< the surface points, in the source's order
+};
+
 /// Called with a fraction in [0, 1] of the current stage; return false to abort.
 using ProgressCallback = std::function<bool(double fraction)>;
 
@@ -127,6 +141,26 @@ public:
   /// Error for an id that is not a network point. Clears the warm starts.
   void SetAnchors(const std::vector<int>& pointIds);
   const std::vector<int>& Anchors() const;
+
+  /// Painted weight maps: per target (source excluded, in weight order), one scale per surface
+  /// point (0..1; values outside extrapolate) that multiplies the target's weight point by
+  /// point, or an empty vector for a target without a map (scale 1). The source takes what the
+  /// targets leave; a spring takes the mean scale of its two ends, a tet of its four corners,
+  /// an interior point that of the surface point nearest to it (docs/method.md, section 4).
+  /// The weights of Blend() stay the animation channels (and the keys of the warm starts).
+  /// Throws Error on wrong sizes or non-finite values. Clears the warm starts when it changes;
+  /// Build() forgets the maps.
+  void SetWeightMaps(const std::vector<Eigen::VectorXd>& perTargetSurfaceScale);
+  const std::vector<Eigen::VectorXd>& WeightMaps() const;
+
+  /// The in-betweens of `target` (1-based: shape index), replacing its earlier ones (an empty
+  /// list removes them): as the target's weight goes from 0 to 1, the rest lengths and rest
+  /// volumes follow the piecewise-linear path source -> in-betweens (by position) -> target,
+  /// so at weight Position the blend is the in-between shape. Each is embedded like a target.
+  /// Returns the tets each embedding left inverted. Throws Error on a wrong target, position
+  /// (not strictly inside (0, 1), or twice the same) or surface. Clears the warm starts; Build()
+  /// forgets the in-betweens.
+  std::vector<int> SetInBetweens(int target, const std::vector<InBetween>& inBetweens);
 
   /// The surface points that move least across the shapes (`fraction` of them, at least 4):
   /// the natural anchors of a blend that presses against obstacles.
