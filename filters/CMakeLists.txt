@@ -12,6 +12,7 @@ vtk_module_add_module(SpringBlend::Filters
     vtkSpringBlendConversion
     vtkSpringBlendObstacles
     vtkSpringBlendOutputs
+    vtkSpringBlendRig
   PRIVATE_HEADERS
     vtkSpringBlendWeights.h)
 vtk_module_link(SpringBlend::Filters PRIVATE SpringBlend::Solver)

@@ -6,6 +6,7 @@
 #include "vtkSpringBlendConversion.h"
 #include "vtkSpringBlendObstacles.h"
 #include "vtkSpringBlendOutputs.h"
+#include "vtkSpringBlendRig.h"
 #include "vtkSpringBlendWeights.h"
 
 #include "vtkDataObject.h"
@@ -22,6 +23,7 @@
 #include "springblend/SpringBlender.h"
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
 #include <new>
 #include <string>
@@ -103,18 +105,23 @@ struct vtkSpringBlendFilter::Internals
   NetworkParameters BuiltParameters;
   springblend::Triangles Triangles;
   std::vector<springblend::Points> Surfaces; ///< per shape, the surface points
+
+  // What the in-betweens were set from (UpdateRig).
+  std::vector<vtkMTimeType> InBetweenKey;
+  bool HasInBetweens = false;
 };
 
 vtkSpringBlendFilter::vtkSpringBlendFilter()
   : Impl(new Internals)
 {
-  this->SetNumberOfInputPorts(3);
+  this->SetNumberOfInputPorts(4);
   this->SetNumberOfOutputPorts(3);
 }
 
 vtkSpringBlendFilter::~vtkSpringBlendFilter()
 {
   this->SetObstacleFunction(nullptr);
+  this->SetWeightMapArrayName(nullptr);
 }
 
 vtkCxxSetObjectMacro(vtkSpringBlendFilter, ObstacleFunction, vtkImplicitFunction);
@@ -409,6 +416,51 @@ void vtkSpringBlendFilter::UpdateAnchors(bool obstacles)
   impl.Blender.SetAnchors(anchors);
 }
 
+void vtkSpringBlendFilter::UpdateRig(
+  vtkInformationVector* inBetweens, const std::vector<vtkPolyData*>& inputs)
+{
+  Internals& impl = *this->Impl;
+  impl.Blender.SetWeightMaps(springblend_vtk::CollectWeightMaps(inputs, this->WeightMapArrayName));
+  // The in-betweens are embedded again only when they, their settings or the network changed.
+  std::vector<vtkMTimeType> key = { static_cast<vtkMTimeType>(this->NetworkBuildCount) };
+  for (int i = 0; i < inBetweens->GetNumberOfInformationObjects(); ++i)
+  {
+    vtkPolyData* shape = vtkPolyData::GetData(inBetweens, i);
+    key.push_back(reinterpret_cast<vtkMTimeType>(shape));
+    key.push_back(shape ? shape->GetMTime() : 0);
+  }
+  for (size_t i = 0; i < this->InBetweenTargets.size() || i < this->InBetweenPositions.size(); ++i)
+  {
+    key.push_back(i < this->InBetweenTargets.size() ? this->InBetweenTargets[i] : 0);
+    const double p = i < this->InBetweenPositions.size() ? this->InBetweenPositions[i] : -1.0;
+    key.push_back(static_cast<vtkMTimeType>(std::llround(p * 1e15)));
+  }
+  if (key == impl.InBetweenKey)
+  {
+    return;
+  }
+  const auto shapes = springblend_vtk::CollectInBetweens(
+    inBetweens, this->InBetweenTargets, this->InBetweenPositions, inputs[0], inputs.size() - 1);
+  const bool any = inBetweens->GetNumberOfInformationObjects() > 0;
+  const bool sameNetwork = !impl.InBetweenKey.empty() && impl.InBetweenKey[0] == key[0];
+  impl.InBetweenKey.clear(); // until they are set
+  for (size_t t = 0; (any || (impl.HasInBetweens && sameNetwork)) && t < shapes.size(); ++t)
+  {
+    const std::vector<int> inverted =
+      impl.Blender.SetInBetweens(static_cast<int>(t + 1), shapes[t]);
+    for (size_t i = 0; i < inverted.size(); ++i)
+    {
+      if (inverted[i] > 0)
+      {
+        vtkWarningMacro(<< "embedding the interior in the in-between at " << shapes[t][i].Position
+                        << " of target " << t + 1 << " left " << inverted[i] << " tets inverted");
+      }
+    }
+  }
+  impl.HasInBetweens = any;
+  impl.InBetweenKey = key;
+}
+
 void vtkSpringBlendFilter::Blend(
   vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -432,6 +484,7 @@ void vtkSpringBlendFilter::Blend(
   this->UpdateNetwork(inputs);
   const auto obstacles =
     springblend_vtk::CollectObstacles(inputVector[2], this->ObstacleFunction, impl.Surfaces[0]);
+  this->UpdateRig(inputVector[3], inputs);
   this->UpdateAnchors(!obstacles.empty());
   impl.Blender.SetVolumeStiffness(this->VolumeStiffness);
 
@@ -538,4 +591,8 @@ void vtkSpringBlendFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ObstacleFunction: " << this->ObstacleFunction << "\n";
   os << indent << "ContactTolerance: " << this->ContactTolerance << "\n";
   os << indent << "AnchorPointIds: " << this->Impl->Anchors.size() << "\n";
+  os << indent
+     << "WeightMapArrayName: " << (this->WeightMapArrayName ? this->WeightMapArrayName : "(none)")
+     << "\n";
+  os << indent << "InBetweens: " << this->InBetweenPositions.size() << "\n";
 }

@@ -20,6 +20,8 @@
  *   source's point count and cells.
  * - input 2 (vtkPolyData, optional, repeatable): closed obstacle surfaces. With
  *   SetObstacleFunction, an analytic obstacle (any vtkImplicitFunction, negative inside) too.
+ * - input 3 (vtkPolyData, optional, repeatable): in-between shapes of the targets (see
+ *   SetInBetweenTarget and SetInBetweenPosition).
  * - output 0 (vtkUnstructuredGrid): the equilibrium tet mesh (triangles for a surface network).
  *   Points 0..n-1 are the source's points in input order, interior points follow. Cell data
  *   `VolumeError` (V_tet / V*_tet - 1, V* the weighted reference volume) and `Inverted`; point
@@ -158,6 +160,36 @@ public:
   ///@}
 
   ///@{
+  /// Painted weight maps: the name of a point-data array (one component, one value per point,
+  /// 0..1) on the target inputs that scales each target's weight point by point, so a target
+  /// applies where it is painted; a target without the array uses 1 everywhere, the source
+  /// takes what the targets leave. A spring takes the mean scale of its two end points, a tet
+  /// of its four corners, an interior point that of its nearest surface point
+  /// (docs/method.md, section 4). Default none (no maps).
+  vtkSetStringMacro(WeightMapArrayName);
+  vtkGetStringMacro(WeightMapArrayName);
+  ///@}
+
+  ///@{
+  /// In-between targets (Maya's in-betweens): shapes on input 3 (repeatable, the source's
+  /// points and cells), connection i being an in-between of target InBetweenTarget(i) (1-based,
+  /// default 1) at InBetweenPosition(i) (0 < p < 1 of that target's weight, required). As the
+  /// target's weight goes from 0 to 1, the rest lengths and volumes follow the piecewise-linear
+  /// path source -> in-betweens -> target, so at weight p the blend is the in-between's shape
+  /// (up to rigid motion). AddInBetweenData/Connection append one with its target and position.
+  void AddInBetweenData(int target, double position, vtkPolyData* shape);
+  void AddInBetweenConnection(int target, double position, vtkAlgorithmOutput* output);
+  void RemoveAllInBetweens();
+  int GetNumberOfInBetweens();
+  void SetInBetweenTarget(int index, int target);
+  int GetInBetweenTarget(int index) const;
+  void SetNumberOfInBetweenTargets(int count);
+  void SetInBetweenPosition(int index, double position);
+  double GetInBetweenPosition(int index) const;
+  void SetNumberOfInBetweenPositions(int count);
+  ///@}
+
+  ///@{
   /// Stiffness k_V of the volume term, which pulls every tet's volume to the blend of its
   /// volumes in the shapes (docs/method.md): default 1.0, >= 0; 0 is the paper's pure spring
   /// network. Volumetric networks only. A change re-solves without rebuilding the network.
@@ -273,6 +305,9 @@ protected:
   int NetworkBuildCount = 0;
   vtkImplicitFunction* ObstacleFunction = nullptr;
   double ContactTolerance = 1e-3;
+  char* WeightMapArrayName = nullptr;
+  std::vector<int> InBetweenTargets;      ///< per connection of input 3
+  std::vector<double> InBetweenPositions; ///< per connection of input 3
 
 private:
   /// The steps of RequestData; each throws springblend::Error on a fault.
@@ -281,6 +316,8 @@ private:
   void UpdateNetwork(const std::vector<vtkPolyData*>& inputs);
   /// AnchorPointIds, or with obstacles and no anchors the least moving surface points.
   void UpdateAnchors(bool obstacles);
+  /// The weight maps and in-betweens of the inputs, handed to the blender (vtkSpringBlendRig).
+  void UpdateRig(vtkInformationVector* inBetweens, const std::vector<vtkPolyData*>& inputs);
 
   vtkSpringBlendFilter(const vtkSpringBlendFilter&) = delete;
   void operator=(const vtkSpringBlendFilter&) = delete;

@@ -123,6 +123,73 @@
         </Documentation>
       </InputProperty>
 
+      <InputProperty name="InBetweens"
+                     command="AddInputConnection"
+                     clean_command="RemoveAllInBetweens"
+                     port_index="3"
+                     multiple_input="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <Documentation>
+          Optional in-between shapes (the source's points and cells): in-between i
+          belongs to target In Between Targets[i] (counted from 1) at position In
+          Between Positions[i] (0 &lt; p &lt; 1) of that target's weight. As the
+          weight goes from 0 to 1 the rest lengths follow the piecewise-linear
+          path source, in-betweens, target: at weight p the blend is the
+          in-between's shape.
+        </Documentation>
+        <Hints>
+          <Optional />
+        </Hints>
+      </InputProperty>
+
+      <IntVectorProperty name="InBetweenTargets"
+                         command="SetInBetweenTarget"
+                         set_number_command="SetNumberOfInBetweenTargets"
+                         repeat_command="1"
+                         use_index="1"
+                         number_of_elements_per_command="1"
+                         number_of_elements="0">
+        <Documentation>
+          Per in-between input, the target (counted from 1) it belongs to.
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="InBetweenPositions"
+                            command="SetInBetweenPosition"
+                            set_number_command="SetNumberOfInBetweenPositions"
+                            repeat_command="1"
+                            use_index="1"
+                            number_of_elements_per_command="1"
+                            number_of_elements="0">
+        <Documentation>
+          Per in-between input, its position 0 &lt; p &lt; 1 on its target's weight.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <StringVectorProperty name="WeightMapArrayName"
+                            command="SetWeightMapArrayName"
+                            number_of_elements="1"
+                            default_values="">
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array">
+          <RequiredProperties>
+            <Property name="Targets" function="Input" />
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>
+          A painted weight map: the point array (0..1 per point) on the targets that
+          scales each target's weight point by point; a target without it applies
+          everywhere, the source takes what the targets leave. A spring takes the
+          mean of its end points' scales, an interior point that of its nearest
+          surface point. Empty: no maps.
+        </Documentation>
+      </StringVectorProperty>
+
       <InputProperty name="Obstacles"
                      command="AddInputConnection"
                      clean_command="RemoveAllObstacles"
