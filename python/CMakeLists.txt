@@ -7,7 +7,9 @@ set(springblend_python_files
   analysis.py
   cli.py
   meshio.py
-  messages.py)
+  messages.py
+  animate.py
+  rig.py)
 set(springblend_python_outputs)
 foreach (file IN LISTS springblend_python_files)
   set(output "${CMAKE_BINARY_DIR}/${SPRINGBLEND_PYTHON_DESTINATION}/springblend/${file}")

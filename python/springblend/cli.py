@@ -26,7 +26,7 @@ import time
 from vtkmodules.vtkCommonCore import vtkCommand, vtkIdList
 from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridWriter
 
-from . import meshio
+from . import meshio, rig
 from .messages import SpringBlendError, install
 
 REPORT_COLUMNS = ["step", "alpha", "weights", "method", "converged", "iterations", "seconds",
@@ -36,7 +36,7 @@ REPORT_COLUMNS = ["step", "alpha", "weights", "method", "converged", "iterations
 # The options that take a value: a value that looks like a negative number ("-0.2,0.7,0.5")
 # is that value, not an option.
 _VALUE_OPTIONS = ("--weights", "--alpha", "--steps", "--tolerance", "--max-iterations",
-                  "--bending-stiffness", "--anchors", "--obstacle")
+                  "--bending-stiffness", "--anchors", "--obstacle", "--inbetween", "--channels")
 
 
 def _field(data, name, default=float("nan")):
@@ -248,15 +248,17 @@ def make_filter(source, targets, options, obstacles=()):
         for a in anchors:
             ids.InsertNextId(a)
         blend.SetAnchorPointIds(ids)
+    rig.apply_rig(blend, options, len(targets))
     return blend
 
 
-def read_inputs(source_path, target_paths, obstacle_paths, messages):
-    """The shapes and obstacles, every path checked first; messages name them by their files."""
+def read_inputs(source_path, target_paths, obstacle_paths, messages, options=None):
+    """The shapes and obstacles, every path checked first; messages name them by their files.
+    The targets keep the --weight-map array of `options`."""
     for path in [source_path, *target_paths, *obstacle_paths]:
         meshio.check_readable(path)
     messages.name_inputs(source_path, target_paths, obstacle_paths)
-    return (meshio.read_surface(source_path), [meshio.read_surface(p) for p in target_paths],
+    return (meshio.read_surface(source_path), rig.read_targets(target_paths, options),
             [meshio.read_surface(p) for p in obstacle_paths])
 
 
@@ -308,7 +310,8 @@ def run_blend(source_path, target_paths, out_dir, alphas, options, weights=None,
     messages.on_warning = lambda line: progress.say(f"springblend: warning: {line}")
     obstacle_paths = list(getattr(options, "obstacle", None) or [])
     output = OutputFolder(out_dir)
-    source, targets, obstacles = read_inputs(source_path, target_paths, obstacle_paths, messages)
+    source, targets, obstacles = read_inputs(source_path, target_paths, obstacle_paths, messages,
+                                             options)
     blend = make_filter(source, targets, options, obstacles)
     if weights is not None:
         blend.SetWeights(weights)
@@ -400,7 +403,7 @@ def run_analyze(args, progress=None):
     messages.on_warning = lambda line: progress.say(f"springblend: warning: {line}")
     output = OutputFolder(args.output)
     source, targets, obstacles = read_inputs(args.source, [args.target], args.obstacle or [],
-                                             messages)
+                                             messages, args)
     blend = make_filter(source, targets, args, obstacles)
     alphas = [args.alpha] if args.alpha is not None else [i / args.steps for i in range(args.steps + 1)]
     restart_clock = _watch(blend, progress, lambda: f"[  1/{len(alphas)}] alpha {alphas[0]:6.3f}")
@@ -477,7 +480,7 @@ def make_parser():
     parser = argparse.ArgumentParser(prog="springblend", description=__doc__.split("\n\n")[0],
                                      allow_abbrev=False)
     parser.add_argument("--version", action="version", version=f"springblend {VERSION}")
-    commands = parser.add_subparsers(dest="command", metavar="{blend,analyze,demo}")
+    commands = parser.add_subparsers(dest="command", metavar="{blend,analyze,animate,demo}")
     blend = commands.add_parser("blend", help="blend a source shape into target shapes",
                                 allow_abbrev=False)
     blend.add_argument("source", help="source " + SHAPE_HELP)
@@ -485,6 +488,7 @@ def make_parser():
                        help="target surface(s) with the source's points and cells")
     _add_alpha_options(blend, weights=True)
     blend.add_argument("-o", "--output", required=True, help="output folder")
+    rig.add_rig_options(blend)
     _add_contact_options(blend)
     _add_solver_options(blend)
     analyze = commands.add_parser("analyze", help="measure the distortion of the spring blend "
@@ -493,8 +497,11 @@ def make_parser():
     analyze.add_argument("target", help="target surface with the source's points and cells")
     _add_alpha_options(analyze, weights=False)
     analyze.add_argument("-o", "--output", required=True, help="output folder")
+    rig.add_rig_options(analyze)
     _add_contact_options(analyze)
     _add_solver_options(analyze)
+    from . import animate
+    animate.add_parser(commands, SHAPE_HELP, _add_contact_options, _add_solver_options)
     demo = commands.add_parser("demo", help="blend the bundled finger pair", allow_abbrev=False)
     demo.add_argument("--steps", type=_integer_in(1, 100000), default=10,
                       help="steps from alpha 0 to 1 (default 10)")
@@ -534,6 +541,9 @@ def main(argv=None):
     try:
         if args.command == "analyze":
             return run_analyze(args)
+        if args.command == "animate":
+            from . import animate
+            return animate.run_animate(args)
         return _blend_command(args, parser)
     except SpringBlendError as error:
         sys.stderr.write(f"springblend: error: {error}\n")

@@ -80,9 +80,64 @@ def check_readable(path):
     _extension(path)
 
 
-def read_surface(path):
+_PLY_TYPES = {"char": "i1", "int8": "i1", "uchar": "u1", "uint8": "u1", "short": "i2",
+              "int16": "i2", "ushort": "u2", "uint16": "u2", "int": "i4", "int32": "i4",
+              "uint": "u4", "uint32": "u4", "float": "f4", "float32": "f4", "double": "f8",
+              "float64": "f8"}
+
+
+def read_ply_vertex_property(path, name):
+    """The values of the vertex property `name` of a PLY file (ASCII or binary) as a numpy
+    array, or None where the vertices have no such property. VTK's PLY reader keeps only the
+    properties it knows (normals, colours, texture coordinates): painted weight maps are
+    read here."""
+    import numpy
+    with open(path, "rb") as stream:
+        header = []
+        while True:
+            line = stream.readline()
+            if not line:
+                raise MeshIOError(f"{path}: the PLY header has no end_header line")
+            line = line.decode("ascii", "replace").strip()
+            if line == "end_header":
+                break
+            header.append(line.split())
+        body = stream.read()
+    fmt = next((h[1] for h in header if h[:1] == ["format"]), "ascii")
+    elements = [h for h in header if h[:1] == ["element"]]
+    if not elements or elements[0][1] != "vertex":
+        return None
+    count, props, in_vertex = int(elements[0][2]), [], False
+    for h in header:
+        if h[:1] == ["element"]:
+            in_vertex = h[1] == "vertex"
+        elif h[:1] == ["property"] and in_vertex:
+            if h[1] == "list" or h[1] not in _PLY_TYPES:
+                raise MeshIOError(f"{path}: vertex property '{h[-1]}' of type {h[1]} is not "
+                                  "readable as a weight map")
+            props.append((h[2], _PLY_TYPES[h[1]]))
+    names = [p[0] for p in props]
+    if name not in names:
+        return None
+    if fmt == "ascii":
+        rows = body.decode("ascii", "replace").split("\n")[:count]
+        column = names.index(name)
+        try:
+            return numpy.array([float(r.split()[column]) for r in rows])
+        except (IndexError, ValueError):
+            raise MeshIOError(f"{path}: the vertex list is shorter than its {count} vertices "
+                              "or not numeric") from None
+    order = "<" if fmt == "binary_little_endian" else ">"
+    dtype = numpy.dtype([(n, order + t) for n, t in props])
+    if len(body) < count * dtype.itemsize:
+        raise MeshIOError(f"{path}: the file ends inside its vertex list")
+    return numpy.frombuffer(body, dtype=dtype, count=count)[name].astype(float)
+
+
+def read_surface(path, point_arrays=()):
     """Read a surface as vtkPolyData with the file's vertex list as its points, in order
-    (.ply, .obj, .off, .vtp, .vtk in any case)."""
+    (.ply, .obj, .off, .vtp, .vtk in any case). The PLY vertex properties named in
+    `point_arrays` are kept as point-data arrays (VTP and VTK keep all point data anyway)."""
     check_readable(path)
     reader = _readers()[_extension(path)]()
     if isinstance(reader, vtkPLYReader) and hasattr(reader, "DuplicatePointsForFaceTextureOff"):
@@ -94,6 +149,14 @@ def read_surface(path):
         raise MeshIOError(f"{path}: no points could be read")
     surface = vtkPolyData()
     surface.ShallowCopy(output)
+    if _extension(path) == ".ply":
+        from vtkmodules.util.numpy_support import numpy_to_vtk
+        for name in point_arrays:
+            values = read_ply_vertex_property(path, name)
+            if values is not None:
+                array = numpy_to_vtk(values, deep=True)
+                array.SetName(name)
+                surface.GetPointData().AddArray(array)
     return surface
 
 
