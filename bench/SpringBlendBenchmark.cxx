@@ -3,8 +3,8 @@
 // sweep on one filter instance, with Newton iterations and factorizations per step and the
 // peak memory. Prints figures; asserts nothing.
 //
-//   springblend_bench [--steps N] [--repetitions R] [--volume-stiffness K] SOURCE TARGET [...]
-//   springblend_bench --scaling [--steps N] [--largest SURFACE_POINTS]
+//   springblend_bench [--steps N] [--repetitions R] [--volume-stiffness K] [--quasi-newton] SOURCE
+//   TARGET [...] springblend_bench --scaling [--steps N] [--largest SURFACE_POINTS]
 //
 // --scaling blends a straight bar into a bent one (90 degrees) at growing resolutions and
 // prints the time per step against the size with the growth exponent between sizes.
@@ -55,6 +55,8 @@ struct Sweep
 
 /// The filter's VolumeStiffness for every sweep; negative: the filter's default.
 double VolumeStiffness = -1.0;
+/// The filter's UseQuasiNewton for every sweep.
+bool QuasiNewton = false;
 
 Sweep RunSweep(vtkPolyData* source, vtkPolyData* target, int steps, const std::string& name)
 {
@@ -63,6 +65,7 @@ Sweep RunSweep(vtkPolyData* source, vtkPolyData* target, int steps, const std::s
   {
     filter->SetVolumeStiffness(VolumeStiffness);
   }
+  filter->SetUseQuasiNewton(QuasiNewton);
   filter->SetSourceData(source);
   filter->SetTargetData(target);
   Sweep sweep;
@@ -165,6 +168,10 @@ int main(int argc, char* argv[])
     {
       repetitions = std::atoi(argv[++i]);
     }
+    else if (!std::strcmp(argv[i], "--quasi-newton"))
+    {
+      QuasiNewton = true;
+    }
     else if (!std::strcmp(argv[i], "--volume-stiffness") && i + 1 < argc)
     {
       VolumeStiffness = std::atof(argv[++i]);
@@ -189,7 +196,8 @@ int main(int argc, char* argv[])
   if (files.size() < 2 || files.size() % 2)
   {
     std::fprintf(stderr,
-      "usage: %s [--steps N] [--repetitions R] [--volume-stiffness K] SOURCE TARGET [...]\n",
+      "usage: %s [--steps N] [--repetitions R] [--volume-stiffness K] [--quasi-newton] SOURCE "
+      "TARGET [...]\n",
       argv[0]);
     return 2;
   }

@@ -41,11 +41,12 @@ struct NetworkParameters
   double BendingStiffness = 0.0;
   double RadiusEdgeRatio = 0.0;
   double MaxTetVolume = 0.0;
+  double ShellThickness = 0.0;
   bool operator==(const NetworkParameters& o) const
   {
     return Mode == o.Mode && StructureStiffness == o.StructureStiffness &&
       BendingStiffness == o.BendingStiffness && RadiusEdgeRatio == o.RadiusEdgeRatio &&
-      MaxTetVolume == o.MaxTetVolume;
+      MaxTetVolume == o.MaxTetVolume && ShellThickness == o.ShellThickness;
   }
 };
 
@@ -348,6 +349,7 @@ void vtkSpringBlendFilter::UpdateNetwork(const std::vector<vtkPolyData*>& inputs
   parameters.BendingStiffness = this->BendingStiffness;
   parameters.RadiusEdgeRatio = this->TetGenRadiusEdgeRatio;
   parameters.MaxTetVolume = this->MaxTetVolume;
+  parameters.ShellThickness = this->ShellThickness;
   std::vector<vtkDataObject*> inputObjects(inputs.begin(), inputs.end());
   std::vector<vtkMTimeType> inputTimes;
   for (vtkPolyData* input : inputs)
@@ -377,6 +379,7 @@ void vtkSpringBlendFilter::UpdateNetwork(const std::vector<vtkPolyData*>& inputs
   options.Stiffness.Bending = this->BendingStiffness;
   options.Tetrahedralization.RadiusEdgeRatio = this->TetGenRadiusEdgeRatio;
   options.Tetrahedralization.MaxVolumeFraction = this->MaxTetVolume;
+  options.Shell.Thickness = this->ShellThickness;
   options.Embedding.Equilibrium.Tolerance = this->Tolerance;
   options.Embedding.Equilibrium.GradientTolerance = this->Tolerance;
   options.Embedding.Equilibrium.MaxIterations = this->MaxIterations;
@@ -494,6 +497,8 @@ void vtkSpringBlendFilter::Blend(
   options.MaxIterations = this->MaxIterations;
   options.Hessian = this->UseExactHessian ? springblend::HessianMode::ExactWhereDefinite
                                           : springblend::HessianMode::Projected;
+  options.Method = this->UseQuasiNewton ? springblend::EquilibriumMethod::QuasiNewton
+                                        : springblend::EquilibriumMethod::TruncatedNewton;
   springblend::ContactOptions contact;
   contact.Tolerance = this->ContactTolerance;
   for (const auto& obstacle : obstacles)
@@ -582,10 +587,12 @@ void vtkSpringBlendFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NetworkMode: " << this->NetworkMode << "\n";
   os << indent << "TetGenRadiusEdgeRatio: " << this->TetGenRadiusEdgeRatio << "\n";
   os << indent << "MaxTetVolume: " << this->MaxTetVolume << "\n";
+  os << indent << "ShellThickness: " << this->ShellThickness << "\n";
   os << indent << "Tolerance: " << this->Tolerance << "\n";
   os << indent << "MaxIterations: " << this->MaxIterations << "\n";
   os << indent << "UseExactHessian: " << this->UseExactHessian << "\n";
   os << indent << "VolumeStiffness: " << this->VolumeStiffness << "\n";
+  os << indent << "UseQuasiNewton: " << this->UseQuasiNewton << "\n";
   os << indent << "UseTimeAsAlpha: " << this->UseTimeAsAlpha << "\n";
   os << indent << "NumberOfTimeSteps: " << this->NumberOfTimeSteps << "\n";
   os << indent << "ObstacleFunction: " << this->ObstacleFunction << "\n";

@@ -91,7 +91,8 @@ public:
   {
     NETWORK_AUTO = 0,
     NETWORK_VOLUMETRIC = 1,
-    NETWORK_SURFACE = 2
+    NETWORK_SURFACE = 2,
+    NETWORK_SHELL = 3
   };
 
   ///@{
@@ -190,6 +191,15 @@ public:
   ///@}
 
   ///@{
+  /// Find the equilibrium by L-BFGS with the spring Laplacian as its initial Hessian (factored
+  /// once per network) instead of truncated Newton. Default off. Same convergence test; more,
+  /// cheaper iterations (docs/method.md, section 5).
+  vtkSetMacro(UseQuasiNewton, bool);
+  vtkGetMacro(UseQuasiNewton, bool);
+  vtkBooleanMacro(UseQuasiNewton, bool);
+  ///@}
+
+  ///@{
   /// Stiffness k_V of the volume term, which pulls every tet's volume to the blend of its
   /// volumes in the shapes (docs/method.md): default 1.0, >= 0; 0 is the paper's pure spring
   /// network. Volumetric networks only. A change re-solves without rebuilding the network.
@@ -207,13 +217,27 @@ public:
   ///@}
 
   ///@{
-  /// Which network to build: Auto (default; volumetric for a closed manifold source, surface
-  /// network with a warning otherwise), Volumetric (an error on an open source) or Surface.
-  vtkSetClampMacro(NetworkMode, int, NETWORK_AUTO, NETWORK_SURFACE);
+  /// Which network to build: Auto (default; volumetric for a closed manifold source, a shell
+  /// for an open, consistently oriented one such as a face, a surface network with a warning
+  /// otherwise), Volumetric (an error on an open source), Surface (structure and bending
+  /// springs on the surface only: floppy, and every blend is solved from the cold start) or
+  /// Shell (the shell for any source).
+  vtkSetClampMacro(NetworkMode, int, NETWORK_AUTO, NETWORK_SHELL);
   vtkGetMacro(NetworkMode, int);
   void SetNetworkModeToAuto() { this->SetNetworkMode(NETWORK_AUTO); }
   void SetNetworkModeToVolumetric() { this->SetNetworkMode(NETWORK_VOLUMETRIC); }
   void SetNetworkModeToSurface() { this->SetNetworkMode(NETWORK_SURFACE); }
+  void SetNetworkModeToShell() { this->SetNetworkMode(NETWORK_SHELL); }
+  ///@}
+
+  ///@{
+  /// Thickness of the shell network behind an open surface, as a fraction of the source's
+  /// bounding-box diagonal: default 0.01, in [1e-4, 0.5]. The surface is offset behind itself
+  /// along smoothed normals and every triangle with its offset is a prism of three tets; the
+  /// back is carried into every target along that target's normals. Thinner where a crease
+  /// would fold the offset. A change rebuilds the network.
+  vtkSetClampMacro(ShellThickness, double, 1e-4, 0.5);
+  vtkGetMacro(ShellThickness, double);
   ///@}
 
   ///@{
@@ -296,10 +320,12 @@ protected:
   int NetworkMode = NETWORK_AUTO;
   double TetGenRadiusEdgeRatio = 1.414;
   double MaxTetVolume = 0.0;
+  double ShellThickness = 0.01;
   double Tolerance = 1e-6;
   int MaxIterations = 1000;
   bool UseExactHessian = false;
   double VolumeStiffness = 1.0;
+  bool UseQuasiNewton = false;
   bool UseTimeAsAlpha = false;
   int NumberOfTimeSteps = 11;
   int NetworkBuildCount = 0;

@@ -293,3 +293,30 @@ TEST(Equilibrium, TheInversionBarrierKeepsValidTetsValid)
     }
   }
 }
+
+TEST(Equilibrium, QuasiNewtonReachesTheNewtonEquilibrium)
+{
+  // L-BFGS with the spring Laplacian: the same equilibrium as truncated Newton, from the same
+  // start, with the energy never increasing.
+  const Fixture ball = MakeBall();
+  const Eigen::VectorXd rest = ball.Network.Lengths(Perturbed(ball.Rest, 0.05, 31));
+  Points newton = Perturbed(ball.Rest, 0.1, 32);
+  Points quasi = newton;
+  EquilibriumSolver newtonSolver(ball.Network);
+  EquilibriumOptions options;
+  options.MaxIterations = 1000;
+  const EquilibriumReport a = newtonSolver.Solve(rest, newton, options);
+  EquilibriumSolver quasiSolver(ball.Network);
+  options.Method = EquilibriumMethod::QuasiNewton;
+  options.RecordEnergies = true;
+  const EquilibriumReport b = quasiSolver.Solve(rest, quasi, options);
+  ASSERT_TRUE(a.Converged);
+  ASSERT_TRUE(b.Converged) << b.Iterations << " iterations, residual " << b.Residual;
+  for (size_t i = 1; i < b.Energies.size(); ++i)
+  {
+    EXPECT_LE(b.Energies[i], b.Energies[i - 1]);
+  }
+  EXPECT_LT(b.Energy, a.Energy + 1e-9 * b.InitialEnergy); // the same minimum, to the tolerance
+  EXPECT_LT(RigidDeviation(quasi, newton, quasi.rows()), 1e-4 * BoundingBoxDiagonal(newton));
+  std::cout << "Newton " << a.Iterations << " iterations, L-BFGS " << b.Iterations << "\n";
+}

@@ -34,14 +34,28 @@ enum class HessianMode : int
   ExactWhereDefinite = 1,
 };
 
+enum class EquilibriumMethod : int
+{
+  /// Newton steps by conjugate gradients on the exact Hessian, preconditioned by a kept sparse
+  /// Cholesky factor of the projected Hessian (refactored when they get slow).
+  TruncatedNewton = 0,
+  /// L-BFGS whose initial Hessian is the spring Laplacian (SpringLaplacian.h), factored once
+  /// per network: more, much cheaper iterations (an n x n solve with 3 right-hand sides each).
+  QuasiNewton = 1,
+};
+
 struct EquilibriumOptions
 {
+  /// How the equilibrium is found; both stop at the same convergence test.
+  EquilibriumMethod Method = EquilibriumMethod::TruncatedNewton;
+  /// QuasiNewton: the (s, y) pairs L-BFGS keeps.
+  int QuasiNewtonPairs = 10;
   /// Converged when the largest point step is below Tolerance x bounding-box diagonal ...
   double Tolerance = 1e-6;
   /// ... and the largest gradient entry is below GradientTolerance x (largest stiffness x mean
   /// rest length), the scale of the spring forces.
   double GradientTolerance = 1e-6;
-  /// Newton iterations at most.
+  /// Newton (or quasi-Newton) iterations at most.
   int MaxIterations = 100;
   /// Which Hessian the Newton steps use. Projected by default: with the kept factorizations
   /// it was faster on the finger and cactus sweeps (the exact Hessian is indefinite away from
