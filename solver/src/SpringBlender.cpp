@@ -27,13 +27,14 @@ namespace
 {
 
 /// Whether the network is volumetric (report.Shell: a shell, for Shell and for Auto on an open,
-/// consistently oriented surface), with a warning where Auto falls back to a surface network;
-/// throws where Volumetric was asked for a surface that cannot have one.
+/// manifold, consistently oriented surface), with a warning where Auto falls back to a surface
+/// network; throws where Volumetric was asked for a surface that cannot have one.
 bool ChooseVolumetric(NetworkMode mode, const Triangles& triangles, BuildReport& report)
 {
   const SurfaceTopology topology = AnalyzeTopology(triangles);
   report.Shell = mode == NetworkMode::Shell ||
-    (mode == NetworkMode::Auto && !topology.IsClosedManifold() && topology.InconsistentEdges == 0);
+    (mode == NetworkMode::Auto && topology.BoundaryEdges > 0 && topology.NonManifoldEdges == 0 &&
+      topology.InconsistentEdges == 0);
   if (report.Shell)
   {
     return true;
@@ -212,8 +213,7 @@ void SpringBlender::Internals::EmbedTargets(const std::vector<Points>& shapes, c
   Shapes.push_back(source);
   for (size_t k = 1; k < shapes.size(); ++k)
   {
-    Shapes.push_back(ShellGeometry
-        ? CarryShell(*ShellGeometry, shapes[k], Network.SurfaceTriangles)
+    Shapes.push_back(ShellGeometry ? CarryShell(*ShellGeometry, shapes[k], Network.SurfaceTriangles)
         : volumetric ? EmbedInterior(Network, source, shapes[k], options.Embedding).Coordinates
                      : shapes[k]);
     Report(progress, 0.2 + 0.8 * static_cast<double>(k) / (shapes.size() - 1));
@@ -254,8 +254,8 @@ void SpringBlender::Internals::DropTetsTheSurfacesInvert(
       InvertedTetrahedra(TetrahedronVolumes(Shapes[k], Network.Tets), sourceVolumes);
     for (Eigen::Index t = 0; t < Network.Tets.rows(); ++t)
     {
-      drop[t] = drop[t] ||
-        (inverted[t] && Network.Tets.row(t).maxCoeff() < Network.NumberOfSurfacePoints);
+      drop[t] =
+        drop[t] || (inverted[t] && Network.Tets.row(t).maxCoeff() < Network.NumberOfSurfacePoints);
     }
   }
   const long dropped = std::count(drop.begin(), drop.end(), true);
@@ -290,12 +290,19 @@ int SpringBlender::Internals::FirstBlendSubsteps(
   coordinates = nearest.Coordinates;
   const int substeps = std::max(
     1, static_cast<int>(std::ceil(WeightDistance(from, weights) / MaxWarmStartGap - 1e-9)));
-  if (substeps == 1)
-  {
-    return 1;
-  }
   const Eigen::VectorXd target = Rig.RestLengths(RestLengths, weights).RestLengths;
   Points linear = LinearCoordinates(weights);
+  if (substeps == 1)
+  {
+    // Or the nearest equilibrium's offset from its linear blend carried onto this one: where
+    // parts move far between nearby weights (lips that part) it starts much closer.
+    Points carried = linear + (coordinates - LinearCoordinates(from));
+    if (SpringEnergy(Network, target, carried) < SpringEnergy(Network, target, coordinates))
+    {
+      coordinates = std::move(carried);
+    }
+    return 1;
+  }
   if (SpringEnergy(Network, target, linear) < SpringEnergy(Network, target, coordinates))
   {
     coordinates = std::move(linear);
