@@ -291,14 +291,35 @@
           <Entry value="0" text="Auto" />
           <Entry value="1" text="Volumetric" />
           <Entry value="2" text="Surface" />
+          <Entry value="3" text="Shell" />
         </EnumerationDomain>
         <Documentation>
           Which network to build. Auto (default): volumetric for a closed
-          manifold source, a surface network (no interior points) with a warning
-          otherwise. Volumetric: an error on an open source. Surface: structure
-          and bending springs on the surface only.
+          manifold source, a shell of tets behind an open one (a face, a mask;
+          see Shell Thickness), a surface network with a warning for anything
+          else. Volumetric: an error on an open source. Surface: structure and
+          bending springs on the surface only (floppy: every blend is solved
+          from the cold start so that it does not depend on the history).
+          Shell: the shell for any source.
         </Documentation>
       </IntVectorProperty>
+
+      <DoubleVectorProperty name="ShellThickness"
+                            label="Shell Thickness"
+                            command="SetShellThickness"
+                            number_of_elements="1"
+                            default_values="0.01"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.0001" max="0.5" />
+        <Documentation>
+          Thickness of the shell behind an open surface, as a fraction of the
+          source's bounding-box diagonal: default 0.01, in [0.0001, 0.5]. The
+          surface is offset behind itself along smoothed normals (thinner where
+          a crease would fold it) and every triangle with its offset is a prism
+          of three tets; the back is carried into every target along that
+          target's normals. A change rebuilds the network.
+        </Documentation>
+      </DoubleVectorProperty>
 
       <DoubleVectorProperty name="TetGenRadiusEdgeRatio"
                             label="TetGen Radius Edge Ratio"
@@ -506,6 +527,7 @@
         <Property name="VolumeStiffness" />
         <Property name="BendingStiffness" />
         <Property name="NetworkMode" />
+        <Property name="ShellThickness" />
         <Property name="TetGenRadiusEdgeRatio" />
         <Property name="MaxTetVolume" />
       </PropertyGroup>

@@ -36,7 +36,7 @@ REPORT_COLUMNS = ["step", "alpha", "weights", "method", "converged", "iterations
 # The options that take a value: a value that looks like a negative number ("-0.2,0.7,0.5")
 # is that value, not an option.
 _VALUE_OPTIONS = ("--weights", "--alpha", "--steps", "--tolerance", "--max-iterations",
-                  "--bending-stiffness", "--anchors", "--obstacle", "--inbetween", "--channels")
+                  "--bending-stiffness", "--shell-thickness", "--anchors", "--obstacle", "--inbetween", "--channels")
 
 
 def _field(data, name, default=float("nan")):
@@ -240,6 +240,7 @@ def make_filter(source, targets, options, obstacles=()):
     blend.SetTolerance(options.tolerance)
     blend.SetMaxIterations(options.max_iterations)
     blend.SetBendingStiffness(options.bending_stiffness)
+    blend.SetShellThickness(getattr(options, "shell_thickness", 0.01))
     for obstacle in obstacles:
         blend.AddObstacleData(obstacle)
     anchors = parse_anchors(getattr(options, "anchors", None))
@@ -470,6 +471,9 @@ def _add_solver_options(parser):
                         help="Newton iterations at most per solve, in [1, 100000] (default 1000)")
     parser.add_argument("--bending-stiffness", type=_number_in(0.0, 1e12), default=0.1,
                         help="bending spring stiffness, structure springs have 1 (default 0.1)")
+    parser.add_argument("--shell-thickness", type=_number_in(1e-4, 0.5), default=0.01,
+                        help="thickness of the shell of tets behind an open source (a face), "
+                             "as a fraction of its diagonal, in [1e-4, 0.5] (default 0.01)")
 
 
 SHAPE_HELP = "surface (" + ", ".join(meshio.SURFACE_EXTENSIONS) + ")"

@@ -237,7 +237,7 @@ TEST(SpringBlendFilter, ReportsProgress)
   EXPECT_TRUE(std::is_sorted(progress.begin(), progress.end()));
 }
 
-TEST(SpringBlendFilter, AnOpenSourceGetsASurfaceNetworkWithAWarning)
+TEST(SpringBlendFilter, AnOpenSourceGetsAShell)
 {
   Surface open = MakeBar(10, 12, 4.0, 0.5, 0.0);
   Surface openBent = MakeBar(10, 12, 4.0, 0.5, M_PI / 2);
@@ -252,10 +252,23 @@ TEST(SpringBlendFilter, AnOpenSourceGetsASurfaceNetworkWithAWarning)
   auto filter = MakeFilter(pair, messages);
   filter->Update();
   EXPECT_TRUE(messages->Errors.empty()) << messages->AllErrors();
-  EXPECT_TRUE(messages->HasWarning("surface network")) << messages->Warnings.size();
+  EXPECT_TRUE(messages->Warnings.empty()) << messages->Warnings.size();
+  // The shell: one back point per surface point, three tets per triangle.
+  const vtkIdType n = pair.Source->GetNumberOfPoints();
+  EXPECT_EQ(filter->GetMeshOutput()->GetNumberOfPoints(), 2 * n);
+  EXPECT_EQ(filter->GetNumberOfTets(), 3 * kept);
+  EXPECT_EQ(filter->GetMeshOutput()->GetCellType(0), VTK_TETRA);
+  EXPECT_EQ(Field(filter->GetMeshOutput(), "Converged"), 1.0);
+  EXPECT_EQ(Field(filter->GetMeshOutput(), "InvertedTets"), 0.0);
+  EXPECT_EQ(filter->GetSurfaceOutput()->GetNumberOfPoints(), n);
+  // A thicker shell is a new network.
+  filter->SetShellThickness(0.05);
+  filter->Update();
+  EXPECT_EQ(filter->GetNetworkBuildCount(), 2);
+  filter->SetNetworkModeToSurface();
+  filter->Update();
   EXPECT_EQ(filter->GetNumberOfTets(), 0);
   EXPECT_EQ(filter->GetMeshOutput()->GetCellType(0), VTK_TRIANGLE);
-  EXPECT_EQ(Field(filter->GetMeshOutput(), "Converged"), 1.0);
   filter->SetNetworkModeToVolumetric();
   filter->Update();
   EXPECT_TRUE(messages->HasError("10 boundary edges")) << messages->AllErrors();
