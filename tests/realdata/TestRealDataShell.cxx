@@ -1,0 +1,177 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Acceptance checks of issue 13 on the real shapes of ../shared/data (skipped where it is
+// absent): the ICT face (open) gets a shell whose blends converge like a closed shape's, keep
+// the source's points and cells on output 2, distort no more than linear or the
+// interpolated-length bound allow, and do not depend on the history; a sweep and a cold blend
+// agree on the finger and the cactus too.
+#include "FilterTestUtilities.h"
+
+#include "vtkBlendDistortionFilter.h"
+#include "vtkCellArray.h"
+#include "vtkIdList.h"
+#include "vtkMath.h"
+#include "vtkSpringBlendFilter.h"
+#include "vtkSpringBlendOBJReader.h"
+#include "vtkTable.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+using namespace springblend_test;
+
+namespace
+{
+const std::string Data = SPRINGBLEND_SHARED_DATA "/";
+
+vtkSmartPointer<vtkPolyData> ReadObj(const std::string& path)
+{
+  vtkNew<vtkSpringBlendOBJReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  return reader->GetOutput();
+}
+
+vtkSmartPointer<vtkPolyData> Read(const std::string& path)
+{
+  return path.substr(path.size() - 4) == ".obj" ? ReadObj(path) : ReadPly(path);
+}
+
+double Metric(vtkTable* table, const char* name)
+{
+  return table->GetColumnByName(name)->GetVariantValue(0).ToDouble();
+}
+
+/// The mean triangle area distortion of `blend` and the interpolated-length bound at Alpha.
+std::pair<double, double> Distortion(
+  vtkPolyData* blend, vtkPolyData* source, vtkPolyData* target, double alpha)
+{
+  vtkNew<vtkBlendDistortionFilter> distortion;
+  distortion->SetBlendData(blend);
+  distortion->AddReferenceData(source);
+  distortion->AddReferenceData(target);
+  distortion->SetAlpha(alpha);
+  distortion->Update();
+  vtkTable* table = distortion->GetOutput();
+  return { Metric(table, "TriangleAreaDistortionMean"),
+    Metric(table, "InterpolatedLengthTriangleAreaDistortionMean") };
+}
+
+double MaxDistance(vtkPolyData* a, vtkPolyData* b)
+{
+  double largest = 0.0;
+  for (vtkIdType i = 0; i < a->GetNumberOfPoints(); ++i)
+  {
+    double p[3], q[3];
+    a->GetPoint(i, p);
+    b->GetPoint(i, q);
+    largest = std::max(largest, std::sqrt(vtkMath::Distance2BetweenPoints(p, q)));
+  }
+  return largest;
+}
+
+class Shapes : public ::testing::TestWithParam<std::pair<const char*, const char*>>
+{
+protected:
+  vtkSmartPointer<vtkPolyData> Source, Target;
+  void SetUp() override
+  {
+    const std::string source = Data + GetParam().first, target = Data + GetParam().second;
+    if (!std::ifstream(source).good())
+    {
+      GTEST_SKIP() << "no " << source;
+    }
+    Source = Read(source);
+    Target = Read(target);
+  }
+  vtkSmartPointer<vtkSpringBlendFilter> MakeFilter()
+  {
+    auto filter = vtkSmartPointer<vtkSpringBlendFilter>::New();
+    filter->SetSourceData(Source);
+    filter->SetTargetData(Target);
+    return filter;
+  }
+};
+
+} // namespace
+
+/// Sweeps 0 -> 1 in six steps, then 0.5, on one instance, against a cold 0.5 on a fresh one.
+TEST_P(Shapes, SweepEqualsColdBlend)
+{
+  auto cold = MakeFilter();
+  cold->SetAlpha(0.5);
+  cold->Update();
+  ASSERT_EQ(Field(cold->GetMeshOutput(), "Converged"), 1.0);
+  auto swept = MakeFilter();
+  for (int step = 0; step <= 6; ++step)
+  {
+    swept->SetAlpha(step / 6.0);
+    swept->Update();
+    std::cout << GetParam().second << " sweep alpha " << step / 6.0 << ": "
+              << Field(swept->GetMeshOutput(), "Iterations") << " iterations, "
+              << Field(swept->GetMeshOutput(), "SolveSeconds") << " s\n";
+  }
+  for (double alpha : { 1.0, 0.5 })
+  {
+    swept->SetAlpha(alpha);
+    swept->Update();
+  }
+  const double diagonal = std::sqrt(Source->GetLength2());
+  EXPECT_LT(MaxDistance(swept->GetSurfaceOutput(), cold->GetSurfaceOutput()), 1e-4 * diagonal);
+}
+
+INSTANTIATE_TEST_SUITE_P(RealData, Shapes,
+  ::testing::Values(std::make_pair("finger/finger0.ply", "finger/finger1.ply"),
+    std::make_pair("cactus/cactus0.ply", "cactus/cactus15.ply"),
+    std::make_pair("ict-face-head/generic_neutral_mesh.obj", "ict-face-head/jawOpen.obj"),
+    std::make_pair("ict-face-head/generic_neutral_mesh.obj", "ict-face-head/mouthSmile_L.obj")));
+
+class Face : public Shapes
+{
+};
+
+/// A cold Alpha 0.5 on the face: a shell, converged like a closed shape, no inverted tet, the
+/// source's points and cells on output 2, distortion within max(linear, 1.1 x the bound).
+TEST_P(Face, ShellBlendConvergesAndDistortsLittle)
+{
+  auto filter = MakeFilter();
+  vtkNew<MessageObserver> messages;
+  messages->Observe(filter);
+  filter->SetAlpha(0.5);
+  filter->Update();
+  ASSERT_TRUE(messages->Errors.empty()) << messages->AllErrors();
+  vtkUnstructuredGrid* mesh = filter->GetMeshOutput();
+  const vtkIdType n = Source->GetNumberOfPoints();
+  EXPECT_GT(mesh->GetNumberOfPoints(), n) << "no shell behind the open face";
+  EXPECT_EQ(Field(mesh, "Converged"), 1.0);
+  EXPECT_LE(Field(mesh, "Iterations"), 20.0);
+  EXPECT_EQ(Field(mesh, "InvertedTets"), 0.0);
+  EXPECT_EQ(Field(mesh, "EmbeddingInvertedTets"), 0.0);
+  vtkPolyData* surface = filter->GetSurfaceOutput();
+  ASSERT_EQ(surface->GetNumberOfPoints(), n);
+  ASSERT_EQ(surface->GetNumberOfPolys(), Source->GetNumberOfPolys());
+  vtkNew<vtkIdList> a, b;
+  for (vtkIdType c = 0; c < Source->GetNumberOfPolys(); c += 97)
+  {
+    Source->GetPolys()->GetCellAtId(c, a);
+    surface->GetPolys()->GetCellAtId(c, b);
+    ASSERT_EQ(a->GetNumberOfIds(), b->GetNumberOfIds());
+    for (vtkIdType i = 0; i < a->GetNumberOfIds(); ++i)
+    {
+      EXPECT_EQ(a->GetId(i), b->GetId(i));
+    }
+  }
+  const auto spring = Distortion(surface, Source, Target, 0.5);
+  const double linear = Field(mesh, "LinearTriangleAreaDistortionMean");
+  EXPECT_LE(spring.first, std::max(linear, 1.1 * spring.second));
+  std::cout << GetParam().second << " alpha 0.5: " << Field(mesh, "Iterations") << " iterations, "
+            << Field(mesh, "SolveSeconds") << " s, mean area distortion " << spring.first
+            << " (linear " << linear << ", bound " << spring.second << ")\n";
+}
+
+INSTANTIATE_TEST_SUITE_P(RealData, Face,
+  ::testing::Values(
+    std::make_pair("ict-face-head/generic_neutral_mesh.obj", "ict-face-head/jawOpen.obj"),
+    std::make_pair("ict-face-head/generic_neutral_mesh.obj", "ict-face-head/mouthSmile_L.obj")));
