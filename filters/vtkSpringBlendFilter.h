@@ -6,8 +6,9 @@
  * vtkSpringBlendFilter implements the blendshape model of Ma, Wang, Fyffe, Barbič, Chen and
  * Debevec ("A Blendshape Model that Incorporates Physical Interaction", SIGGRAPH Asia 2011
  * poster; Computer Animation and Virtual Worlds 2012). Linear blendshapes lose volume and
- * collapse where the shapes rotate; this blend does not. The source surface is filled with
- * tetrahedra (TetGen, interior points added), structure springs sit on every tet edge and
+ * collapse where the shapes rotate; this blend does not. A closed source surface is filled with
+ * tetrahedra (TetGen, interior points added); an open one (a face) gets a shell of tets behind
+ * it (ShellThickness), carried into every target. Structure springs sit on every tet edge and
  * bending springs across every interior tet face and every surface edge. The network is
  * embedded in every target, the spring rest lengths are interpolated by the weights, and the
  * output is the static equilibrium (Newton's method with a sparse Cholesky factorization),
