@@ -13,6 +13,9 @@ vtk_module_add_module(SpringBlend::Filters
     vtkSpringBlendObstacles
     vtkSpringBlendOutputs
     vtkSpringBlendRig
+  SOURCES
+    vtkSpringBlendFilterProperties.cxx
   PRIVATE_HEADERS
+    vtkSpringBlendFilterInternals.h
     vtkSpringBlendWeights.h)
 vtk_module_link(SpringBlend::Filters PRIVATE SpringBlend::Solver)

@@ -12,6 +12,8 @@ add_library(springblend_solver STATIC
   src/HessianAssembly.cpp
   src/InversionBarrier.cpp
   src/LineSearch.cpp
+  src/NetworkBuild.cpp
+  src/NewtonIterations.cpp
   src/QuasiNewton.cpp
   src/RigWeights.cpp
   src/RigidMotion.cpp

@@ -8,9 +8,11 @@ set -u
 first="$1"; shift
 log="$(mktemp)"
 for attempt in 1 2; do
-  xvfb-run -n "$((first + 10 * (attempt - 1)))" -a -s "-screen 0 1280x1024x24" "$@" 2> >(tee "$log" >&2)
+  # stderr goes to a file, not through a pipe: an X server left over from a failed start keeps
+  # a pipe open and would make the reader wait for it forever.
+  xvfb-run -n "$((first + 10 * (attempt - 1)))" -a -s "-screen 0 1280x1024x24" "$@" 2> "$log"
   status=$?
-  wait
+  cat "$log" >&2
   if [ "$status" -eq 0 ] || ! grep -q -E "bad X server connection|Xvfb failed to start|cannot open display" "$log"; then
     rm -f "$log"
     exit "$status"

@@ -1,6 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// SpringBlend solver: L-BFGS's two-loop recursion.
+// SpringBlend solver: L-BFGS's two-loop recursion and the quasi-Newton iterations of the
+// equilibrium.
 #include "QuasiNewton.h"
+
+#include "EquilibriumInternals.h"
+#include "LineSearch.h"
+#include "RigidMotion.h"
 
 #include <vector>
 
@@ -44,6 +49,112 @@ void LimitedMemoryBfgs::Update(const Eigen::VectorXd& s, const Eigen::VectorXd& 
     History.pop_front();
   }
   History.push_back({ s, y, 1.0 / sy });
+}
+
+/// L-BFGS with the spring Laplacian as its initial Hessian, the same line search and the
+/// same convergence test as the Newton iterations.
+EquilibriumReport EquilibriumSolver::Internals::MinimizeQuasiNewton(
+  const Eigen::VectorXd& restLengths, Points& points, const EquilibriumOptions& options,
+  const IterationCallback& callback, const std::vector<const EnergyTerm*>& terms)
+{
+  EquilibriumReport report;
+  equilibrium::SolveState state{ restLengths, options, terms, 0.0, {}, report, {} };
+  if (!Laplacian)
+  {
+    ScopedTimer timer(report.Timings.Factorization);
+    Laplacian.reset(
+      new SpringLaplacian(Network, Dofs, options.Regularization * Network.Stiffness.mean()));
+    ++report.Factorizations;
+  }
+  LimitedMemoryBfgs bfgs(
+    options.QuasiNewtonPairs, [this](const Eigen::VectorXd& r) { return SolveWithLaplacian(r); });
+  const bool rigidlyInvariant = Dofs.AllFree() &&
+    std::all_of(terms.begin(), terms.end(),
+      [](const EnergyTerm* term) { return term->IsRigidlyInvariant(); });
+  const double diagonal = std::max(BoundingBoxDiagonal(points), 1e-300);
+  const double forceScale = std::max(
+    Network.Stiffness.maxCoeff() * (restLengths.size() ? restLengths.mean() : 1.0), 1e-300);
+  TriangularSeconds = 0.0;
+  TriangularSolves = 0;
+  Eigen::VectorXd gradient, trialGradient;
+  double energy = Energy(state, points, &gradient);
+  report.InitialEnergy = energy;
+  if (options.RecordEnergies)
+  {
+    report.Energies.push_back(energy);
+  }
+  Eigen::VectorXd g = Dofs.Restrict(gradient);
+  Points trial = points;
+  for (int iteration = 0; iteration < options.MaxIterations && Dofs.FreePoints > 0; ++iteration)
+  {
+    report.Residual = g.lpNorm<Eigen::Infinity>() / forceScale;
+    if (report.Residual == 0.0)
+    {
+      report.Converged = true;
+      break;
+    }
+    Eigen::VectorXd step = bfgs.Direction(g);
+    if (rigidlyInvariant)
+    {
+      RemoveRigidMotion(points, step);
+    }
+    if (!(step.dot(g) < 0.0))
+    {
+      bfgs.Clear(); // not a descent direction: start the memory again
+      step = SolveWithLaplacian(-g);
+    }
+    const double largestMove = equilibrium::LargestMove(step);
+    const bool small =
+      largestMove / diagonal < options.Tolerance && report.Residual < options.GradientTolerance;
+    const LineSearchResult search = BacktrackingLineSearch(
+      [&](double t)
+      {
+        Dofs.AddStep(trial, points, step, t);
+        return Energy(state, trial, &trialGradient);
+      },
+      energy, step.dot(g), small);
+    report.Iterations = iteration + 1;
+    report.Step = search.Accepted ? search.Step * largestMove / diagonal : 0.0;
+    if (small)
+    {
+      report.Converged = true;
+      if (search.Accepted)
+      {
+        points.swap(trial);
+        energy = search.Energy;
+      }
+      break;
+    }
+    if (!search.Accepted)
+    {
+      if (!bfgs.Empty())
+      {
+        bfgs.Clear();
+        continue;
+      }
+      report.Converged = report.Residual < options.GradientTolerance;
+      break;
+    }
+    const Eigen::VectorXd gNext = Dofs.Restrict(trialGradient);
+    bfgs.Update(search.Step * step, gNext - g);
+    points.swap(trial);
+    trial = points;
+    g = gNext;
+    energy = search.Energy;
+    if (options.RecordEnergies)
+    {
+      report.Energies.push_back(energy);
+    }
+    if (callback && !callback(report.Iterations, energy))
+    {
+      report.Aborted = true;
+      break;
+    }
+  }
+  report.Energy = energy;
+  report.Timings.Triangular = TriangularSeconds;
+  report.Timings.TriangularSolves = TriangularSolves;
+  return report;
 }
 
 } // namespace springblend

@@ -1,0 +1,162 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// SpringBlend solver: the inside of EquilibriumSolver, shared by its units: the per-solve
+// state, the kept factorization and assembly, and the two minimizers (truncated Newton in
+// NewtonIterations.cpp, L-BFGS in QuasiNewton.cpp).
+#pragma once
+
+#include "HessianAssembly.h"
+#include "RigidMotion.h"
+#include "SparseCholesky.h"
+#include "SpringLaplacian.h"
+#include "Timing.h"
+
+#include "springblend/EquilibriumSolver.h"
+#include "springblend/Geometry.h"
+#include "springblend/SpringEnergy.h"
+
+#include <algorithm>
+#include <memory>
+#include <vector>
+
+namespace springblend
+{
+
+namespace equilibrium
+{
+
+/// What one Solve carries from iteration to iteration.
+struct SolveState
+{
+  const Eigen::VectorXd& RestLengths;
+  const EquilibriumOptions& Options;
+  std::vector<const EnergyTerm*> Terms; ///< beside the springs
+  double Shift = 0.0;                   ///< the diagonal regularization
+  std::vector<double> CurvatureScales;  ///< of the terms
+  EquilibriumReport& Report;
+  bool Refactor = false;    ///< the next step needs a new factorization
+  bool ExactFailed = false; ///< once indefinite here, the exact Hessian waits for the end
+};
+
+/// Whether a tet flagged in `valid` is inverted (zero or negative volume) at `points`.
+inline bool InvertsAny(const std::vector<bool>& valid, const Points& points, const Tetrahedra& tets)
+{
+  const Eigen::VectorXd volumes = TetrahedronVolumes(points, tets);
+  for (Eigen::Index t = 0; t < volumes.size(); ++t)
+  {
+    if (valid[t] && !(volumes[t] > 0.0))
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+/// The largest point move of a 3#free step.
+inline double LargestMove(const Eigen::VectorXd& step)
+{
+  double largest = 0.0;
+  for (Eigen::Index p = 0; p < step.size() / 3; ++p)
+  {
+    largest = std::max(largest, step.segment<3>(3 * p).norm());
+  }
+  return largest;
+}
+
+} // namespace equilibrium
+
+struct EquilibriumSolver::Internals
+{
+  const SpringNetwork& Network;
+  DegreesOfFreedom Dofs;
+  HessianAssembly Assembly;
+  SparseCholesky Cholesky;
+  std::vector<double> FactorCurvatureScales; ///< the kept factor's terms' CurvatureScale
+  std::vector<bool> GuardedTets;             ///< the inversion barrier's tets ...
+  Eigen::VectorXd BarrierSizes;              ///< ... their sizes (empty: no barrier) ...
+  Eigen::VectorXd BarrierReaches;            ///< ... and reaches
+  double TriangularSeconds = 0.0;            ///< time in SolveWithFactor, this solve
+  int TriangularSolves = 0;
+
+  Internals(const SpringNetwork& network, const std::vector<bool>& fixed)
+    : Network(network)
+    , Dofs(network.NumberOfPoints, fixed)
+    , Assembly(network, Dofs)
+  {
+    Cholesky.AnalyzePattern(Assembly.Lower());
+  }
+
+  Eigen::VectorXd SolveWithLaplacian(const Eigen::VectorXd& b)
+  {
+    ScopedTimer timer(TriangularSeconds);
+    ++TriangularSolves;
+    return Laplacian->Solve(b);
+  }
+
+  Eigen::VectorXd SolveWithFactor(const Eigen::VectorXd& b)
+  {
+    ScopedTimer timer(TriangularSeconds);
+    ++TriangularSolves;
+    return Cholesky.Solve(b);
+  }
+
+  /// The total energy (springs and the other terms) at `x`; its gradient into `g` when given.
+  double Energy(equilibrium::SolveState& state, const Points& x, Eigen::VectorXd* g) const
+  {
+    ScopedTimer timer(state.Report.Timings.Energy);
+    double e = SpringEnergy(Network, state.RestLengths, x, g);
+    for (const EnergyTerm* term : state.Terms)
+    {
+      e += term->Energy(x, g);
+    }
+    return e;
+  }
+
+  void Assemble(equilibrium::SolveState& state, const Points& points, bool project)
+  {
+    ScopedTimer timer(state.Report.Timings.Assembly);
+    Assembly.Assemble(state.RestLengths, points, project, state.Shift, state.Terms);
+  }
+
+  EquilibriumReport Minimize(const Eigen::VectorXd& restLengths, Points& points,
+    const EquilibriumOptions& options, const IterationCallback& callback,
+    const std::vector<const EnergyTerm*>& terms);
+  EquilibriumReport MinimizeQuasiNewton(const Eigen::VectorXd& restLengths, Points& points,
+    const EquilibriumOptions& options, const IterationCallback& callback,
+    const std::vector<const EnergyTerm*>& terms);
+  std::unique_ptr<SpringLaplacian> Laplacian; ///< made by the first quasi-Newton solve
+  Eigen::VectorXd KrylovStep(
+    equilibrium::SolveState& state, const Points& points, const Eigen::VectorXd& g);
+  Eigen::VectorXd FactorizedStep(
+    equilibrium::SolveState& state, const Points& points, const Eigen::VectorXd& g);
+
+  /// The Newton direction at `points` for the free gradient `g`: a truncated Newton step
+  /// with the kept factor when it is fresh enough (`krylov` true), else one with a new
+  /// factorization; without rigid motions when nothing holds the shape. Empty when nothing
+  /// sound came out.
+  Eigen::VectorXd Direction(
+    equilibrium::SolveState& state, const Points& points, const Eigen::VectorXd& g, bool& krylov)
+  {
+    Eigen::VectorXd step;
+    krylov = false;
+    if (!state.Refactor && state.Options.MaxKrylovIterations > 0)
+    {
+      step = KrylovStep(state, points, g);
+      krylov = step.size() > 0;
+      state.Report.KrylovSteps += krylov ? 1 : 0;
+      state.Refactor = state.Refactor || !krylov;
+    }
+    if (step.size() == 0)
+    {
+      step = FactorizedStep(state, points, g);
+    }
+    const bool rigidlyInvariant = std::all_of(state.Terms.begin(), state.Terms.end(),
+      [](const EnergyTerm* term) { return term->IsRigidlyInvariant(); });
+    if (step.size() > 0 && rigidlyInvariant && Dofs.AllFree())
+    {
+      RemoveRigidMotion(points, step); // an obstacle is not blind to rigid motion
+    }
+    return step;
+  }
+};
+
+} // namespace springblend

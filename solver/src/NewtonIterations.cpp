@@ -1,0 +1,207 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// SpringBlend solver: the truncated Newton iterations of the equilibrium: conjugate gradients
+// on the exact Hessian preconditioned by a kept sparse Cholesky factor, refactored when slow.
+#include "ConjugateGradient.h"
+#include "EquilibriumInternals.h"
+#include "LineSearch.h"
+#include "RigidMotion.h"
+
+namespace springblend
+{
+
+using equilibrium::LargestMove;
+using equilibrium::SolveState;
+
+/// Truncated Newton with the kept factor as the preconditioner: CG on the exact Hessian stops
+/// at a direction of negative curvature (its iterate so far still descends); if that happens
+/// at once, CG on the projected (always definite) Hessian. Empty when no sound step came out.
+Eigen::VectorXd EquilibriumSolver::Internals::KrylovStep(
+  SolveState& state, const Points& points, const Eigen::VectorXd& g)
+{
+  const EquilibriumOptions& options = state.Options;
+  const LinearOperator multiply = [this](const Eigen::VectorXd& v) { return Assembly.Multiply(v); };
+  const LinearOperator precondition = [this](const Eigen::VectorXd& r)
+  { return SolveWithFactor(r); };
+  Eigen::VectorXd step;
+  for (const bool project : { !options.KrylovExactHessian, true })
+  {
+    this->Assemble(state, points, project);
+    const KrylovResult cg = PreconditionedConjugateGradient(
+      multiply, precondition, g, options.MaxKrylovIterations, options.KrylovTolerance, step);
+    state.Report.KrylovIterations += cg.Iterations;
+    if (cg.Status == KrylovStatus::NegativeCurvature && step.size() == 0 && !project)
+    {
+      continue;
+    }
+    if (cg.Status == KrylovStatus::NotConverged || step.size() == 0 || !step.allFinite() ||
+      !(step.dot(g) < 0.0))
+    {
+      step.resize(0);
+    }
+    else if (cg.Iterations > options.RefactorKrylovIterations)
+    {
+      state.Refactor = true; // this step is fine, but the factorization has grown stale
+    }
+    break;
+  }
+  return step;
+}
+
+/// The Newton direction by a new factorization: the exact Hessian where definite (when
+/// asked for), the projected one otherwise. Empty when even the projected one fails.
+Eigen::VectorXd EquilibriumSolver::Internals::FactorizedStep(
+  SolveState& state, const Points& points, const Eigen::VectorXd& g)
+{
+  EquilibriumReport& report = state.Report;
+  bool exact = state.Options.Hessian == HessianMode::ExactWhereDefinite &&
+    !(state.ExactFailed && report.Residual > state.Options.ExactHessianResidual);
+  Eigen::VectorXd step;
+  for (int attempt = 0; attempt < 2; ++attempt)
+  {
+    this->Assemble(state, points, !exact);
+    bool factored = false;
+    {
+      ScopedTimer timer(report.Timings.Factorization);
+      factored = Cholesky.Factorize(Assembly.Lower());
+    }
+    ++report.Factorizations;
+    if (factored)
+    {
+      FactorCurvatureScales = state.CurvatureScales;
+      step = SolveWithFactor(-g);
+      if (step.allFinite() && step.dot(g) < 0.0)
+      {
+        break;
+      }
+    }
+    Cholesky.Reset();
+    step.resize(0);
+    if (!exact)
+    {
+      break;
+    }
+    exact = false;
+    state.ExactFailed = true;
+  }
+  if (!exact)
+  {
+    ++report.ProjectedFallbacks;
+  }
+  state.Refactor = !state.Options.ReuseFactorization || !Cholesky.HasFactor();
+  return step;
+}
+
+EquilibriumReport EquilibriumSolver::Internals::Minimize(const Eigen::VectorXd& restLengths,
+  Points& points, const EquilibriumOptions& options, const IterationCallback& callback,
+  const std::vector<const EnergyTerm*>& terms)
+{
+  if (options.Method == EquilibriumMethod::QuasiNewton)
+  {
+    return MinimizeQuasiNewton(restLengths, points, options, callback, terms);
+  }
+  Internals& impl = *this;
+  const SpringNetwork& network = impl.Network;
+  EquilibriumReport report;
+  SolveState state{ restLengths, options, terms, options.Regularization * network.Stiffness.mean(),
+    {}, report, {} };
+  for (const EnergyTerm* term : terms)
+  {
+    state.CurvatureScales.push_back(term->CurvatureScale());
+  }
+  const double diagonal = std::max(BoundingBoxDiagonal(points), 1e-300);
+  const double forceScale = std::max(
+    network.Stiffness.maxCoeff() * (restLengths.size() ? restLengths.mean() : 1.0), 1e-300);
+  impl.TriangularSeconds = 0.0;
+  impl.TriangularSolves = 0;
+  Eigen::VectorXd gradient;
+  double energy = impl.Energy(state, points, &gradient);
+  report.InitialEnergy = energy;
+  if (options.RecordEnergies)
+  {
+    report.Energies.push_back(energy);
+  }
+  if (impl.Dofs.FreePoints == 0)
+  {
+    report.Converged = true;
+    report.Energy = energy;
+    return report;
+  }
+
+  Points trial = points;
+  Eigen::VectorXd trialGradient;
+  // A factorization kept from an earlier iteration or an earlier solve preconditions conjugate
+  // gradients on the current Hessian: a Newton step for a few triangular solves. It is reused
+  // across solves only with the same terms (their CurvatureScale): a contact penalty changes
+  // the energy itself, not just the rest lengths.
+  state.Refactor = !(options.ReuseFactorization && impl.Cholesky.HasFactor() &&
+    impl.FactorCurvatureScales == state.CurvatureScales);
+  for (int iteration = 0; iteration < options.MaxIterations; ++iteration)
+  {
+    const Eigen::VectorXd g = impl.Dofs.Restrict(gradient);
+    report.Residual = g.lpNorm<Eigen::Infinity>() / forceScale;
+    if (report.Residual == 0.0)
+    {
+      report.Converged = true; // exactly at an equilibrium (a network at rest)
+      break;
+    }
+
+    bool krylov = false;
+    const Eigen::VectorXd step = impl.Direction(state, points, g, krylov);
+    if (step.size() == 0)
+    {
+      break; // even the projected Hessian failed: nothing sound to do
+    }
+    const double largestMove = LargestMove(step);
+    const bool small =
+      largestMove / diagonal < options.Tolerance && report.Residual < options.GradientTolerance;
+
+    const LineSearchResult search = BacktrackingLineSearch(
+      [&](double t)
+      {
+        impl.Dofs.AddStep(trial, points, step, t);
+        return impl.Energy(state, trial, &trialGradient);
+      },
+      energy, step.dot(g), small);
+    report.Iterations = iteration + 1;
+    report.Step = search.Accepted ? search.Step * largestMove / diagonal : 0.0;
+    if (search.Accepted)
+    {
+      points.swap(trial);
+      trial = points;
+      gradient.swap(trialGradient);
+      energy = search.Energy;
+    }
+    if (options.RecordEnergies)
+    {
+      report.Energies.push_back(energy);
+    }
+    if (small)
+    {
+      report.Converged = true;
+      break;
+    }
+    if (!search.Accepted)
+    {
+      if (krylov)
+      {
+        state.Refactor = true; // retry with a fresh factorization before giving up
+        continue;
+      }
+      // No decrease along a Newton direction: at the precision of the energy, this is the
+      // minimum if the gradient is small; otherwise the solve is stuck.
+      report.Converged = report.Residual < options.GradientTolerance;
+      break;
+    }
+    if (callback && !callback(report.Iterations, energy))
+    {
+      report.Aborted = true;
+      break;
+    }
+  }
+  report.Energy = energy;
+  report.Timings.Triangular = impl.TriangularSeconds;
+  report.Timings.TriangularSolves = impl.TriangularSolves;
+  return report;
+}
+
+} // namespace springblend

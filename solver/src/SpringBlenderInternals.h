@@ -1,0 +1,155 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// SpringBlend solver: the inside of SpringBlender, shared by its units: the network build
+// (NetworkBuild.cpp) and the blend (SpringBlender.cpp).
+#pragma once
+
+#include "springblend/SpringBlender.h"
+
+#include "ContactContinuation.h"
+#include "RigWeights.h"
+#include "ShapeValidation.h"
+#include "Timing.h"
+#include "WarmStarts.h"
+
+#include "springblend/Blend.h"
+#include "springblend/Embedding.h"
+#include "springblend/Geometry.h"
+#include "springblend/SpringEnergy.h"
+#include "springblend/VolumeTerm.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+namespace springblend
+{
+
+/// Calls `progress`; throws Aborted when it asks to stop.
+inline void ReportProgress(const ProgressCallback& progress, double fraction)
+{
+  if (progress && !progress(fraction))
+  {
+    throw Aborted();
+  }
+}
+
+struct SpringBlender::Internals
+{
+  SpringNetwork Network;
+  std::vector<Points> Shapes;
+  std::vector<Eigen::VectorXd> RestLengths;
+  std::vector<Eigen::VectorXd> TetVolumes;
+  double VolumeStiffness = SpringBlender::DefaultVolumeStiffness;
+  std::unique_ptr<EquilibriumSolver> Solver;
+  WarmStarts Solved; ///< the shapes themselves first, then solved blends
+  ContactContinuation Pressed;
+  std::vector<int> Anchors;
+  std::unique_ptr<Shell> ShellGeometry; ///< the shell of an open source, carried into every target
+  RigWeights Rig;             ///< weight maps and in-betweens (SetWeightMaps, SetInBetweens)
+  EmbeddingOptions Embedding; ///< how the targets were embedded, for the in-betweens
+
+  void MakeSolver()
+  {
+    std::vector<bool> fixed;
+    if (!Anchors.empty())
+    {
+      fixed.assign(Network.NumberOfPoints, false);
+      for (int id : Anchors)
+      {
+        fixed[id] = true;
+      }
+    }
+    Solver.reset(new EquilibriumSolver(Network, fixed));
+    if (Network.IsVolumetric())
+    {
+      std::vector<Points> guarded = Shapes;
+      for (Points& shape : Rig.InBetweenCoordinates())
+      {
+        guarded.push_back(std::move(shape));
+      }
+      Solver->SetInversionBarrier(guarded);
+    }
+  }
+
+  void SeedWarmStarts()
+  {
+    Solved.Seed(Shapes);
+    Pressed.Forget();
+  }
+
+  Points LinearCoordinates(const std::vector<double>& weights) const
+  {
+    if (!Rig.IsPlain())
+    {
+      return Rig.Linear(Shapes, weights);
+    }
+    std::vector<const Points*> shapes;
+    for (const Points& shape : Shapes)
+    {
+      shapes.push_back(&shape);
+    }
+    return LinearBlend(shapes, weights);
+  }
+
+  void HoldAnchors(const std::vector<double>& weights, Points& coordinates) const
+  {
+    if (Anchors.empty())
+    {
+      return;
+    }
+    const Points linear = LinearCoordinates(weights);
+    for (int id : Anchors)
+    {
+      coordinates.row(id) = linear.row(id);
+    }
+  }
+
+  void EmbedTargets(const std::vector<Points>& shapes, const Points& source, bool volumetric,
+    const BuildOptions& options, const ProgressCallback& progress, BuildReport& report);
+  void DropTetsTheSurfacesInvert(const StiffnessOptions& stiffness, BuildReport& report);
+  int FirstBlendSubsteps(
+    const std::vector<double>& weights, std::vector<double>& from, Points& coordinates) const;
+  void SolveFreeBlend(const std::vector<double>& weights, const EquilibriumOptions& options,
+    const ProgressCallback& progress, BlendedRestLengths& rest, BlendResult& result);
+
+  /// The volume term at `weights` (null without one): V*_t blended like the rest lengths, and
+  /// kept positive the same way where the weights extrapolate.
+  std::unique_ptr<VolumeTerm> MakeVolumeTerm(const std::vector<double>& weights) const
+  {
+    if (VolumeStiffness <= 0.0 || !Network.IsVolumetric())
+    {
+      return nullptr;
+    }
+    return std::unique_ptr<VolumeTerm>(new VolumeTerm(
+      Network.Tets, Rig.RestVolumes(TetVolumes, weights), Shapes[0], VolumeStiffness));
+  }
+
+  /// One equilibrium solve at `weights` from `coordinates`, aligned to the linear blend and
+  /// kept as a warm start.
+  EquilibriumReport SolveAt(const std::vector<double>& weights, Points& coordinates,
+    BlendedRestLengths& rest, const EquilibriumOptions& options, const IterationCallback& callback)
+  {
+    rest = Rig.RestLengths(RestLengths, weights);
+    Solved.Predict(Network, weights, rest.RestLengths, coordinates);
+    HoldAnchors(weights, coordinates);
+    const std::unique_ptr<VolumeTerm> volume = MakeVolumeTerm(weights);
+    std::vector<const EnergyTerm*> terms;
+    if (volume)
+    {
+      terms.push_back(volume.get());
+    }
+    EquilibriumReport report =
+      Solver->Solve(rest.RestLengths, coordinates, options, callback, terms);
+    if (Anchors.empty())
+    {
+      // The energy is blind to rigid motion: align to the linear blend so it never drifts.
+      const Points linear = LinearCoordinates(weights);
+      FitRigidTransform(coordinates, linear, Network.NumberOfSurfacePoints).Apply(coordinates);
+    }
+    Solved.Add(weights, coordinates);
+    return report;
+  }
+};
+
+} // namespace springblend
