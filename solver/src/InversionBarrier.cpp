@@ -89,26 +89,9 @@ void InversionBarrier::AddHessian(const Points& points, bool project, HessianSin
     }
     const Barrier phi(s, Reaches[t]);
     const double scale = Stiffness * std::pow(Sizes[t], 2.0 / 3.0);
-    const double outer = scale * phi.Curvature / (Sizes[t] * Sizes[t]);
-    const double curvature = scale * phi.Slope / Sizes[t];
-    const std::array<Eigen::Vector3d, 4> g = tet.Gradient();
-    std::array<Eigen::Matrix3d, 6> second;
-    if (!project)
-    {
-      second = tet.SecondDerivatives();
-    }
-    for (int i = 0, pair = 0; i < 4; ++i)
-    {
-      for (int j = 0; j <= i; ++j)
-      {
-        Eigen::Matrix3d block = outer * g[i] * g[j].transpose();
-        if (!project && i != j)
-        {
-          block += curvature * second[pair++];
-        }
-        add.AddTetBlock(t, i, j, block);
-      }
-    }
+    // f(V) = scale phi(V / U): f' = scale phi' / U, f'' = scale phi'' / U^2.
+    AddVolumeFunctionHessian(tet, t, scale * phi.Slope / Sizes[t],
+      scale * phi.Curvature / (Sizes[t] * Sizes[t]), project, add);
   }
 }
 

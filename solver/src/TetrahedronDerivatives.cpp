@@ -7,6 +7,29 @@
 namespace springblend
 {
 
+void AddVolumeFunctionHessian(
+  const Tet& tet, Eigen::Index t, double slope, double curvature, bool project, HessianSink& add)
+{
+  const std::array<Eigen::Vector3d, 4> g = tet.Gradient();
+  std::array<Eigen::Matrix3d, 6> second;
+  if (!project)
+  {
+    second = tet.SecondDerivatives();
+  }
+  for (int i = 0, pair = 0; i < 4; ++i)
+  {
+    for (int j = 0; j <= i; ++j)
+    {
+      Eigen::Matrix3d block = curvature * g[i] * g[j].transpose();
+      if (!project && i != j)
+      {
+        block += slope * second[pair++];
+      }
+      add.AddTetBlock(t, i, j, block);
+    }
+  }
+}
+
 Eigen::VectorXd RegularTetrahedronVolumes(const Tetrahedra& tets, const Points& points)
 {
   Eigen::VectorXd volumes(tets.rows());

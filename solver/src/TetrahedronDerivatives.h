@@ -3,6 +3,7 @@
 // the terms of the energy that act on tet volumes (the volume term, the inversion barrier).
 #pragma once
 
+#include "springblend/EnergyTerm.h"
 #include "springblend/Types.h"
 
 #include <Eigen/Core>
@@ -66,6 +67,12 @@ struct Tet
   std::array<int, 4> Ids;
   std::array<Eigen::Vector3d, 3> Edges;
 };
+
+/// The Hessian blocks of an energy f(V) of tet `t`'s volume into `add`: f''(V) grad V grad V^T
+/// plus, unless `project` (then the positive semi-definite Gauss-Newton part alone, for
+/// f'' >= 0), f'(V) times the second derivative of the volume.
+void AddVolumeFunctionHessian(
+  const Tet& tet, Eigen::Index t, double slope, double curvature, bool project, HessianSink& add);
 
 /// Per tet, the volume of the regular tet whose edge is the tet's mean edge length in `points`:
 /// its size, whatever its shape (a sliver's volume is near 0, its size is not).

@@ -53,25 +53,9 @@ void VolumeTerm::AddHessian(const Points& points, bool project, HessianSink& add
   for (Eigen::Index t = 0; t < Tets.rows(); ++t)
   {
     const Tet tet(points, Tets, t);
-    const double excess = tet.Volume() - RestVolumes[t];
-    const std::array<Eigen::Vector3d, 4> g = tet.Gradient();
-    std::array<Eigen::Matrix3d, 6> second;
-    if (!project)
-    {
-      second = tet.SecondDerivatives();
-    }
-    for (int i = 0, pair = 0; i < 4; ++i)
-    {
-      for (int j = 0; j <= i; ++j)
-      {
-        Eigen::Matrix3d block = Weights[t] * g[i] * g[j].transpose();
-        if (!project && i != j)
-        {
-          block += Weights[t] * excess * second[pair++];
-        }
-        add.AddTetBlock(t, i, j, block);
-      }
-    }
+    // f(V) = 1/2 w (V - V*)^2: f' = w (V - V*), f'' = w.
+    AddVolumeFunctionHessian(
+      tet, t, Weights[t] * (tet.Volume() - RestVolumes[t]), Weights[t], project, add);
   }
 }
 
