@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkSpringBlendConversion.h"
 
+#include "vtkAlgorithm.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkDataArray.h"
@@ -15,6 +16,24 @@
 
 namespace springblend_vtk
 {
+
+FILE* OpenSurfaceFile(vtkAlgorithm* writer, vtkDataObject* data, const std::string& fileName,
+  const char* format, vtkPolyData*& surface)
+{
+  surface = vtkPolyData::SafeDownCast(data);
+  if (!surface)
+  {
+    vtkErrorWithObjectMacro(writer, << "no surface to write");
+    return nullptr;
+  }
+  FILE* file = std::fopen(fileName.c_str(), "w");
+  if (!file)
+  {
+    vtkErrorWithObjectMacro(
+      writer, << "cannot write the " << format << " file '" << fileName << "'");
+  }
+  return file;
+}
 
 vtkSmartPointer<vtkDoubleArray> ToArray(const char* name, const Eigen::VectorXd& values)
 {

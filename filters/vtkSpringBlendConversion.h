@@ -7,14 +7,23 @@
 
 #include "springblend/Types.h"
 
+#include <cstdio>
 #include <string>
 #include <vector>
 
+class vtkAlgorithm;
+class vtkDataObject;
 class vtkDoubleArray;
 class vtkPolyData;
 
 namespace springblend_vtk
 {
+
+/// For a writer: `data` as the surface to write (`surface`, null after an error on `writer` when
+/// it is none) and `fileName` opened for writing (null after an error naming the `format`
+/// file when it cannot be opened).
+FILE* OpenSurfaceFile(vtkAlgorithm* writer, vtkDataObject* data, const std::string& fileName,
+  const char* format, vtkPolyData*& surface);
 
 /// A one-component array named `name` with the values of `values`.
 vtkSmartPointer<vtkDoubleArray> ToArray(const char* name, const Eigen::VectorXd& values);

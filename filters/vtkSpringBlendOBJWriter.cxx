@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkSpringBlendOBJWriter.h"
 
+#include "vtkSpringBlendConversion.h"
+
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkInformation.h"
@@ -47,17 +49,15 @@ int vtkSpringBlendOBJWriter::FillInputPortInformation(int, vtkInformation* info)
 
 void vtkSpringBlendOBJWriter::WriteData()
 {
-  vtkPolyData* input = vtkPolyData::SafeDownCast(this->GetInput());
-  if (!input)
-  {
-    vtkErrorMacro(<< "no surface to write");
-    return;
-  }
-  FILE* file = std::fopen(this->FileName.c_str(), "w");
+  vtkPolyData* input = nullptr;
+  FILE* file =
+    springblend_vtk::OpenSurfaceFile(this, this->GetInput(), this->FileName, "OBJ", input);
   if (!file)
   {
-    vtkErrorMacro(<< "cannot write the OBJ file '" << this->FileName << "'");
-    this->SetErrorCode(1);
+    if (input)
+    {
+      this->SetErrorCode(1); // there was a surface, but its file could not be opened
+    }
     return;
   }
   if (!this->TemplateFileName.empty())

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkSpringBlendOFFWriter.h"
 
+#include "vtkSpringBlendConversion.h"
+
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkInformation.h"
@@ -19,17 +21,15 @@ int vtkSpringBlendOFFWriter::FillInputPortInformation(int, vtkInformation* info)
 
 void vtkSpringBlendOFFWriter::WriteData()
 {
-  vtkPolyData* input = vtkPolyData::SafeDownCast(this->GetInput());
-  if (!input)
-  {
-    vtkErrorMacro(<< "no surface to write");
-    return;
-  }
-  FILE* file = std::fopen(this->FileName.c_str(), "w");
+  vtkPolyData* input = nullptr;
+  FILE* file =
+    springblend_vtk::OpenSurfaceFile(this, this->GetInput(), this->FileName, "OFF", input);
   if (!file)
   {
-    vtkErrorMacro(<< "cannot write the OFF file '" << this->FileName << "'");
-    this->SetErrorCode(1);
+    if (input)
+    {
+      this->SetErrorCode(1); // there was a surface, but its file could not be opened
+    }
     return;
   }
   std::fprintf(file, "OFF\n%lld %lld 0\n", static_cast<long long>(input->GetNumberOfPoints()),
