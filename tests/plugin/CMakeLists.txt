@@ -43,3 +43,23 @@ if (SPRINGBLEND_PVBATCH AND SPRINGBLEND_XVFB_RUN)
     # Each run starts its own Xvfb (-a picks a free display); keep them apart anyway.
     RESOURCE_LOCK "xvfb")
 endif ()
+
+# examples/paraview/animate_frames.py (one chunk of frames per rank under pvbatch --sym):
+# 3 frames of the finger serially and, where mpirun is installed, on 2 ranks.
+find_program(SPRINGBLEND_MPIRUN NAMES mpirun DOC "MPI launcher for the pvbatch --sym example")
+mark_as_advanced(SPRINGBLEND_MPIRUN)
+if (SPRINGBLEND_PVPYTHON AND SPRINGBLEND_PVBATCH AND SPRINGBLEND_XVFB_RUN)
+  set(springblend_mpirun "")
+  if (SPRINGBLEND_MPIRUN)
+    set(springblend_mpirun "${SPRINGBLEND_MPIRUN}")
+  endif ()
+  add_test(NAME plugin_animate_frames
+    COMMAND "${SPRINGBLEND_PVPYTHON}" --force-offscreen-rendering
+            "${CMAKE_CURRENT_SOURCE_DIR}/test_animate_frames.py"
+            "${PROJECT_SOURCE_DIR}/tests/xvfb-run-once-more.sh" "${SPRINGBLEND_PVBATCH}"
+            "${PROJECT_SOURCE_DIR}/examples/paraview/animate_frames.py"
+            "${springblend_plugin_file}" "${springblend_plugin_data}"
+            "${CMAKE_CURRENT_BINARY_DIR}/animate_frames" "${springblend_mpirun}")
+  set_tests_properties(plugin_animate_frames PROPERTIES
+    LABELS "plugin" TIMEOUT 300 RESOURCE_LOCK "xvfb")
+endif ()
