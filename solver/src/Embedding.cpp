@@ -83,8 +83,11 @@ EmbeddingResult EmbedInterior(const SpringNetwork& network, const Points& source
     return result;
   }
   const Eigen::VectorXd sourceVolumes = TetrahedronVolumes(source, network.Tets);
-  result.HarmonicInvertedTets = CountInvertedTetrahedra(
-    TetrahedronVolumes(HarmonicGuess(network, source, targetSurface), network.Tets), sourceVolumes);
+  // The harmonic map in one step: its inverted tets for comparison, and the start of a single
+  // step.
+  const Points harmonic = HarmonicGuess(network, source, targetSurface);
+  result.HarmonicInvertedTets =
+    CountInvertedTetrahedra(TetrahedronVolumes(harmonic, network.Tets), sourceVolumes);
   std::vector<bool> fixed(network.NumberOfPoints, false);
   std::fill(fixed.begin(), fixed.begin() + surfaceCount, true);
   EquilibriumSolver solver(network, fixed);
@@ -98,7 +101,8 @@ EmbeddingResult EmbedInterior(const SpringNetwork& network, const Points& source
   {
     const double t = static_cast<double>(step) / substeps;
     const Points surface = (1.0 - t) * source.topRows(surfaceCount) + t * targetSurface;
-    result.Coordinates = HarmonicGuess(network, result.Coordinates, surface);
+    result.Coordinates =
+      substeps == 1 ? harmonic : HarmonicGuess(network, result.Coordinates, surface);
     // The tets keep the source's shape; their volumes follow the enclosed volume's change.
     const double scale = TetrahedronVolumes(result.Coordinates, network.Tets).sum() / sourceVolume;
     const VolumeTerm volume(network.Tets, scale * sourceVolumes, source, options.VolumeStiffness);
