@@ -1,11 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "TestShapes.h"
 
+#include "springblend/Tetrahedralize.h"
+
 #include <Eigen/Geometry>
 
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <random>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -178,6 +181,29 @@ springblend::Points RigidlyMoved(const springblend::Points& points, double angle
     moved.row(i) = (R * points.row(i).transpose() + translation).transpose();
   }
   return moved;
+}
+
+Ball MakeBall(int subdivisions, const springblend::StiffnessOptions& stiffness)
+{
+  const Surface sphere = MakeSphere(subdivisions);
+  const springblend::TetMesh mesh = springblend::Tetrahedralize(sphere.Points, sphere.Triangles);
+  Ball ball;
+  ball.Network = springblend::BuildVolumetricNetwork(static_cast<int>(mesh.Coordinates.rows()),
+    static_cast<int>(sphere.Points.rows()), mesh.Tets, sphere.Triangles, stiffness);
+  ball.Rest = mesh.Coordinates;
+  return ball;
+}
+
+springblend::Points Perturbed(const springblend::Points& points, double amount, unsigned seed)
+{
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> noise(-amount, amount);
+  springblend::Points x = points;
+  for (Eigen::Index i = 0; i < x.size(); ++i)
+  {
+    x.data()[i] += noise(random);
+  }
+  return x;
 }
 
 } // namespace springblend_test

@@ -3,6 +3,7 @@
 // bundled ASCII PLY pair. VTK-free, like the solver (target springblend_testing).
 #pragma once
 
+#include "springblend/SpringNetwork.h"
 #include "springblend/Types.h"
 
 #include <string>
@@ -23,6 +24,17 @@ Surface MakeSphere(int subdivisions, double radius = 1.0);
 /// radians in the x-z plane. Every bend angle gives the same points and triangles in the same
 /// order, so bars with different angles correspond.
 Surface MakeBar(int around, int along, double length, double radius, double bendAngle);
+
+/// The volumetric network (TetGen) of an icosphere and its rest configuration.
+struct Ball
+{
+  springblend::SpringNetwork Network;
+  springblend::Points Rest; ///< a configuration where every spring is at rest
+};
+Ball MakeBall(int subdivisions, const springblend::StiffnessOptions& stiffness);
+
+/// `points` with every coordinate moved by uniform noise in [-amount, amount] (seeded).
+springblend::Points Perturbed(const springblend::Points& points, double amount, unsigned seed);
 
 /// Vertices and triangles of an ASCII PLY file (the bundled finger pair).
 Surface ReadAsciiPly(const std::string& path);

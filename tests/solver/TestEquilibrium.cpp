@@ -19,33 +19,12 @@ using namespace springblend;
 namespace
 {
 
-struct Fixture
-{
-  SpringNetwork Network;
-  Points Rest; ///< a configuration where every spring is at rest
-};
+using springblend_test::Perturbed;
+using Fixture = springblend_test::Ball;
 
 Fixture MakeBall()
 {
-  const springblend_test::Surface sphere = springblend_test::MakeSphere(2);
-  const TetMesh mesh = Tetrahedralize(sphere.Points, sphere.Triangles);
-  Fixture fixture;
-  fixture.Network = BuildVolumetricNetwork(static_cast<int>(mesh.Coordinates.rows()),
-    static_cast<int>(sphere.Points.rows()), mesh.Tets, sphere.Triangles, { 1.0, 0.1 });
-  fixture.Rest = mesh.Coordinates;
-  return fixture;
-}
-
-Points Perturbed(const Points& points, double amount, unsigned seed)
-{
-  std::mt19937 random(seed);
-  std::uniform_real_distribution<double> noise(-amount, amount);
-  Points x = points;
-  for (Eigen::Index i = 0; i < x.size(); ++i)
-  {
-    x.data()[i] += noise(random);
-  }
-  return x;
+  return springblend_test::MakeBall(2, { 1.0, 0.1 });
 }
 
 } // namespace

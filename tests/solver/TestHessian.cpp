@@ -46,33 +46,12 @@ private:
   Eigen::Vector3d Point, Normal;
 };
 
-struct Ball
-{
-  SpringNetwork Network;
-  Points Rest;
-};
+using springblend_test::Ball;
+using springblend_test::Perturbed;
 
 Ball MakeBall()
 {
-  const springblend_test::Surface sphere = springblend_test::MakeSphere(1);
-  const TetMesh mesh = Tetrahedralize(sphere.Points, sphere.Triangles);
-  Ball ball;
-  ball.Network = BuildVolumetricNetwork(static_cast<int>(mesh.Coordinates.rows()),
-    static_cast<int>(sphere.Points.rows()), mesh.Tets, sphere.Triangles, { 1.0, 0.3 });
-  ball.Rest = mesh.Coordinates;
-  return ball;
-}
-
-Points Perturbed(const Points& points, double amount, unsigned seed)
-{
-  std::mt19937 random(seed);
-  std::uniform_real_distribution<double> noise(-amount, amount);
-  Points x = points;
-  for (Eigen::Index i = 0; i < x.size(); ++i)
-  {
-    x.data()[i] += noise(random);
-  }
-  return x;
+  return springblend_test::MakeBall(1, { 1.0, 0.3 });
 }
 
 /// The gradient of springs plus contact, restricted to the free points.
