@@ -51,6 +51,8 @@ struct Sweep
   double Timings[5] = { 0.0, 0.0, 0.0, 0.0, 0.0 }; ///< ... of it: assembly, factorization,
                                                    ///< triangular solves, energy; solves
   vtkIdType Points = 0, Springs = 0;
+  int EmbeddingInverted = 0; ///< field EmbeddingInvertedTets (the network's, every target)
+  int MostInverted = 0;      ///< the largest InvertedTets of any step's result
 };
 
 /// The filter's VolumeStiffness for every sweep; negative: the filter's default.
@@ -82,8 +84,11 @@ Sweep RunSweep(vtkPolyData* source, vtkPolyData* target, int steps, const std::s
     {
       std::fprintf(stderr, "%s: step %d did not converge\n", name.c_str(), s);
     }
+    sweep.MostInverted =
+      std::max(sweep.MostInverted, static_cast<int>(Field(mesh, "InvertedTets")));
     if (s == 1)
     {
+      sweep.EmbeddingInverted = static_cast<int>(Field(mesh, "EmbeddingInvertedTets"));
       sweep.First = seconds;
       sweep.Build = seconds - Field(mesh, "SolveSeconds");
     }
@@ -116,8 +121,9 @@ Sweep RunSweep(vtkPolyData* source, vtkPolyData* target, int steps, const std::s
 
 int Scaling(int steps, int largest)
 {
-  std::printf("%9s %9s %9s %9s %10s %10s %8s %8s %9s\n", "surface", "points", "springs", "build_s",
-    "first_s", "step_ms", "it/step", "fac/step", "exponent");
+  std::printf("%9s %9s %9s %9s %10s %10s %8s %8s %9s %8s %7s %7s\n", "surface", "points", "springs",
+    "build_s", "first_s", "step_ms", "it/step", "fac/step", "exponent", "peak_MB", "emb_inv",
+    "inv");
   double previousSize = 0.0, previousTime = 0.0;
   for (int around = 16;; around *= 2)
   {
@@ -140,10 +146,13 @@ int Scaling(int steps, int largest)
         std::log(sweep.MedianStep / previousTime) / std::log(size / previousSize));
       exponent = text;
     }
-    std::printf("%9lld %9lld %9lld %9.2f %10.2f %10.1f %8.1f %8.1f %9s\n",
+    rusage usage;
+    getrusage(RUSAGE_SELF, &usage); // the rows grow: the process's peak is this row's
+    std::printf("%9lld %9lld %9lld %9.2f %10.2f %10.1f %8.1f %8.1f %9s %8.1f %7d %7d\n",
       static_cast<long long>(size), static_cast<long long>(sweep.Points),
       static_cast<long long>(sweep.Springs), sweep.Build, sweep.First, 1000 * sweep.MedianStep,
-      sweep.Iterations, sweep.Factorizations, exponent.c_str());
+      sweep.Iterations, sweep.Factorizations, exponent.c_str(), usage.ru_maxrss / 1024.0,
+      sweep.EmbeddingInverted, sweep.MostInverted);
     std::fflush(stdout);
     previousSize = size;
     previousTime = sweep.MedianStep;
@@ -201,8 +210,8 @@ int main(int argc, char* argv[])
       argv[0]);
     return 2;
   }
-  std::printf("%-28s %7s %7s %8s %9s %9s %9s %7s %7s %8s\n", "shape", "points", "springs",
-    "build_s", "first_s", "step_ms", "max_ms", "it/step", "fac/step", "peak_MB");
+  std::printf("%-28s %7s %7s %8s %9s %9s %9s %7s %7s %8s %7s %7s\n", "shape", "points", "springs",
+    "build_s", "first_s", "step_ms", "max_ms", "it/step", "fac/step", "peak_MB", "emb_inv", "inv");
   for (size_t f = 0; f < files.size(); f += 2)
   {
     auto source = springblend_test::ReadPly(files[f]);
@@ -222,10 +231,11 @@ int main(int argc, char* argv[])
     }
     rusage usage;
     getrusage(RUSAGE_SELF, &usage);
-    std::printf("%-28s %7lld %7lld %8.3f %9.3f %9.1f %9.1f %7.1f %8.1f %8.1f\n", name.c_str(),
-      static_cast<long long>(sweep.Points), static_cast<long long>(sweep.Springs), sweep.Build,
-      Median(firsts), 1000 * Median(medians), 1000 * Median(slowest), Median(iterations),
-      Median(factorizations), usage.ru_maxrss / 1024.0);
+    std::printf("%-28s %7lld %7lld %8.3f %9.3f %9.1f %9.1f %7.1f %8.1f %8.1f %7d %7d\n",
+      name.c_str(), static_cast<long long>(sweep.Points), static_cast<long long>(sweep.Springs),
+      sweep.Build, Median(firsts), 1000 * Median(medians), 1000 * Median(slowest),
+      Median(iterations), Median(factorizations), usage.ru_maxrss / 1024.0, sweep.EmbeddingInverted,
+      sweep.MostInverted);
     const double* t = sweep.Timings;
     std::printf(
       "  per later step (mean, last repetition): solver %.1f ms = assembly %.1f + "

@@ -116,6 +116,34 @@ EmbeddingResult EmbedInterior(const SpringNetwork& network, const Points& source
   }
   result.Inverted =
     InvertedTetrahedra(TetrahedronVolumes(result.Coordinates, network.Tets), sourceVolumes);
+  // Untangling: a tet left inverted with an interior corner (the held surface does not decide
+  // it) is pulled back through zero volume by a stiffer volume term on it alone, the barrier
+  // keeping every valid tet valid, until none is left or the rounds run out.
+  const double scale = TetrahedronVolumes(result.Coordinates, network.Tets).sum() / sourceVolume;
+  double factor = 1.0;
+  for (int round = 0; round < options.UntanglingRounds && options.VolumeStiffness > 0.0; ++round)
+  {
+    std::vector<bool> untangle(network.Tets.rows(), false);
+    bool any = false;
+    for (Eigen::Index t = 0; t < network.Tets.rows(); ++t)
+    {
+      untangle[t] = result.Inverted[t] && network.Tets.row(t).maxCoeff() >= surfaceCount;
+      any = any || untangle[t];
+    }
+    if (!any)
+    {
+      break;
+    }
+    factor *= 10.0;
+    VolumeTerm volume(network.Tets, scale * sourceVolumes, source, options.VolumeStiffness);
+    volume.Stiffen(untangle, factor);
+    result.Report =
+      solver.Solve(restLengths, result.Coordinates, options.Equilibrium, {}, { &volume });
+    result.TotalIterations += result.Report.Iterations;
+    result.UntanglingRounds = round + 1;
+    result.Inverted =
+      InvertedTetrahedra(TetrahedronVolumes(result.Coordinates, network.Tets), sourceVolumes);
+  }
   result.InvertedTets =
     static_cast<int>(std::count(result.Inverted.begin(), result.Inverted.end(), true));
   return result;

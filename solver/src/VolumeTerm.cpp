@@ -59,4 +59,15 @@ void VolumeTerm::AddHessian(const Points& points, bool project, HessianSink& add
   }
 }
 
+void VolumeTerm::Stiffen(const std::vector<bool>& tets, double factor)
+{
+  for (Eigen::Index t = 0; t < Tets.rows(); ++t)
+  {
+    if (tets[t])
+    {
+      Weights[t] *= factor;
+    }
+  }
+}
+
 } // namespace springblend

@@ -198,20 +198,6 @@ TEST(Contact, FingerBendsIntoASphere)
   EXPECT_TRUE(messages->Errors.empty()) << messages->AllErrors();
 }
 
-/// The number of the result's inverted tets that the embedding did not leave inverted (the
-/// target surface decides those).
-int NewlyInvertedTets(vtkSpringBlendFilter* filter)
-{
-  vtkDataArray* inverted = filter->GetMeshOutput()->GetCellData()->GetArray("Inverted");
-  vtkDataArray* embedding = filter->GetMeshOutput()->GetCellData()->GetArray("EmbeddingInverted");
-  int count = 0;
-  for (vtkIdType t = 0; t < inverted->GetNumberOfTuples(); ++t)
-  {
-    count += inverted->GetTuple1(t) > 0 && embedding->GetTuple1(t) == 0 ? 1 : 0;
-  }
-  return count;
-}
-
 TEST(Contact, AFingerPressedByABlockingSphereKeepsItsVolumeAndItsTets)
 {
   // The viewer's default obstacle: a sphere of 8 % of the diagonal beside the tip of the
@@ -255,7 +241,8 @@ TEST(Contact, AFingerPressedByABlockingSphereKeepsItsVolumeAndItsTets)
       deepest = std::max(deepest, radius - (Point(surface, i) - center).norm());
     }
     EXPECT_LE(deepest, 1e-3 * scene.Diagonal) << alpha;
-    EXPECT_EQ(NewlyInvertedTets(filter), 0) << alpha;
+    EXPECT_EQ(Field(surface, "InvertedTets"), 0) << alpha;
+    EXPECT_EQ(Field(surface, "EmbeddingInvertedTets"), 0) << alpha;
   }
   EXPECT_TRUE(messages->Errors.empty()) << messages->AllErrors();
 }

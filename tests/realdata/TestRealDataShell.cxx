@@ -128,6 +128,34 @@ INSTANTIATE_TEST_SUITE_P(RealData, Shapes,
     std::make_pair("ict-face-head/generic_neutral_mesh.obj", "ict-face-head/jawOpen.obj"),
     std::make_pair("ict-face-head/generic_neutral_mesh.obj", "ict-face-head/mouthSmile_L.obj")));
 
+class Closed : public Shapes
+{
+};
+
+/// A cold Alpha 0.5 on the closed pairs with the default settings (issue 15): no tet inverted
+/// in the embedding or the result, the volume within 0.1 %, the mean triangle area distortion
+/// below linear's and within the figures of the pure spring network.
+TEST_P(Closed, FreeBlendKeepsVolumeAndEveryTet)
+{
+  auto filter = MakeFilter();
+  filter->SetAlpha(0.5);
+  filter->Update();
+  vtkUnstructuredGrid* mesh = filter->GetMeshOutput();
+  ASSERT_EQ(Field(mesh, "Converged"), 1.0);
+  EXPECT_EQ(Field(mesh, "EmbeddingInvertedTets"), 0.0);
+  EXPECT_EQ(Field(mesh, "InvertedTets"), 0.0);
+  EXPECT_LT(std::abs(Field(mesh, "VolumeError")), 1e-3);
+  EXPECT_LT(
+    Field(mesh, "TriangleAreaDistortionMean"), Field(mesh, "LinearTriangleAreaDistortionMean"));
+  EXPECT_LT(Field(mesh, "TriangleAreaDistortionMean"), 1e-3);
+  std::cout << GetParam().second << " alpha 0.5: volume error " << Field(mesh, "VolumeError")
+            << ", mean area distortion " << Field(mesh, "TriangleAreaDistortionMean") << "\n";
+}
+
+INSTANTIATE_TEST_SUITE_P(RealData, Closed,
+  ::testing::Values(std::make_pair("finger/finger0.ply", "finger/finger1.ply"),
+    std::make_pair("cactus/cactus0.ply", "cactus/cactus15.ply")));
+
 class Face : public Shapes
 {
 };

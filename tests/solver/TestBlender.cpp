@@ -281,7 +281,8 @@ TEST(SpringBlender, ASelfIntersectingSurfaceBlendsThroughTheWindingNumberFallbac
 TEST(Embedding, TheEquilibriumUndoesTheHarmonicMapsInversions)
 {
   // A bar folded by 270 degrees: the harmonic extension of the surface displacement folds the
-  // interior through itself; the equilibrium of the source's springs unfolds it.
+  // interior through itself; the equilibrium of the source's springs and the volume term,
+  // untangled where a tet is left inverted, unfolds all of it (the surface allows it).
   const springblend_test::Surface straight = springblend_test::MakeBar(12, 24, 4.0, 0.5, 0.0);
   const springblend_test::Surface folded = springblend_test::MakeBar(12, 24, 4.0, 0.5, 1.5 * M_PI);
   const TetMesh mesh = Tetrahedralize(straight.Points, straight.Triangles);
@@ -293,7 +294,7 @@ TEST(Embedding, TheEquilibriumUndoesTheHarmonicMapsInversions)
             << "\n";
   EXPECT_TRUE(embedding.Report.Converged);
   EXPECT_GT(embedding.HarmonicInvertedTets, 0);
-  EXPECT_LT(embedding.InvertedTets, embedding.HarmonicInvertedTets);
+  EXPECT_EQ(embedding.InvertedTets, 0);
 }
 
 TEST(SpringBlender, SeveralClosedComponentsBlendAsOneNetwork)

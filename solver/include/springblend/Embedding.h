@@ -27,6 +27,9 @@ struct EmbeddingOptions
   /// its inner side and flips tets there in every small step).
   int Substeps = 1;
   double VolumeStiffness = 10.0; ///< k_V of the volume term (VolumeTerm.h)
+  /// Rounds of untangling: where tets with an interior corner are left inverted, the volume
+  /// term on them is made 10 times stiffer per round and the interior solved again.
+  int UntanglingRounds = 3;
 };
 
 struct EmbeddingResult
@@ -37,6 +40,7 @@ struct EmbeddingResult
   std::vector<bool> Inverted;   ///< per tet, whether it is inverted in the result
   EquilibriumReport Report;     ///< the last substep's solve
   int TotalIterations = 0;      ///< over the substeps
+  int UntanglingRounds = 0;     ///< the untangling rounds it took
 };
 
 /// `source` holds all network points of the source (#P by 3); `targetSurface` the target's
