@@ -38,7 +38,7 @@ target_include_directories(springblend_solver PUBLIC
   "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
 target_link_libraries(springblend_solver
   PUBLIC Eigen3::Eigen
-  PRIVATE TetGen::TetGen)
+  PRIVATE TetGen::TetGen ${CMAKE_DL_LIBS}) # dlsym: OpenBLAS's thread count (SparseCholesky.cpp)
 # CHOLMOD where the top level found it and SPRINGBLEND_USE_CHOLMOD is on; else Eigen's
 # SimplicialLLT.
 if (SPRINGBLEND_CHOLMOD_ENABLED)

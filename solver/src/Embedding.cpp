@@ -72,7 +72,7 @@ Points HarmonicGuess(
 } // namespace
 
 EmbeddingResult EmbedInterior(const SpringNetwork& network, const Points& source,
-  const Points& targetSurface, const EmbeddingOptions& options)
+  const Points& targetSurface, const EmbeddingOptions& options, const IterationCallback& callback)
 {
   EmbeddingResult result;
   const int surfaceCount = network.NumberOfSurfacePoints;
@@ -111,8 +111,13 @@ EmbeddingResult EmbedInterior(const SpringNetwork& network, const Points& source
     {
       terms.push_back(&volume);
     }
-    result.Report = solver.Solve(restLengths, result.Coordinates, options.Equilibrium, {}, terms);
+    result.Report =
+      solver.Solve(restLengths, result.Coordinates, options.Equilibrium, callback, terms);
     result.TotalIterations += result.Report.Iterations;
+    if (result.Report.Aborted)
+    {
+      return result;
+    }
   }
   result.Inverted =
     InvertedTetrahedra(TetrahedronVolumes(result.Coordinates, network.Tets), sourceVolumes);
@@ -138,8 +143,12 @@ EmbeddingResult EmbedInterior(const SpringNetwork& network, const Points& source
     VolumeTerm volume(network.Tets, scale * sourceVolumes, source, options.VolumeStiffness);
     volume.Stiffen(untangle, factor);
     result.Report =
-      solver.Solve(restLengths, result.Coordinates, options.Equilibrium, {}, { &volume });
+      solver.Solve(restLengths, result.Coordinates, options.Equilibrium, callback, { &volume });
     result.TotalIterations += result.Report.Iterations;
+    if (result.Report.Aborted)
+    {
+      return result;
+    }
     result.UntanglingRounds = round + 1;
     result.Inverted =
       InvertedTetrahedra(TetrahedronVolumes(result.Coordinates, network.Tets), sourceVolumes);

@@ -172,6 +172,7 @@ void HessianAssembly::BuildPattern()
 void HessianAssembly::BuildTetPairSlots()
 {
   TetPairSlots.resize(Network.Tets.rows());
+  TetPairTransposed.assign(Network.Tets.rows(), 0);
   for (Eigen::Index t = 0; t < Network.Tets.rows(); ++t)
   {
     TetPairSlots[t].fill(NotStored);
@@ -185,6 +186,10 @@ void HessianAssembly::BuildTetPairSlots()
         {
           const std::array<int, 3> slots = BlockSlots(std::max(fi, fj), std::min(fi, fj), i, j);
           std::copy(slots.begin(), slots.end(), TetPairSlots[t].begin() + 3 * TetPair(a, b));
+          if (fj > fi)
+          {
+            TetPairTransposed[t] |= static_cast<unsigned char>(1u << TetPair(a, b));
+          }
         }
       }
     }
@@ -277,24 +282,52 @@ void HessianAssembly::Add(int i, int j, const Eigen::Matrix3d& block)
   this->AddLowerBlock(slots.data(), a > b ? block : Eigen::Matrix3d(block.transpose()));
 }
 
-void HessianAssembly::AddTetBlock(Eigen::Index t, int a, int b, const Eigen::Matrix3d& block)
+void HessianAssembly::AddTetBlocks(Eigen::Index t, const std::array<Eigen::Matrix3d, 10>& lower)
 {
-  if (a == b)
+  for (int a = 0; a < 4; ++a)
   {
     const int f = Dofs.FreeIndex[Network.Tets(t, a)];
     if (f >= 0)
     {
-      this->AddPointBlock(f, block);
+      this->AddPointBlock(f, lower[a * (a + 1) / 2 + a]);
     }
-    return;
   }
-  const int* slots = TetPairSlots[t].data() + 3 * TetPair(a, b);
-  if (slots[0] == NotStored)
+  double* values = Hessian.valuePtr();
+  const int* slots = TetPairSlots[t].data();
+  const unsigned transposed = TetPairTransposed[t];
+  for (int a = 1, p = 0; a < 4; ++a)
   {
-    return;
+    for (int b = 0; b < a; ++b, ++p)
+    {
+      const int* column = slots + 3 * p;
+      if (column[0] == NotStored)
+      {
+        continue;
+      }
+      const Eigen::Matrix3d& block = lower[a * (a + 1) / 2 + b];
+      // In each of the stored block's three columns its rows are contiguous.
+      if (transposed & (1u << p))
+      {
+        for (int c = 0; c < 3; ++c)
+        {
+          for (int r = 0; r < 3; ++r)
+          {
+            values[column[c] + r] += block(c, r);
+          }
+        }
+      }
+      else
+      {
+        for (int c = 0; c < 3; ++c)
+        {
+          for (int r = 0; r < 3; ++r)
+          {
+            values[column[c] + r] += block(r, c);
+          }
+        }
+      }
+    }
   }
-  const bool rowIsA = Dofs.FreeIndex[Network.Tets(t, a)] > Dofs.FreeIndex[Network.Tets(t, b)];
-  this->AddLowerBlock(slots, rowIsA ? block : Eigen::Matrix3d(block.transpose()));
 }
 
 void HessianAssembly::Assemble(const Eigen::VectorXd& restLengths, const Points& x, bool project,

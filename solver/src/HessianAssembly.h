@@ -63,7 +63,7 @@ private:
   void AddPointBlock(int freePoint, const Eigen::Matrix3d& block);
   // HessianSink: the other terms' blocks; fixed points drop out.
   void Add(int i, int j, const Eigen::Matrix3d& block) override;
-  void AddTetBlock(Eigen::Index t, int a, int b, const Eigen::Matrix3d& block) override;
+  void AddTetBlocks(Eigen::Index t, const std::array<Eigen::Matrix3d, 10>& lower) override;
   /// Adds an off-diagonal block of free points (row > col as blocks) given in row orientation
   /// at the three column starts `slots`.
   void AddLowerBlock(const int* slots, const Eigen::Matrix3d& lower);
@@ -81,6 +81,9 @@ private:
   /// Per tet and pair of corners (a > b, in the order of TetPair), the three column starts of
   /// the pair's block (-1 where a corner is fixed).
   std::vector<std::array<int, 18>> TetPairSlots;
+  /// Per tet, bit p set where pair p's block is stored transposed (its second corner has the
+  /// larger free index).
+  std::vector<unsigned char> TetPairTransposed;
 };
 
 } // namespace springblend

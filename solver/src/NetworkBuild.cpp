@@ -68,12 +68,30 @@ void SpringBlender::Internals::EmbedTargets(const std::vector<Points>& shapes, c
   BuildReport& report)
 {
   Shapes.push_back(source);
+  const double perTarget = 0.8 / static_cast<double>(shapes.size() - 1);
   for (size_t k = 1; k < shapes.size(); ++k)
   {
-    Shapes.push_back(ShellGeometry ? CarryShell(*ShellGeometry, shapes[k], Network.SurfaceTriangles)
-        : volumetric ? EmbedInterior(Network, source, shapes[k], options.Embedding).Coordinates
-                     : shapes[k]);
-    ReportProgress(progress, 0.2 + 0.8 * static_cast<double>(k) / (shapes.size() - 1));
+    const double done = 0.2 + perTarget * static_cast<double>(k - 1);
+    if (ShellGeometry || !volumetric)
+    {
+      Shapes.push_back(ShellGeometry
+          ? CarryShell(*ShellGeometry, shapes[k], Network.SurfaceTriangles)
+          : shapes[k]);
+    }
+    else
+    {
+      // The embedding's progress moves with its Newton iterations (about 10 per target).
+      const IterationCallback iterations = [&](int iteration, double)
+      { return !progress || progress(done + perTarget * std::min(0.95, iteration / 10.0)); };
+      EmbeddingResult embedded =
+        EmbedInterior(Network, source, shapes[k], options.Embedding, iterations);
+      if (embedded.Report.Aborted)
+      {
+        throw Aborted();
+      }
+      Shapes.push_back(std::move(embedded.Coordinates));
+    }
+    ReportProgress(progress, done + perTarget);
   }
   if (volumetric)
   {

@@ -11,23 +11,31 @@ void AddVolumeFunctionHessian(
   const Tet& tet, Eigen::Index t, double slope, double curvature, bool project, HessianSink& add)
 {
   const std::array<Eigen::Vector3d, 4> g = tet.Gradient();
-  std::array<Eigen::Matrix3d, 6> second;
-  if (!project)
+  std::array<Eigen::Vector3d, 4> scaled;
+  for (int i = 0; i < 4; ++i)
   {
-    second = tet.SecondDerivatives();
+    scaled[i] = curvature * g[i];
   }
-  for (int i = 0, pair = 0; i < 4; ++i)
+  std::array<Eigen::Matrix3d, 10> blocks;
+  for (int i = 0, b = 0; i < 4; ++i)
   {
-    for (int j = 0; j <= i; ++j)
+    for (int j = 0; j <= i; ++j, ++b)
     {
-      Eigen::Matrix3d block = curvature * g[i] * g[j].transpose();
-      if (!project && i != j)
-      {
-        block += slope * second[pair++];
-      }
-      add.AddTetBlock(t, i, j, block);
+      blocks[b].noalias() = scaled[i] * g[j].transpose();
     }
   }
+  if (!project)
+  {
+    // d^2 V / dx_i dx_j in the pair order (1,0), (2,0), (2,1), (3,0), (3,1), (3,2): the block
+    // indices 1, 3, 4, 6, 7, 8.
+    const std::array<Eigen::Matrix3d, 6> second = tet.SecondDerivatives();
+    constexpr int Pairs[6] = { 1, 3, 4, 6, 7, 8 };
+    for (int p = 0; p < 6; ++p)
+    {
+      blocks[Pairs[p]] += slope * second[p];
+    }
+  }
+  add.AddTetBlocks(t, blocks);
 }
 
 Eigen::VectorXd RegularTetrahedronVolumes(const Tetrahedra& tets, const Points& points)

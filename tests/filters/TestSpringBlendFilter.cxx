@@ -16,7 +16,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 
 using namespace springblend_test;
 
@@ -235,6 +237,45 @@ TEST(SpringBlendFilter, ReportsProgress)
   ASSERT_GE(progress.size(), 3u);
   EXPECT_EQ(progress.back(), 1.0);
   EXPECT_TRUE(std::is_sorted(progress.begin(), progress.end()));
+  // It moves during the embedding's Newton iterations (the network build: 0.1 to 0.5) and
+  // the equilibrium's (0.5 to 0.95), not only between the phases.
+  const auto distinctIn = [&](double low, double high)
+  {
+    std::vector<double> inside;
+    std::copy_if(progress.begin(), progress.end(), std::back_inserter(inside),
+      [&](double p) { return p > low && p < high; });
+    return std::unique(inside.begin(), inside.end()) - inside.begin();
+  };
+  EXPECT_GE(distinctIn(0.1, 0.5), 2);
+  EXPECT_GE(distinctIn(0.5, 0.95), 2);
+}
+
+TEST(SpringBlendFilter, AnAbortDuringTheNetworkBuildGivesEmptyOutputsAndNoError)
+{
+  const Pair bars = Bars();
+  vtkNew<MessageObserver> messages;
+  auto filter = MakeFilter(bars, messages);
+  vtkNew<vtkCallbackCommand> abort;
+  abort->SetCallback(
+    [](vtkObject* caller, unsigned long, void*, void*)
+    {
+      auto* algorithm = static_cast<vtkAlgorithm*>(caller);
+      if (algorithm->GetProgress() > 0.2 && algorithm->GetProgress() < 0.5)
+      {
+        algorithm->SetAbortExecute(1);
+      }
+    });
+  filter->AddObserver(vtkCommand::ProgressEvent, abort);
+  filter->Update();
+  EXPECT_TRUE(messages->Errors.empty()) << messages->AllErrors();
+  EXPECT_EQ(filter->GetMeshOutput()->GetNumberOfPoints(), 0);
+  EXPECT_EQ(filter->GetSurfaceOutput()->GetNumberOfPoints(), 0);
+  // The next update, not aborted, builds the network and blends.
+  filter->RemoveObserver(abort);
+  filter->SetAbortExecute(0);
+  filter->Modified();
+  filter->Update();
+  EXPECT_EQ(Field(filter->GetMeshOutput(), "Converged"), 1.0);
 }
 
 TEST(SpringBlendFilter, AnOpenSourceGetsAShell)

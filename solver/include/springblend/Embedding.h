@@ -45,7 +45,10 @@ struct EmbeddingResult
 
 /// `source` holds all network points of the source (#P by 3); `targetSurface` the target's
 /// NumberOfSurfacePoints surface points in the same order. Returns all #P points of the target.
+/// `callback` is called after every Newton iteration of every solve (a long build's progress);
+/// where it returns false the embedding stops and the result's Report says Aborted.
 EmbeddingResult EmbedInterior(const SpringNetwork& network, const Points& source,
-  const Points& targetSurface, const EmbeddingOptions& options = {});
+  const Points& targetSurface, const EmbeddingOptions& options = {},
+  const IterationCallback& callback = {});
 
 } // namespace springblend

@@ -7,6 +7,8 @@
 
 #include <Eigen/Core>
 
+#include <array>
+
 namespace springblend
 {
 
@@ -19,9 +21,11 @@ public:
   /// off-diagonal block must couple two points that a spring couples (the Hessian's sparsity
   /// pattern is the springs').
   virtual void Add(int i, int j, const Eigen::Matrix3d& block) = 0;
-  /// The same for corners a and b (0..3) of the network's tet t: a term over the tets takes
-  /// this faster path, which needs no search for where the block goes.
-  virtual void AddTetBlock(Eigen::Index t, int a, int b, const Eigen::Matrix3d& block) = 0;
+  /// The ten blocks of the network's tet t at once: `lower` holds the blocks (a, b), a >= b, of
+  /// corners a and b (0..3) in the order (0,0), (1,0), (1,1), (2,0), (2,1), (2,2), (3,0), ...
+  /// (index a (a + 1) / 2 + b). A term over the tets takes this faster path, which needs no
+  /// search for where the blocks go.
+  virtual void AddTetBlocks(Eigen::Index t, const std::array<Eigen::Matrix3d, 10>& lower) = 0;
 };
 
 class EnergyTerm
