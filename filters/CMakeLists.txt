@@ -9,6 +9,7 @@ vtk_module_add_module(SpringBlend::Filters
     vtkSpringBlendOFFWriter
     vtkSpringBlendOutputWindow
   PRIVATE_CLASSES
+    vtkSpringBlendChannels
     vtkSpringBlendConversion
     vtkSpringBlendObstacles
     vtkSpringBlendOutputs

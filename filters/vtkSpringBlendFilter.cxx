@@ -3,6 +3,7 @@
 // (springblend::SpringBlender); the outputs are made in vtkSpringBlendOutputs.
 #include "vtkSpringBlendFilter.h"
 
+#include "vtkSpringBlendChannels.h"
 #include "vtkSpringBlendConversion.h"
 #include "vtkSpringBlendFilterInternals.h"
 #include "vtkSpringBlendObstacles.h"
@@ -15,9 +16,11 @@
 #include "vtkImplicitFunction.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkTable.h"
 #include "vtkUnstructuredGrid.h"
 
 #include "springblend/Geometry.h"
@@ -25,8 +28,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <new>
+#include <numeric>
 #include <string>
 
 vtkStandardNewMacro(vtkSpringBlendFilter);
@@ -79,7 +84,7 @@ void WarnAbout(vtkSpringBlendFilter* self, const springblend::BlendResult& blend
 vtkSpringBlendFilter::vtkSpringBlendFilter()
   : Impl(new Internals)
 {
-  this->SetNumberOfInputPorts(4);
+  this->SetNumberOfInputPorts(5);
   this->SetNumberOfOutputPorts(3);
 }
 
@@ -91,6 +96,12 @@ vtkSpringBlendFilter::~vtkSpringBlendFilter()
 
 int vtkSpringBlendFilter::FillInputPortInformation(int port, vtkInformation* info)
 {
+  if (port == 4)
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkTable");
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+    return 1;
+  }
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
   if (port >= 1)
   {
@@ -108,22 +119,58 @@ int vtkSpringBlendFilter::FillOutputPortInformation(int port, vtkInformation* in
   return 1;
 }
 
-int vtkSpringBlendFilter::RequestInformation(
-  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+vtkTable* vtkSpringBlendFilter::UpdateChannels(vtkInformationVector* channels)
 {
+  // The time steps are the table's frames, so its data are needed before RequestData: the
+  // table's producer (a reader, which does not depend on this filter's requests) is brought up
+  // to date here, whole, as RequestUpdateExtent asks for it later.
+  int producerPort = 0;
+  vtkAlgorithm* producer = channels->GetNumberOfInformationObjects() > 0
+    ? this->GetInputAlgorithm(4, 0, producerPort)
+    : nullptr;
+  if (producer)
+  {
+    vtkNew<vtkInformationVector> requests;
+    requests->SetNumberOfInformationObjects(producer->GetNumberOfOutputPorts());
+    vtkInformation* request = requests->GetInformationObject(producerPort);
+    request->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), 0);
+    request->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), 1);
+    request->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+    producer->Update(producerPort, requests);
+  }
+  return vtkTable::GetData(channels, 0);
+}
+
+int vtkSpringBlendFilter::RequestInformation(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  std::vector<double> times;
+  if (inputVector[4]->GetNumberOfInformationObjects() > 0)
+  {
+    try
+    {
+      times = springblend_vtk::ReadChannelFrames(this->UpdateChannels(inputVector[4]));
+    }
+    catch (const springblend::Error&)
+    {
+      // No time steps; RequestData reports the fault.
+    }
+  }
+  else if (this->UseTimeAsAlpha)
+  {
+    for (int i = 0; i < this->NumberOfTimeSteps; ++i)
+    {
+      times.push_back(static_cast<double>(i) / (this->NumberOfTimeSteps - 1));
+    }
+  }
   for (int port = 0; port < this->GetNumberOfOutputPorts(); ++port)
   {
     vtkInformation* info = outputVector->GetInformationObject(port);
-    if (this->UseTimeAsAlpha)
+    if (!times.empty())
     {
-      std::vector<double> times(this->NumberOfTimeSteps);
-      for (int i = 0; i < this->NumberOfTimeSteps; ++i)
-      {
-        times[i] = static_cast<double>(i) / (this->NumberOfTimeSteps - 1);
-      }
       info->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(), times.data(),
         static_cast<int>(times.size()));
-      const double range[2] = { 0.0, 1.0 };
+      const double range[2] = { times.front(), times.back() };
       info->Set(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), range, 2);
     }
     else
@@ -131,6 +178,20 @@ int vtkSpringBlendFilter::RequestInformation(
       info->Remove(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
       info->Remove(vtkStreamingDemandDrivenPipeline::TIME_RANGE());
     }
+  }
+  return 1;
+}
+
+int vtkSpringBlendFilter::RequestUpdateExtent(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  this->Superclass::RequestUpdateExtent(request, inputVector, outputVector);
+  for (int i = 0; i < inputVector[4]->GetNumberOfInformationObjects(); ++i)
+  {
+    vtkInformation* info = inputVector[4]->GetInformationObject(i);
+    info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), 0);
+    info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), 1);
+    info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
   }
   return 1;
 }
@@ -264,20 +325,10 @@ void vtkSpringBlendFilter::Blend(
 {
   Internals& impl = *this->Impl;
   const std::vector<vtkPolyData*> inputs = CollectShapes(inputVector);
-  double alpha = this->Alpha;
-  vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  if (this->UseTimeAsAlpha && outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
-  {
-    alpha = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
-  }
   std::vector<double> weights;
-  const std::string weightFault =
-    springblend_vtk::ResolveWeights(impl.Weights, alpha, inputs.size(), weights);
-  if (!weightFault.empty())
-  {
-    throw springblend::Error(weightFault);
-  }
-  alpha = impl.Weights.empty() ? alpha : 1.0 - weights[0];
+  double alpha = 0.0, time = 0.0;
+  this->ResolveWeights(
+    inputVector[4], outputVector->GetInformationObject(0), inputs.size(), weights, alpha, time);
 
   this->UpdateNetwork(inputs);
   const auto obstacles =
@@ -318,15 +369,44 @@ void vtkSpringBlendFilter::Blend(
       weights, alpha },
     inputs[0]->GetPolys(), vtkUnstructuredGrid::GetData(outputVector, 0),
     vtkUnstructuredGrid::GetData(outputVector, 1), vtkPolyData::GetData(outputVector, 2));
-  if (this->UseTimeAsAlpha)
+  if (!std::isnan(time))
   {
     for (int port = 0; port < 3; ++port)
     {
       vtkDataObject::GetData(outputVector, port)
         ->GetInformation()
-        ->Set(vtkDataObject::DATA_TIME_STEP(), alpha);
+        ->Set(vtkDataObject::DATA_TIME_STEP(), time);
     }
   }
+}
+
+void vtkSpringBlendFilter::ResolveWeights(vtkInformationVector* channels, vtkInformation* request,
+  size_t shapes, std::vector<double>& weights, double& alpha, double& time)
+{
+  const bool timed = request->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
+  const double requested =
+    timed ? request->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()) : 0.0;
+  if (channels->GetNumberOfInformationObjects() > 0)
+  {
+    const springblend_vtk::Channels table =
+      springblend_vtk::ReadChannels(vtkTable::GetData(channels, 0), shapes - 1);
+    const size_t row = timed ? springblend_vtk::ChannelRowAtTime(table.Frames, requested) : 0;
+    const std::vector<double>& targets = table.Weights[row];
+    weights = { 1.0 - std::accumulate(targets.begin(), targets.end(), 0.0) };
+    weights.insert(weights.end(), targets.begin(), targets.end());
+    alpha = 1.0 - weights[0];
+    time = table.Frames[row];
+    return;
+  }
+  alpha = this->UseTimeAsAlpha && timed ? requested : this->Alpha;
+  const std::string fault =
+    springblend_vtk::ResolveWeights(this->Impl->Weights, alpha, shapes, weights);
+  if (!fault.empty())
+  {
+    throw springblend::Error(fault);
+  }
+  alpha = this->Impl->Weights.empty() ? alpha : 1.0 - weights[0];
+  time = this->UseTimeAsAlpha ? alpha : std::numeric_limits<double>::quiet_NaN();
 }
 
 int vtkSpringBlendFilter::RequestData(
@@ -397,4 +477,6 @@ void vtkSpringBlendFilter::PrintSelf(ostream& os, vtkIndent indent)
      << "WeightMapArrayName: " << (this->WeightMapArrayName ? this->WeightMapArrayName : "(none)")
      << "\n";
   os << indent << "InBetweens: " << this->InBetweenPositions.size() << "\n";
+  os << indent << "Channels: " << (this->GetNumberOfInputConnections(4) > 0 ? "on" : "none")
+     << "\n";
 }

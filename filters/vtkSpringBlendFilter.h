@@ -23,6 +23,8 @@
  *   SetObstacleFunction, an analytic obstacle (any vtkImplicitFunction, negative inside) too.
  * - input 3 (vtkPolyData, optional, repeatable): in-between shapes of the targets (see
  *   SetInBetweenTarget and SetInBetweenPosition).
+ * - input 4 (vtkTable, optional): animation channels (see SetChannelsConnection): a `frame`
+ *   column and one weight column per target; the filter then plays one row per time step.
  * - output 0 (vtkUnstructuredGrid): the equilibrium tet mesh (triangles for a surface network).
  *   Points 0..n-1 are the source's points in input order, interior points follow. Cell data
  *   `VolumeError` (V_tet / V*_tet - 1, V* the weighted reference volume) and `Inverted`; point
@@ -58,6 +60,19 @@
  * surface points that move least across the shapes (a finger's root, the back of a head) are
  * anchored, with a warning once per network.
  *
+ * Animation channels: with a table on input 4 (ParaView's CSV reader's output, or any
+ * vtkTable; the same table as `springblend animate --channels`), the filter advertises the
+ * table's frames as its TIME_STEPS (and TIME_RANGE), and an update at a time takes the
+ * weights of the row that plays then: the last row whose frame is at most the time (a frame
+ * holds until the next one, as in a file series), the first row before the first frame and
+ * without a requested time. The row's weights are the targets' in column order, the source
+ * taking what they leave (1 - their sum); they replace Weights, Alpha and UseTimeAsAlpha
+ * while a table is connected. The outputs carry the row's frame as DATA_TIME_STEP. The table
+ * needs a column named `frame` (any case), strictly increasing, one numeric column per
+ * target besides it, and at least one row; anything else is an error that names the column
+ * and the row (counted from 0 as in vtkTable, with the CSV file's row, the header being row
+ * 1), and empty outputs. Each frame warm-starts from the nearest equilibrium solved before.
+ *
  * Changing only Alpha or Weights re-solves from the nearest equilibrium already solved; the
  * network (tetrahedralization, embedding) is rebuilt only when an input or a network property
  * (mode, stiffness, TetGen quality) changes.
@@ -79,6 +94,7 @@ class vtkDoubleArray;
 class vtkIdList;
 class vtkImplicitFunction;
 class vtkPolyData;
+class vtkTable;
 class vtkUnstructuredGrid;
 
 class SPRINGBLENDFILTERS_EXPORT vtkSpringBlendFilter : public vtkUnstructuredGridAlgorithm
@@ -192,6 +208,16 @@ public:
   ///@}
 
   ///@{
+  /// Animation channels on input 4: a vtkTable with a `frame` column and one weight column
+  /// per target, in target order (the class documentation gives the rules). Set a null
+  /// connection (or RemoveChannels) to blend with Weights or Alpha again. Default none.
+  void SetChannelsData(vtkTable* channels);
+  void SetChannelsConnection(vtkAlgorithmOutput* output);
+  void RemoveChannels();
+  bool HasChannels();
+  ///@}
+
+  ///@{
   /// Find the equilibrium by L-BFGS with the spring Laplacian as its initial Hessian (factored
   /// once per network) instead of truncated Newton. Default off. Same convergence test; more,
   /// cheaper iterations (docs/method.md, section 5).
@@ -279,7 +305,7 @@ public:
   ///@{
   /// Advertise NumberOfTimeSteps time steps over [0, 1] and take the requested time as Alpha,
   /// so that an animation plays the blend. Default off; NumberOfTimeSteps default 11, in
-  /// [2, 10000].
+  /// [2, 10000]. A channels table on input 4 takes precedence (its frames are the time steps).
   vtkSetMacro(UseTimeAsAlpha, bool);
   vtkGetMacro(UseTimeAsAlpha, bool);
   vtkBooleanMacro(UseTimeAsAlpha, bool);
@@ -313,6 +339,8 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// The channels table is read whole on every process (piece 0 of 1).
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   double Alpha = 0.5;
@@ -339,6 +367,13 @@ protected:
 private:
   /// The steps of RequestData; each throws springblend::Error on a fault.
   void Blend(vtkInformationVector** inputVector, vtkInformationVector* outputVector);
+  /// The weights of this update, one per shape: the channels' row at the requested time, or
+  /// Weights, or (1 - Alpha, Alpha) with the time as Alpha where asked. Sets the Alpha they
+  /// report and the time the outputs carry (NaN for none).
+  void ResolveWeights(vtkInformationVector* channels, vtkInformation* request, size_t shapes,
+    std::vector<double>& weights, double& alpha, double& time);
+  /// Brings the channels table up to date in RequestInformation, whose time steps it gives.
+  vtkTable* UpdateChannels(vtkInformationVector* channels);
   /// Rebuild the network when an input or a network property changed since the last build.
   void UpdateNetwork(const std::vector<vtkPolyData*>& inputs);
   /// AnchorPointIds, or with obstacles and no anchors the least moving surface points.

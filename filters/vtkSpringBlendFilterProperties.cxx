@@ -7,6 +7,7 @@
 #include "vtkIdList.h"
 #include "vtkImplicitFunction.h"
 #include "vtkPolyData.h"
+#include "vtkTable.h"
 #include "vtkUnstructuredGrid.h"
 
 #include <algorithm>
@@ -146,6 +147,26 @@ void vtkSpringBlendFilter::RemoveAllTargets()
 int vtkSpringBlendFilter::GetNumberOfTargets()
 {
   return this->GetNumberOfInputConnections(1);
+}
+
+void vtkSpringBlendFilter::SetChannelsData(vtkTable* channels)
+{
+  this->SetInputDataInternal(4, channels);
+}
+
+void vtkSpringBlendFilter::SetChannelsConnection(vtkAlgorithmOutput* output)
+{
+  this->SetInputConnection(4, output);
+}
+
+void vtkSpringBlendFilter::RemoveChannels()
+{
+  this->SetInputConnection(4, nullptr);
+}
+
+bool vtkSpringBlendFilter::HasChannels()
+{
+  return this->GetNumberOfInputConnections(4) > 0;
 }
 
 vtkSpringBlendCxxWeightsMacro(vtkSpringBlendFilter, Impl->Weights);
