@@ -75,7 +75,9 @@
         ClampedRestLengths and the linear blend's errors for comparison
         (docs/method.md in the sources defines each). With "Use Time
         As Alpha" the filter offers time steps over [0, 1] and the animation plays
-        the blend. TetGen is AGPL-3.0 licensed.
+        the blend; with a Channels table (a CSV file of a frame column and one
+        weight column per target) the time steps are the frames and each frame
+        blends with its row's weights. TetGen is AGPL-3.0 licensed.
       </Documentation>
 
       <OutputPort index="0" name="Mesh" />
@@ -216,6 +218,37 @@
         </Hints>
       </InputProperty>
 
+      <!-- The table's frames become the time steps (RequestInformation reads
+           them); null_on_empty disconnects port 4 when the input is cleared. -->
+      <InputProperty name="Channels"
+                     command="SetInputConnection"
+                     port_index="4"
+                     null_on_empty="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkTable" />
+        </DataTypeDomain>
+        <Documentation>
+          Optional animation channels: a table (a CSV file read by the CSV
+          Reader) with a "frame" column (increasing numbers) and one weight
+          column per target, in the Targets' order; the source takes what the
+          targets leave (1 - their sum). The filter then offers the frames as
+          its time steps, and at each time blends with the weights of the last
+          row whose frame is at most the time (the first row before the first
+          frame), in place of Alpha, Weights and Use Time As Alpha. Each frame
+          starts from the nearest blend solved before. A table without a frame
+          column, with a weight column count other than the targets', a value
+          that is not a number or no rows is an error naming the column and the
+          row, and the outputs are empty.
+        </Documentation>
+        <Hints>
+          <Optional />
+        </Hints>
+      </InputProperty>
+
       <!-- Blend ========================================================= -->
       <DoubleVectorProperty name="Alpha"
                             label="Alpha"
@@ -226,8 +259,8 @@
         <Documentation>
           Blend parameter for one target: the weights are (1 - Alpha, Alpha).
           Default 0.5. Values outside [0, 1] extrapolate (rest lengths stay
-          positive). Ignored when Weights are given, and replaced by the time
-          when Use Time As Alpha is on.
+          positive). Ignored when Weights are given or a Channels table is
+          connected, and replaced by the time when Use Time As Alpha is on.
         </Documentation>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator"
@@ -253,7 +286,8 @@
         <Documentation>
           One weight per shape, source first, then the targets in order; when
           given they override Alpha. They must sum to 1 (an error otherwise);
-          negative weights extrapolate. Empty by default (use Alpha).
+          negative weights extrapolate. Empty by default (use Alpha). A
+          Channels table, when connected, gives the weights instead.
         </Documentation>
       </DoubleVectorProperty>
 
@@ -476,6 +510,8 @@
         <Documentation>
           Offer Number Of Time Steps time steps over [0, 1] and take the requested
           time as Alpha, so that ParaView's animation plays the blend. Default off.
+          A connected Channels table takes precedence (its frames are the time
+          steps).
         </Documentation>
       </IntVectorProperty>
 
@@ -504,7 +540,8 @@
                             repeatable="1">
         <TimeStepsInformationHelper />
         <Documentation>
-          The time steps (blend parameters) offered while Use Time As Alpha is on.
+          The time steps offered: the frames of the Channels table when one is
+          connected, else the blend parameters while Use Time As Alpha is on.
         </Documentation>
       </DoubleVectorProperty>
 
@@ -512,7 +549,8 @@
                             information_only="1">
         <TimeRangeInformationHelper />
         <Documentation>
-          The time range, [0, 1], while Use Time As Alpha is on.
+          The time range: the Channels table's first and last frames, or [0, 1]
+          while Use Time As Alpha is on.
         </Documentation>
       </DoubleVectorProperty>
 

@@ -1,8 +1,8 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # Headless checks of the ParaView plugin, label "plugin": pvpython loads it and checks the blend
-# and its time steps; pvbatch under Xvfb renders it coloured by Strain and plays the example
-# animation. Skipped when the plugin is not built (PARAVIEW_PLUGIN_ENABLE_SpringBlend=OFF) or the
-# tools are missing.
+# and its time steps, and plays a channels CSV through the Channels input; pvbatch under Xvfb
+# renders it coloured by Strain and plays the example animation. Skipped when the plugin is not
+# built (PARAVIEW_PLUGIN_ENABLE_SpringBlend=OFF) or the tools are missing.
 if (NOT TARGET SpringBlend)
   return ()
 endif ()
@@ -24,7 +24,12 @@ if (SPRINGBLEND_PVPYTHON)
     COMMAND "${SPRINGBLEND_PVPYTHON}" --force-offscreen-rendering
             "${CMAKE_CURRENT_SOURCE_DIR}/test_plugin.py"
             "${springblend_plugin_file}" "${springblend_plugin_data}")
-  set_tests_properties(plugin_load PROPERTIES LABELS "plugin" TIMEOUT 300)
+  # A channels CSV through ParaView's CSV Reader on the Channels input: frames as time steps.
+  add_test(NAME plugin_channels
+    COMMAND "${SPRINGBLEND_PVPYTHON}" --force-offscreen-rendering
+            "${CMAKE_CURRENT_SOURCE_DIR}/test_channels.py"
+            "${springblend_plugin_file}" "${springblend_plugin_data}")
+  set_tests_properties(plugin_load plugin_channels PROPERTIES LABELS "plugin" TIMEOUT 300)
 endif ()
 
 if (SPRINGBLEND_PVBATCH AND SPRINGBLEND_XVFB_RUN)
