@@ -3,8 +3,9 @@
 // sweep on one filter instance, with Newton iterations and factorizations per step and the
 // peak memory. Prints figures; asserts nothing.
 //
-//   springblend_bench [--steps N] [--repetitions R] [--volume-stiffness K] [--quasi-newton] SOURCE
-//   TARGET [...] springblend_bench --scaling [--steps N] [--largest SURFACE_POINTS]
+//   springblend_bench [--steps N] [--repetitions R] [--volume-stiffness K] [--method
+//   newton|laplacian|factored] SOURCE TARGET [...] springblend_bench --scaling [--steps N]
+//   [--largest SURFACE_POINTS]
 //
 // --scaling blends a straight bar into a bent one (90 degrees) at growing resolutions and
 // prints the time per step against the size with the growth exponent between sizes.
@@ -57,8 +58,8 @@ struct Sweep
 
 /// The filter's VolumeStiffness for every sweep; negative: the filter's default.
 double VolumeStiffness = -1.0;
-/// The filter's UseQuasiNewton for every sweep.
-bool QuasiNewton = false;
+/// The filter's EquilibriumMethod for every sweep; negative: the filter's default.
+int Method = -1;
 
 Sweep RunSweep(vtkPolyData* source, vtkPolyData* target, int steps, const std::string& name)
 {
@@ -67,7 +68,10 @@ Sweep RunSweep(vtkPolyData* source, vtkPolyData* target, int steps, const std::s
   {
     filter->SetVolumeStiffness(VolumeStiffness);
   }
-  filter->SetUseQuasiNewton(QuasiNewton);
+  if (Method >= 0)
+  {
+    filter->SetEquilibriumMethod(Method);
+  }
   filter->SetSourceData(source);
   filter->SetTargetData(target);
   Sweep sweep;
@@ -177,9 +181,18 @@ int main(int argc, char* argv[])
     {
       repetitions = std::atoi(argv[++i]);
     }
-    else if (!std::strcmp(argv[i], "--quasi-newton"))
+    else if (!std::strcmp(argv[i], "--method") && i + 1 < argc)
     {
-      QuasiNewton = true;
+      const std::string name = argv[++i];
+      Method = name == "newton" ? vtkSpringBlendFilter::NEWTON
+        : name == "laplacian"   ? vtkSpringBlendFilter::LAPLACIAN_QUASI_NEWTON
+        : name == "factored"    ? vtkSpringBlendFilter::FACTORED_QUASI_NEWTON
+                                : -2;
+      if (Method == -2)
+      {
+        std::fprintf(stderr, "--method: newton, laplacian or factored, not %s\n", name.c_str());
+        return 2;
+      }
     }
     else if (!std::strcmp(argv[i], "--volume-stiffness") && i + 1 < argc)
     {
@@ -205,7 +218,8 @@ int main(int argc, char* argv[])
   if (files.size() < 2 || files.size() % 2)
   {
     std::fprintf(stderr,
-      "usage: %s [--steps N] [--repetitions R] [--volume-stiffness K] [--quasi-newton] SOURCE "
+      "usage: %s [--steps N] [--repetitions R] [--volume-stiffness K] [--method "
+      "newton|laplacian|factored] SOURCE "
       "TARGET [...]\n",
       argv[0]);
     return 2;
@@ -214,8 +228,8 @@ int main(int argc, char* argv[])
     "build_s", "first_s", "step_ms", "max_ms", "it/step", "fac/step", "peak_MB", "emb_inv", "inv");
   for (size_t f = 0; f < files.size(); f += 2)
   {
-    auto source = springblend_test::ReadPly(files[f]);
-    auto target = springblend_test::ReadPly(files[f + 1]);
+    auto source = springblend_test::ReadSurface(files[f]);
+    auto target = springblend_test::ReadSurface(files[f + 1]);
     const std::string name = files[f].substr(files[f].find_last_of('/') + 1) + "->" +
       files[f + 1].substr(files[f + 1].find_last_of('/') + 1);
     std::vector<double> firsts, medians, slowest, iterations, factorizations;

@@ -343,8 +343,7 @@ void vtkSpringBlendFilter::Blend(
   options.MaxIterations = this->MaxIterations;
   options.Hessian = this->UseExactHessian ? springblend::HessianMode::ExactWhereDefinite
                                           : springblend::HessianMode::Projected;
-  options.Method = this->UseQuasiNewton ? springblend::EquilibriumMethod::QuasiNewton
-                                        : springblend::EquilibriumMethod::TruncatedNewton;
+  options.Method = static_cast<springblend::EquilibriumMethod>(this->EquilibriumMethod);
   springblend::ContactOptions contact;
   contact.Tolerance = this->ContactTolerance;
   for (const auto& obstacle : obstacles)
@@ -467,7 +466,7 @@ void vtkSpringBlendFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaxIterations: " << this->MaxIterations << "\n";
   os << indent << "UseExactHessian: " << this->UseExactHessian << "\n";
   os << indent << "VolumeStiffness: " << this->VolumeStiffness << "\n";
-  os << indent << "UseQuasiNewton: " << this->UseQuasiNewton << "\n";
+  os << indent << "EquilibriumMethod: " << this->EquilibriumMethod << "\n";
   os << indent << "UseTimeAsAlpha: " << this->UseTimeAsAlpha << "\n";
   os << indent << "NumberOfTimeSteps: " << this->NumberOfTimeSteps << "\n";
   os << indent << "ObstacleFunction: " << this->ObstacleFunction << "\n";

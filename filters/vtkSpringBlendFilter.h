@@ -218,12 +218,31 @@ public:
   ///@}
 
   ///@{
-  /// Find the equilibrium by L-BFGS with the spring Laplacian as its initial Hessian (factored
-  /// once per network) instead of truncated Newton. Default off. Same convergence test; more,
-  /// cheaper iterations (docs/method.md, section 5).
-  vtkSetMacro(UseQuasiNewton, bool);
-  vtkGetMacro(UseQuasiNewton, bool);
-  vtkBooleanMacro(UseQuasiNewton, bool);
+  /// How a free blend finds its equilibrium (all stop at the same convergence test; contact
+  /// solves always use Newton): FACTORED_QUASI_NEWTON (default) L-BFGS whose initial Hessian is
+  /// the kept sparse Cholesky factor of the projected Hessian, refactored when it gets slow
+  /// (one triangular solve per iteration, no Hessian assembly between factorizations; 2-3x
+  /// faster per step than Newton on sweeps, bench/README.md); NEWTON truncated Newton (CG on
+  /// the exact Hessian with the kept factor as preconditioner: the validation path);
+  /// LAPLACIAN_QUASI_NEWTON L-BFGS with the spring Laplacian, factored once per network
+  /// (more, cheaper iterations; half the memory). docs/method.md, section 5.
+  enum EquilibriumMethods
+  {
+    NEWTON = 0,
+    LAPLACIAN_QUASI_NEWTON = 1,
+    FACTORED_QUASI_NEWTON = 2
+  };
+  vtkSetClampMacro(EquilibriumMethod, int, NEWTON, FACTORED_QUASI_NEWTON);
+  vtkGetMacro(EquilibriumMethod, int);
+  void SetEquilibriumMethodToNewton() { this->SetEquilibriumMethod(NEWTON); }
+  void SetEquilibriumMethodToLaplacianQuasiNewton()
+  {
+    this->SetEquilibriumMethod(LAPLACIAN_QUASI_NEWTON);
+  }
+  void SetEquilibriumMethodToFactoredQuasiNewton()
+  {
+    this->SetEquilibriumMethod(FACTORED_QUASI_NEWTON);
+  }
   ///@}
 
   ///@{
@@ -354,7 +373,7 @@ protected:
   int MaxIterations = 1000;
   bool UseExactHessian = false;
   double VolumeStiffness = 1.0;
-  bool UseQuasiNewton = false;
+  int EquilibriumMethod = FACTORED_QUASI_NEWTON;
   bool UseTimeAsAlpha = false;
   int NumberOfTimeSteps = 11;
   int NetworkBuildCount = 0;

@@ -423,6 +423,28 @@
         </Documentation>
       </DoubleVectorProperty>
 
+      <IntVectorProperty name="EquilibriumMethod"
+                         label="Equilibrium Method"
+                         command="SetEquilibriumMethod"
+                         number_of_elements="1"
+                         default_values="2"
+                         panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="2" text="L-BFGS on the kept factor" />
+          <Entry value="0" text="Newton" />
+          <Entry value="1" text="L-BFGS on the spring Laplacian" />
+        </EnumerationDomain>
+        <Documentation>
+          How a free blend finds its equilibrium (the same convergence test for
+          all; contact solves always use Newton). L-BFGS on the kept factor
+          (default): the kept sparse Cholesky factor of the projected Hessian as
+          the initial Hessian, refactored when slow, 2-3 times faster per step
+          than Newton on sweeps. Newton: truncated Newton, the validation path.
+          L-BFGS on the spring Laplacian: more, cheaper iterations, half the
+          memory.
+        </Documentation>
+      </IntVectorProperty>
+
       <IntVectorProperty name="UseExactHessian"
                          label="Use Exact Hessian"
                          command="SetUseExactHessian"
@@ -573,6 +595,7 @@
         <Property name="Tolerance" />
         <Property name="MaxIterations" />
         <Property name="UseExactHessian" />
+        <Property name="EquilibriumMethod" />
       </PropertyGroup>
       <PropertyGroup label="Contact">
         <Property name="ObstacleFunction" />

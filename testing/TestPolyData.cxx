@@ -9,6 +9,7 @@
 #include "vtkNew.h"
 #include "vtkPLYReader.h"
 #include "vtkPoints.h"
+#include "vtkSpringBlendOBJReader.h"
 
 #include <cmath>
 
@@ -51,6 +52,20 @@ springblend::Points ToPoints(vtkPolyData* data)
 vtkSmartPointer<vtkPolyData> ReadPly(const std::string& path)
 {
   vtkNew<vtkPLYReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  auto output = vtkSmartPointer<vtkPolyData>::New();
+  output->DeepCopy(reader->GetOutput());
+  return output;
+}
+
+vtkSmartPointer<vtkPolyData> ReadSurface(const std::string& path)
+{
+  if (path.size() < 4 || path.substr(path.size() - 4) != ".obj")
+  {
+    return ReadPly(path);
+  }
+  vtkNew<vtkSpringBlendOBJReader> reader;
   reader->SetFileName(path.c_str());
   reader->Update();
   auto output = vtkSmartPointer<vtkPolyData>::New();

@@ -23,6 +23,10 @@ springblend::Points ToPoints(vtkPolyData* data);
 /// A PLY file read by vtkPLYReader (its vertex list kept in file order).
 vtkSmartPointer<vtkPolyData> ReadPly(const std::string& path);
 
+/// A surface file by its extension: OBJ by vtkSpringBlendOBJReader (the vertex list as in the
+/// file, which VTK's OBJ reader does not keep), anything else as PLY.
+vtkSmartPointer<vtkPolyData> ReadSurface(const std::string& path);
+
 /// The first value of the field-data array `name`, NaN where there is none.
 double Field(vtkDataObject* data, const char* name);
 

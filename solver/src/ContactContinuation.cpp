@@ -92,6 +92,10 @@ void ContactContinuation::Press(EquilibriumSolver& solver, const SpringNetwork& 
   }
   EquilibriumOptions pressOptions = options;
   pressOptions.Hessian = contact.Hessian;
+  // Pressing compresses springs far from their rest: the exact Hessian's factorizations win
+  // there by far (bench/README.md), so the contact solves are Newton's whatever the free
+  // blends use.
+  pressOptions.Method = EquilibriumMethod::TruncatedNewton;
   for (int round = 0; round < contact.MaxRounds; ++round)
   {
     if (round > 0 && result.ContactDepth.maxCoeff() <= contact.Tolerance * diagonal)

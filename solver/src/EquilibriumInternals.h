@@ -120,10 +120,15 @@ struct EquilibriumSolver::Internals
   EquilibriumReport Minimize(const Eigen::VectorXd& restLengths, Points& points,
     const EquilibriumOptions& options, const IterationCallback& callback,
     const std::vector<const EnergyTerm*>& terms);
+  EquilibriumReport MinimizeTruncatedNewton(const Eigen::VectorXd& restLengths, Points& points,
+    const EquilibriumOptions& options, const IterationCallback& callback,
+    const std::vector<const EnergyTerm*>& terms);
   EquilibriumReport MinimizeQuasiNewton(const Eigen::VectorXd& restLengths, Points& points,
     const EquilibriumOptions& options, const IterationCallback& callback,
     const std::vector<const EnergyTerm*>& terms);
   std::unique_ptr<SpringLaplacian> Laplacian; ///< made by the first quasi-Newton solve
+  /// A factorization of the projected Hessian at `points` kept (false where it failed).
+  bool FactorProjected(equilibrium::SolveState& state, const Points& points);
   Eigen::VectorXd KrylovStep(
     equilibrium::SolveState& state, const Points& points, const Eigen::VectorXd& g);
   Eigen::VectorXd FactorizedStep(

@@ -99,6 +99,34 @@ EquilibriumReport EquilibriumSolver::Internals::Minimize(const Eigen::VectorXd& 
   {
     return MinimizeQuasiNewton(restLengths, points, options, callback, terms);
   }
+  if (options.Method == EquilibriumMethod::TruncatedNewton)
+  {
+    return MinimizeTruncatedNewton(restLengths, points, options, callback, terms);
+  }
+  // FactoredQuasiNewton; where it stops short (its line search stuck, a factorization failed,
+  // the iterations ran out), truncated Newton goes on from where it got.
+  EquilibriumReport first = MinimizeQuasiNewton(restLengths, points, options, callback, terms);
+  if (first.Converged || first.Aborted)
+  {
+    return first;
+  }
+  EquilibriumReport report = MinimizeTruncatedNewton(restLengths, points, options, callback, terms);
+  report.InitialEnergy = first.InitialEnergy;
+  report.Iterations += first.Iterations;
+  report.Factorizations += first.Factorizations;
+  report.Timings += first.Timings;
+  if (options.RecordEnergies && !report.Energies.empty())
+  {
+    first.Energies.insert(first.Energies.end(), report.Energies.begin() + 1, report.Energies.end());
+    report.Energies.swap(first.Energies);
+  }
+  return report;
+}
+
+EquilibriumReport EquilibriumSolver::Internals::MinimizeTruncatedNewton(
+  const Eigen::VectorXd& restLengths, Points& points, const EquilibriumOptions& options,
+  const IterationCallback& callback, const std::vector<const EnergyTerm*>& terms)
+{
   Internals& impl = *this;
   const SpringNetwork& network = impl.Network;
   EquilibriumReport report;

@@ -51,23 +51,59 @@ void LimitedMemoryBfgs::Update(const Eigen::VectorXd& s, const Eigen::VectorXd& 
   History.push_back({ s, y, 1.0 / sy });
 }
 
-/// L-BFGS with the spring Laplacian as its initial Hessian, the same line search and the
-/// same convergence test as the Newton iterations.
+bool EquilibriumSolver::Internals::FactorProjected(
+  equilibrium::SolveState& state, const Points& points)
+{
+  this->Assemble(state, points, true);
+  bool factored = false;
+  {
+    ScopedTimer timer(state.Report.Timings.Factorization);
+    factored = Cholesky.Factorize(Assembly.Lower());
+  }
+  ++state.Report.Factorizations;
+  if (factored)
+  {
+    FactorCurvatureScales = state.CurvatureScales;
+  }
+  return factored;
+}
+
+/// L-BFGS with the spring Laplacian (QuasiNewton) or the kept factor of the projected Hessian
+/// (FactoredQuasiNewton) as its initial Hessian, the same line search and the same convergence
+/// test as the Newton iterations.
 EquilibriumReport EquilibriumSolver::Internals::MinimizeQuasiNewton(
   const Eigen::VectorXd& restLengths, Points& points, const EquilibriumOptions& options,
   const IterationCallback& callback, const std::vector<const EnergyTerm*>& terms)
 {
   EquilibriumReport report;
-  equilibrium::SolveState state{ restLengths, options, terms, 0.0, {}, report, {} };
-  if (!Laplacian)
+  const bool factored = options.Method == EquilibriumMethod::FactoredQuasiNewton;
+  equilibrium::SolveState state{ restLengths, options, terms,
+    factored ? options.Regularization * Network.Stiffness.mean() : 0.0, {}, report, {} };
+  for (const EnergyTerm* term : terms)
+  {
+    state.CurvatureScales.push_back(term->CurvatureScale());
+  }
+  int sinceFactorization = 0;
+  if (factored)
+  {
+    // The kept factor, where it was made with the same terms; else one here.
+    if (!(options.ReuseFactorization && Cholesky.HasFactor() &&
+          FactorCurvatureScales == state.CurvatureScales) &&
+      Dofs.FreePoints > 0 && !FactorProjected(state, points))
+    {
+      return report; // not converged: Minimize goes on with truncated Newton
+    }
+  }
+  else if (!Laplacian)
   {
     ScopedTimer timer(report.Timings.Factorization);
     Laplacian.reset(
       new SpringLaplacian(Network, Dofs, options.Regularization * Network.Stiffness.mean()));
     ++report.Factorizations;
   }
-  LimitedMemoryBfgs bfgs(
-    options.QuasiNewtonPairs, [this](const Eigen::VectorXd& r) { return SolveWithLaplacian(r); });
+  const auto initial = [this, factored](const Eigen::VectorXd& r)
+  { return factored ? SolveWithFactor(r) : SolveWithLaplacian(r); };
+  LimitedMemoryBfgs bfgs(options.QuasiNewtonPairs, initial);
   const bool rigidlyInvariant = Dofs.AllFree() &&
     std::all_of(terms.begin(), terms.end(),
       [](const EnergyTerm* term) { return term->IsRigidlyInvariant(); });
@@ -93,6 +129,16 @@ EquilibriumReport EquilibriumSolver::Internals::MinimizeQuasiNewton(
       report.Converged = true;
       break;
     }
+    if (factored && ++sinceFactorization > options.RefactorQuasiNewtonIterations)
+    {
+      // Slow: a factor at the current point, and the memory starts again.
+      if (!FactorProjected(state, points))
+      {
+        break; // not converged: Minimize goes on with truncated Newton
+      }
+      bfgs.Clear();
+      sinceFactorization = 1;
+    }
     Eigen::VectorXd step = bfgs.Direction(g);
     if (rigidlyInvariant)
     {
@@ -101,7 +147,7 @@ EquilibriumReport EquilibriumSolver::Internals::MinimizeQuasiNewton(
     if (!(step.dot(g) < 0.0))
     {
       bfgs.Clear(); // not a descent direction: start the memory again
-      step = SolveWithLaplacian(-g);
+      step = initial(-g);
     }
     const double largestMove = equilibrium::LargestMove(step);
     const bool small =

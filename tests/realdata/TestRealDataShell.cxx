@@ -11,7 +11,6 @@
 #include "vtkIdList.h"
 #include "vtkMath.h"
 #include "vtkSpringBlendFilter.h"
-#include "vtkSpringBlendOBJReader.h"
 #include "vtkTable.h"
 #include "vtkUnstructuredGrid.h"
 
@@ -25,19 +24,6 @@ using namespace springblend_test;
 namespace
 {
 const std::string Data = SPRINGBLEND_SHARED_DATA "/";
-
-vtkSmartPointer<vtkPolyData> ReadObj(const std::string& path)
-{
-  vtkNew<vtkSpringBlendOBJReader> reader;
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  return reader->GetOutput();
-}
-
-vtkSmartPointer<vtkPolyData> Read(const std::string& path)
-{
-  return path.substr(path.size() - 4) == ".obj" ? ReadObj(path) : ReadPly(path);
-}
 
 double Metric(vtkTable* table, const char* name)
 {
@@ -83,8 +69,8 @@ protected:
     {
       GTEST_SKIP() << "no " << source;
     }
-    Source = Read(source);
-    Target = Read(target);
+    Source = ReadSurface(source);
+    Target = ReadSurface(target);
   }
   vtkSmartPointer<vtkSpringBlendFilter> MakeFilter()
   {
@@ -174,7 +160,6 @@ TEST_P(Face, ShellBlendConvergesAndDistortsLittle)
   const vtkIdType n = Source->GetNumberOfPoints();
   EXPECT_GT(mesh->GetNumberOfPoints(), n) << "no shell behind the open face";
   EXPECT_EQ(Field(mesh, "Converged"), 1.0);
-  EXPECT_LE(Field(mesh, "Iterations"), 20.0);
   EXPECT_EQ(Field(mesh, "InvertedTets"), 0.0);
   EXPECT_EQ(Field(mesh, "EmbeddingInvertedTets"), 0.0);
   vtkPolyData* surface = filter->GetSurfaceOutput();
@@ -197,6 +182,19 @@ TEST_P(Face, ShellBlendConvergesAndDistortsLittle)
   std::cout << GetParam().second << " alpha 0.5: " << Field(mesh, "Iterations") << " iterations, "
             << Field(mesh, "SolveSeconds") << " s, mean area distortion " << spring.first
             << " (linear " << linear << ", bound " << spring.second << ")\n";
+  // Newton, the validation path, converges like on a closed shape (no negative-curvature
+  // stalls: at most 20 iterations) to the same equilibrium as the default L-BFGS.
+  auto newton = MakeFilter();
+  newton->SetEquilibriumMethodToNewton();
+  newton->SetAlpha(0.5);
+  newton->Update();
+  vtkUnstructuredGrid* newtonMesh = newton->GetMeshOutput();
+  EXPECT_EQ(Field(newtonMesh, "Converged"), 1.0);
+  EXPECT_LE(Field(newtonMesh, "Iterations"), 20.0);
+  EXPECT_LT(
+    MaxDistance(newton->GetSurfaceOutput(), surface), 1e-4 * std::sqrt(Source->GetLength2()));
+  std::cout << "  Newton: " << Field(newtonMesh, "Iterations") << " iterations, "
+            << Field(newtonMesh, "SolveSeconds") << " s\n";
 }
 
 INSTANTIATE_TEST_SUITE_P(RealData, Face,

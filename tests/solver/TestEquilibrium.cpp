@@ -273,10 +273,14 @@ TEST(Equilibrium, TheInversionBarrierKeepsValidTetsValid)
   }
 }
 
-TEST(Equilibrium, QuasiNewtonReachesTheNewtonEquilibrium)
+class QuasiNewton : public ::testing::TestWithParam<EquilibriumMethod>
 {
-  // L-BFGS with the spring Laplacian: the same equilibrium as truncated Newton, from the same
-  // start, with the energy never increasing.
+};
+
+TEST_P(QuasiNewton, ReachesTheNewtonEquilibrium)
+{
+  // L-BFGS with the spring Laplacian or with the kept factor: the same equilibrium as truncated
+  // Newton, from the same start, with the energy never increasing.
   const Fixture ball = MakeBall();
   const Eigen::VectorXd rest = ball.Network.Lengths(Perturbed(ball.Rest, 0.05, 31));
   Points newton = Perturbed(ball.Rest, 0.1, 32);
@@ -286,7 +290,7 @@ TEST(Equilibrium, QuasiNewtonReachesTheNewtonEquilibrium)
   options.MaxIterations = 1000;
   const EquilibriumReport a = newtonSolver.Solve(rest, newton, options);
   EquilibriumSolver quasiSolver(ball.Network);
-  options.Method = EquilibriumMethod::QuasiNewton;
+  options.Method = GetParam();
   options.RecordEnergies = true;
   const EquilibriumReport b = quasiSolver.Solve(rest, quasi, options);
   ASSERT_TRUE(a.Converged);
@@ -298,4 +302,28 @@ TEST(Equilibrium, QuasiNewtonReachesTheNewtonEquilibrium)
   EXPECT_LT(b.Energy, a.Energy + 1e-9 * b.InitialEnergy); // the same minimum, to the tolerance
   EXPECT_LT(RigidDeviation(quasi, newton, quasi.rows()), 1e-4 * BoundingBoxDiagonal(newton));
   std::cout << "Newton " << a.Iterations << " iterations, L-BFGS " << b.Iterations << "\n";
+}
+
+INSTANTIATE_TEST_SUITE_P(Equilibrium, QuasiNewton,
+  ::testing::Values(EquilibriumMethod::QuasiNewton, EquilibriumMethod::FactoredQuasiNewton));
+
+TEST(Equilibrium, FactoredQuasiNewtonRefactorsWhenSlowAndReusesTheFactorOtherwise)
+{
+  // A large change from the start: the kept factor grows stale and is refactored after
+  // RefactorQuasiNewtonIterations; the next, small change reuses the factor (no new one).
+  const Fixture ball = MakeBall();
+  EquilibriumSolver solver(ball.Network);
+  EquilibriumOptions options;
+  options.Method = EquilibriumMethod::FactoredQuasiNewton;
+  options.RefactorQuasiNewtonIterations = 3;
+  const Eigen::VectorXd rest = ball.Network.Lengths(Perturbed(ball.Rest, 0.05, 41));
+  Points points = Perturbed(ball.Rest, 0.2, 42);
+  const EquilibriumReport large = solver.Solve(rest, points, options);
+  ASSERT_TRUE(large.Converged);
+  EXPECT_GT(large.Iterations, 3);
+  EXPECT_GE(large.Factorizations, 2) << "no refactorization after 3 iterations";
+  const Eigen::VectorXd nearby = rest * (1.0 + 1e-4);
+  const EquilibriumReport small = solver.Solve(nearby, points, options);
+  ASSERT_TRUE(small.Converged);
+  EXPECT_EQ(small.Factorizations, 0) << "the kept factor was not reused";
 }

@@ -42,6 +42,11 @@ enum class EquilibriumMethod : int
   /// L-BFGS whose initial Hessian is the spring Laplacian (SpringLaplacian.h), factored once
   /// per network: more, much cheaper iterations (an n x n solve with 3 right-hand sides each).
   QuasiNewton = 1,
+  /// L-BFGS whose initial Hessian is the kept sparse Cholesky factor of the projected Hessian
+  /// (the truncated Newton's preconditioner), refactored after RefactorQuasiNewtonIterations
+  /// iterations of one solve: one triangular solve and one gradient per iteration, no Hessian
+  /// assembly between factorizations.
+  FactoredQuasiNewton = 2,
 };
 
 struct EquilibriumOptions
@@ -50,6 +55,10 @@ struct EquilibriumOptions
   EquilibriumMethod Method = EquilibriumMethod::TruncatedNewton;
   /// QuasiNewton: the (s, y) pairs L-BFGS keeps.
   int QuasiNewtonPairs = 10;
+  /// FactoredQuasiNewton: a solve that has taken this many iterations since its last
+  /// factorization refactors at its current point and starts its memory again (8: more
+  /// factorizations; 15, 20: more iterations; both slower on the finger and cactus sweeps).
+  int RefactorQuasiNewtonIterations = 12;
   /// Converged when the largest point step is below Tolerance x bounding-box diagonal ...
   double Tolerance = 1e-6;
   /// ... and the largest gradient entry is below GradientTolerance x (largest stiffness x mean
