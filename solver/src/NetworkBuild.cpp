@@ -47,12 +47,19 @@ TetMesh TetrahedralizeSource(const Points& source, const Triangles& triangles,
   }
   catch (const SelfIntersectionError& error)
   {
-    TetMesh mesh = TetrahedralizeByWindingNumber(source, triangles);
+    WindingNumberReport overlap;
+    TetMesh mesh = TetrahedralizeByWindingNumber(source, triangles, &overlap);
     std::ostringstream message;
     message << "the source surface intersects itself (" << error.Faces
             << " triangles cross others), which TetGen's constrained mode refuses: using the "
                "Delaunay tetrahedralization of the surface and interior points, keeping the "
             << mesh.Tets.rows() << " tets inside by winding number";
+    if (overlap.BuriedPoints > 0 || overlap.CreaseTets > 0)
+    {
+      message << " (" << overlap.BuriedPoints
+              << " surface points buried in another part left to their surface springs, "
+              << overlap.CreaseTets << " tets joining two surface components left out)";
+    }
     report.Warnings.push_back(message.str());
     report.Fallback = true;
     return mesh;

@@ -278,9 +278,73 @@ TetMesh Compact(
   return mesh;
 }
 
+/// The connected component of every point (triangles sharing a point are connected).
+std::vector<int> SurfaceComponents(Eigen::Index pointCount, const Triangles& triangles)
+{
+  std::vector<int> parent(pointCount);
+  for (Eigen::Index p = 0; p < pointCount; ++p)
+  {
+    parent[p] = static_cast<int>(p);
+  }
+  auto root = [&](int p)
+  {
+    while (parent[p] != p)
+    {
+      p = parent[p] = parent[parent[p]];
+    }
+    return p;
+  };
+  for (Eigen::Index f = 0; f < triangles.rows(); ++f)
+  {
+    for (int c = 1; c < 3; ++c)
+    {
+      parent[root(triangles(f, c))] = root(triangles(f, 0));
+    }
+  }
+  std::vector<int> labels(pointCount);
+  for (Eigen::Index p = 0; p < pointCount; ++p)
+  {
+    labels[p] = root(static_cast<int>(p));
+  }
+  return labels;
+}
+
+/// The surface points buried inside another part of the surface. The winding number at a
+/// surface point is the solid-angle share of the inside seen from it (0..1) plus 1 for every
+/// other part of the surface that encloses it: more than 1 is buried. The points of a component
+/// buried as a whole (a part inside another) are left out: nothing else would hold them.
+std::vector<bool> BuriedPoints(
+  const Points& surface, const Triangles& triangles, const std::vector<int>& components)
+{
+  std::vector<bool> used(surface.rows(), false);
+  for (Eigen::Index f = 0; f < triangles.rows(); ++f)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      used[triangles(f, c)] = true;
+    }
+  }
+  std::vector<bool> buried(surface.rows(), false);
+  std::vector<bool> showing(surface.rows(), false); // per component: has points not buried
+  for (Eigen::Index p = 0; p < surface.rows(); ++p)
+  {
+    if (used[p])
+    {
+      buried[p] = WindingNumber(surface, triangles, surface.row(p).transpose()) > 1.0;
+      showing[components[p]] = showing[components[p]] || !buried[p];
+    }
+  }
+  for (Eigen::Index p = 0; p < surface.rows(); ++p)
+  {
+    buried[p] = buried[p] && showing[components[p]];
+  }
+  return buried;
+}
+
 } // namespace
 
-TetMesh TetrahedralizeByWindingNumber(const Points& surface, const Triangles& triangles)
+TetMesh TetrahedralizeByWindingNumber(
+  const Points& surface, const Triangles& triangles, WindingNumberReport* report)
 {
   Points coordinates;
   std::vector<std::array<int, 4>> tets;
@@ -303,7 +367,65 @@ TetMesh TetrahedralizeByWindingNumber(const Points& surface, const Triangles& tr
   {
     throw Error("no tetrahedron of the surface points lies inside the surface");
   }
-  return Compact(coordinates, surface.rows(), kept);
+
+  // A buried surface point leaves the tets: an interior point at the same place takes its
+  // place in them, so the tets still fill the union, and the buried sheet hangs on its own
+  // surface springs instead of being tied to the volume around it (the other part's, which
+  // moves with that part).
+  const std::vector<int> components = SurfaceComponents(surface.rows(), triangles);
+  const std::vector<bool> buried = BuriedPoints(surface, triangles, components);
+  const Eigen::Index delaunayCount = coordinates.rows();
+  std::vector<int> copies(surface.rows(), -1);
+  int copied = 0;
+  for (Eigen::Index p = 0; p < surface.rows(); ++p)
+  {
+    if (buried[p])
+    {
+      copies[p] = static_cast<int>(delaunayCount) + copied++;
+    }
+  }
+  coordinates.conservativeResize(delaunayCount + copied, 3);
+  for (Eigen::Index p = 0; p < surface.rows(); ++p)
+  {
+    if (copies[p] >= 0)
+    {
+      coordinates.row(copies[p]) = surface.row(p);
+    }
+  }
+  // No tet joins the surfaces of two components: such a tet spans the crease where two
+  // overlapping parts meet and would drag each part's surface along with the other part.
+  std::vector<std::array<int, 4>> separate;
+  for (std::array<int, 4> tet : kept)
+  {
+    int component = -1;
+    bool joins = false;
+    for (int& v : tet)
+    {
+      if (v < surface.rows() && copies[v] >= 0)
+      {
+        v = copies[v];
+      }
+      if (v < surface.rows())
+      {
+        joins = joins || (component >= 0 && components[v] != component);
+        component = components[v];
+      }
+    }
+    if (!joins)
+    {
+      separate.push_back(tet);
+    }
+  }
+  if (separate.empty())
+  {
+    throw Error("no tetrahedron of the surface points lies inside the surface");
+  }
+  if (report)
+  {
+    report->BuriedPoints = copied;
+    report->CreaseTets = static_cast<int>(kept.size() - separate.size());
+  }
+  return Compact(coordinates, surface.rows(), separate);
 }
 
 } // namespace springblend

@@ -44,12 +44,24 @@ struct TetMesh
 TetMesh Tetrahedralize(
   const Points& surface, const Triangles& triangles, const TetrahedralizeOptions& options = {});
 
+/// What TetrahedralizeByWindingNumber did where parts of the surface overlap.
+struct WindingNumberReport
+{
+  int BuriedPoints = 0; ///< surface points inside another part, replaced in the tets by copies
+  int CreaseTets = 0;   ///< tets left out because they joined two surface components
+};
+
 /// The robust route for surfaces TetGen's constrained mode refuses (self-intersecting ones):
 /// the Delaunay tetrahedralization of the surface points plus a grid of interior points,
-/// keeping the tets whose centroid lies inside by generalized winding number. The surface
-/// points stay first and in order; interior points no kept tet uses are dropped. The tets do not
-/// follow the surface exactly (the network still has every surface edge as a structure spring).
-TetMesh TetrahedralizeByWindingNumber(const Points& surface, const Triangles& triangles);
+/// keeping the tets whose centroid lies inside by generalized winding number. Where parts of
+/// the surface overlap, a surface point buried inside another part is replaced in the tets by
+/// an interior point at the same place (the buried sheet hangs on its surface springs alone),
+/// and no tet joins the surface points of two connected components (docs/method.md, 2). The
+/// surface points stay first and in order; the interior points follow (grid points no kept tet
+/// uses are dropped). The tets do not follow the surface exactly (the network still has every
+/// surface edge as a structure spring).
+TetMesh TetrahedralizeByWindingNumber(
+  const Points& surface, const Triangles& triangles, WindingNumberReport* report = nullptr);
 
 /// Generalized winding number of the closed (or not) triangle surface at `point`: 1 inside,
 /// 0 outside, fractional near holes and self-intersections.
