@@ -262,9 +262,10 @@ TEST(SpringBlender, ASelfIntersectingSurfaceBlendsThroughTheWindingNumberFallbac
   EXPECT_LT(withInterior, network.Tets.rows() / 50);
   const BlendResult result = blender.Blend(AlphaWeights(0.5));
   EXPECT_TRUE(result.Report.Converged);
-  // No worse than the linear blend on the mean triangle distortion. (The largest is worse:
-  // 10.9 % against 4.6 %, on the sheet of one ball buried in the other, which the fallback's
-  // tets tie to the other ball's volume; see issue 15's note.)
+  // No worse than the linear blend on any triangle statistic. (Before the fallback left the
+  // buried sheets out of the tets and the tets joining the two balls' surfaces at the crease
+  // out, the largest was 10.9 % against 4.6 %: the sheet of one ball buried in the other was
+  // tied to the other ball's volume.)
   const std::vector<Points> surfaces = { both, apart };
   const DistortionMetrics spring =
     ComputeDistortion(result.Coordinates, triangles, Pointers(surfaces), AlphaWeights(0.5));
@@ -272,10 +273,70 @@ TEST(SpringBlender, ASelfIntersectingSurfaceBlendsThroughTheWindingNumberFallbac
     ComputeDistortion(result.LinearCoordinates, triangles, Pointers(surfaces), AlphaWeights(0.5));
   std::cout << "triangle distortion mean " << spring.TriangleAreaDistortionMean << " (linear "
             << linear.TriangleAreaDistortionMean << "), max " << spring.TriangleAreaDistortionMax
-            << " (linear " << linear.TriangleAreaDistortionMax << ")\n";
+            << " (linear " << linear.TriangleAreaDistortionMax << "), volume error "
+            << spring.VolumeError << " (linear " << linear.VolumeError << "), filled " << filled
+            << ", build " << build.TetrahedralizeSeconds << " + " << build.EmbedSeconds
+            << " s, blend " << result.Seconds << " s, " << result.TotalIterations
+            << " iterations\n";
   EXPECT_LE(spring.TriangleAreaDistortionMean, linear.TriangleAreaDistortionMean);
+  EXPECT_LE(spring.TriangleAreaDistortionMax, linear.TriangleAreaDistortionMax);
   EXPECT_LT(RigidDeviation(blender.Blend(AlphaWeights(1.0)).Coordinates, apart, 2 * n),
     1e-5 * BoundingBoxDiagonal(apart));
+}
+
+TEST(SpringBlender, ABarSwungOutOfABallItIsFusedWithBlendsNoWorseThanLinear)
+{
+  // A bar stuck into a ball (its base and the ball's sheet around it buried in each other),
+  // swung by 25 degrees about a joint inside the ball: the part of the bar inside the ball moves
+  // against the ball's volume, which must not drag it (or the ball's sheet inside the bar).
+  const springblend_test::Surface ball = springblend_test::MakeSphere(2);
+  const springblend_test::Surface bar = springblend_test::MakeBar(12, 12, 3.0, 0.5, 0.0);
+  const Eigen::Index nb = ball.Points.rows(), nr = bar.Points.rows();
+  const Points straight = bar.Points.rowwise() + Eigen::RowVector3d(0.0, 0.05, 0.2);
+  const Eigen::RowVector3d joint(0.0, 0.0, 0.9);
+  const Points swung =
+    springblend_test::RigidlyMoved(straight.rowwise() - joint, 25.0 * M_PI / 180.0,
+      Eigen::Vector3d(0.0, 1.0, 0.0), Eigen::Vector3d::Zero())
+      .rowwise() +
+    joint;
+  std::vector<Points> shapes(2, Points(nb + nr, 3));
+  shapes[0] << ball.Points, straight;
+  shapes[1] << ball.Points, swung;
+  Triangles triangles(ball.Triangles.rows() + bar.Triangles.rows(), 3);
+  triangles << ball.Triangles, (bar.Triangles.array() + static_cast<int>(nb));
+  SpringBlender blender;
+  const BuildReport build = blender.Build(shapes, triangles);
+  ASSERT_TRUE(build.Volumetric);
+  EXPECT_TRUE(build.Fallback);
+  ASSERT_FALSE(build.Warnings.empty());
+  EXPECT_NE(build.Warnings[0].find("buried in another part"), std::string::npos)
+    << build.Warnings[0];
+  // The kept tets fill the union (about 5.7), not the sum of the two volumes (6.2).
+  const double sum =
+    SignedVolume(ball.Points, ball.Triangles) + SignedVolume(bar.Points, bar.Triangles);
+  const double filled =
+    TetrahedronVolumes(blender.ShapeCoordinates()[0], blender.Network().Tets).sum();
+  EXPECT_GT(filled, 0.85 * sum);
+  EXPECT_LT(filled, 0.96 * sum);
+  EXPECT_EQ(build.InvertedTets[1], 0);
+  const std::vector<double> weights = AlphaWeights(0.5);
+  const BlendResult result = blender.Blend(weights);
+  ASSERT_TRUE(result.Report.Converged);
+  const DistortionMetrics spring =
+    ComputeDistortion(result.Coordinates, triangles, Pointers(shapes), weights);
+  const DistortionMetrics linear =
+    ComputeDistortion(result.LinearCoordinates, triangles, Pointers(shapes), weights);
+  std::cout << "triangle distortion mean " << spring.TriangleAreaDistortionMean << " (linear "
+            << linear.TriangleAreaDistortionMean << "), max " << spring.TriangleAreaDistortionMax
+            << " (linear " << linear.TriangleAreaDistortionMax << "), volume error "
+            << spring.VolumeError << " (linear " << linear.VolumeError << "), filled " << filled
+            << " of " << sum << ", build " << build.TetrahedralizeSeconds << " + "
+            << build.EmbedSeconds << " s\n";
+  EXPECT_LE(spring.TriangleAreaDistortionMean, linear.TriangleAreaDistortionMean);
+  EXPECT_LE(spring.TriangleAreaDistortionMax, linear.TriangleAreaDistortionMax);
+  EXPECT_LT(std::abs(spring.VolumeError), std::abs(linear.VolumeError));
+  EXPECT_LT(RigidDeviation(blender.Blend(AlphaWeights(1.0)).Coordinates, shapes[1], nb + nr),
+    1e-5 * BoundingBoxDiagonal(shapes[1]));
 }
 
 TEST(Embedding, TheEquilibriumUndoesTheHarmonicMapsInversions)
