@@ -2,15 +2,22 @@
 // VTK helpers for the tests and the benchmark (see TestPolyData.h).
 #include "TestPolyData.h"
 
+#include "vtkAbstractArray.h"
+#include "vtkBlendDistortionFilter.h"
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
 #include "vtkDataObject.h"
 #include "vtkFieldData.h"
+#include "vtkIdList.h"
+#include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkPLYReader.h"
 #include "vtkPoints.h"
 #include "vtkSpringBlendOBJReader.h"
+#include "vtkTable.h"
+#include "vtkVariant.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace springblend_test
@@ -71,6 +78,61 @@ vtkSmartPointer<vtkPolyData> ReadSurface(const std::string& path)
   auto output = vtkSmartPointer<vtkPolyData>::New();
   output->DeepCopy(reader->GetOutput());
   return output;
+}
+
+vtkIdType FirstDifferentPolygon(vtkPolyData* a, vtkPolyData* b)
+{
+  if (a->GetNumberOfPolys() != b->GetNumberOfPolys())
+  {
+    return 0;
+  }
+  vtkNew<vtkIdList> x, y;
+  for (vtkIdType c = 0; c < a->GetNumberOfPolys(); ++c)
+  {
+    a->GetPolys()->GetCellAtId(c, x);
+    b->GetPolys()->GetCellAtId(c, y);
+    if (x->GetNumberOfIds() != y->GetNumberOfIds())
+    {
+      return c;
+    }
+    for (vtkIdType i = 0; i < x->GetNumberOfIds(); ++i)
+    {
+      if (x->GetId(i) != y->GetId(i))
+      {
+        return c;
+      }
+    }
+  }
+  return -1;
+}
+
+double MaxPointDistance(vtkPolyData* a, vtkPolyData* b)
+{
+  double largest = 0.0;
+  for (vtkIdType i = 0; i < a->GetNumberOfPoints(); ++i)
+  {
+    double p[3], q[3];
+    a->GetPoint(i, p);
+    b->GetPoint(i, q);
+    largest = std::max(largest, std::sqrt(vtkMath::Distance2BetweenPoints(p, q)));
+  }
+  return largest;
+}
+
+std::pair<double, double> MeanAreaDistortionAndBound(
+  vtkPolyData* blend, vtkPolyData* source, vtkPolyData* target, double alpha)
+{
+  vtkNew<vtkBlendDistortionFilter> distortion;
+  distortion->SetBlendData(blend);
+  distortion->AddReferenceData(source);
+  distortion->AddReferenceData(target);
+  distortion->SetAlpha(alpha);
+  distortion->Update();
+  vtkTable* table = distortion->GetOutput();
+  const auto metric = [table](const char* name)
+  { return table->GetColumnByName(name)->GetVariantValue(0).ToDouble(); };
+  return { metric("TriangleAreaDistortionMean"),
+    metric("InterpolatedLengthTriangleAreaDistortionMean") };
 }
 
 double Field(vtkDataObject* data, const char* name)

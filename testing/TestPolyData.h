@@ -8,6 +8,7 @@
 #include "vtkSmartPointer.h"
 
 #include <string>
+#include <utility>
 
 class vtkDataObject;
 
@@ -26,6 +27,18 @@ vtkSmartPointer<vtkPolyData> ReadPly(const std::string& path);
 /// A surface file by its extension: OBJ by vtkSpringBlendOBJReader (the vertex list as in the
 /// file, which VTK's OBJ reader does not keep), anything else as PLY.
 vtkSmartPointer<vtkPolyData> ReadSurface(const std::string& path);
+
+/// The first polygon of `a` that is not the same point-id list in `b`, or -1 where all of
+/// them are (and there are as many).
+vtkIdType FirstDifferentPolygon(vtkPolyData* a, vtkPolyData* b);
+
+/// The largest distance between the same point of `a` and `b` (the same point count).
+double MaxPointDistance(vtkPolyData* a, vtkPolyData* b);
+
+/// The mean triangle area distortion of `blend` against the two-shape blend of `source` and
+/// `target` at `alpha`, and the interpolated-length bound's (vtkBlendDistortionFilter).
+std::pair<double, double> MeanAreaDistortionAndBound(
+  vtkPolyData* blend, vtkPolyData* source, vtkPolyData* target, double alpha);
 
 /// The first value of the field-data array `name`, NaN where there is none.
 double Field(vtkDataObject* data, const char* name);

@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -70,6 +71,73 @@ Surface MakeSphere(int subdivisions, double radius)
     surface.Triangles.row(static_cast<Eigen::Index>(i)) = f[i].transpose();
   }
   return surface;
+}
+
+Surface MakeMask(int subdivisions, double jawAngle)
+{
+  const Surface sphere = MakeSphere(subdivisions);
+  // Which triangles stay: the front, without the eyes and the mouth.
+  std::vector<Eigen::Index> kept;
+  for (Eigen::Index t = 0; t < sphere.Triangles.rows(); ++t)
+  {
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    double lowest = 1.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      c += sphere.Points.row(sphere.Triangles(t, k)).transpose() / 3.0;
+      lowest = std::min(lowest, sphere.Points(sphere.Triangles(t, k), 2));
+    }
+    const bool eye = c.z() > 0.0 &&
+      (std::hypot(c.x() - 0.35, c.y() - 0.3) < 0.14 ||
+        std::hypot(c.x() + 0.35, c.y() - 0.3) < 0.14);
+    const bool mouth = c.z() > 0.0 && std::abs(c.y() + 0.35) < 0.05 && std::abs(c.x()) < 0.35;
+    if (lowest > -0.2 && !eye && !mouth)
+    {
+      kept.push_back(t);
+    }
+  }
+  // The points the kept triangles use, in the sphere's order.
+  std::vector<int> index(sphere.Points.rows(), -1);
+  for (Eigen::Index t : kept)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      index[sphere.Triangles(t, k)] = 0;
+    }
+  }
+  int used = 0;
+  for (int& i : index)
+  {
+    i = i == 0 ? used++ : -1;
+  }
+  Surface mask;
+  mask.Points.resize(used, 3);
+  for (Eigen::Index p = 0; p < sphere.Points.rows(); ++p)
+  {
+    if (index[p] < 0)
+    {
+      continue;
+    }
+    Eigen::Vector3d x = sphere.Points.row(p).transpose();
+    // The jaw: below the mouth, fading in over 0.15 below the slit's lower lip.
+    const double below = std::clamp((-0.4 - x.y()) / 0.15 + 1.0, 0.0, 1.0);
+    const double fade = below * below * (3.0 - 2.0 * below);
+    if (fade > 0.0 && jawAngle != 0.0)
+    {
+      const Eigen::Vector3d hinge(0.0, -0.1, -0.6);
+      x = hinge + Eigen::AngleAxisd(fade * jawAngle, Eigen::Vector3d::UnitX()) * (x - hinge);
+    }
+    mask.Points.row(index[p]) = x.transpose();
+  }
+  mask.Triangles.resize(static_cast<Eigen::Index>(kept.size()), 3);
+  for (size_t t = 0; t < kept.size(); ++t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      mask.Triangles(static_cast<Eigen::Index>(t), k) = index[sphere.Triangles(kept[t], k)];
+    }
+  }
+  return mask;
 }
 
 Surface MakeBar(int around, int along, double length, double radius, double bendAngle)

@@ -25,6 +25,13 @@ Surface MakeSphere(int subdivisions, double radius = 1.0);
 /// order, so bars with different angles correspond.
 Surface MakeBar(int around, int along, double length, double radius, double bendAngle);
 
+/// A synthetic open face: the front of an icosphere (z > -0.2) with two eye holes and a mouth
+/// slit, so four boundary loops like a face scan's (rim, eyes, mouth). With `jawAngle` > 0 the
+/// part below the mouth turns down about a hinge behind the face (x axis through (0, -0.1,
+/// -0.6)), fading in over a band below the slit: a jaw opening. Every angle gives the same
+/// points and triangles in the same order.
+Surface MakeMask(int subdivisions, double jawAngle);
+
 /// The volumetric network (TetGen) of an icosphere and its rest configuration.
 struct Ball
 {

@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: BSD-3-Clause
 add_executable(springblend_filter_tests TestSpringBlendFilter.cxx TestBlendDistortionFilter.cxx TestContact.cxx
-  TestChannels.cxx)
+  TestChannels.cxx TestShellFace.cxx)
 target_link_libraries(springblend_filter_tests PRIVATE
   SpringBlend::Filters springblend_testing_vtk VTK::IOPLY VTK::FiltersCore VTK::CommonCore GTest::gtest_main)
 target_compile_definitions(springblend_filter_tests PRIVATE

@@ -6,12 +6,7 @@
 // agree on the finger and the cactus too.
 #include "FilterTestUtilities.h"
 
-#include "vtkBlendDistortionFilter.h"
-#include "vtkCellArray.h"
-#include "vtkIdList.h"
-#include "vtkMath.h"
 #include "vtkSpringBlendFilter.h"
-#include "vtkTable.h"
 #include "vtkUnstructuredGrid.h"
 
 #include <gtest/gtest.h>
@@ -24,39 +19,6 @@ using namespace springblend_test;
 namespace
 {
 const std::string Data = SPRINGBLEND_SHARED_DATA "/";
-
-double Metric(vtkTable* table, const char* name)
-{
-  return table->GetColumnByName(name)->GetVariantValue(0).ToDouble();
-}
-
-/// The mean triangle area distortion of `blend` and the interpolated-length bound at Alpha.
-std::pair<double, double> Distortion(
-  vtkPolyData* blend, vtkPolyData* source, vtkPolyData* target, double alpha)
-{
-  vtkNew<vtkBlendDistortionFilter> distortion;
-  distortion->SetBlendData(blend);
-  distortion->AddReferenceData(source);
-  distortion->AddReferenceData(target);
-  distortion->SetAlpha(alpha);
-  distortion->Update();
-  vtkTable* table = distortion->GetOutput();
-  return { Metric(table, "TriangleAreaDistortionMean"),
-    Metric(table, "InterpolatedLengthTriangleAreaDistortionMean") };
-}
-
-double MaxDistance(vtkPolyData* a, vtkPolyData* b)
-{
-  double largest = 0.0;
-  for (vtkIdType i = 0; i < a->GetNumberOfPoints(); ++i)
-  {
-    double p[3], q[3];
-    a->GetPoint(i, p);
-    b->GetPoint(i, q);
-    largest = std::max(largest, std::sqrt(vtkMath::Distance2BetweenPoints(p, q)));
-  }
-  return largest;
-}
 
 class Shapes : public ::testing::TestWithParam<std::pair<const char*, const char*>>
 {
@@ -105,7 +67,7 @@ TEST_P(Shapes, SweepEqualsColdBlend)
     swept->Update();
   }
   const double diagonal = std::sqrt(Source->GetLength2());
-  EXPECT_LT(MaxDistance(swept->GetSurfaceOutput(), cold->GetSurfaceOutput()), 1e-4 * diagonal);
+  EXPECT_LT(MaxPointDistance(swept->GetSurfaceOutput(), cold->GetSurfaceOutput()), 1e-4 * diagonal);
 }
 
 INSTANTIATE_TEST_SUITE_P(RealData, Shapes,
@@ -165,18 +127,8 @@ TEST_P(Face, ShellBlendConvergesAndDistortsLittle)
   vtkPolyData* surface = filter->GetSurfaceOutput();
   ASSERT_EQ(surface->GetNumberOfPoints(), n);
   ASSERT_EQ(surface->GetNumberOfPolys(), Source->GetNumberOfPolys());
-  vtkNew<vtkIdList> a, b;
-  for (vtkIdType c = 0; c < Source->GetNumberOfPolys(); c += 97)
-  {
-    Source->GetPolys()->GetCellAtId(c, a);
-    surface->GetPolys()->GetCellAtId(c, b);
-    ASSERT_EQ(a->GetNumberOfIds(), b->GetNumberOfIds());
-    for (vtkIdType i = 0; i < a->GetNumberOfIds(); ++i)
-    {
-      EXPECT_EQ(a->GetId(i), b->GetId(i));
-    }
-  }
-  const auto spring = Distortion(surface, Source, Target, 0.5);
+  EXPECT_EQ(FirstDifferentPolygon(Source, surface), -1);
+  const auto spring = MeanAreaDistortionAndBound(surface, Source, Target, 0.5);
   const double linear = Field(mesh, "LinearTriangleAreaDistortionMean");
   EXPECT_LE(spring.first, std::max(linear, 1.1 * spring.second));
   std::cout << GetParam().second << " alpha 0.5: " << Field(mesh, "Iterations") << " iterations, "
@@ -192,7 +144,7 @@ TEST_P(Face, ShellBlendConvergesAndDistortsLittle)
   EXPECT_EQ(Field(newtonMesh, "Converged"), 1.0);
   EXPECT_LE(Field(newtonMesh, "Iterations"), 20.0);
   EXPECT_LT(
-    MaxDistance(newton->GetSurfaceOutput(), surface), 1e-4 * std::sqrt(Source->GetLength2()));
+    MaxPointDistance(newton->GetSurfaceOutput(), surface), 1e-4 * std::sqrt(Source->GetLength2()));
   std::cout << "  Newton: " << Field(newtonMesh, "Iterations") << " iterations, "
             << Field(newtonMesh, "SolveSeconds") << " s\n";
 }
