@@ -42,9 +42,10 @@ double Median(std::vector<double> v)
 /// The figures of one sweep over Alpha = 1/steps, ..., 1 on a fresh filter.
 struct Sweep
 {
-  double First = 0.0;      ///< the first update (network build and first solve), seconds
-  double Build = 0.0;      ///< the network build part of it, seconds
-  double MedianStep = 0.0; ///< the later updates, seconds
+  double First = 0.0; ///< the first update (network build and first solve), seconds
+  double Build = 0.0; ///< the network build part of it, seconds ...
+  double Tetrahedralize = 0.0, Embed = 0.0; ///< ... of which: TetGen (or the shell), embedding
+  double MedianStep = 0.0;                  ///< the later updates, seconds
   double SlowestStep = 0.0;
   double Iterations = 0.0;                         ///< Newton iterations per later step
   double Factorizations = 0.0;                     ///< per later step
@@ -95,6 +96,8 @@ Sweep RunSweep(vtkPolyData* source, vtkPolyData* target, int steps, const std::s
       sweep.EmbeddingInverted = static_cast<int>(Field(mesh, "EmbeddingInvertedTets"));
       sweep.First = seconds;
       sweep.Build = seconds - Field(mesh, "SolveSeconds");
+      sweep.Tetrahedralize = Field(mesh, "TetrahedralizeSeconds");
+      sweep.Embed = Field(mesh, "EmbedSeconds");
     }
     else
     {
@@ -152,11 +155,11 @@ int Scaling(int steps, int largest)
     }
     rusage usage;
     getrusage(RUSAGE_SELF, &usage); // the rows grow: the process's peak is this row's
-    std::printf("%9lld %9lld %9lld %9.2f %10.2f %10.1f %8.1f %8.1f %9s %8.1f %7d %7d\n",
+    std::printf("%9lld %9lld %9lld %9.2f %7.2f %7.2f %10.2f %10.1f %8.1f %8.1f %9s %8.1f %7d %7d\n",
       static_cast<long long>(size), static_cast<long long>(sweep.Points),
-      static_cast<long long>(sweep.Springs), sweep.Build, sweep.First, 1000 * sweep.MedianStep,
-      sweep.Iterations, sweep.Factorizations, exponent.c_str(), usage.ru_maxrss / 1024.0,
-      sweep.EmbeddingInverted, sweep.MostInverted);
+      static_cast<long long>(sweep.Springs), sweep.Build, sweep.Tetrahedralize, sweep.Embed,
+      sweep.First, 1000 * sweep.MedianStep, sweep.Iterations, sweep.Factorizations,
+      exponent.c_str(), usage.ru_maxrss / 1024.0, sweep.EmbeddingInverted, sweep.MostInverted);
     std::fflush(stdout);
     previousSize = size;
     previousTime = sweep.MedianStep;

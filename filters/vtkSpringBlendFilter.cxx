@@ -250,6 +250,8 @@ void vtkSpringBlendFilter::UpdateNetwork(const std::vector<vtkPolyData*>& inputs
   {
     vtkWarningMacro(<< warning);
   }
+  impl.TetrahedralizeSeconds = report.TetrahedralizeSeconds;
+  impl.EmbedSeconds = report.EmbedSeconds;
   impl.Built = true;
   impl.BuiltInputs = inputObjects;
   impl.BuiltInputTimes = inputTimes;
@@ -365,7 +367,7 @@ void vtkSpringBlendFilter::Blend(
   WarnAbout(this, blend);
   springblend_vtk::WriteBlendOutputs(
     { impl.Blender.Network(), blend, impl.Surfaces, impl.Blender.ShapeTetVolumes(), impl.Triangles,
-      weights, alpha },
+      weights, alpha, impl.TetrahedralizeSeconds, impl.EmbedSeconds },
     inputs[0]->GetPolys(), vtkUnstructuredGrid::GetData(outputVector, 0),
     vtkUnstructuredGrid::GetData(outputVector, 1), vtkPolyData::GetData(outputVector, 2));
   if (!std::isnan(time))

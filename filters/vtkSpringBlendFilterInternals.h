@@ -48,6 +48,8 @@ struct vtkSpringBlendFilter::Internals
   springblend_vtk::NetworkParameters BuiltParameters;
   springblend::Triangles Triangles;
   std::vector<springblend::Points> Surfaces; ///< per shape, the surface points
+  double TetrahedralizeSeconds = 0.0;        ///< the last build's phases
+  double EmbedSeconds = 0.0;
 
   // What the in-betweens were set from (UpdateRig).
   std::vector<vtkMTimeType> InBetweenKey;

@@ -247,6 +247,8 @@ vtkSmartPointer<vtkFieldData> MakeFieldData(const BlendOutputs& blend)
   AddFieldValue(fieldData, "ContactPoints", (result.ContactDepth.array() > 0.0).count());
   AddFieldValue(fieldData, "SolveSeconds", result.Seconds);
   fieldData->AddArray(MakeTimings(result.TotalTimings));
+  AddFieldValue(fieldData, "TetrahedralizeSeconds", blend.TetrahedralizeSeconds);
+  AddFieldValue(fieldData, "EmbedSeconds", blend.EmbedSeconds);
   AddFieldValue(fieldData, "InvertedTets", invertedTets);
   AddFieldValue(fieldData, "LinearInvertedTets", linearInvertedTets);
   AddFieldValue(fieldData, "EmbeddingInvertedTets", embeddingInvertedTets);

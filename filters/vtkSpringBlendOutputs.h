@@ -26,6 +26,9 @@ struct BlendOutputs
   const springblend::Triangles& Triangles;
   const std::vector<double>& Weights;
   double Alpha;
+  /// The network build's phases (the last build's, for every blend on that network).
+  double TetrahedralizeSeconds = 0.0;
+  double EmbedSeconds = 0.0;
 };
 
 /// Output 0, the equilibrium mesh (tets, or triangles for a surface network) with cell data

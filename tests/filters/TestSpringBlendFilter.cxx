@@ -99,6 +99,9 @@ TEST(SpringBlendFilter, FingerBlendKeepsVolumeAndAreaWithAllOutputs)
       EXPECT_NE(mesh->GetFieldData()->GetArray(name), nullptr) << name;
     }
     EXPECT_EQ(Field(mesh, "MaxTriangleDistortion"), Field(mesh, "TriangleAreaDistortionMax"));
+    // The network build's phases are timed (TetGen and the embedding each took some time).
+    EXPECT_GT(Field(mesh, "TetrahedralizeSeconds"), 0.0);
+    EXPECT_GT(Field(mesh, "EmbedSeconds"), 0.0);
     for (const char* name : { "Strain", "Displacement", "Contact" })
     {
       EXPECT_NE(mesh->GetPointData()->GetArray(name), nullptr) << name;
