@@ -128,9 +128,9 @@ Sweep RunSweep(vtkPolyData* source, vtkPolyData* target, int steps, const std::s
 
 int Scaling(int steps, int largest)
 {
-  std::printf("%9s %9s %9s %9s %10s %10s %8s %8s %9s %8s %7s %7s\n", "surface", "points", "springs",
-    "build_s", "first_s", "step_ms", "it/step", "fac/step", "exponent", "peak_MB", "emb_inv",
-    "inv");
+  std::printf("%9s %9s %9s %9s %7s %7s %10s %10s %8s %8s %9s %8s %7s %7s\n", "surface", "points",
+    "springs", "build_s", "tet_s", "embed_s", "first_s", "step_ms", "it/step", "fac/step",
+    "exponent", "peak_MB", "emb_inv", "inv");
   double previousSize = 0.0, previousTime = 0.0;
   for (int around = 16;; around *= 2)
   {
