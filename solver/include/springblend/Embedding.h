@@ -21,14 +21,7 @@ namespace springblend
 
 struct EmbeddingOptions
 {
-  /// Each solve's options: L-BFGS on the kept factor (the embedding of the 4k bent bar: 0.36 s
-  /// against 0.51 s with truncated Newton).
-  EquilibriumOptions Equilibrium = []
-  {
-    EquilibriumOptions options;
-    options.Method = EquilibriumMethod::FactoredQuasiNewton;
-    return options;
-  }();
+  EquilibriumOptions Equilibrium; ///< each substep's solve
   /// The surface reaches the target in this many steps along the straight line (1: at once,
   /// which was best on the finger and the cactus: the straight path of a bending surface folds
   /// its inner side and flips tets there in every small step).
