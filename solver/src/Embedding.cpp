@@ -69,6 +69,59 @@ Points HarmonicGuess(
   return guess;
 }
 
+/// Fixed-point flags that free only the interior points within `rings` tet rings of the
+/// flagged tets' corners.
+std::vector<bool> NearbyInteriorFixed(
+  const SpringNetwork& network, const std::vector<bool>& tets, int rings)
+{
+  std::vector<std::vector<Eigen::Index>> tetsAt(network.NumberOfPoints);
+  for (Eigen::Index t = 0; t < network.Tets.rows(); ++t)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      tetsAt[network.Tets(t, c)].push_back(t);
+    }
+  }
+  std::vector<bool> near(network.NumberOfPoints, false);
+  std::vector<int> front;
+  for (Eigen::Index t = 0; t < network.Tets.rows(); ++t)
+  {
+    for (int c = 0; c < 4 && tets[t]; ++c)
+    {
+      if (!near[network.Tets(t, c)])
+      {
+        near[network.Tets(t, c)] = true;
+        front.push_back(network.Tets(t, c));
+      }
+    }
+  }
+  for (int ring = 0; ring < rings; ++ring)
+  {
+    std::vector<int> next;
+    for (int p : front)
+    {
+      for (Eigen::Index t : tetsAt[p])
+      {
+        for (int c = 0; c < 4; ++c)
+        {
+          if (!near[network.Tets(t, c)])
+          {
+            near[network.Tets(t, c)] = true;
+            next.push_back(network.Tets(t, c));
+          }
+        }
+      }
+    }
+    front.swap(next);
+  }
+  std::vector<bool> fixed(network.NumberOfPoints, true);
+  for (int p = network.NumberOfSurfacePoints; p < network.NumberOfPoints; ++p)
+  {
+    fixed[p] = !near[p];
+  }
+  return fixed;
+}
+
 } // namespace
 
 EmbeddingResult EmbedInterior(const SpringNetwork& network, const Points& source,
@@ -142,8 +195,12 @@ EmbeddingResult EmbedInterior(const SpringNetwork& network, const Points& source
     factor *= 10.0;
     VolumeTerm volume(network.Tets, scale * sourceVolumes, source, options.VolumeStiffness);
     volume.Stiffen(untangle, factor);
+    // Only the interior points near the inverted tets move (a few tet rings): the cost of a
+    // round follows the tangles, not the network (the 64k bent bar has 137k points).
+    EquilibriumSolver local(network, NearbyInteriorFixed(network, untangle, 3));
+    local.SetInversionBarrier({ source });
     result.Report =
-      solver.Solve(restLengths, result.Coordinates, options.Equilibrium, callback, { &volume });
+      local.Solve(restLengths, result.Coordinates, options.Equilibrium, callback, { &volume });
     result.TotalIterations += result.Report.Iterations;
     if (result.Report.Aborted)
     {
