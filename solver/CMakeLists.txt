@@ -3,6 +3,7 @@
 # module's shared library (and so into the Python package and the plugin) and into the tests.
 add_library(springblend_solver STATIC
   src/Blend.cpp
+  src/BoundingVolumeHierarchy.cpp
   src/ConjugateGradient.cpp
   src/Contact.cpp
   src/ContactContinuation.cpp
@@ -17,6 +18,8 @@ add_library(springblend_solver STATIC
   src/QuasiNewton.cpp
   src/RigWeights.cpp
   src/RigidMotion.cpp
+  src/SelfContact.cpp
+  src/SelfIntersection.cpp
   src/ShapeValidation.cpp
   src/SparseCholesky.cpp
   src/SpringBlender.cpp

@@ -63,7 +63,8 @@ void ContactContinuation::Resume(
 
 void ContactContinuation::Press(EquilibriumSolver& solver, const SpringNetwork& network,
   const std::vector<double>& weights, bool resumed, const Eigen::VectorXd& restLengths,
-  const EnergyTerm* volume, const ContactOptions& contact, const EquilibriumOptions& options,
+  const std::vector<const EnergyTerm*>& others, const ContactOptions& contact,
+  const EquilibriumOptions& options,
   BlendResult& result)
 {
   const int surfaceCount = network.NumberOfSurfacePoints;
@@ -111,10 +112,7 @@ void ContactContinuation::Press(EquilibriumSolver& solver, const SpringNetwork& 
       penalty.Stiffness *= 10.0;
     }
     std::vector<const EnergyTerm*> terms = { &penalty };
-    if (volume)
-    {
-      terms.push_back(volume);
-    }
+    terms.insert(terms.end(), others.begin(), others.end());
     result.Report = solver.Solve(restLengths, result.Coordinates, pressOptions, {}, terms);
     result.TotalIterations += result.Report.Iterations;
     result.TotalFactorizations += result.Report.Factorizations;

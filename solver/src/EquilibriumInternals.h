@@ -111,6 +111,26 @@ struct EquilibriumSolver::Internals
     return e;
   }
 
+  /// The largest fraction of `step` (3#free) from `points` that the terms allow a line search
+  /// (EnergyTerm::StepBound: self-contact keeps the surface from passing through itself).
+  double StepBound(
+    equilibrium::SolveState& state, const Points& points, const Eigen::VectorXd& step) const
+  {
+    double bound = 1.0;
+    Points to;
+    for (const EnergyTerm* term : state.Terms)
+    {
+      if (to.rows() == 0)
+      {
+        to = points;
+        Dofs.AddStep(to, points, step, 1.0);
+      }
+      ScopedTimer timer(state.Report.Timings.Energy);
+      bound = std::min(bound, term->StepBound(points, to));
+    }
+    return bound;
+  }
+
   void Assemble(equilibrium::SolveState& state, const Points& points, bool project)
   {
     ScopedTimer timer(state.Report.Timings.Assembly);

@@ -235,18 +235,27 @@ void HessianAssembly::AddPointBlock(int freePoint, const Eigen::Matrix3d& block)
   }
 }
 
-std::array<int, 3> HessianAssembly::BlockSlots(int row, int col, int i, int j) const
+bool HessianAssembly::FindBlockSlots(int row, int col, std::array<int, 3>& slots) const
 {
-  std::array<int, 3> slots;
   for (int c = 0; c < 3; ++c)
   {
     slots[c] = Slot(3 * row, 3 * col + c);
     if (slots[c] >= Hessian.outerIndexPtr()[3 * col + c + 1] ||
       Hessian.innerIndexPtr()[slots[c]] != 3 * row)
     {
-      throw Error("an energy term coupled points " + std::to_string(i) + " and " +
-        std::to_string(j) + ", which no spring couples");
+      return false;
     }
+  }
+  return true;
+}
+
+std::array<int, 3> HessianAssembly::BlockSlots(int row, int col, int i, int j) const
+{
+  std::array<int, 3> slots;
+  if (!FindBlockSlots(row, col, slots))
+  {
+    throw Error("a tet couples points " + std::to_string(i) + " and " + std::to_string(j) +
+      ", which no spring couples");
   }
   return slots;
 }
@@ -278,8 +287,16 @@ void HessianAssembly::Add(int i, int j, const Eigen::Matrix3d& block)
     return;
   }
   // The lower triangle holds the block of (row, col) = (larger, smaller) free index.
-  const std::array<int, 3> slots = BlockSlots(std::max(a, b), std::min(a, b), i, j);
-  this->AddLowerBlock(slots.data(), a > b ? block : Eigen::Matrix3d(block.transpose()));
+  const Eigen::Matrix3d lower = a > b ? block : Eigen::Matrix3d(block.transpose());
+  std::array<int, 3> slots;
+  if (FindBlockSlots(std::max(a, b), std::min(a, b), slots))
+  {
+    this->AddLowerBlock(slots.data(), lower);
+  }
+  else
+  {
+    Extra.push_back({ std::max(a, b), std::min(a, b), lower });
+  }
 }
 
 void HessianAssembly::AddTetBlocks(Eigen::Index t, const std::array<Eigen::Matrix3d, 10>& lower)
@@ -335,6 +352,7 @@ void HessianAssembly::Assemble(const Eigen::VectorXd& restLengths, const Points&
 {
   double* values = Hessian.valuePtr();
   std::fill(values, values + Hessian.nonZeros(), 0.0);
+  Extra.clear();
   this->AddSprings(restLengths, x, project);
   for (int slot : DiagonalSlots)
   {
@@ -348,7 +366,13 @@ void HessianAssembly::Assemble(const Eigen::VectorXd& restLengths, const Points&
 
 Eigen::VectorXd HessianAssembly::Multiply(const Eigen::VectorXd& v) const
 {
-  return Hessian.selfadjointView<Eigen::Lower>() * v;
+  Eigen::VectorXd product = Hessian.selfadjointView<Eigen::Lower>() * v;
+  for (const OffPatternBlock& extra : Extra)
+  {
+    product.segment<3>(3 * extra.Row) += extra.Block * v.segment<3>(3 * extra.Col);
+    product.segment<3>(3 * extra.Col) += extra.Block.transpose() * v.segment<3>(3 * extra.Row);
+  }
+  return product;
 }
 
 } // namespace springblend

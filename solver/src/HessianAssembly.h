@@ -49,11 +49,23 @@ public:
   void Assemble(const Eigen::VectorXd& restLengths, const Points& x, bool project, double shift,
     const std::vector<const EnergyTerm*>& terms);
 
-  /// The lower triangle assembled last (its pattern is fixed at construction).
+  /// The lower triangle assembled last (its pattern is fixed at construction): everything
+  /// but the off-pattern blocks.
   const SparseCholesky::Matrix& Lower() const { return this->Hessian; }
 
-  /// H v with the full symmetric matrix.
+  /// H v with the full symmetric matrix, the off-pattern blocks included.
   Eigen::VectorXd Multiply(const Eigen::VectorXd& v) const;
+
+  /// Blocks assembled last that couple free points no spring couples (self-contact: a point
+  /// and a triangle's corners). They are kept apart, as (row, col, block) of free points,
+  /// and left out of Lower(), so that the pattern (and its symbolic analysis) never changes;
+  /// the factor is then a preconditioner of the full Hessian. docs/method.md, section 5.
+  struct OffPatternBlock
+  {
+    int Row, Col;
+    Eigen::Matrix3d Block;
+  };
+  const std::vector<OffPatternBlock>& OffPattern() const { return this->Extra; }
 
 private:
   void BuildPattern();
@@ -69,6 +81,8 @@ private:
   void AddLowerBlock(const int* slots, const Eigen::Matrix3d& lower);
   /// The three column starts of the lower-triangle block of free points (row, col), row > col.
   std::array<int, 3> BlockSlots(int row, int col, int i, int j) const;
+  /// The same; false where the pattern has no such block.
+  bool FindBlockSlots(int row, int col, std::array<int, 3>& slots) const;
 
   const SpringNetwork& Network;
   const DegreesOfFreedom& Dofs;
@@ -84,6 +98,7 @@ private:
   /// Per tet, bit p set where pair p's block is stored transposed (its second corner has the
   /// larger free index).
   std::vector<unsigned char> TetPairTransposed;
+  std::vector<OffPatternBlock> Extra; ///< OffPattern()
 };
 
 } // namespace springblend

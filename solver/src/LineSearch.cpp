@@ -2,15 +2,17 @@
 // SpringBlend solver: the backtracking (Armijo) line search.
 #include "LineSearch.h"
 
+#include <algorithm>
+
 namespace springblend
 {
 
 LineSearchResult BacktrackingLineSearch(const std::function<double(double t)>& energyAt,
-  double energy, double slope, bool acceptNoIncrease)
+  double energy, double slope, bool acceptNoIncrease, double firstStep)
 {
   LineSearchResult result;
   result.Energy = energy;
-  double t = 1.0;
+  double t = std::min(1.0, firstStep);
   for (int halving = 0; halving < 40; ++halving, t *= 0.5)
   {
     result.Energy = energyAt(t);

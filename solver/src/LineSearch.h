@@ -18,8 +18,9 @@ struct LineSearchResult
 /// of a step with directional derivative `slope` (< 0) from `energy`, where `energyAt(t)`
 /// evaluates the energy at the trial point. With `acceptNoIncrease` (a step already below
 /// the convergence tolerance) any t whose energy is not higher is taken: at that precision
-/// the energy cannot show the Armijo decrease. The energy never increases.
+/// the energy cannot show the Armijo decrease. The energy never increases. `firstStep` (<= 1)
+/// is where the backtracking starts: the energy terms' StepBound.
 LineSearchResult BacktrackingLineSearch(const std::function<double(double t)>& energyAt,
-  double energy, double slope, bool acceptNoIncrease);
+  double energy, double slope, bool acceptNoIncrease, double firstStep = 1.0);
 
 } // namespace springblend

@@ -165,6 +165,7 @@ BuildReport SpringBlender::Build(const std::vector<Points>& shapes, const Triang
 {
   Internals& impl = *this->Impl;
   impl.Solver.reset();
+  impl.SelfBarrier.reset();
   impl.Shapes.clear();
   impl.RestLengths.clear();
   impl.TetVolumes.clear();

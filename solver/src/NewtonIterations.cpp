@@ -189,7 +189,7 @@ EquilibriumReport EquilibriumSolver::Internals::MinimizeTruncatedNewton(
         impl.Dofs.AddStep(trial, points, step, t);
         return impl.Energy(state, trial, &trialGradient);
       },
-      energy, step.dot(g), small);
+      energy, step.dot(g), small, impl.StepBound(state, points, step));
     report.Iterations = iteration + 1;
     report.Step = search.Accepted ? search.Step * largestMove / diagonal : 0.0;
     if (search.Accepted)

@@ -158,7 +158,7 @@ EquilibriumReport EquilibriumSolver::Internals::MinimizeQuasiNewton(
         Dofs.AddStep(trial, points, step, t);
         return Energy(state, trial, &trialGradient);
       },
-      energy, step.dot(g), small);
+      energy, step.dot(g), small, StepBound(state, points, step));
     report.Iterations = iteration + 1;
     report.Step = search.Accepted ? search.Step * largestMove / diagonal : 0.0;
     if (small)

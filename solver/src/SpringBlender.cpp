@@ -72,6 +72,61 @@ void SpringBlender::Internals::SolveFreeBlend(const std::vector<double>& weights
   }
 }
 
+/// Self-contact after the free solve (docs/method.md, section 7): nothing to do where the free
+/// equilibrium comes nowhere near itself; else the barrier solve, from the free equilibrium
+/// where it does not intersect itself, from the nearest intersection-free blend (or shape)
+/// in substeps otherwise.
+void SpringBlender::Internals::ResolveSelfContact(const std::vector<double>& weights,
+  const EquilibriumOptions& options, BlendedRestLengths& rest, BlendResult& result)
+{
+  const SelfContactBarrier* barrier = SelfContactTerm();
+  const Triangles& surface = Network.SurfaceTriangles;
+  const double dhat = barrier->Distance();
+  const double smallest = barrier->SmallestDistance(result.Coordinates);
+  result.FreeSelfIntersections = CountSelfIntersections(result.Coordinates, surface);
+  if (smallest >= dhat && result.FreeSelfIntersections == 0)
+  {
+    SelfSolved.Add(weights, result.Coordinates); // touches nothing: also a self-contact blend
+    return;
+  }
+  std::vector<double> from = weights;
+  Points coordinates = result.Coordinates;
+  if (result.FreeSelfIntersections > 0 || !(smallest > 0.0))
+  {
+    const SolvedBlend& nearest = SelfSolved.Nearest(weights);
+    if (CountSelfIntersections(nearest.Coordinates, surface) > 0)
+    {
+      result.Warnings.push_back("self-contact: the nearest solved blend intersects itself (" +
+        std::to_string(result.FreeSelfIntersections) +
+        " triangle pairs in this blend without self-contact); no self-contact solve");
+      return;
+    }
+    from = nearest.Weights;
+    coordinates = nearest.Coordinates;
+  }
+  const int substeps = std::max(
+    1, static_cast<int>(std::ceil(WeightDistance(from, weights) / MaxWarmStartGap - 1e-9)));
+  for (int step = 1; step <= substeps; ++step)
+  {
+    std::vector<double> w(weights.size());
+    const double t = static_cast<double>(step) / substeps;
+    for (size_t k = 0; k < w.size(); ++k)
+    {
+      w[k] = step == substeps ? weights[k] : (1.0 - t) * from[k] + t * weights[k];
+    }
+    result.Report = SolveAt(w, coordinates, rest, options, {}, barrier);
+    result.TotalIterations += result.Report.Iterations;
+    result.TotalFactorizations += result.Report.Factorizations;
+    result.TotalTimings += result.Report.Timings;
+    ++result.SelfContactSolves;
+    if (result.Report.Aborted)
+    {
+      break;
+    }
+  }
+  result.Coordinates = std::move(coordinates);
+}
+
 SpringBlender::SpringBlender()
   : Impl(new Internals)
 {
@@ -116,6 +171,40 @@ void SpringBlender::SetVolumeStiffness(double stiffness)
     this->Impl->VolumeStiffness = stiffness;
     this->Impl->SeedWarmStarts();
   }
+}
+
+void SpringBlender::SetSelfContact(const SelfContactOptions& options)
+{
+  if (!(options.Distance > 0.0) || !std::isfinite(options.Distance))
+  {
+    throw Error("the self-contact distance must be a finite fraction of the diagonal > 0, got " +
+      std::to_string(options.Distance));
+  }
+  if (!(options.Stiffness > 0.0) || !std::isfinite(options.Stiffness))
+  {
+    throw Error(
+      "the self-contact stiffness must be a finite number > 0, got " +
+      std::to_string(options.Stiffness));
+  }
+  if (options.ExcludedRings < 1 || !(options.ExcludedRestDistance >= 0.0))
+  {
+    throw Error("the self-contact exclusion needs at least one ring and a rest distance >= 0");
+  }
+  SelfContactOptions& current = this->Impl->SelfContact;
+  if (options.Enabled != current.Enabled || options.Distance != current.Distance ||
+    options.Stiffness != current.Stiffness || options.ExcludedRings != current.ExcludedRings ||
+    options.ExcludedRestDistance != current.ExcludedRestDistance)
+  {
+    current = options;
+    this->Impl->SelfBarrier.reset();
+    this->Impl->SelfSolved.Seed(this->Impl->Shapes);
+    this->Impl->Pressed.Forget();
+  }
+}
+
+const SelfContactOptions& SpringBlender::SelfContact() const
+{
+  return this->Impl->SelfContact;
 }
 
 double SpringBlender::VolumeStiffness() const
@@ -272,12 +361,43 @@ BlendResult SpringBlender::Blend(const std::vector<double>& weights,
   {
     impl.SolveFreeBlend(weights, options, progress, rest, result);
   }
+  const SelfContactBarrier* selfContact = impl.SelfContactTerm();
+  if (selfContact && !resumeContact && !result.Report.Aborted)
+  {
+    impl.ResolveSelfContact(weights, options, rest, result);
+  }
   result.LinearCoordinates = impl.LinearCoordinates(weights);
   if (pressing && !result.Report.Aborted)
   {
     const std::unique_ptr<VolumeTerm> volume = impl.MakeVolumeTerm(weights);
+    std::vector<const EnergyTerm*> others;
+    if (volume)
+    {
+      others.push_back(volume.get());
+    }
+    if (selfContact)
+    {
+      others.push_back(selfContact);
+    }
     impl.Pressed.Press(*impl.Solver, impl.Network, weights, resumeContact, rest.RestLengths,
-      volume.get(), *contact, options, result);
+      others, *contact, options, result);
+  }
+  if (selfContact)
+  {
+    result.SelfContact = selfContact->HeldPoints(result.Coordinates);
+    result.SelfContactPairs = static_cast<int>(selfContact->ActivePairs(result.Coordinates).size());
+  }
+  else
+  {
+    result.SelfContact.assign(result.Coordinates.rows(), 0);
+  }
+  result.SelfIntersections =
+    CountSelfIntersections(result.Coordinates, impl.Network.SurfaceTriangles);
+  if (result.SelfIntersections > 0)
+  {
+    result.Warnings.push_back("the blended surface intersects itself: " +
+      std::to_string(result.SelfIntersections) + " triangle pairs" +
+      (selfContact ? "" : " (self-contact is off)"));
   }
   result.RestLengths = std::move(rest.RestLengths);
   result.ClampedRestLengths = rest.Clamped;

@@ -14,6 +14,7 @@
 #include "springblend/Blend.h"
 #include "springblend/Embedding.h"
 #include "springblend/Geometry.h"
+#include "springblend/SelfIntersection.h"
 #include "springblend/SpringEnergy.h"
 #include "springblend/VolumeTerm.h"
 
@@ -48,6 +49,9 @@ struct SpringBlender::Internals
   std::unique_ptr<Shell> ShellGeometry; ///< the shell of an open source, carried into every target
   RigWeights Rig;             ///< weight maps and in-betweens (SetWeightMaps, SetInBetweens)
   EmbeddingOptions Embedding; ///< how the targets were embedded, for the in-betweens
+  SelfContactOptions SelfContact;
+  std::unique_ptr<SelfContactBarrier> SelfBarrier; ///< made by the first blend that needs it
+  WarmStarts SelfSolved; ///< the shapes, then the blends solved with the self-contact barrier
 
   void MakeSolver()
   {
@@ -75,8 +79,33 @@ struct SpringBlender::Internals
   void SeedWarmStarts()
   {
     Solved.Seed(Shapes);
+    SelfSolved.Seed(Shapes);
     Pressed.Forget();
   }
+
+  /// The self-contact barrier of the network's surface (null with self-contact off): its
+  /// distance relative to the source surface's diagonal, its stiffness relative to the force
+  /// of a fully compressed average spring of the source.
+  const SelfContactBarrier* SelfContactTerm()
+  {
+    if (!SelfContact.Enabled || Network.SurfaceTriangles.rows() == 0)
+    {
+      return nullptr;
+    }
+    if (!SelfBarrier)
+    {
+      const int surface = Network.NumberOfSurfacePoints;
+      const double dhat = SelfContact.Distance * BoundingBoxDiagonal(Shapes[0].topRows(surface));
+      const double force = Network.Stiffness.maxCoeff() * RestLengths[0].mean();
+      SelfBarrier.reset(new SelfContactBarrier(Network.SurfaceTriangles, Shapes[0], dhat,
+        SelfContact.Stiffness * force / dhat, SelfContact.ExcludedRings,
+        SelfContact.ExcludedRestDistance));
+    }
+    return SelfBarrier.get();
+  }
+  void ResolveSelfContact(const std::vector<double>& weights, const EquilibriumOptions& options,
+    BlendedRestLengths& rest, BlendResult& result);
+
 
   Points LinearCoordinates(const std::vector<double>& weights) const
   {
@@ -128,16 +157,26 @@ struct SpringBlender::Internals
   /// One equilibrium solve at `weights` from `coordinates`, aligned to the linear blend and
   /// kept as a warm start.
   EquilibriumReport SolveAt(const std::vector<double>& weights, Points& coordinates,
-    BlendedRestLengths& rest, const EquilibriumOptions& options, const IterationCallback& callback)
+    BlendedRestLengths& rest, const EquilibriumOptions& options, const IterationCallback& callback,
+    const EnergyTerm* selfContact = nullptr)
   {
     rest = Rig.RestLengths(RestLengths, weights);
-    Solved.Predict(Network, weights, rest.RestLengths, coordinates);
+    if (!selfContact)
+    {
+      // (A prediction may pass the surface through itself: the self-contact solves start
+      // where they are.)
+      Solved.Predict(Network, weights, rest.RestLengths, coordinates);
+    }
     HoldAnchors(weights, coordinates);
     const std::unique_ptr<VolumeTerm> volume = MakeVolumeTerm(weights);
     std::vector<const EnergyTerm*> terms;
     if (volume)
     {
       terms.push_back(volume.get());
+    }
+    if (selfContact)
+    {
+      terms.push_back(selfContact);
     }
     EquilibriumReport report =
       Solver->Solve(rest.RestLengths, coordinates, options, callback, terms);
@@ -147,7 +186,7 @@ struct SpringBlender::Internals
       const Points linear = LinearCoordinates(weights);
       FitRigidTransform(coordinates, linear, Network.NumberOfSurfacePoints).Apply(coordinates);
     }
-    Solved.Add(weights, coordinates);
+    (selfContact ? SelfSolved : Solved).Add(weights, coordinates);
     return report;
   }
 };

@@ -7,6 +7,7 @@ add_executable(springblend_solver_tests
   TestHessian.cpp
   TestNetwork.cpp
   TestRig.cpp
+  TestSelfContact.cpp
   TestShell.cpp)
 target_link_libraries(springblend_solver_tests PRIVATE springblend_testing GTest::gtest_main)
 # TestHessian.cpp tests the solver's private units (Hessian assembly, CG, rigid motions).

@@ -17,9 +17,10 @@ class HessianSink
 {
 public:
   virtual ~HessianSink() = default;
-  /// H(i, j) += block and, for i != j, H(j, i) += block^T, for network points i and j; an
-  /// off-diagonal block must couple two points that a spring couples (the Hessian's sparsity
-  /// pattern is the springs').
+  /// H(i, j) += block and, for i != j, H(j, i) += block^T, for network points i and j. A block
+  /// of two points that no spring couples (self-contact) is outside the Hessian's sparsity
+  /// pattern (the springs'): the assembly keeps it apart, in the products of the conjugate
+  /// gradients but not in the factorization.
   virtual void Add(int i, int j, const Eigen::Matrix3d& block) = 0;
   /// The ten blocks of the network's tet t at once: `lower` holds the blocks (a, b), a >= b, of
   /// corners a and b (0..3) in the order (0,0), (1,0), (1,1), (2,0), (2,1), (2,2), (3,0), ...
@@ -48,6 +49,15 @@ public:
   /// as a preconditioner only while this value stays the same (a stiffer contact penalty
   /// changes the Hessian too much for the old factor to help).
   virtual double CurvatureScale() const = 0;
+
+  /// The largest fraction t in [0, 1] of the straight move from `from` to `to` (#P by 3 each)
+  /// that the term lets a line search take (self-contact: no pass-through between iterates).
+  virtual double StepBound(const Points& from, const Points& to) const
+  {
+    (void)from;
+    (void)to;
+    return 1.0;
+  }
 };
 
 } // namespace springblend

@@ -10,6 +10,7 @@
 #include "springblend/Contact.h"
 #include "springblend/Embedding.h"
 #include "springblend/EquilibriumSolver.h"
+#include "springblend/SelfContact.h"
 #include "springblend/ShellNetwork.h"
 #include "springblend/SpringNetwork.h"
 #include "springblend/Tetrahedralize.h"
@@ -93,6 +94,18 @@ struct BlendResult
   double MaxPenetration = 0.0;   ///< largest depth / diagonal
   double ContactStiffness = 0.0; ///< the final penalty stiffness
   int ContactRounds = 0;         ///< penalty rounds solved
+
+  // Self-contact (SpringBlender::SetSelfContact):
+  /// Per network point, 1 where a pair of the self-contact barrier holds it in the result
+  /// (all 0 with self-contact off).
+  std::vector<int> SelfContact;
+  int SelfContactPairs = 0;      ///< barrier pairs closer than the contact distance, in the result
+  int SelfContactSolves = 0;     ///< equilibrium solves with the barrier (0: nothing touched)
+  /// Triangle pairs of the result's surface that intersect (CountSelfIntersections), and of the
+  /// equilibrium without self-contact where self-contact changed it.
+  int SelfIntersections = 0;
+  int FreeSelfIntersections = 0;
+  std::vector<std::string> Warnings; ///< things the user should hear about
 };
 
 /// An in-between shape of a target (Maya's in-betweens): the shape the blend takes at
@@ -161,6 +174,16 @@ public:
   /// (not strictly inside (0, 1), or twice the same) or surface. Clears the warm starts; Build()
   /// forgets the in-betweens.
   std::vector<int> SetInBetweens(int target, const std::vector<InBetween>& inBetweens);
+
+  /// Self-contact of the surface (SelfContact.h): with `options.Enabled`, a blend whose
+  /// equilibrium brings parts of the surface closer than the contact distance (or through each
+  /// other) is solved again with the self-contact barrier, from an intersection-free start (the
+  /// free equilibrium itself when it does not intersect, else the nearest self-contact blend or
+  /// shape, walked in weight substeps); blends that do not touch themselves are unchanged.
+  /// Default: SelfContactOptions{} (on). Throws Error on a non-positive distance or stiffness.
+  /// Clears the self-contact warm starts when it changes.
+  void SetSelfContact(const SelfContactOptions& options);
+  const SelfContactOptions& SelfContact() const;
 
   /// The surface points that move least across the shapes (`fraction` of them, at least 4):
   /// the natural anchors of a blend that presses against obstacles.

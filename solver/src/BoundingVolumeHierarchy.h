@@ -1,0 +1,129 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// SpringBlend solver: an axis-aligned bounding-box tree over primitives (triangles), for the
+// broad phases of self-contact and of the self-intersection count: which pairs of boxes
+// overlap, in time that grows like n log n (plus the pairs found), not n^2.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <utility>
+#include <vector>
+
+namespace springblend
+{
+
+struct Box
+{
+  Eigen::Vector3d Min = Eigen::Vector3d::Constant(1e300);
+  Eigen::Vector3d Max = Eigen::Vector3d::Constant(-1e300);
+  void Grow(const Eigen::Vector3d& point)
+  {
+    Min = Min.cwiseMin(point);
+    Max = Max.cwiseMax(point);
+  }
+  void Grow(const Box& box)
+  {
+    Min = Min.cwiseMin(box.Min);
+    Max = Max.cwiseMax(box.Max);
+  }
+  void Inflate(double margin)
+  {
+    Min.array() -= margin;
+    Max.array() += margin;
+  }
+  bool Overlaps(const Box& other) const
+  {
+    return (Min.array() <= other.Max.array()).all() && (other.Min.array() <= Max.array()).all();
+  }
+};
+
+class BoundingVolumeHierarchy
+{
+public:
+  /// A tree over `boxes` (one per primitive, kept by index).
+  explicit BoundingVolumeHierarchy(std::vector<Box> boxes);
+
+  /// Calls `visit(i, j)`, i != j, once for every pair of primitives whose boxes overlap.
+  template <class Visit>
+  void ForEachOverlappingPair(Visit&& visit) const
+  {
+    if (!Nodes.empty())
+    {
+      SelfPairs(0, visit);
+    }
+  }
+
+private:
+  struct Node
+  {
+    Box Bounds;
+    int Left = -1, Right = -1; ///< children (-1: a leaf) ...
+    int Begin = 0, End = 0;    ///< ... or the leaf's range of Order
+  };
+  int Build(int begin, int end);
+
+  template <class Visit>
+  void SelfPairs(int n, Visit& visit) const
+  {
+    const Node& node = Nodes[n];
+    if (node.Left < 0)
+    {
+      for (int a = node.Begin; a < node.End; ++a)
+      {
+        for (int b = a + 1; b < node.End; ++b)
+        {
+          if (Boxes[Order[a]].Overlaps(Boxes[Order[b]]))
+          {
+            visit(Order[a], Order[b]);
+          }
+        }
+      }
+      return;
+    }
+    SelfPairs(node.Left, visit);
+    SelfPairs(node.Right, visit);
+    Pairs(node.Left, node.Right, visit);
+  }
+
+  template <class Visit>
+  void Pairs(int m, int n, Visit& visit) const
+  {
+    const Node& a = Nodes[m];
+    const Node& b = Nodes[n];
+    if (!a.Bounds.Overlaps(b.Bounds))
+    {
+      return;
+    }
+    if (a.Left < 0 && b.Left < 0)
+    {
+      for (int i = a.Begin; i < a.End; ++i)
+      {
+        for (int j = b.Begin; j < b.End; ++j)
+        {
+          if (Boxes[Order[i]].Overlaps(Boxes[Order[j]]))
+          {
+            visit(Order[i], Order[j]);
+          }
+        }
+      }
+      return;
+    }
+    // Descend into the node with more primitives (a leaf stays whole).
+    if (b.Left < 0 || (a.Left >= 0 && a.End - a.Begin >= b.End - b.Begin))
+    {
+      Pairs(a.Left, n, visit);
+      Pairs(a.Right, n, visit);
+    }
+    else
+    {
+      Pairs(m, b.Left, visit);
+      Pairs(m, b.Right, visit);
+    }
+  }
+
+  std::vector<Box> Boxes;
+  std::vector<int> Order; ///< primitives, leaf by leaf
+  std::vector<Node> Nodes;
+};
+
+} // namespace springblend

@@ -1,0 +1,460 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// SpringBlend solver: the self-contact barrier (see SelfContact.h).
+#include "springblend/SelfContact.h"
+
+#include "BoundingVolumeHierarchy.h"
+#include "PrimitiveDistance.h"
+
+#include "springblend/Geometry.h"
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <limits>
+#include <map>
+
+namespace springblend
+{
+
+namespace
+{
+
+using distance::Case;
+using distance::Jet;
+using Quad = std::array<Eigen::Vector3d, 4>;
+
+/// The fraction of a pair's starting distance the step bound lets it come to (IPC's s).
+constexpr double BoundGap = 0.1;
+
+std::uint64_t PointTriangleKey(int p, int t)
+{
+  return (static_cast<std::uint64_t>(p) << 32) | static_cast<std::uint32_t>(t);
+}
+
+std::uint64_t EdgeEdgeKey(int e, int f)
+{
+  return (std::uint64_t(1) << 63) | (static_cast<std::uint64_t>(std::min(e, f)) << 32) |
+    static_cast<std::uint32_t>(std::max(e, f));
+}
+
+Quad Gather(const Points& points, const std::array<int, 4>& ids)
+{
+  Quad x;
+  for (int i = 0; i < 4; ++i)
+  {
+    x[i] = points.row(ids[i]).transpose();
+  }
+  return x;
+}
+
+Case Classify(const SelfContactPair& pair, const Quad& x)
+{
+  return pair.EdgeEdge ? distance::ClassifyEdgeEdge(x) : distance::ClassifyPointTriangle(x);
+}
+
+/// b(d) = -(d - dhat)^2 log(d / dhat) of the pair (times the mollifier for two edges).
+template <class T>
+T PairBarrier(const Quad& x, const Case& c, double mollifierEps, double dhat)
+{
+  using std::log;
+  using std::sqrt;
+  const auto X = distance::Seed<T>(x);
+  const T d = sqrt(distance::SquaredDistance(X, c));
+  const T gap = d - dhat;
+  T b = (-1.0) * (gap * gap * log((1.0 / dhat) * d));
+  if (mollifierEps > 0.0)
+  {
+    b = b * distance::EdgeEdgeMollifier(X, mollifierEps);
+  }
+  return b;
+}
+
+/// The largest relative move of a pair's two primitives.
+double RelativeMove(const SelfContactPair& pair, const Quad& move)
+{
+  if (pair.EdgeEdge)
+  {
+    return std::max(move[0].norm(), move[1].norm()) + std::max(move[2].norm(), move[3].norm());
+  }
+  return move[0].norm() + std::max({ move[1].norm(), move[2].norm(), move[3].norm() });
+}
+
+} // namespace
+
+SelfContactBarrier::SelfContactBarrier(const Triangles& triangles, const Points& rest,
+  double distance, double stiffness, int excludedRings, double excludedRestDistance)
+  : Stiffness(stiffness)
+  , Tris(triangles)
+  , Dhat(distance)
+  , PointCount(static_cast<int>(rest.rows()))
+{
+  if (!(distance > 0.0) || !std::isfinite(distance))
+  {
+    throw Error("the self-contact distance must be > 0, got " + std::to_string(distance));
+  }
+  if (!(stiffness > 0.0) || !std::isfinite(stiffness))
+  {
+    throw Error("the self-contact stiffness must be > 0, got " + std::to_string(stiffness));
+  }
+  if (triangles.size() > 0 && (triangles.minCoeff() < 0 || triangles.maxCoeff() >= PointCount))
+  {
+    throw Error("a self-contact triangle names a point that is not in the rest shape");
+  }
+  Edges = UniqueEdges(triangles);
+  std::map<std::pair<int, int>, int> edgeIds;
+  for (Eigen::Index e = 0; e < Edges.rows(); ++e)
+  {
+    edgeIds[{ Edges(e, 0), Edges(e, 1) }] = static_cast<int>(e);
+  }
+  TriangleEdges.resize(triangles.rows(), 3);
+  PointOwner.assign(PointCount, -1);
+  EdgeOwner.assign(Edges.rows(), -1);
+  std::vector<std::vector<int>> neighbours(PointCount);
+  for (Eigen::Index t = 0; t < triangles.rows(); ++t)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      const int a = triangles(t, c), b = triangles(t, (c + 1) % 3);
+      const int e = edgeIds.at({ std::min(a, b), std::max(a, b) });
+      TriangleEdges(t, c) = e;
+      if (EdgeOwner[e] < 0)
+      {
+        EdgeOwner[e] = static_cast<int>(t);
+      }
+      if (PointOwner[a] < 0)
+      {
+        PointOwner[a] = static_cast<int>(t);
+      }
+      neighbours[a].push_back(b);
+      neighbours[b].push_back(a);
+    }
+  }
+  // The rings: every point within `excludedRings` edges, by breadth-first search.
+  Rings.resize(PointCount);
+  for (int p = 0; p < PointCount; ++p)
+  {
+    if (PointOwner[p] < 0)
+    {
+      continue;
+    }
+    std::vector<int> ring = { p }, front = { p };
+    for (int level = 0; level < std::max(1, excludedRings); ++level)
+    {
+      std::vector<int> next;
+      for (int q : front)
+      {
+        for (int r : neighbours[q])
+        {
+          if (std::find(ring.begin(), ring.end(), r) == ring.end())
+          {
+            ring.push_back(r);
+            next.push_back(r);
+          }
+        }
+      }
+      front.swap(next);
+    }
+    std::sort(ring.begin(), ring.end());
+    Rings[p] = std::move(ring);
+  }
+  EdgeMollifierEps.resize(Edges.rows());
+  for (Eigen::Index e = 0; e < Edges.rows(); ++e)
+  {
+    EdgeMollifierEps[e] = (rest.row(Edges(e, 0)) - rest.row(Edges(e, 1))).squaredNorm();
+  }
+  // Parts that touch at rest are neighbours too.
+  const double reach = excludedRestDistance * Dhat;
+  if (reach > 0.0)
+  {
+    ForEachCandidate(rest, reach,
+      [&](const SelfContactPair& pair, const Quad&, const Case&, double squared)
+      {
+        if (squared < reach * reach)
+        {
+          RestClose.insert(pair.EdgeEdge ? EdgeEdgeKey(pair.First, pair.Second)
+                                         : PointTriangleKey(pair.First, pair.Second));
+        }
+      });
+  }
+}
+
+bool SelfContactBarrier::WithinRings(int a, int b) const
+{
+  return std::binary_search(Rings[a].begin(), Rings[a].end(), b);
+}
+
+bool SelfContactBarrier::Excluded(const SelfContactPair& pair) const
+{
+  const std::array<int, 4>& ids = pair.Points;
+  if (pair.EdgeEdge)
+  {
+    for (int i = 0; i < 2; ++i)
+    {
+      for (int j = 2; j < 4; ++j)
+      {
+        if (WithinRings(ids[i], ids[j]))
+        {
+          return true;
+        }
+      }
+    }
+    return RestClose.count(EdgeEdgeKey(pair.First, pair.Second)) > 0;
+  }
+  for (int j = 1; j < 4; ++j)
+  {
+    if (WithinRings(ids[0], ids[j]))
+    {
+      return true;
+    }
+  }
+  return RestClose.count(PointTriangleKey(pair.First, pair.Second)) > 0;
+}
+
+/// The pairs of triangles f and g: each point, edge, is taken from the one triangle that owns
+/// it, so every pair is visited once however many triangles meet there.
+template <class Visit>
+void SelfContactBarrier::Generate(int f, int g, Visit& visit) const
+{
+  for (const auto& [own, other] : { std::make_pair(f, g), std::make_pair(g, f) })
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      const int p = Tris(own, c);
+      if (PointOwner[p] != own)
+      {
+        continue;
+      }
+      SelfContactPair pair;
+      pair.Points = { p, Tris(other, 0), Tris(other, 1), Tris(other, 2) };
+      pair.First = p;
+      pair.Second = other;
+      if (!Excluded(pair))
+      {
+        visit(pair);
+      }
+    }
+  }
+  for (int i = 0; i < 3; ++i)
+  {
+    const int e = TriangleEdges(f, i);
+    if (EdgeOwner[e] != f)
+    {
+      continue;
+    }
+    for (int j = 0; j < 3; ++j)
+    {
+      const int h = TriangleEdges(g, j);
+      if (EdgeOwner[h] != g)
+      {
+        continue;
+      }
+      SelfContactPair pair;
+      pair.EdgeEdge = true;
+      pair.Points = { Edges(e, 0), Edges(e, 1), Edges(h, 0), Edges(h, 1) };
+      pair.First = e;
+      pair.Second = h;
+      if (!Excluded(pair))
+      {
+        visit(pair);
+      }
+    }
+  }
+}
+
+template <class Visit>
+void SelfContactBarrier::ForEachCandidate(const Points& points, double reach, Visit&& visit) const
+{
+  std::vector<Box> boxes(Tris.rows());
+  for (Eigen::Index t = 0; t < Tris.rows(); ++t)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      boxes[t].Grow(points.row(Tris(t, c)).transpose());
+    }
+    boxes[t].Inflate(0.5 * reach);
+  }
+  const BoundingVolumeHierarchy tree(std::move(boxes));
+  auto narrow = [&](const SelfContactPair& pair)
+  {
+    const Quad x = Gather(points, pair.Points);
+    const Case c = Classify(pair, x);
+    visit(pair, x, c, distance::SquaredDistance(distance::Seed<double>(x), c));
+  };
+  tree.ForEachOverlappingPair([&](int f, int g) { Generate(f, g, narrow); });
+}
+
+template <class Visit>
+void SelfContactBarrier::ForEachCandidateSwept(
+  const Points& from, const Points& to, Visit&& visit) const
+{
+  std::vector<Box> boxes(Tris.rows());
+  for (Eigen::Index t = 0; t < Tris.rows(); ++t)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      boxes[t].Grow(from.row(Tris(t, c)).transpose());
+      boxes[t].Grow(to.row(Tris(t, c)).transpose());
+    }
+  }
+  const BoundingVolumeHierarchy tree(std::move(boxes));
+  tree.ForEachOverlappingPair([&](int f, int g) { Generate(f, g, visit); });
+}
+
+double SelfContactBarrier::Energy(const Points& points, Eigen::VectorXd* gradient) const
+{
+  double energy = 0.0;
+  bool touching = false;
+  const double dhat2 = Dhat * Dhat;
+  ForEachCandidate(points, Dhat,
+    [&](const SelfContactPair& pair, const Quad& x, const Case& c, double squared)
+    {
+      if (squared >= dhat2)
+      {
+        return;
+      }
+      if (!(squared > 0.0))
+      {
+        touching = true;
+        return;
+      }
+      const double eps =
+        pair.EdgeEdge ? 1e-3 * EdgeMollifierEps[pair.First] * EdgeMollifierEps[pair.Second] : 0.0;
+      if (!gradient)
+      {
+        energy += Stiffness * PairBarrier<double>(x, c, eps, Dhat);
+        return;
+      }
+      const Jet<false> b = PairBarrier<Jet<false>>(x, c, eps, Dhat);
+      energy += Stiffness * b.v;
+      for (int i = 0; i < 4; ++i)
+      {
+        gradient->segment<3>(3 * pair.Points[i]) += Stiffness * b.g.segment<3>(3 * i);
+      }
+    });
+  return touching ? std::numeric_limits<double>::infinity() : energy;
+}
+
+void SelfContactBarrier::AddHessian(const Points& points, bool project, HessianSink& add) const
+{
+  const double dhat2 = Dhat * Dhat;
+  ForEachCandidate(points, Dhat,
+    [&](const SelfContactPair& pair, const Quad& x, const Case& c, double squared)
+    {
+      if (squared >= dhat2 || !(squared > 0.0))
+      {
+        return;
+      }
+      const double eps =
+        pair.EdgeEdge ? 1e-3 * EdgeMollifierEps[pair.First] * EdgeMollifierEps[pair.Second] : 0.0;
+      Eigen::Matrix<double, 12, 12> H = Stiffness * PairBarrier<Jet<true>>(x, c, eps, Dhat).h;
+      if (project)
+      {
+        const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 12, 12>> eigen(H);
+        H = eigen.eigenvectors() * eigen.eigenvalues().cwiseMax(0.0).asDiagonal() *
+          eigen.eigenvectors().transpose();
+      }
+      for (int i = 0; i < 4; ++i)
+      {
+        for (int j = i; j < 4; ++j)
+        {
+          const Eigen::Matrix3d block = H.block<3, 3>(3 * i, 3 * j);
+          if (block.cwiseAbs().maxCoeff() > 0.0)
+          {
+            add.Add(pair.Points[i], pair.Points[j], block);
+          }
+        }
+      }
+    });
+}
+
+double SelfContactBarrier::StepBound(const Points& from, const Points& to) const
+{
+  double bound = 1.0;
+  ForEachCandidateSwept(from, to,
+    [&](const SelfContactPair& pair)
+    {
+      const Quad x0 = Gather(from, pair.Points);
+      const Quad x1 = Gather(to, pair.Points);
+      Quad move;
+      for (int i = 0; i < 4; ++i)
+      {
+        move[i] = x1[i] - x0[i];
+      }
+      const double reach = RelativeMove(pair, move);
+      if (!(reach > 0.0))
+      {
+        return;
+      }
+      auto distanceAt = [&](double t)
+      {
+        Quad x;
+        for (int i = 0; i < 4; ++i)
+        {
+          x[i] = x0[i] + t * move[i];
+        }
+        return std::sqrt(
+          distance::SquaredDistance(distance::Seed<double>(x), Classify(pair, x)));
+      };
+      const double d0 = distanceAt(0.0);
+      double advance = (1.0 - BoundGap) * d0 / reach;
+      if (!(d0 > 0.0) || advance >= bound)
+      {
+        return; // cannot come below a tenth of its distance within the bound
+      }
+      double t = 0.0;
+      for (int iteration = 0; iteration < 200; ++iteration)
+      {
+        if (t + advance >= bound)
+        {
+          return;
+        }
+        t += advance;
+        const double d = distanceAt(t);
+        if (d < BoundGap * d0)
+        {
+          break;
+        }
+        advance = 0.9 * d / reach;
+      }
+      bound = std::min(bound, t);
+    });
+  return bound;
+}
+
+std::vector<SelfContactPair> SelfContactBarrier::ActivePairs(const Points& points) const
+{
+  std::vector<SelfContactPair> pairs;
+  ForEachCandidate(points, Dhat,
+    [&](const SelfContactPair& pair, const Quad&, const Case&, double squared)
+    {
+      if (squared < Dhat * Dhat)
+      {
+        pairs.push_back(pair);
+      }
+    });
+  return pairs;
+}
+
+std::vector<int> SelfContactBarrier::HeldPoints(const Points& points) const
+{
+  std::vector<int> held(points.rows(), 0);
+  for (const SelfContactPair& pair : ActivePairs(points))
+  {
+    for (int id : pair.Points)
+    {
+      held[id] = 1;
+    }
+  }
+  return held;
+}
+
+double SelfContactBarrier::SmallestDistance(const Points& points) const
+{
+  double smallest = Dhat;
+  ForEachCandidate(points, Dhat,
+    [&](const SelfContactPair&, const Quad&, const Case&, double squared)
+    { smallest = std::min(smallest, std::sqrt(std::max(squared, 0.0))); });
+  return smallest;
+}
+
+} // namespace springblend

@@ -1,0 +1,201 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Self-contact: the barrier's gradient and Hessian against finite differences in every case of
+// closest features, the step bound that stops a point before it passes through a triangle,
+// the self-intersection count, and blends of a bar folded onto itself that stay
+// intersection-free while blends that do not touch themselves are unchanged.
+#include "TestShapes.h"
+
+#include "HessianAssembly.h"
+#include "springblend/Geometry.h"
+#include "springblend/SelfContact.h"
+#include "springblend/SelfIntersection.h"
+#include "springblend/SpringBlender.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+
+#include <map>
+
+using namespace springblend;
+
+namespace
+{
+
+/// Collects a term's Hessian blocks into a dense matrix.
+class DenseSink : public HessianSink
+{
+public:
+  explicit DenseSink(int points)
+    : H(Eigen::MatrixXd::Zero(3 * points, 3 * points))
+  {
+  }
+  void Add(int i, int j, const Eigen::Matrix3d& block) override
+  {
+    H.block<3, 3>(3 * i, 3 * j) += block;
+    if (i != j)
+    {
+      H.block<3, 3>(3 * j, 3 * i) += block.transpose();
+    }
+  }
+  void AddTetBlocks(Eigen::Index, const std::array<Eigen::Matrix3d, 10>&) override {}
+  Eigen::MatrixXd H;
+};
+
+/// Two triangles far apart at rest (so no pair is excluded by the rest distance): (0, 1, 2)
+/// and (3, 4, 5).
+struct TwoTriangles
+{
+  Triangles Faces;
+  Points Rest;
+  TwoTriangles()
+    : Faces(2, 3)
+    , Rest(6, 3)
+  {
+    Faces << 0, 1, 2, 3, 4, 5;
+    Rest << 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 10, 1, 0, 10, 0, 1, 10;
+  }
+};
+
+Eigen::VectorXd Flatten(const Points& x)
+{
+  return Eigen::Map<const Eigen::VectorXd>(x.data(), x.size());
+}
+
+Points Unflatten(const Eigen::VectorXd& v)
+{
+  return Eigen::Map<const Points>(v.data(), v.size() / 3, 3);
+}
+
+/// Checks the gradient and the exact Hessian of `term` at `x` against central differences.
+void ExpectDerivativesMatch(const EnergyTerm& term, const Points& x, const std::string& what)
+{
+  Eigen::VectorXd gradient = Eigen::VectorXd::Zero(x.size());
+  const double energy = term.Energy(x, &gradient);
+  ASSERT_TRUE(std::isfinite(energy)) << what;
+  ASSERT_GT(energy, 0.0) << what << ": no pair within the contact distance";
+  DenseSink sink(static_cast<int>(x.rows()));
+  term.AddHessian(x, false, sink);
+  const double h = 1e-6;
+  const Eigen::VectorXd v = Flatten(x);
+  for (Eigen::Index k = 0; k < v.size(); ++k)
+  {
+    Eigen::VectorXd plus = v, minus = v;
+    plus[k] += h;
+    minus[k] -= h;
+    Eigen::VectorXd gPlus = Eigen::VectorXd::Zero(v.size()), gMinus = gPlus;
+    const double ePlus = term.Energy(Unflatten(plus), &gPlus);
+    const double eMinus = term.Energy(Unflatten(minus), &gMinus);
+    const double scale = gradient.cwiseAbs().maxCoeff();
+    EXPECT_NEAR((ePlus - eMinus) / (2 * h), gradient[k], 1e-5 * scale) << what << " dof " << k;
+    const Eigen::VectorXd column = (gPlus - gMinus) / (2 * h);
+    const double hScale = sink.H.cwiseAbs().maxCoeff();
+    EXPECT_LT((column - sink.H.col(k)).cwiseAbs().maxCoeff(), 1e-4 * hScale)
+      << what << " Hessian column " << k;
+  }
+  EXPECT_LT((sink.H - sink.H.transpose()).cwiseAbs().maxCoeff(), 1e-9 * sink.H.norm()) << what;
+  // The projection is positive semi-definite.
+  DenseSink projected(static_cast<int>(x.rows()));
+  term.AddHessian(x, true, projected);
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(projected.H);
+  EXPECT_GT(eigen.eigenvalues().minCoeff(), -1e-9 * projected.H.norm()) << what;
+}
+
+} // namespace
+
+TEST(SelfContact, GradientAndHessianMatchFiniteDifferencesInEveryCase)
+{
+  const TwoTriangles shape;
+  const SelfContactBarrier barrier(shape.Faces, shape.Rest, 0.2, 3.0);
+  const Points lower = shape.Rest.topRows(3);
+  const std::map<std::string, Eigen::Matrix3d> uppers = {
+    // Corner 3 above the inside of (0, 1, 2): point-plane (and edge pairs).
+    { "point-plane",
+      (Eigen::Matrix3d() << 0.2, 0.25, 0.08, 1.5, 0.3, 0.9, 0.4, 1.6, 1.0).finished() },
+    // Corner 3 beside edge (0, 1): point-edge.
+    { "point-edge",
+      (Eigen::Matrix3d() << 0.5, -0.1, 0.05, 0.6, -1.5, 0.4, 1.4, -1.2, 0.9).finished() },
+    // Corner 3 beyond corner 0: point-point.
+    { "point-point",
+      (Eigen::Matrix3d() << -0.07, -0.05, 0.06, -1.4, -0.3, 0.6, -0.2, -1.5, 0.7).finished() },
+    // Edge (3, 4) crossing over edge (1, 2): edge-edge.
+    { "edge-edge",
+      (Eigen::Matrix3d() << 0.3, 0.3, 0.09, 1.1, 1.0, 0.12, 1.5, 1.9, 1.3).finished() },
+    // Nearly parallel edges over edge (0, 1): the mollifier's range.
+    { "parallel edges",
+      (Eigen::Matrix3d() << 0.1, -0.05, 0.1, 0.9, -0.0502, 0.1003, 0.5, -1.0, 1.5).finished() },
+  };
+  for (const auto& [what, upper] : uppers)
+  {
+    Points x(6, 3);
+    x.topRows(3) = lower;
+    x.bottomRows(3) = upper;
+    ExpectDerivativesMatch(barrier, x, what);
+  }
+}
+
+TEST(SelfContact, NothingWithinTheContactDistanceIsZeroAndNeighboursAreExcluded)
+{
+  const TwoTriangles shape;
+  const SelfContactBarrier barrier(shape.Faces, shape.Rest, 0.2, 1.0);
+  Eigen::VectorXd gradient = Eigen::VectorXd::Zero(18);
+  EXPECT_EQ(barrier.Energy(shape.Rest, &gradient), 0.0);
+  EXPECT_EQ(gradient.norm(), 0.0);
+  // A strip of triangles: its neighbours (within two rings) never touch each other, however
+  // close they come.
+  const springblend_test::Surface sphere = springblend_test::MakeSphere(2);
+  const SelfContactBarrier own(sphere.Triangles, sphere.Points, 0.3, 1.0);
+  EXPECT_TRUE(own.ActivePairs(sphere.Points).empty());
+  EXPECT_EQ(own.Energy(sphere.Points, nullptr), 0.0);
+  EXPECT_THROW(SelfContactBarrier(shape.Faces, shape.Rest, 0.0, 1.0), Error);
+}
+
+TEST(SelfContact, TheStepBoundStopsAPointBeforeItPassesThroughATriangle)
+{
+  const TwoTriangles shape;
+  const SelfContactBarrier barrier(shape.Faces, shape.Rest, 0.05, 1.0);
+  Points from = shape.Rest;
+  from.bottomRows(3).col(2).setConstant(0.5); // the upper triangle flat at z = 0.5
+  from.row(3) << 0.2, 0.2, 0.5;
+  Points to = from;
+  to.row(3) << 0.2, 0.2, -0.5; // corner 3 would pass through (0, 1, 2)
+  const double t = barrier.StepBound(from, to);
+  EXPECT_GT(t, 0.0);
+  EXPECT_LT(t, 0.5); // the plane is at t = 0.5
+  const Points at = from + t * (to - from);
+  EXPECT_GT(at(3, 2), 0.0);
+  // A move that keeps away is not bounded.
+  Points away = from;
+  away.row(3) << 0.2, 0.2, 2.0;
+  EXPECT_EQ(barrier.StepBound(from, away), 1.0);
+  // Edges that would cross: edge (3, 4) swept down through edge (1, 2).
+  Points edgesFrom = shape.Rest;
+  edgesFrom.bottomRows(3) << 0.3, 0.3, 0.5, 1.1, 1.0, 0.5, 1.5, 1.9, 1.0;
+  Points edgesTo = edgesFrom;
+  edgesTo.bottomRows(3).col(2).array() -= 1.0;
+  const double te = barrier.StepBound(edgesFrom, edgesTo);
+  EXPECT_LT(te, 0.5);
+  EXPECT_EQ(CountSelfIntersections(edgesFrom + te * (edgesTo - edgesFrom), shape.Faces), 0);
+}
+
+TEST(SelfIntersection, CountsCrossingTrianglesAndNotNeighbours)
+{
+  TwoTriangles shape;
+  EXPECT_EQ(CountSelfIntersections(shape.Rest, shape.Faces), 0);
+  Points x = shape.Rest;
+  x.bottomRows(3) << 0.2, 0.2, -0.5, 0.3, 0.2, 0.5, 0.2, 0.3, 0.5; // pierces (0, 1, 2)
+  EXPECT_EQ(CountSelfIntersections(x, shape.Faces), 1);
+  const auto pairs = SelfIntersectingTrianglePairs(x, shape.Faces);
+  ASSERT_EQ(pairs.size(), 1u);
+  EXPECT_EQ(pairs[0], std::make_pair(0, 1));
+  // A closed sphere: none; one that shares a corner and folds through: one.
+  const springblend_test::Surface sphere = springblend_test::MakeSphere(2);
+  EXPECT_EQ(CountSelfIntersections(sphere.Points, sphere.Triangles), 0);
+  Triangles shared(2, 3);
+  shared << 0, 1, 2, 0, 3, 4;
+  Points fan(5, 3);
+  fan << 0, 0, 0, 2, 0, 0, 0, 2, 0, 1, 1, -1, 1, 1, 1; // edge (3, 4) crosses (0, 1, 2)
+  EXPECT_EQ(CountSelfIntersections(fan, shared), 1);
+  fan.row(4) << 1, 1, -0.5;
+  EXPECT_EQ(CountSelfIntersections(fan, shared), 0);
+}
