@@ -81,13 +81,18 @@ double RelativeMove(const SelfContactPair& pair, const Quad& move)
 
 } // namespace
 
-SelfContactBarrier::SelfContactBarrier(const Triangles& triangles, const Points& rest,
-  double distance, double stiffness, int excludedRings, double excludedRestDistance)
+SelfContactBarrier::SelfContactBarrier(const Triangles& triangles,
+  const std::vector<Points>& shapes, double distance, double stiffness, int excludedRings)
   : Stiffness(stiffness)
   , Tris(triangles)
   , Dhat(distance)
-  , PointCount(static_cast<int>(rest.rows()))
+  , PointCount(shapes.empty() ? 0 : static_cast<int>(shapes[0].rows()))
 {
+  if (shapes.empty())
+  {
+    throw Error("the self-contact barrier needs the shapes");
+  }
+  const Points& rest = shapes[0];
   if (!(distance > 0.0) || !std::isfinite(distance))
   {
     throw Error("the self-contact distance must be > 0, got " + std::to_string(distance));
@@ -162,20 +167,38 @@ SelfContactBarrier::SelfContactBarrier(const Triangles& triangles, const Points&
   {
     EdgeMollifierEps[e] = (rest.row(Edges(e, 0)) - rest.row(Edges(e, 1))).squaredNorm();
   }
-  // Parts that touch at rest are neighbours too.
-  const double reach = excludedRestDistance * Dhat;
-  if (reach > 0.0)
+  // Parts that nearly touch in a shape: the reach is half their smallest distance there, so
+  // that the barrier is zero at every shape.
+  for (const Points& shape : shapes)
   {
-    ForEachCandidate(rest, reach,
-      [&](const SelfContactPair& pair, const Quad&, const Case&, double squared)
+    if (shape.rows() != PointCount)
+    {
+      throw Error("the self-contact shapes differ in their number of points");
+    }
+    ForEachCandidate(shape, 2.0 * Dhat,
+      [&](const SelfContactPair& pair, const Quad&, const Case&, double squared, double)
       {
-        if (squared < reach * reach)
+        if (squared < 4.0 * Dhat * Dhat)
         {
-          RestClose.insert(pair.EdgeEdge ? EdgeEdgeKey(pair.First, pair.Second)
-                                         : PointTriangleKey(pair.First, pair.Second));
+          const std::uint64_t key = pair.EdgeEdge ? EdgeEdgeKey(pair.First, pair.Second)
+                                                  : PointTriangleKey(pair.First, pair.Second);
+          const double reach = 0.5 * std::sqrt(std::max(squared, 0.0));
+          auto [where, added] = ShapeReach.emplace(key, reach);
+          where->second = added ? reach : std::min(where->second, reach);
         }
       });
   }
+}
+
+double SelfContactBarrier::PairReach(const SelfContactPair& pair) const
+{
+  if (ShapeReach.empty())
+  {
+    return Dhat;
+  }
+  const auto where = ShapeReach.find(pair.EdgeEdge ? EdgeEdgeKey(pair.First, pair.Second)
+                                                   : PointTriangleKey(pair.First, pair.Second));
+  return where == ShapeReach.end() ? Dhat : where->second;
 }
 
 bool SelfContactBarrier::WithinRings(int a, int b) const
@@ -198,7 +221,7 @@ bool SelfContactBarrier::Excluded(const SelfContactPair& pair) const
         }
       }
     }
-    return RestClose.count(EdgeEdgeKey(pair.First, pair.Second)) > 0;
+    return false;
   }
   for (int j = 1; j < 4; ++j)
   {
@@ -207,7 +230,7 @@ bool SelfContactBarrier::Excluded(const SelfContactPair& pair) const
       return true;
     }
   }
-  return RestClose.count(PointTriangleKey(pair.First, pair.Second)) > 0;
+  return false;
 }
 
 /// The pairs of triangles f and g: each point, edge, is taken from the one triangle that owns
@@ -276,9 +299,14 @@ void SelfContactBarrier::ForEachCandidate(const Points& points, double reach, Vi
   const BoundingVolumeHierarchy tree(std::move(boxes));
   auto narrow = [&](const SelfContactPair& pair)
   {
+    const double pairReach = PairReach(pair);
+    if (!(pairReach > 0.0))
+    {
+      return; // at zero distance in a shape
+    }
     const Quad x = Gather(points, pair.Points);
     const Case c = Classify(pair, x);
-    visit(pair, x, c, distance::SquaredDistance(distance::Seed<double>(x), c));
+    visit(pair, x, c, distance::SquaredDistance(distance::Seed<double>(x), c), pairReach);
   };
   tree.ForEachOverlappingPair([&](int f, int g) { Generate(f, g, narrow); });
 }
@@ -297,18 +325,24 @@ void SelfContactBarrier::ForEachCandidateSwept(
     }
   }
   const BoundingVolumeHierarchy tree(std::move(boxes));
-  tree.ForEachOverlappingPair([&](int f, int g) { Generate(f, g, visit); });
+  auto withReach = [&](const SelfContactPair& pair)
+  {
+    if (PairReach(pair) > 0.0)
+    {
+      visit(pair);
+    }
+  };
+  tree.ForEachOverlappingPair([&](int f, int g) { Generate(f, g, withReach); });
 }
 
 double SelfContactBarrier::Energy(const Points& points, Eigen::VectorXd* gradient) const
 {
   double energy = 0.0;
   bool touching = false;
-  const double dhat2 = Dhat * Dhat;
   ForEachCandidate(points, Dhat,
-    [&](const SelfContactPair& pair, const Quad& x, const Case& c, double squared)
+    [&](const SelfContactPair& pair, const Quad& x, const Case& c, double squared, double reach)
     {
-      if (squared >= dhat2)
+      if (squared >= reach * reach)
       {
         return;
       }
@@ -321,10 +355,10 @@ double SelfContactBarrier::Energy(const Points& points, Eigen::VectorXd* gradien
         pair.EdgeEdge ? 1e-3 * EdgeMollifierEps[pair.First] * EdgeMollifierEps[pair.Second] : 0.0;
       if (!gradient)
       {
-        energy += Stiffness * PairBarrier<double>(x, c, eps, Dhat);
+        energy += Stiffness * PairBarrier<double>(x, c, eps, reach);
         return;
       }
-      const Jet<false> b = PairBarrier<Jet<false>>(x, c, eps, Dhat);
+      const Jet<false> b = PairBarrier<Jet<false>>(x, c, eps, reach);
       energy += Stiffness * b.v;
       for (int i = 0; i < 4; ++i)
       {
@@ -336,17 +370,16 @@ double SelfContactBarrier::Energy(const Points& points, Eigen::VectorXd* gradien
 
 void SelfContactBarrier::AddHessian(const Points& points, bool project, HessianSink& add) const
 {
-  const double dhat2 = Dhat * Dhat;
   ForEachCandidate(points, Dhat,
-    [&](const SelfContactPair& pair, const Quad& x, const Case& c, double squared)
+    [&](const SelfContactPair& pair, const Quad& x, const Case& c, double squared, double reach)
     {
-      if (squared >= dhat2 || !(squared > 0.0))
+      if (squared >= reach * reach || !(squared > 0.0))
       {
         return;
       }
       const double eps =
         pair.EdgeEdge ? 1e-3 * EdgeMollifierEps[pair.First] * EdgeMollifierEps[pair.Second] : 0.0;
-      Eigen::Matrix<double, 12, 12> H = Stiffness * PairBarrier<Jet<true>>(x, c, eps, Dhat).h;
+      Eigen::Matrix<double, 12, 12> H = Stiffness * PairBarrier<Jet<true>>(x, c, eps, reach).h;
       if (project)
       {
         const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 12, 12>> eigen(H);
@@ -425,9 +458,9 @@ std::vector<SelfContactPair> SelfContactBarrier::ActivePairs(const Points& point
 {
   std::vector<SelfContactPair> pairs;
   ForEachCandidate(points, Dhat,
-    [&](const SelfContactPair& pair, const Quad&, const Case&, double squared)
+    [&](const SelfContactPair& pair, const Quad&, const Case&, double squared, double reach)
     {
-      if (squared < Dhat * Dhat)
+      if (squared < reach * reach)
       {
         pairs.push_back(pair);
       }
@@ -452,8 +485,13 @@ double SelfContactBarrier::SmallestDistance(const Points& points) const
 {
   double smallest = Dhat;
   ForEachCandidate(points, Dhat,
-    [&](const SelfContactPair&, const Quad&, const Case&, double squared)
-    { smallest = std::min(smallest, std::sqrt(std::max(squared, 0.0))); });
+    [&](const SelfContactPair&, const Quad&, const Case&, double squared, double reach)
+    {
+      if (squared < reach * reach)
+      {
+        smallest = std::min(smallest, std::sqrt(std::max(squared, 0.0)));
+      }
+    });
   return smallest;
 }
 

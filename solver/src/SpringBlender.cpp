@@ -186,14 +186,14 @@ void SpringBlender::SetSelfContact(const SelfContactOptions& options)
       "the self-contact stiffness must be a finite number > 0, got " +
       std::to_string(options.Stiffness));
   }
-  if (options.ExcludedRings < 1 || !(options.ExcludedRestDistance >= 0.0))
+  if (options.ExcludedRings < 1)
   {
-    throw Error("the self-contact exclusion needs at least one ring and a rest distance >= 0");
+    throw Error("the self-contact exclusion needs at least one ring, got " +
+      std::to_string(options.ExcludedRings));
   }
   SelfContactOptions& current = this->Impl->SelfContact;
   if (options.Enabled != current.Enabled || options.Distance != current.Distance ||
-    options.Stiffness != current.Stiffness || options.ExcludedRings != current.ExcludedRings ||
-    options.ExcludedRestDistance != current.ExcludedRestDistance)
+    options.Stiffness != current.Stiffness || options.ExcludedRings != current.ExcludedRings)
   {
     current = options;
     this->Impl->SelfBarrier.reset();
@@ -294,6 +294,7 @@ std::vector<int> SpringBlender::SetInBetweens(int target, const std::vector<InBe
   }
   impl.Rig.SetInBetweens(target, std::move(embedded));
   impl.MakeSolver(); // the inversion barrier guards the in-betweens too
+  impl.SelfBarrier.reset(); // and the self-contact barrier is zero at them
   impl.SeedWarmStarts();
   return inverted;
 }

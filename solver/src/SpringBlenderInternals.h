@@ -97,9 +97,13 @@ struct SpringBlender::Internals
       const int surface = Network.NumberOfSurfacePoints;
       const double dhat = SelfContact.Distance * BoundingBoxDiagonal(Shapes[0].topRows(surface));
       const double force = Network.Stiffness.maxCoeff() * RestLengths[0].mean();
-      SelfBarrier.reset(new SelfContactBarrier(Network.SurfaceTriangles, Shapes[0], dhat,
-        SelfContact.Stiffness * force / dhat, SelfContact.ExcludedRings,
-        SelfContact.ExcludedRestDistance));
+      std::vector<Points> shapes = Shapes; // the barrier is zero at each of them
+      for (Points& shape : Rig.InBetweenCoordinates())
+      {
+        shapes.push_back(std::move(shape));
+      }
+      SelfBarrier.reset(new SelfContactBarrier(Network.SurfaceTriangles, shapes, dhat,
+        SelfContact.Stiffness * force / dhat, SelfContact.ExcludedRings));
     }
     return SelfBarrier.get();
   }

@@ -106,7 +106,7 @@ void ExpectDerivativesMatch(const EnergyTerm& term, const Points& x, const std::
 TEST(SelfContact, GradientAndHessianMatchFiniteDifferencesInEveryCase)
 {
   const TwoTriangles shape;
-  const SelfContactBarrier barrier(shape.Faces, shape.Rest, 0.2, 3.0);
+  const SelfContactBarrier barrier(shape.Faces, { shape.Rest }, 0.2, 3.0);
   const Points lower = shape.Rest.topRows(3);
   const std::map<std::string, Eigen::Matrix3d> uppers = {
     // Corner 3 above the inside of (0, 1, 2): point-plane (and edge pairs).
@@ -137,23 +137,23 @@ TEST(SelfContact, GradientAndHessianMatchFiniteDifferencesInEveryCase)
 TEST(SelfContact, NothingWithinTheContactDistanceIsZeroAndNeighboursAreExcluded)
 {
   const TwoTriangles shape;
-  const SelfContactBarrier barrier(shape.Faces, shape.Rest, 0.2, 1.0);
+  const SelfContactBarrier barrier(shape.Faces, { shape.Rest }, 0.2, 1.0);
   Eigen::VectorXd gradient = Eigen::VectorXd::Zero(18);
   EXPECT_EQ(barrier.Energy(shape.Rest, &gradient), 0.0);
   EXPECT_EQ(gradient.norm(), 0.0);
   // A strip of triangles: its neighbours (within two rings) never touch each other, however
   // close they come.
   const springblend_test::Surface sphere = springblend_test::MakeSphere(2);
-  const SelfContactBarrier own(sphere.Triangles, sphere.Points, 0.3, 1.0);
+  const SelfContactBarrier own(sphere.Triangles, { sphere.Points }, 0.3, 1.0);
   EXPECT_TRUE(own.ActivePairs(sphere.Points).empty());
   EXPECT_EQ(own.Energy(sphere.Points, nullptr), 0.0);
-  EXPECT_THROW(SelfContactBarrier(shape.Faces, shape.Rest, 0.0, 1.0), Error);
+  EXPECT_THROW(SelfContactBarrier(shape.Faces, { shape.Rest }, 0.0, 1.0), Error);
 }
 
 TEST(SelfContact, TheStepBoundStopsAPointBeforeItPassesThroughATriangle)
 {
   const TwoTriangles shape;
-  const SelfContactBarrier barrier(shape.Faces, shape.Rest, 0.05, 1.0);
+  const SelfContactBarrier barrier(shape.Faces, { shape.Rest }, 0.05, 1.0);
   Points from = shape.Rest;
   from.bottomRows(3).col(2).setConstant(0.5); // the upper triangle flat at z = 0.5
   from.row(3) << 0.2, 0.2, 0.5;

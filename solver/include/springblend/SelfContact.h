@@ -15,9 +15,11 @@
 // at an iterate, and StepBound (a conservative advance by distances, as IPC's additive CCD)
 // keeps pairs from passing through each other between two iterates. Excluded are the pairs
 // that are neighbours on the rest surface: a point within `ExcludedRings` edges of a corner of
-// the triangle (or of an end of the other edge), and pairs closer than ExcludedRestDistance x
-// dhat in the rest shape (parts that touch at rest). docs/method.md, section 7, gives the
-// formulas.
+// the triangle (or of an end of the other edge). A pair that is closer than 2 dhat in one of
+// the shapes (parts that nearly touch in the source or a target: closed lips) gets the reach
+// half its smallest distance in the shapes instead of dhat, so the barrier is zero at every
+// shape (as the inversion barrier's reach is), and a pair at zero distance in a shape is left
+// out. docs/method.md, section 7, gives the formulas.
 #pragma once
 
 #include "springblend/EnergyTerm.h"
@@ -26,7 +28,7 @@
 #include <Eigen/Core>
 
 #include <cstdint>
-#include <unordered_set>
+#include <unordered_map>
 #include <vector>
 
 namespace springblend
@@ -43,8 +45,6 @@ struct SelfContactOptions
   /// Pairs within this many surface edges of each other on the rest surface are neighbours,
   /// never in contact (>= 1).
   int ExcludedRings = 2;
-  /// Pairs closer than this x dhat in the source are neighbours too (parts touching at rest).
-  double ExcludedRestDistance = 2.0;
   /// The barrier stiffness kappa in units of (largest spring stiffness x mean rest length) /
   /// dhat: the push of a fully compressed average spring at about half the contact distance.
   double Stiffness = 1.0;
@@ -61,11 +61,12 @@ struct SelfContactPair
 class SelfContactBarrier : public EnergyTerm
 {
 public:
-  /// Over `triangles` (#F by 3 network point ids: the surface), with the rest shape `rest`
-  /// (#P by 3, the network's source points) and the absolute contact distance `distance` > 0
-  /// and barrier stiffness `stiffness` > 0. Throws Error on a non-positive distance.
-  SelfContactBarrier(const Triangles& triangles, const Points& rest, double distance,
-    double stiffness, int excludedRings = 2, double excludedRestDistance = 2.0);
+  /// Over `triangles` (#F by 3 network point ids: the surface), with the `shapes` (#P by 3
+  /// each, source first: the rest surface, and the shapes at which the barrier must be zero),
+  /// the absolute contact distance `distance` > 0 and the barrier stiffness `stiffness` > 0.
+  /// Throws Error on a non-positive distance or stiffness.
+  SelfContactBarrier(const Triangles& triangles, const std::vector<Points>& shapes,
+    double distance, double stiffness, int excludedRings = 2);
 
   double Energy(const Points& points, Eigen::VectorXd* gradient) const override;
   /// Per pair the exact 12 x 12 Hessian of kappa b(d) (with `project`: its eigenvalues clamped
@@ -93,8 +94,8 @@ public:
   double Stiffness = 1.0;
 
 private:
-  /// Calls `visit(pair, squared distance)` for the pairs not excluded whose primitives' boxes
-  /// come within `reach` at `points`.
+  /// Calls `visit(pair, points, case, squared distance, reach)` for the pairs not excluded
+  /// whose primitives' boxes come within `reach` at `points` (reach: the pair's own).
   template <class Visit>
   void ForEachCandidate(const Points& points, double reach, Visit&& visit) const;
   template <class Visit>
@@ -110,7 +111,9 @@ private:
   std::vector<int> PointOwner; ///< the first triangle at each point (-1: none)
   std::vector<int> EdgeOwner;  ///< the first triangle at each edge
   std::vector<std::vector<int>> Rings; ///< per point, the sorted points within the rings
-  std::unordered_set<std::uint64_t> RestClose; ///< pair keys close in the rest shape
+  /// The reach of the pairs closer than 2 dhat in a shape (0: left out), by pair key.
+  std::unordered_map<std::uint64_t, double> ShapeReach;
+  double PairReach(const SelfContactPair& pair) const;
   Eigen::VectorXd EdgeMollifierEps;            ///< per edge, 1e-3 x its rest length^2
   double Dhat = 0.0;
   int PointCount = 0;
