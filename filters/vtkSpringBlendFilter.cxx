@@ -70,6 +70,10 @@ void WarnAbout(vtkSpringBlendFilter* self, const springblend::BlendResult& blend
             << " rest lengths would be (nearly) negative; they are kept at 5 % of their "
                "shortest length in the shapes");
   }
+  for (const std::string& warning : blend.Warnings)
+  {
+    vtkWarningWithObjectMacro(self, << warning);
+  }
   if (!blend.Report.Converged)
   {
     vtkWarningWithObjectMacro(
@@ -338,6 +342,10 @@ void vtkSpringBlendFilter::Blend(
   this->UpdateRig(inputVector[3], inputs);
   this->UpdateAnchors(!obstacles.empty());
   impl.Blender.SetVolumeStiffness(this->VolumeStiffness);
+  springblend::SelfContactOptions selfContact;
+  selfContact.Enabled = this->SelfCollision;
+  selfContact.Distance = this->SelfContactDistance;
+  impl.Blender.SetSelfContact(selfContact);
 
   springblend::EquilibriumOptions options;
   options.Tolerance = this->Tolerance;
@@ -469,6 +477,8 @@ void vtkSpringBlendFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "UseExactHessian: " << this->UseExactHessian << "\n";
   os << indent << "VolumeStiffness: " << this->VolumeStiffness << "\n";
   os << indent << "EquilibriumMethod: " << this->EquilibriumMethod << "\n";
+  os << indent << "SelfCollision: " << this->SelfCollision << "\n";
+  os << indent << "SelfContactDistance: " << this->SelfContactDistance << "\n";
   os << indent << "UseTimeAsAlpha: " << this->UseTimeAsAlpha << "\n";
   os << indent << "NumberOfTimeSteps: " << this->NumberOfTimeSteps << "\n";
   os << indent << "ObstacleFunction: " << this->ObstacleFunction << "\n";

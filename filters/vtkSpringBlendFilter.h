@@ -29,8 +29,9 @@
  *   Points 0..n-1 are the source's points in input order, interior points follow. Cell data
  *   `VolumeError` (V_tet / V*_tet - 1, V* the weighted reference volume) and `Inverted`; point
  *   data `Strain` (largest |strain| of the springs at the point), `Displacement` (position
- *   minus the linear blend's), `Contact` (1 where an obstacle holds the point) and
- *   `ContactForce` (the obstacle's push on the point).
+ *   minus the linear blend's), `Contact` (1 where an obstacle holds the point),
+ *   `ContactForce` (the obstacle's push on the point) and `SelfContact` (1 where another part
+ *   of the surface holds the point).
  * - output 1 (vtkUnstructuredGrid): the springs as VTK_LINE cells over the same points, with
  *   cell data `Strain`, `RestLength`, `Length`, `SpringType` (0 structure, 1 bending) and
  *   `Stiffness`.
@@ -40,7 +41,9 @@
  * `Factorizations`, `Residual`, `Energy`, `VolumeError`, `AreaError`,
  * `TriangleAreaDistortionMean`, `TriangleAreaDistortionMax`, `MaxPenetration`,
  * `ContactPoints`, `SolveSeconds`, `SolveTimings` (where the solve's time went),
- * `InvertedTets`, `ClampedRestLengths`, and the linear blend's `LinearVolumeError`,
+ * `InvertedTets`, `ClampedRestLengths`, `SelfIntersections` (triangle pairs of the blended
+ * surface that intersect; a warning when not 0), `SelfContactPairs`, and the linear blend's
+ * `LinearVolumeError`,
  * `LinearAreaError`, `LinearTriangleAreaDistortionMean` and `LinearTriangleAreaDistortionMax`
  * for comparison. docs/method.md (section 8) defines every array and value.
  *
@@ -54,6 +57,14 @@
  * (same weights), or resumes from the last pressed equilibrium when the weights are within
  * 0.125 of it (a dragged obstacle); an obstacle moved away gives the free blend back. See
  * docs/method.md, section 7.
+ *
+ * Self-contact (SelfCollision, on by default): parts of the surface that are not neighbours on
+ * the source surface push each other apart when closer than SelfContactDistance x diagonal,
+ * by IPC's clamped log barrier between points and triangles and between edges, in the same
+ * energy; the line search bounds every step so that the surface never passes through itself
+ * between iterates. A blend whose free equilibrium comes nowhere near itself is not changed
+ * (the check costs a few milliseconds); one that does is solved again with the barrier from
+ * an intersection-free start. docs/method.md, section 7.
  *
  * Anchors: AnchorPointIds follow the linear blend. Without anchors and without obstacles, the
  * result is rigidly aligned to the linear blend. With obstacles and no anchors, the 2 % of the
@@ -254,6 +265,20 @@ public:
   ///@}
 
   ///@{
+  /// Self-contact: keep the blended surface from passing through itself (docs/method.md,
+  /// section 7). Default on (it changes no blend that does not touch itself and costs a few
+  /// milliseconds there). SelfContactDistance is the contact distance as a fraction of the
+  /// source's bounding-box diagonal: default 0.002, in [1e-5, 0.1]; parts closer than this push
+  /// each other apart (larger: a wider gap where the surface folds onto itself). A change
+  /// re-solves without rebuilding the network.
+  vtkSetMacro(SelfCollision, bool);
+  vtkGetMacro(SelfCollision, bool);
+  vtkBooleanMacro(SelfCollision, bool);
+  vtkSetClampMacro(SelfContactDistance, double, 1e-5, 0.1);
+  vtkGetMacro(SelfContactDistance, double);
+  ///@}
+
+  ///@{
   /// Stiffness of the structure springs (tet edges), default 1.0, > 0, and of the bending
   /// springs (across faces and surface edges), default 0.1, >= 0 (0 drops them).
   vtkSetClampMacro(StructureStiffness, double, 1e-12, VTK_DOUBLE_MAX);
@@ -374,6 +399,8 @@ protected:
   bool UseExactHessian = false;
   double VolumeStiffness = 1.0;
   int EquilibriumMethod = FACTORED_QUASI_NEWTON;
+  bool SelfCollision = true;
+  double SelfContactDistance = 0.002;
   bool UseTimeAsAlpha = false;
   int NumberOfTimeSteps = 11;
   int NetworkBuildCount = 0;

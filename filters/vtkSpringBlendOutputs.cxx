@@ -144,6 +144,9 @@ std::vector<vtkSmartPointer<vtkDataArray>> MakePointData(
   vtkNew<vtkDoubleArray> contactForce;
   contactForce->SetName("ContactForce");
   contactForce->SetNumberOfTuples(pointCount);
+  vtkNew<vtkUnsignedCharArray> selfContact;
+  selfContact->SetName("SelfContact");
+  selfContact->SetNumberOfTuples(pointCount);
   for (vtkIdType i = 0; i < pointCount; ++i)
   {
     const Eigen::RowVector3d d = result.Coordinates.row(i) - result.LinearCoordinates.row(i);
@@ -151,10 +154,12 @@ std::vector<vtkSmartPointer<vtkDataArray>> MakePointData(
     const bool held = i < result.ContactDepth.size() && result.ContactDepth[i] > 0.0;
     contact->SetValue(i, held ? 1 : 0);
     contactForce->SetValue(i, held ? result.ContactForce[i] : 0.0);
+    const bool selfHeld = static_cast<size_t>(i) < result.SelfContact.size() && result.SelfContact[i];
+    selfContact->SetValue(i, selfHeld ? 1 : 0);
   }
   const vtkSmartPointer<vtkDoubleArray> strain = ToArray(
     "Strain", springblend::LargestAbsoluteAtPoints(blend.Network.Ends, springStrains, pointCount));
-  return { strain, displacement, contact, contactForce };
+  return { strain, displacement, contact, contactForce, selfContact };
 }
 
 /// The first `count` tuples of each array.
@@ -253,6 +258,8 @@ vtkSmartPointer<vtkFieldData> MakeFieldData(const BlendOutputs& blend)
   AddFieldValue(fieldData, "LinearInvertedTets", linearInvertedTets);
   AddFieldValue(fieldData, "EmbeddingInvertedTets", embeddingInvertedTets);
   AddFieldValue(fieldData, "ClampedRestLengths", result.ClampedRestLengths);
+  AddFieldValue(fieldData, "SelfIntersections", result.SelfIntersections);
+  AddFieldValue(fieldData, "SelfContactPairs", result.SelfContactPairs);
   AddDistortion(fieldData, "Linear",
     springblend::ComputeDistortion(
       result.LinearCoordinates, blend.Triangles, references, blend.Weights));

@@ -460,6 +460,39 @@
         </Documentation>
       </IntVectorProperty>
 
+      <!-- Self-contact ================================================== -->
+      <IntVectorProperty name="SelfCollision"
+                         label="Self Collision"
+                         command="SetSelfCollision"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Keep the blended surface from passing through itself (a finger bent
+          beyond its target, lips that close): parts of the surface that are
+          not neighbours on the source push each other apart by a barrier when
+          they come closer than Self Contact Distance. Default on: a blend that
+          does not touch itself is not changed, and the check costs a few
+          milliseconds. Point data SelfContact marks the points held; field
+          data SelfIntersections counts the triangle pairs of the output that
+          intersect (a warning when not 0).
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="SelfContactDistance"
+                            label="Self Contact Distance"
+                            command="SetSelfContactDistance"
+                            number_of_elements="1"
+                            default_values="0.002"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1e-5" max="0.1" />
+        <Documentation>
+          The self-contact distance as a fraction of the source's bounding-box
+          diagonal: default 0.002, in [1e-5, 0.1]. Larger leaves a wider gap
+          where the surface folds onto itself.
+        </Documentation>
+      </DoubleVectorProperty>
+
       <!-- Contact ======================================================= -->
       <!-- ProxyListDomain order sets the default: "None" (a NullProxy that
            ParaView's implicit_functions group defines) comes first, so
@@ -601,6 +634,8 @@
         <Property name="ObstacleFunction" />
         <Property name="ContactTolerance" />
         <Property name="AnchorPointIds" />
+        <Property name="SelfCollision" />
+        <Property name="SelfContactDistance" />
       </PropertyGroup>
 
       <Hints>

@@ -31,7 +31,7 @@ from .messages import SpringBlendError, install
 
 REPORT_COLUMNS = ["step", "alpha", "weights", "method", "converged", "iterations", "seconds",
                   "volume_error", "area_error", "tri_area_mean", "tri_area_max", "inverted_tets",
-                  "max_penetration", "contact_points"]
+                  "max_penetration", "contact_points", "self_intersections"]
 
 # The options that take a value: a value that looks like a negative number ("-0.2,0.7,0.5")
 # is that value, not an option.
@@ -241,6 +241,8 @@ def make_filter(source, targets, options, obstacles=()):
     blend.SetMaxIterations(options.max_iterations)
     blend.SetBendingStiffness(options.bending_stiffness)
     blend.SetShellThickness(getattr(options, "shell_thickness", 0.01))
+    blend.SetSelfCollision(getattr(options, "self_collision", True))
+    blend.SetSelfContactDistance(getattr(options, "self_contact_distance", 0.002))
     for obstacle in obstacles:
         blend.AddObstacleData(obstacle)
     anchors = parse_anchors(getattr(options, "anchors", None))
@@ -282,14 +284,15 @@ def _report_rows(step, alpha, weights, mesh):
                   tri_area_max=f"{_field(mesh, 'TriangleAreaDistortionMax'):.6e}",
                   inverted_tets="" if inverted is None else int(inverted),
                   max_penetration=f"{_field(mesh, 'MaxPenetration'):.3e}",
-                  contact_points=int(_field(mesh, "ContactPoints", 0)))
+                  contact_points=int(_field(mesh, "ContactPoints", 0)),
+                  self_intersections=int(_field(mesh, "SelfIntersections", 0)))
     linear = dict(common, method="linear", converged=1, iterations=0, seconds="0",
                   volume_error=f"{_field(mesh, 'LinearVolumeError'):.6e}",
                   area_error=f"{_field(mesh, 'LinearAreaError'):.6e}",
                   tri_area_mean=f"{_field(mesh, 'LinearTriangleAreaDistortionMean'):.6e}",
                   tri_area_max=f"{_field(mesh, 'LinearTriangleAreaDistortionMax'):.6e}",
                   inverted_tets="" if linear_inverted is None else int(linear_inverted),
-                  max_penetration="", contact_points="")
+                  max_penetration="", contact_points="", self_intersections="")
     return [spring, linear]
 
 
@@ -461,6 +464,12 @@ def _add_contact_options(parser):
     parser.add_argument("--anchors", metavar="IDS|FILE",
                         help="point ids that follow the linear blend: '3,17,42' or a file of ids "
                              "(default with obstacles: the points that move least)")
+    parser.add_argument("--self-collision", action=argparse.BooleanOptionalAction, default=True,
+                        help="keep the blended surface from passing through itself (default on; "
+                             "it changes no blend that does not touch itself)")
+    parser.add_argument("--self-contact-distance", type=_number_in(1e-5, 0.1), default=0.002,
+                        help="parts of the surface closer than this fraction of the diagonal "
+                             "push each other apart, in [1e-5, 0.1] (default 0.002)")
 
 
 def _add_solver_options(parser):

@@ -28,23 +28,24 @@ int Orientation(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen:
   return det > bound ? 1 : (det < -bound ? -1 : 0);
 }
 
-/// Whether the segment (p, q) has a point in common with the triangle (a, b, c); a segment in
-/// the triangle's plane counts as not crossing it.
+/// Whether the segment (p, q) crosses the triangle (a, b, c): its ends strictly on the two
+/// sides of the triangle's plane and the crossing strictly inside the triangle. Contacts
+/// (an orientation within the rounding error, which includes segments in the plane) do not
+/// count: near-coplanar triangles (the flat strips of a cylinder, perturbed by rounding) would
+/// otherwise count as crossing wherever an orientation's sign is noise.
 bool SegmentCrossesTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& q,
   const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c)
 {
   const int sp = Orientation(a, b, c, p);
   const int sq = Orientation(a, b, c, q);
-  if (sp * sq > 0 || (sp == 0 && sq == 0))
+  if (sp * sq >= 0)
   {
     return false;
   }
   const int s1 = Orientation(p, q, a, b);
   const int s2 = Orientation(p, q, b, c);
   const int s3 = Orientation(p, q, c, a);
-  const bool nonNegative = s1 >= 0 && s2 >= 0 && s3 >= 0;
-  const bool nonPositive = s1 <= 0 && s2 <= 0 && s3 <= 0;
-  return (nonNegative || nonPositive) && !(s1 == 0 && s2 == 0 && s3 == 0);
+  return s1 != 0 && s1 == s2 && s2 == s3;
 }
 
 bool TrianglesIntersect(const Points& points, const Triangles& triangles, int f, int g)

@@ -42,7 +42,6 @@ public:
   }
   std::vector<std::string> Errors, Warnings;
 
-private:
   static bool Contains(const std::vector<std::string>& messages, const std::string& text)
   {
     for (const std::string& m : messages)

@@ -474,7 +474,8 @@ TEST(SpringBlendFilter, ATargetThatIsTheSourceIsANoOp)
   filter->SetTargetData(bars.Source);
   filter->SetAlpha(0.7);
   filter->Update();
-  EXPECT_TRUE(messages->Errors.empty() && messages->Warnings.empty()) << messages->AllErrors();
+  EXPECT_TRUE(messages->Errors.empty() && messages->Warnings.empty())
+    << messages->AllErrors() << (messages->Warnings.empty() ? "" : messages->Warnings[0]);
   EXPECT_EQ(Field(filter->GetMeshOutput(), "Converged"), 1.0);
   double worst = 0.0;
   for (vtkIdType i = 0; i < bars.Source->GetNumberOfPoints(); ++i)

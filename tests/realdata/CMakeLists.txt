@@ -1,5 +1,6 @@
 # SPDX-License-Identifier: BSD-3-Clause
-add_executable(springblend_realdata_tests TestRealData.cxx TestRealDataShell.cxx)
+add_executable(springblend_realdata_tests TestRealData.cxx TestRealDataShell.cxx
+  TestRealDataSelfContact.cxx)
 target_include_directories(springblend_realdata_tests PRIVATE "${PROJECT_SOURCE_DIR}/tests/filters")
 target_link_libraries(springblend_realdata_tests PRIVATE
   SpringBlend::Filters springblend_testing_vtk VTK::IOPLY VTK::CommonMath GTest::gtest_main)

@@ -194,8 +194,8 @@ TEST(SelfIntersection, CountsCrossingTrianglesAndNotNeighbours)
   Triangles shared(2, 3);
   shared << 0, 1, 2, 0, 3, 4;
   Points fan(5, 3);
-  fan << 0, 0, 0, 2, 0, 0, 0, 2, 0, 1, 1, -1, 1, 1, 1; // edge (3, 4) crosses (0, 1, 2)
+  fan << 0, 0, 0, 2, 0, 0, 0, 2, 0, 0.5, 0.7, -1, 0.5, 0.7, 1; // edge (3, 4) crosses (0, 1, 2)
   EXPECT_EQ(CountSelfIntersections(fan, shared), 1);
-  fan.row(4) << 1, 1, -0.5;
+  fan.row(4) << 0.5, 0.7, -0.5;
   EXPECT_EQ(CountSelfIntersections(fan, shared), 0);
 }

@@ -16,8 +16,10 @@ namespace springblend
 /// The pairs (f, g), f < g, of `triangles` (#F by 3 ids into `points`, #P by 3) that
 /// intersect: triangles that share no corner and have a common point, and triangles that share
 /// one corner and have another common point (an edge opposite the shared corner crosses the
-/// other triangle). Triangles that share an edge are neighbours and never counted; coplanar
-/// overlaps (a degenerate case) are not counted either.
+/// other triangle). Only crossings count (an edge's ends strictly on the two sides of the other
+/// triangle's plane, the crossing strictly inside it, each sign beyond the rounding error of
+/// its orientation determinant); touching and coplanar overlaps (degenerate cases) do not.
+/// Triangles that share an edge are neighbours and never counted.
 std::vector<std::pair<int, int>> SelfIntersectingTrianglePairs(
   const Points& points, const Triangles& triangles);
 
