@@ -87,6 +87,7 @@ SelfContactBarrier::SelfContactBarrier(const Triangles& triangles,
   , Tris(triangles)
   , Dhat(distance)
   , PointCount(shapes.empty() ? 0 : static_cast<int>(shapes[0].rows()))
+  , RingCount(std::max(1, excludedRings))
 {
   if (shapes.empty())
   {
@@ -238,6 +239,21 @@ bool SelfContactBarrier::Excluded(const SelfContactPair& pair) const
 template <class Visit>
 void SelfContactBarrier::Generate(int f, int g, Visit& visit) const
 {
+  if (RingCount >= 2)
+  {
+    // Triangles that share a corner: every pair of theirs is within two rings (most of the
+    // overlapping boxes are such neighbours).
+    for (int i = 0; i < 3; ++i)
+    {
+      for (int j = 0; j < 3; ++j)
+      {
+        if (Tris(f, i) == Tris(g, j))
+        {
+          return;
+        }
+      }
+    }
+  }
   for (const auto& [own, other] : { std::make_pair(f, g), std::make_pair(g, f) })
   {
     for (int c = 0; c < 3; ++c)
@@ -463,6 +479,7 @@ std::vector<SelfContactPair> SelfContactBarrier::ActivePairs(const Points& point
       if (squared < reach * reach)
       {
         pairs.push_back(pair);
+        pairs.back().Distance = std::sqrt(std::max(squared, 0.0));
       }
     });
   return pairs;
@@ -470,8 +487,14 @@ std::vector<SelfContactPair> SelfContactBarrier::ActivePairs(const Points& point
 
 std::vector<int> SelfContactBarrier::HeldPoints(const Points& points) const
 {
-  std::vector<int> held(points.rows(), 0);
-  for (const SelfContactPair& pair : ActivePairs(points))
+  return HeldPoints(ActivePairs(points), static_cast<int>(points.rows()));
+}
+
+std::vector<int> SelfContactBarrier::HeldPoints(
+  const std::vector<SelfContactPair>& active, int pointCount)
+{
+  std::vector<int> held(pointCount, 0);
+  for (const SelfContactPair& pair : active)
   {
     for (int id : pair.Points)
     {

@@ -76,18 +76,23 @@ void SpringBlender::Internals::SolveFreeBlend(const std::vector<double>& weights
 /// equilibrium comes nowhere near itself; else the barrier solve, from the free equilibrium
 /// where it does not intersect itself, from the nearest intersection-free blend (or shape)
 /// in substeps otherwise.
-void SpringBlender::Internals::ResolveSelfContact(const std::vector<double>& weights,
+bool SpringBlender::Internals::ResolveSelfContact(const std::vector<double>& weights,
   const EquilibriumOptions& options, BlendedRestLengths& rest, BlendResult& result)
 {
   const SelfContactBarrier* barrier = SelfContactTerm();
   const Triangles& surface = Network.SurfaceTriangles;
-  const double dhat = barrier->Distance();
-  const double smallest = barrier->SmallestDistance(result.Coordinates);
+  const std::vector<SelfContactPair> active = barrier->ActivePairs(result.Coordinates);
+  double smallest = barrier->Distance();
+  for (const SelfContactPair& pair : active)
+  {
+    smallest = std::min(smallest, pair.Distance);
+  }
   result.FreeSelfIntersections = CountSelfIntersections(result.Coordinates, surface);
-  if (smallest >= dhat && result.FreeSelfIntersections == 0)
+  if (active.empty() && result.FreeSelfIntersections == 0)
   {
     SelfSolved.Add(weights, result.Coordinates); // touches nothing: also a self-contact blend
-    return;
+    result.SelfContact.assign(result.Coordinates.rows(), 0);
+    return false;
   }
   std::vector<double> from = weights;
   Points coordinates = result.Coordinates;
@@ -99,7 +104,7 @@ void SpringBlender::Internals::ResolveSelfContact(const std::vector<double>& wei
       result.Warnings.push_back("self-contact: the nearest solved blend intersects itself (" +
         std::to_string(result.FreeSelfIntersections) +
         " triangle pairs in this blend without self-contact); no self-contact solve");
-      return;
+      return true;
     }
     from = nearest.Weights;
     coordinates = nearest.Coordinates;
@@ -125,6 +130,7 @@ void SpringBlender::Internals::ResolveSelfContact(const std::vector<double>& wei
     }
   }
   result.Coordinates = std::move(coordinates);
+  return true;
 }
 
 SpringBlender::SpringBlender()
@@ -363,9 +369,11 @@ BlendResult SpringBlender::Blend(const std::vector<double>& weights,
     impl.SolveFreeBlend(weights, options, progress, rest, result);
   }
   const SelfContactBarrier* selfContact = impl.SelfContactTerm();
+  // Where self-contact leaves the free blend as it is, its check already gave the figures.
+  bool checked = false;
   if (selfContact && !resumeContact && !result.Report.Aborted)
   {
-    impl.ResolveSelfContact(weights, options, rest, result);
+    checked = !impl.ResolveSelfContact(weights, options, rest, result);
   }
   result.LinearCoordinates = impl.LinearCoordinates(weights);
   if (pressing && !result.Report.Aborted)
@@ -382,18 +390,22 @@ BlendResult SpringBlender::Blend(const std::vector<double>& weights,
     }
     impl.Pressed.Press(*impl.Solver, impl.Network, weights, resumeContact, rest.RestLengths,
       others, *contact, options, result);
+    checked = checked && result.ContactRounds == 0;
   }
-  if (selfContact)
+  if (checked)
   {
-    result.SelfContact = selfContact->HeldPoints(result.Coordinates);
-    result.SelfContactPairs = static_cast<int>(selfContact->ActivePairs(result.Coordinates).size());
+    result.SelfIntersections = result.FreeSelfIntersections;
   }
   else
   {
-    result.SelfContact.assign(result.Coordinates.rows(), 0);
+    const std::vector<SelfContactPair> active =
+      selfContact ? selfContact->ActivePairs(result.Coordinates) : std::vector<SelfContactPair>();
+    result.SelfContact =
+      SelfContactBarrier::HeldPoints(active, static_cast<int>(result.Coordinates.rows()));
+    result.SelfContactPairs = static_cast<int>(active.size());
+    result.SelfIntersections =
+      CountSelfIntersections(result.Coordinates, impl.Network.SurfaceTriangles);
   }
-  result.SelfIntersections =
-    CountSelfIntersections(result.Coordinates, impl.Network.SurfaceTriangles);
   if (result.SelfIntersections > 0)
   {
     result.Warnings.push_back("the blended surface intersects itself: " +

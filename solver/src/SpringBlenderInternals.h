@@ -107,7 +107,9 @@ struct SpringBlender::Internals
     }
     return SelfBarrier.get();
   }
-  void ResolveSelfContact(const std::vector<double>& weights, const EquilibriumOptions& options,
+  /// Returns whether it changed the coordinates (else the result's self-contact figures are
+  /// filled).
+  bool ResolveSelfContact(const std::vector<double>& weights, const EquilibriumOptions& options,
     BlendedRestLengths& rest, BlendResult& result);
 
 

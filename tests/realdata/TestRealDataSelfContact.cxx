@@ -230,7 +230,7 @@ TEST_F(SelfContact, FingerPressedIntoASphereWhileFolding)
   const Eigen::RowVector3d centroid = x.colwise().mean();
   const Eigen::RowVector3d out = (x.row(tip) - centroid).normalized();
   const double radius = 0.1 * Diagonal;
-  const Eigen::RowVector3d center = x.row(tip) + 0.8 * radius * out;
+  const Eigen::RowVector3d center = x.row(tip) + 0.5 * radius * out;
   vtkNew<vtkSphere> sphere;
   sphere->SetCenter(center[0], center[1], center[2]);
   sphere->SetRadius(radius);

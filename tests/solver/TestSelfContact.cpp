@@ -6,8 +6,10 @@
 #include "TestShapes.h"
 
 #include "HessianAssembly.h"
+#include "springblend/Blend.h"
 #include "springblend/Geometry.h"
 #include "springblend/SelfContact.h"
+#include "springblend/EquilibriumSolver.h"
 #include "springblend/SelfIntersection.h"
 #include "springblend/SpringBlender.h"
 
@@ -198,4 +200,127 @@ TEST(SelfIntersection, CountsCrossingTrianglesAndNotNeighbours)
   EXPECT_EQ(CountSelfIntersections(fan, shared), 1);
   fan.row(4) << 0.5, 0.7, -0.5;
   EXPECT_EQ(CountSelfIntersections(fan, shared), 0);
+}
+
+namespace
+{
+/// A bar and the same bar bent by 5 radians: extrapolated beyond 1.3 its ends pass through
+/// each other (the ring closes) unless self-contact holds them.
+struct RingPair
+{
+  springblend_test::Surface Straight, Bent;
+  RingPair()
+    : Straight(springblend_test::MakeBar(12, 24, 6.0, 0.5, 0.0))
+    , Bent(springblend_test::MakeBar(12, 24, 6.0, 0.5, 5.0))
+  {
+  }
+};
+} // namespace
+
+TEST(SelfContact, ABarBentIntoARingDoesNotPassThroughItself)
+{
+  const RingPair bars;
+  SpringBlender free, held;
+  free.Build({ bars.Straight.Points, bars.Bent.Points }, bars.Straight.Triangles);
+  held.Build({ bars.Straight.Points, bars.Bent.Points }, bars.Straight.Triangles);
+  SelfContactOptions off;
+  off.Enabled = false;
+  free.SetSelfContact(off);
+  for (double alpha : { 0.5, 1.0, 1.4, 1.6, 2.0 })
+  {
+    const BlendResult a = free.Blend(AlphaWeights(alpha));
+    const BlendResult b = held.Blend(AlphaWeights(alpha));
+    ASSERT_TRUE(a.Report.Converged && b.Report.Converged) << alpha;
+    const int before = CountSelfIntersections(a.Coordinates, bars.Straight.Triangles);
+    const int after = CountSelfIntersections(b.Coordinates, bars.Straight.Triangles);
+    EXPECT_EQ(a.SelfIntersections, before);
+    EXPECT_EQ(b.SelfIntersections, after);
+    EXPECT_EQ(after, 0) << alpha;
+    if (alpha <= 1.0)
+    {
+      // Nowhere near itself: exactly the blend without self-contact.
+      EXPECT_EQ(before, 0);
+      EXPECT_EQ(b.SelfContactSolves, 0);
+      EXPECT_EQ((a.Coordinates - b.Coordinates).cwiseAbs().maxCoeff(), 0.0) << alpha;
+      EXPECT_EQ(std::count(b.SelfContact.begin(), b.SelfContact.end(), 1), 0);
+    }
+    else
+    {
+      EXPECT_GT(before, 0) << alpha << ": the ring no longer closes through itself";
+      EXPECT_GT(b.SelfContactSolves, 0);
+      EXPECT_GT(b.SelfContactPairs, 0);
+      EXPECT_GT(std::count(b.SelfContact.begin(), b.SelfContact.end(), 1), 0);
+      EXPECT_FALSE(a.Warnings.empty()); // the free blend says that it intersects itself
+    }
+  }
+}
+
+TEST(SelfContact, TheLineSearchNeverLetsTheRingPassThroughBetweenIterates)
+{
+  const RingPair bars;
+  SpringBlender blender;
+  blender.Build({ bars.Straight.Points, bars.Bent.Points }, bars.Straight.Triangles);
+  const SpringNetwork& network = blender.Network();
+  const std::vector<Points>& shapes = blender.ShapeCoordinates();
+  // From the bent shape straight to the rest lengths of weight 2 (no substeps), under the
+  // barrier alone: iterate k is the result of a fresh solve stopped after k iterations.
+  const double alpha = 2.0;
+  const Eigen::VectorXd& r0 = blender.ShapeRestLengths()[0];
+  const Eigen::VectorXd& r1 = blender.ShapeRestLengths()[1];
+  const Eigen::VectorXd rest =
+    ((1 - alpha) * r0 + alpha * r1).cwiseMax(0.05 * r0.cwiseMin(r1));
+  const double dhat = 0.002 * BoundingBoxDiagonal(shapes[0].topRows(network.NumberOfSurfacePoints));
+  const SelfContactBarrier barrier(network.SurfaceTriangles, shapes, dhat,
+    network.Stiffness.maxCoeff() * r0.mean() / dhat);
+  for (int k = 1; k <= 12; ++k)
+  {
+    EquilibriumSolver solver(network);
+    Points x = shapes[1];
+    EquilibriumOptions options;
+    options.MaxIterations = k;
+    solver.Solve(rest, x, options, {}, { &barrier });
+    EXPECT_EQ(CountSelfIntersections(x, network.SurfaceTriangles), 0) << "iterate " << k;
+    EXPECT_TRUE(std::isfinite(barrier.Energy(x, nullptr))) << "iterate " << k;
+  }
+  {
+    EquilibriumSolver solver(network);
+    Points x = shapes[1];
+    EquilibriumOptions options;
+    options.MaxIterations = 1000;
+    const EquilibriumReport report = solver.Solve(rest, x, options, {}, { &barrier });
+    EXPECT_TRUE(report.Converged) << report.Iterations << " iterations";
+    EXPECT_EQ(CountSelfIntersections(x, network.SurfaceTriangles), 0);
+  }
+  // Without the barrier the same solve passes through itself.
+  EquilibriumSolver solver(network);
+  Points x = shapes[1];
+  solver.Solve(rest, x);
+  EXPECT_GT(CountSelfIntersections(x, network.SurfaceTriangles), 0);
+}
+
+TEST(SelfContact, WrongOptionsAreRefusedWithTheirFault)
+{
+  const RingPair bars;
+  SpringBlender blender;
+  blender.Build({ bars.Straight.Points, bars.Bent.Points }, bars.Straight.Triangles);
+  SelfContactOptions options;
+  options.Distance = 0.0;
+  try
+  {
+    blender.SetSelfContact(options);
+    FAIL() << "a zero contact distance was taken";
+  }
+  catch (const Error& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("self-contact distance"), std::string::npos);
+  }
+  options.Distance = std::nan("");
+  EXPECT_THROW(blender.SetSelfContact(options), Error);
+  options.Distance = 0.002;
+  options.Stiffness = -1.0;
+  EXPECT_THROW(blender.SetSelfContact(options), Error);
+  options.Stiffness = 1.0;
+  options.ExcludedRings = 0;
+  EXPECT_THROW(blender.SetSelfContact(options), Error);
+  EXPECT_TRUE(blender.SelfContact().Enabled); // unchanged by the refused options
 }

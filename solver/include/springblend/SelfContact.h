@@ -56,6 +56,7 @@ struct SelfContactPair
   bool EdgeEdge = false;
   std::array<int, 4> Points = { 0, 0, 0, 0 }; ///< p, a, b, c or e0, e1, f0, f1
   int First = 0, Second = 0;                  ///< point and triangle, or the two edge ids
+  double Distance = 0.0;                      ///< between the primitives, where found
 };
 
 class SelfContactBarrier : public EnergyTerm
@@ -85,6 +86,7 @@ public:
   /// Per network point (#P), 1 where an active pair holds it (its point, the triangle's
   /// corners, the edges' ends).
   std::vector<int> HeldPoints(const Points& points) const;
+  static std::vector<int> HeldPoints(const std::vector<SelfContactPair>& active, int pointCount);
   /// The smallest distance over the pairs closer than the contact distance (the contact
   /// distance when there is none).
   double SmallestDistance(const Points& points) const;
@@ -117,6 +119,7 @@ private:
   Eigen::VectorXd EdgeMollifierEps;            ///< per edge, 1e-3 x its rest length^2
   double Dhat = 0.0;
   int PointCount = 0;
+  int RingCount = 2;
 };
 
 } // namespace springblend
