@@ -4,3 +4,7 @@
 add_executable(springblend_bench SpringBlendBenchmark.cxx)
 target_link_libraries(springblend_bench PRIVATE
   SpringBlend::Filters springblend_testing_vtk VTK::IOPLY)
+
+# What self-contact costs (issue 18): on the solver alone, with the shapes of testing/.
+add_executable(springblend_selfcontact_bench SelfContactBenchmark.cxx)
+target_link_libraries(springblend_selfcontact_bench PRIVATE springblend_testing)

@@ -327,18 +327,19 @@ void SelfContactBarrier::ForEachCandidate(const Points& points, double reach, Vi
   tree.ForEachOverlappingPair([&](int f, int g) { Generate(f, g, narrow); });
 }
 
-template <class Visit>
+template <class Reachable, class Visit>
 void SelfContactBarrier::ForEachCandidateSwept(
-  const Points& from, const Points& to, Visit&& visit) const
+  const Points& from, const Points& to, Reachable reachable, Visit&& visit) const
 {
-  std::vector<Box> boxes(Tris.rows());
+  std::vector<Box> boxes(Tris.rows()), starts(Tris.rows());
   for (Eigen::Index t = 0; t < Tris.rows(); ++t)
   {
     for (int c = 0; c < 3; ++c)
     {
-      boxes[t].Grow(from.row(Tris(t, c)).transpose());
+      starts[t].Grow(from.row(Tris(t, c)).transpose());
       boxes[t].Grow(to.row(Tris(t, c)).transpose());
     }
+    boxes[t].Grow(starts[t]);
   }
   const BoundingVolumeHierarchy tree(std::move(boxes));
   auto withReach = [&](const SelfContactPair& pair)
@@ -348,7 +349,36 @@ void SelfContactBarrier::ForEachCandidateSwept(
       visit(pair);
     }
   };
-  tree.ForEachOverlappingPair([&](int f, int g) { Generate(f, g, withReach); });
+  tree.ForEachOverlappingPair(
+    [&](int f, int g)
+    {
+      // Two triangles that cannot come closer than (1 - gap) of their boxes' distance within
+      // the bound so far: their corners' moves less a common translation (the mean) bound
+      // how fast any pair of theirs approaches (parts that move together: most of a step).
+      Eigen::Vector3d move[6], mean = Eigen::Vector3d::Zero();
+      for (int c = 0; c < 3; ++c)
+      {
+        move[c] = (to.row(Tris(f, c)) - from.row(Tris(f, c))).transpose();
+        move[3 + c] = (to.row(Tris(g, c)) - from.row(Tris(g, c))).transpose();
+      }
+      for (const Eigen::Vector3d& m : move)
+      {
+        mean += m / 6.0;
+      }
+      double relative = 0.0;
+      for (const Eigen::Vector3d& m : move)
+      {
+        relative = std::max(relative, (m - mean).norm());
+      }
+      const Eigen::Vector3d gaps = (starts[g].Min - starts[f].Max)
+                                     .cwiseMax(starts[f].Min - starts[g].Max)
+                                     .cwiseMax(0.0);
+      if ((1.0 - BoundGap) * gaps.norm() >= reachable() * 2.0 * relative)
+      {
+        return;
+      }
+      Generate(f, g, withReach);
+    });
 }
 
 double SelfContactBarrier::Energy(const Points& points, Eigen::VectorXd* gradient) const
@@ -419,15 +449,23 @@ void SelfContactBarrier::AddHessian(const Points& points, bool project, HessianS
 double SelfContactBarrier::StepBound(const Points& from, const Points& to) const
 {
   double bound = 1.0;
-  ForEachCandidateSwept(from, to,
+  ForEachCandidateSwept(from, to, [&] { return bound; },
     [&](const SelfContactPair& pair)
     {
       const Quad x0 = Gather(from, pair.Points);
       const Quad x1 = Gather(to, pair.Points);
+      // The distance is blind to a common translation: take the mean move out of the four
+      // (ACCD), so that parts moving together bound nothing.
       Quad move;
+      Eigen::Vector3d mean = Eigen::Vector3d::Zero();
       for (int i = 0; i < 4; ++i)
       {
         move[i] = x1[i] - x0[i];
+        mean += 0.25 * move[i];
+      }
+      for (int i = 0; i < 4; ++i)
+      {
+        move[i] -= mean;
       }
       const double reach = RelativeMove(pair, move);
       if (!(reach > 0.0))
@@ -439,7 +477,7 @@ double SelfContactBarrier::StepBound(const Points& from, const Points& to) const
         Quad x;
         for (int i = 0; i < 4; ++i)
         {
-          x[i] = x0[i] + t * move[i];
+          x[i] = x0[i] + t * move[i]; // (without the common translation)
         }
         return std::sqrt(
           distance::SquaredDistance(distance::Seed<double>(x), Classify(pair, x)));
@@ -451,7 +489,7 @@ double SelfContactBarrier::StepBound(const Points& from, const Points& to) const
         return; // cannot come below a tenth of its distance within the bound
       }
       double t = 0.0;
-      for (int iteration = 0; iteration < 200; ++iteration)
+      for (int iteration = 0; iteration < 64; ++iteration)
       {
         if (t + advance >= bound)
         {

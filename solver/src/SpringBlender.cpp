@@ -98,14 +98,16 @@ bool SpringBlender::Internals::ResolveSelfContact(const std::vector<double>& wei
   Points coordinates = result.Coordinates;
   if (result.FreeSelfIntersections > 0 || !(smallest > 0.0))
   {
-    const SolvedBlend& nearest = SelfSolved.Nearest(weights);
-    if (CountSelfIntersections(nearest.Coordinates, surface) > 0)
+    if (SelfSolved.Empty())
     {
-      result.Warnings.push_back("self-contact: the nearest solved blend intersects itself (" +
-        std::to_string(result.FreeSelfIntersections) +
-        " triangle pairs in this blend without self-contact); no self-contact solve");
-      return true;
+      result.Warnings.push_back("self-contact: every shape intersects itself, so no blend can "
+                                "start from one that does not; no self-contact solve");
+      result.SelfContact =
+        SelfContactBarrier::HeldPoints(active, static_cast<int>(result.Coordinates.rows()));
+      result.SelfContactPairs = static_cast<int>(active.size());
+      return false;
     }
+    const SolvedBlend& nearest = SelfSolved.Nearest(weights);
     from = nearest.Weights;
     coordinates = nearest.Coordinates;
   }
@@ -203,7 +205,7 @@ void SpringBlender::SetSelfContact(const SelfContactOptions& options)
   {
     current = options;
     this->Impl->SelfBarrier.reset();
-    this->Impl->SelfSolved.Seed(this->Impl->Shapes);
+    this->Impl->SeedSelfContactStarts();
     this->Impl->Pressed.Forget();
   }
 }

@@ -79,8 +79,19 @@ struct SpringBlender::Internals
   void SeedWarmStarts()
   {
     Solved.Seed(Shapes);
-    SelfSolved.Seed(Shapes);
+    SeedSelfContactStarts();
     Pressed.Forget();
+  }
+
+  /// The self-contact solves start from the shapes that do not intersect themselves.
+  void SeedSelfContactStarts()
+  {
+    std::vector<bool> clean;
+    for (const Points& shape : Shapes)
+    {
+      clean.push_back(CountSelfIntersections(shape, Network.SurfaceTriangles) == 0);
+    }
+    SelfSolved.Seed(Shapes, clean);
   }
 
   /// The self-contact barrier of the network's surface (null with self-contact off): its
@@ -192,7 +203,14 @@ struct SpringBlender::Internals
       const Points linear = LinearCoordinates(weights);
       FitRigidTransform(coordinates, linear, Network.NumberOfSurfacePoints).Apply(coordinates);
     }
-    (selfContact ? SelfSolved : Solved).Add(weights, coordinates);
+    if (!selfContact)
+    {
+      Solved.Add(weights, coordinates);
+    }
+    else if (CountSelfIntersections(coordinates, Network.SurfaceTriangles) == 0)
+    {
+      SelfSolved.Add(weights, coordinates);
+    }
     return report;
   }
 };

@@ -71,16 +71,19 @@ double WeightDistance(const std::vector<double>& a, const std::vector<double>& b
   return largest;
 }
 
-void WarmStarts::Seed(const std::vector<Points>& shapes)
+void WarmStarts::Seed(const std::vector<Points>& shapes, const std::vector<bool>& usable)
 {
   Solved.clear();
-  ShapeCount = shapes.size();
   for (size_t k = 0; k < shapes.size(); ++k)
   {
-    std::vector<double> unit(shapes.size(), 0.0);
-    unit[k] = 1.0;
-    Solved.push_back({ unit, shapes[k] });
+    if (usable.empty() || usable[k])
+    {
+      std::vector<double> unit(shapes.size(), 0.0);
+      unit[k] = 1.0;
+      Solved.push_back({ unit, shapes[k] });
+    }
   }
+  ShapeCount = Solved.size();
 }
 
 const SolvedBlend& WarmStarts::Nearest(const std::vector<double>& weights) const

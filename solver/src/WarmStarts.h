@@ -31,8 +31,11 @@ struct SolvedBlend
 class WarmStarts
 {
 public:
-  /// Forget the solved blends; keep the shapes as the first warm starts.
-  void Seed(const std::vector<Points>& shapes);
+  /// Forget the solved blends; keep the shapes as the first warm starts (those flagged in
+  /// `usable`, when given: the self-contact solves start only from shapes that do not
+  /// intersect themselves).
+  void Seed(const std::vector<Points>& shapes, const std::vector<bool>& usable = {});
+  bool Empty() const { return Solved.empty(); }
   /// The solved blend (or shape) nearest to `weights` (WeightDistance).
   const SolvedBlend& Nearest(const std::vector<double>& weights) const;
   /// Keep a solved blend (the oldest solved one goes when there are 64).

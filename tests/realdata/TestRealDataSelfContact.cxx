@@ -3,7 +3,8 @@
 // where it is absent): the finger extrapolated until its joint folds into itself stays free
 // of self-intersections (counted here by the triangle-triangle test over a bounding-box tree,
 // not by the barrier's distances), blends that do not touch themselves are unchanged by the
-// switch, and self-contact works with an obstacle and with the shell network of the face.
+// switch, and self-contact works with an obstacle. (The shell network: TestSelfContact.cpp's
+// rolled strip.)
 #include "FilterTestUtilities.h"
 
 #include "vtkCellArray.h"
@@ -249,21 +250,4 @@ TEST_F(SelfContact, FingerPressedIntoASphereWhileFolding)
   std::cout << "finger alpha 1.3 pressed: " << Field(pressed, "ContactPoints")
             << " points on the sphere, " << Field(pressed, "SelfContactPairs")
             << " self-contact pairs, " << Field(pressed, "Iterations") << " iterations\n";
-}
-
-/// The face's shell network: the jaw closed beyond the neutral (jawOpen at negative weight)
-/// presses the lips together; with self-contact they do not pass through each other.
-TEST_F(SelfContact, LipsThatCloseDoNotPassThroughEachOther)
-{
-  Load("ict-face-head/generic_neutral_mesh.obj", "ict-face-head/jawOpen.obj");
-  const int neutral = CountIntersections(Source);
-  const Blended free = BlendAt(-0.5, false);
-  const Blended held = BlendAt(-0.5, true);
-  const int before = CountIntersections(free.Surface);
-  const int after = CountIntersections(held.Surface);
-  std::cout << "face jawOpen -0.5: the neutral has " << neutral << " intersecting pairs; "
-            << before << " without self-contact, " << after << " with (" << free.Seconds
-            << " s -> " << held.Seconds << " s)\n";
-  EXPECT_GT(before, neutral) << "the lips no longer pass through each other";
-  EXPECT_LE(after, neutral);
 }

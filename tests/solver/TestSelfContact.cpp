@@ -324,3 +324,76 @@ TEST(SelfContact, WrongOptionsAreRefusedWithTheirFault)
   EXPECT_THROW(blender.SetSelfContact(options), Error);
   EXPECT_TRUE(blender.SelfContact().Enabled); // unchanged by the refused options
 }
+
+namespace
+{
+/// An open strip (nx by ny points, length 6, width 1) rolled about the y axis by `angle`
+/// radians: an open surface, so the blender gives it a shell network.
+springblend_test::Surface MakeRolledStrip(int nx, int ny, double angle)
+{
+  springblend_test::Surface strip;
+  strip.Points.resize(nx * ny, 3);
+  const double length = 6.0;
+  for (int i = 0; i < nx; ++i)
+  {
+    const double s = length * (static_cast<double>(i) / (nx - 1) - 0.5);
+    for (int j = 0; j < ny; ++j)
+    {
+      const double y = static_cast<double>(j) / (ny - 1);
+      if (angle == 0.0)
+      {
+        strip.Points.row(i * ny + j) << s, y, 0.0;
+      }
+      else
+      {
+        const double radius = length / angle, phi = s / radius;
+        strip.Points.row(i * ny + j) << radius * std::sin(phi), y,
+          radius * (1.0 - std::cos(phi));
+      }
+    }
+  }
+  strip.Triangles.resize(2 * (nx - 1) * (ny - 1), 3);
+  int t = 0;
+  for (int i = 0; i + 1 < nx; ++i)
+  {
+    for (int j = 0; j + 1 < ny; ++j)
+    {
+      const int a = i * ny + j, b = (i + 1) * ny + j;
+      strip.Triangles.row(t++) << a, b, b + 1;
+      strip.Triangles.row(t++) << a, b + 1, a + 1;
+    }
+  }
+  return strip;
+}
+} // namespace
+
+TEST(SelfContact, TheShellOfAnOpenStripRolledShutDoesNotPassThroughItself)
+{
+  const springblend_test::Surface flat = MakeRolledStrip(49, 7, 0.0);
+  const springblend_test::Surface rolled = MakeRolledStrip(49, 7, 1.5 * M_PI);
+  SpringBlender free, held;
+  const BuildReport report =
+    free.Build({ flat.Points, rolled.Points }, flat.Triangles);
+  ASSERT_TRUE(report.Shell);
+  held.Build({ flat.Points, rolled.Points }, flat.Triangles);
+  SelfContactOptions off;
+  off.Enabled = false;
+  free.SetSelfContact(off);
+  for (double alpha : { 1.0, 1.6 })
+  {
+    const BlendResult a = free.Blend(AlphaWeights(alpha));
+    const BlendResult b = held.Blend(AlphaWeights(alpha));
+    ASSERT_TRUE(a.Report.Converged && b.Report.Converged) << alpha;
+    EXPECT_EQ(CountSelfIntersections(b.Coordinates, flat.Triangles), 0) << alpha;
+    if (alpha == 1.0)
+    {
+      EXPECT_EQ((a.Coordinates - b.Coordinates).cwiseAbs().maxCoeff(), 0.0);
+    }
+    else
+    {
+      EXPECT_GT(CountSelfIntersections(a.Coordinates, flat.Triangles), 0)
+        << "the strip no longer rolls through itself";
+      EXPECT_GT(b.SelfContactPairs, 0);
+    }
+  }
+}

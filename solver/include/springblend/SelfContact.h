@@ -78,7 +78,8 @@ public:
   double CurvatureScale() const override { return Stiffness; }
   /// The largest t in (0, 1] such that no pair reaches zero distance on the straight move
   /// from + t (to - from): per pair, advances of 0.9 d / (the largest relative move of its
-  /// points) until its distance is below a tenth of the start's (additive CCD, Li et al. 2021).
+  /// points, the pair's mean move taken out) until its distance is below a tenth of the
+  /// start's (additive CCD, Li et al. 2021; at most 64 advances, then the bound so far).
   double StepBound(const Points& from, const Points& to) const override;
 
   /// The pairs closer than the contact distance at `points` (not excluded).
@@ -100,8 +101,11 @@ private:
   /// whose primitives' boxes come within `reach` at `points` (reach: the pair's own).
   template <class Visit>
   void ForEachCandidate(const Points& points, double reach, Visit&& visit) const;
-  template <class Visit>
-  void ForEachCandidateSwept(const Points& from, const Points& to, Visit&& visit) const;
+  /// The pairs whose triangles' boxes swept from `from` to `to` overlap and that can come to
+  /// zero distance before t = reachable().
+  template <class Reachable, class Visit>
+  void ForEachCandidateSwept(
+    const Points& from, const Points& to, Reachable reachable, Visit&& visit) const;
   template <class Visit>
   void Generate(int f, int g, Visit& visit) const;
   bool Excluded(const SelfContactPair& pair) const;
