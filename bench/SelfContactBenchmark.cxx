@@ -27,8 +27,7 @@ namespace
 
 double Now()
 {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-    .count();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 double Median(std::vector<double> values)
@@ -68,8 +67,8 @@ void Sweep(const springblend_test::Surface& a, const springblend_test::Surface& 
       start = Now();
       const BlendResult y = on->Blend(weights);
       times[1].push_back(Now() - start);
-      largestDifference = std::max(largestDifference,
-        (x.Coordinates - y.Coordinates).rowwise().norm().maxCoeff() / diagonal);
+      largestDifference = std::max(
+        largestDifference, (x.Coordinates - y.Coordinates).rowwise().norm().maxCoeff() / diagonal);
       pairs = std::max(pairs, y.SelfContactPairs);
     }
   }
@@ -79,8 +78,8 @@ void Sweep(const springblend_test::Surface& a, const springblend_test::Surface& 
     100.0 * (Median(times[1]) / Median(times[0]) - 1.0), largestDifference, pairs);
 }
 
-void Extrapolate(const springblend_test::Surface& a, const springblend_test::Surface& b,
-  double alpha)
+void Extrapolate(
+  const springblend_test::Surface& a, const springblend_test::Surface& b, double alpha)
 {
   for (bool selfContact : { false, true })
   {
@@ -91,8 +90,7 @@ void Extrapolate(const springblend_test::Surface& a, const springblend_test::Sur
     std::printf("  alpha %.2f self-contact %-3s: %3d intersecting triangle pairs, %2d pairs "
                 "held, %d barrier solves, %3d iterations, converged %d, %.2f s\n",
       alpha, selfContact ? "on" : "off", result.SelfIntersections, result.SelfContactPairs,
-      result.SelfContactSolves, result.TotalIterations, result.Report.Converged ? 1 : 0,
-      seconds);
+      result.SelfContactSolves, result.TotalIterations, result.Report.Converged ? 1 : 0, seconds);
   }
 }
 
@@ -168,17 +166,17 @@ int main(int argc, char** argv)
   }
   if (files.size() % 2 != 0)
   {
-    std::fprintf(stderr, "usage: springblend_selfcontact_bench [--steps N] [--repetitions R] "
-                         "[--extrapolate ALPHA]... SOURCE.ply TARGET.ply [SOURCE TARGET]...\n");
+    std::fprintf(stderr,
+      "usage: springblend_selfcontact_bench [--steps N] [--repetitions R] "
+      "[--extrapolate ALPHA]... SOURCE.ply TARGET.ply [SOURCE TARGET]...\n");
     return 1;
   }
   for (size_t p = 0; p < files.size(); p += 2)
   {
     const springblend_test::Surface a = springblend_test::ReadAsciiPly(files[p]);
     const springblend_test::Surface b = springblend_test::ReadAsciiPly(files[p + 1]);
-    std::printf("%s -> %s (%ld points, %ld triangles)\n", files[p].c_str(),
-      files[p + 1].c_str(), static_cast<long>(a.Points.rows()),
-      static_cast<long>(a.Triangles.rows()));
+    std::printf("%s -> %s (%ld points, %ld triangles)\n", files[p].c_str(), files[p + 1].c_str(),
+      static_cast<long>(a.Points.rows()), static_cast<long>(a.Triangles.rows()));
     Sweep(a, b, steps, repetitions);
     for (double alpha : extrapolations)
     {

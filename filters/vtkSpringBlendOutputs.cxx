@@ -154,7 +154,8 @@ std::vector<vtkSmartPointer<vtkDataArray>> MakePointData(
     const bool held = i < result.ContactDepth.size() && result.ContactDepth[i] > 0.0;
     contact->SetValue(i, held ? 1 : 0);
     contactForce->SetValue(i, held ? result.ContactForce[i] : 0.0);
-    const bool selfHeld = static_cast<size_t>(i) < result.SelfContact.size() && result.SelfContact[i];
+    const bool selfHeld =
+      static_cast<size_t>(i) < result.SelfContact.size() && result.SelfContact[i];
     selfContact->SetValue(i, selfHeld ? 1 : 0);
   }
   const vtkSmartPointer<vtkDoubleArray> strain = ToArray(

@@ -64,8 +64,7 @@ void ContactContinuation::Resume(
 void ContactContinuation::Press(EquilibriumSolver& solver, const SpringNetwork& network,
   const std::vector<double>& weights, bool resumed, const Eigen::VectorXd& restLengths,
   const std::vector<const EnergyTerm*>& others, const ContactOptions& contact,
-  const EquilibriumOptions& options,
-  BlendResult& result)
+  const EquilibriumOptions& options, BlendResult& result)
 {
   const int surfaceCount = network.NumberOfSurfacePoints;
   const double diagonal = BoundingBoxDiagonal(result.Coordinates.topRows(surfaceCount));

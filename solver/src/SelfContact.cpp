@@ -370,9 +370,8 @@ void SelfContactBarrier::ForEachCandidateSwept(
       {
         relative = std::max(relative, (m - mean).norm());
       }
-      const Eigen::Vector3d gaps = (starts[g].Min - starts[f].Max)
-                                     .cwiseMax(starts[f].Min - starts[g].Max)
-                                     .cwiseMax(0.0);
+      const Eigen::Vector3d gaps =
+        (starts[g].Min - starts[f].Max).cwiseMax(starts[f].Min - starts[g].Max).cwiseMax(0.0);
       if ((1.0 - BoundGap) * gaps.norm() >= reachable() * 2.0 * relative)
       {
         return;
@@ -449,7 +448,8 @@ void SelfContactBarrier::AddHessian(const Points& points, bool project, HessianS
 double SelfContactBarrier::StepBound(const Points& from, const Points& to) const
 {
   double bound = 1.0;
-  ForEachCandidateSwept(from, to, [&] { return bound; },
+  ForEachCandidateSwept(
+    from, to, [&] { return bound; },
     [&](const SelfContactPair& pair)
     {
       const Quad x0 = Gather(from, pair.Points);
@@ -479,8 +479,7 @@ double SelfContactBarrier::StepBound(const Points& from, const Points& to) const
         {
           x[i] = x0[i] + t * move[i]; // (without the common translation)
         }
-        return std::sqrt(
-          distance::SquaredDistance(distance::Seed<double>(x), Classify(pair, x)));
+        return std::sqrt(distance::SquaredDistance(distance::Seed<double>(x), Classify(pair, x)));
       };
       const double d0 = distanceAt(0.0);
       double advance = (1.0 - BoundGap) * d0 / reach;

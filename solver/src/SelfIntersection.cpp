@@ -72,8 +72,8 @@ bool TrianglesIntersect(const Points& points, const Triangles& triangles, int f,
   { return points.row(triangles(t, i)).transpose(); };
   auto edgeCrosses = [&](int t, int i, int other)
   {
-    return SegmentCrossesTriangle(corner(t, i), corner(t, (i + 1) % 3), corner(other, 0),
-      corner(other, 1), corner(other, 2));
+    return SegmentCrossesTriangle(
+      corner(t, i), corner(t, (i + 1) % 3), corner(other, 0), corner(other, 1), corner(other, 2));
   };
   if (shared == 1)
   {

@@ -190,8 +190,7 @@ void SpringBlender::SetSelfContact(const SelfContactOptions& options)
   }
   if (!(options.Stiffness > 0.0) || !std::isfinite(options.Stiffness))
   {
-    throw Error(
-      "the self-contact stiffness must be a finite number > 0, got " +
+    throw Error("the self-contact stiffness must be a finite number > 0, got " +
       std::to_string(options.Stiffness));
   }
   if (options.ExcludedRings < 1)
@@ -301,7 +300,7 @@ std::vector<int> SpringBlender::SetInBetweens(int target, const std::vector<InBe
       impl.Embedding, inverted.back()));
   }
   impl.Rig.SetInBetweens(target, std::move(embedded));
-  impl.MakeSolver(); // the inversion barrier guards the in-betweens too
+  impl.MakeSolver();        // the inversion barrier guards the in-betweens too
   impl.SelfBarrier.reset(); // and the self-contact barrier is zero at them
   impl.SeedWarmStarts();
   return inverted;
@@ -390,8 +389,8 @@ BlendResult SpringBlender::Blend(const std::vector<double>& weights,
     {
       others.push_back(selfContact);
     }
-    impl.Pressed.Press(*impl.Solver, impl.Network, weights, resumeContact, rest.RestLengths,
-      others, *contact, options, result);
+    impl.Pressed.Press(*impl.Solver, impl.Network, weights, resumeContact, rest.RestLengths, others,
+      *contact, options, result);
     checked = checked && result.ContactRounds == 0;
   }
   if (checked)
@@ -410,9 +409,9 @@ BlendResult SpringBlender::Blend(const std::vector<double>& weights,
   }
   if (result.SelfIntersections > 0)
   {
-    result.Warnings.push_back("the blended surface intersects itself: " +
-      std::to_string(result.SelfIntersections) + " triangle pairs" +
-      (selfContact ? "" : " (self-contact is off)"));
+    result.Warnings.push_back(
+      "the blended surface intersects itself: " + std::to_string(result.SelfIntersections) +
+      " triangle pairs" + (selfContact ? "" : " (self-contact is off)"));
   }
   result.RestLengths = std::move(rest.RestLengths);
   result.ClampedRestLengths = rest.Clamped;

@@ -123,7 +123,6 @@ struct SpringBlender::Internals
   bool ResolveSelfContact(const std::vector<double>& weights, const EquilibriumOptions& options,
     BlendedRestLengths& rest, BlendResult& result);
 
-
   Points LinearCoordinates(const std::vector<double>& weights) const
   {
     if (!Rig.IsPlain())

@@ -59,6 +59,9 @@ def main(argv):
           % blend.GetNumberOfOutputPorts())
     port_names = [blend.SMProxy.GetOutputPortName(i) for i in range(blend.GetNumberOfOutputPorts())]
     check(port_names == ["Mesh", "Springs", "Surface"], "output ports are %s" % port_names)
+    check(blend.SelfCollision == 1 and abs(blend.SelfContactDistance - 0.002) < 1e-15,
+          "SelfCollision / SelfContactDistance defaults are %s / %s"
+          % (blend.SelfCollision, blend.SelfContactDistance))
 
     # Without UseTimeAsAlpha the filter offers no time.
     blend.UpdatePipelineInformation()
@@ -91,6 +94,11 @@ def main(argv):
               "Mesh has no cell data VolumeError" + where)
         check(mesh.GetPointData().GetArray("Strain") is not None,
               "Mesh has no point data Strain" + where)
+        check(mesh.GetPointData().GetArray("SelfContact") is not None,
+              "Mesh has no point data SelfContact" + where)
+        check(field_value(mesh, "SelfIntersections") == 0,
+              "Mesh field data SelfIntersections is %s" % field_value(mesh, "SelfIntersections")
+              + where)
         alpha = field_value(mesh, "Alpha")
         check(alpha is not None and abs(alpha - t) < 1e-9,
               "Mesh field data Alpha is %s, not the time" % alpha + where)

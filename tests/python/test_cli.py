@@ -140,3 +140,22 @@ def test_several_targets_with_weights(ball_pair, env, tmp_path):
     assert result.returncode == 2 and "give --weights" in result.stderr
     result = run(["blend", source, target, "--weights", "0.2,0.5", "-o", str(out)], env)
     assert result.returncode == 1 and "the weights sum to 0.7, not 1" in result.stderr
+
+
+def test_self_collision_options(finger_paths, env, tmp_path):
+    """The finger folded beyond its target: --no-self-collision passes through itself and
+    says so; the default does not. A contact distance out of range is an error."""
+    counts = {}
+    for flag in ("--self-collision", "--no-self-collision"):
+        out = tmp_path / flag.strip("-")
+        result = run(["blend", *finger_paths, "--alpha", "1.3", flag, "-o", str(out)], env)
+        assert result.returncode == 0, result.stderr
+        row = next(r for r in csv.DictReader(open(out / "report.csv")) if r["method"] == "spring")
+        counts[flag] = int(row["self_intersections"])
+        assert ("intersects itself" in result.stderr) == (counts[flag] > 0)
+    assert counts["--self-collision"] == 0
+    assert counts["--no-self-collision"] > 0
+    result = run(["blend", *finger_paths, "--self-contact-distance", "0", "-o", str(tmp_path / "x")],
+                 env)
+    assert result.returncode != 0
+    assert "--self-contact-distance" in result.stderr

@@ -188,9 +188,8 @@ TEST_F(SelfContact, FingerFoldedBeyondItsTargetDoesNotPassThroughItself)
 /// Blends that do not touch themselves: the same result with the switch on.
 TEST_F(SelfContact, BlendsThatDoNotTouchThemselvesAreUnchanged)
 {
-  for (const auto& [source, target] :
-    { std::make_pair("finger/finger0.ply", "finger/finger1.ply"),
-      std::make_pair("cactus/cactus0.ply", "cactus/cactus15.ply") })
+  for (const auto& [source, target] : { std::make_pair("finger/finger0.ply", "finger/finger1.ply"),
+         std::make_pair("cactus/cactus0.ply", "cactus/cactus15.ply") })
   {
     Load(source, target);
     if (!Source)
@@ -213,8 +212,8 @@ TEST_F(SelfContact, BlendsThatDoNotTouchThemselvesAreUnchanged)
       EXPECT_EQ(Field(on->GetSurfaceOutput(), "SelfContactPairs"), 0.0) << target;
       EXPECT_EQ(Field(on->GetSurfaceOutput(), "SelfIntersections"), 0.0) << target;
     }
-    std::cout << target << " alpha 0..1 in 5 steps: " << secondsOff << " s without, "
-              << secondsOn << " s with self-contact\n";
+    std::cout << target << " alpha 0..1 in 5 steps: " << secondsOff << " s without, " << secondsOn
+              << " s with self-contact\n";
   }
 }
 

@@ -7,9 +7,9 @@
 
 #include "HessianAssembly.h"
 #include "springblend/Blend.h"
+#include "springblend/EquilibriumSolver.h"
 #include "springblend/Geometry.h"
 #include "springblend/SelfContact.h"
-#include "springblend/EquilibriumSolver.h"
 #include "springblend/SelfIntersection.h"
 #include "springblend/SpringBlender.h"
 
@@ -267,11 +267,10 @@ TEST(SelfContact, TheLineSearchNeverLetsTheRingPassThroughBetweenIterates)
   const double alpha = 2.0;
   const Eigen::VectorXd& r0 = blender.ShapeRestLengths()[0];
   const Eigen::VectorXd& r1 = blender.ShapeRestLengths()[1];
-  const Eigen::VectorXd rest =
-    ((1 - alpha) * r0 + alpha * r1).cwiseMax(0.05 * r0.cwiseMin(r1));
+  const Eigen::VectorXd rest = ((1 - alpha) * r0 + alpha * r1).cwiseMax(0.05 * r0.cwiseMin(r1));
   const double dhat = 0.002 * BoundingBoxDiagonal(shapes[0].topRows(network.NumberOfSurfacePoints));
-  const SelfContactBarrier barrier(network.SurfaceTriangles, shapes, dhat,
-    network.Stiffness.maxCoeff() * r0.mean() / dhat);
+  const SelfContactBarrier barrier(
+    network.SurfaceTriangles, shapes, dhat, network.Stiffness.maxCoeff() * r0.mean() / dhat);
   for (int k = 1; k <= 12; ++k)
   {
     EquilibriumSolver solver(network);
@@ -347,8 +346,7 @@ springblend_test::Surface MakeRolledStrip(int nx, int ny, double angle)
       else
       {
         const double radius = length / angle, phi = s / radius;
-        strip.Points.row(i * ny + j) << radius * std::sin(phi), y,
-          radius * (1.0 - std::cos(phi));
+        strip.Points.row(i * ny + j) << radius * std::sin(phi), y, radius * (1.0 - std::cos(phi));
       }
     }
   }
@@ -372,8 +370,7 @@ TEST(SelfContact, TheShellOfAnOpenStripRolledShutDoesNotPassThroughItself)
   const springblend_test::Surface flat = MakeRolledStrip(49, 7, 0.0);
   const springblend_test::Surface rolled = MakeRolledStrip(49, 7, 1.5 * M_PI);
   SpringBlender free, held;
-  const BuildReport report =
-    free.Build({ flat.Points, rolled.Points }, flat.Triangles);
+  const BuildReport report = free.Build({ flat.Points, rolled.Points }, flat.Triangles);
   ASSERT_TRUE(report.Shell);
   held.Build({ flat.Points, rolled.Points }, flat.Triangles);
   SelfContactOptions off;

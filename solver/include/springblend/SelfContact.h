@@ -66,8 +66,8 @@ public:
   /// each, source first: the rest surface, and the shapes at which the barrier must be zero),
   /// the absolute contact distance `distance` > 0 and the barrier stiffness `stiffness` > 0.
   /// Throws Error on a non-positive distance or stiffness.
-  SelfContactBarrier(const Triangles& triangles, const std::vector<Points>& shapes,
-    double distance, double stiffness, int excludedRings = 2);
+  SelfContactBarrier(const Triangles& triangles, const std::vector<Points>& shapes, double distance,
+    double stiffness, int excludedRings = 2);
 
   double Energy(const Points& points, Eigen::VectorXd* gradient) const override;
   /// Per pair the exact 12 x 12 Hessian of kappa b(d) (with `project`: its eigenvalues clamped
@@ -114,13 +114,13 @@ private:
   Triangles Tris;
   Eigen::Matrix<int, Eigen::Dynamic, 2, Eigen::RowMajor> Edges;
   Eigen::Matrix<int, Eigen::Dynamic, 3, Eigen::RowMajor> TriangleEdges; ///< per triangle
-  std::vector<int> PointOwner; ///< the first triangle at each point (-1: none)
-  std::vector<int> EdgeOwner;  ///< the first triangle at each edge
+  std::vector<int> PointOwner;         ///< the first triangle at each point (-1: none)
+  std::vector<int> EdgeOwner;          ///< the first triangle at each edge
   std::vector<std::vector<int>> Rings; ///< per point, the sorted points within the rings
   /// The reach of the pairs closer than 2 dhat in a shape (0: left out), by pair key.
   std::unordered_map<std::uint64_t, double> ShapeReach;
   double PairReach(const SelfContactPair& pair) const;
-  Eigen::VectorXd EdgeMollifierEps;            ///< per edge, 1e-3 x its rest length^2
+  Eigen::VectorXd EdgeMollifierEps; ///< per edge, 1e-3 x its rest length^2
   double Dhat = 0.0;
   int PointCount = 0;
   int RingCount = 2;

@@ -99,8 +99,8 @@ struct BlendResult
   /// Per network point, 1 where a pair of the self-contact barrier holds it in the result
   /// (all 0 with self-contact off).
   std::vector<int> SelfContact;
-  int SelfContactPairs = 0;      ///< barrier pairs closer than the contact distance, in the result
-  int SelfContactSolves = 0;     ///< equilibrium solves with the barrier (0: nothing touched)
+  int SelfContactPairs = 0;  ///< barrier pairs closer than the contact distance, in the result
+  int SelfContactSolves = 0; ///< equilibrium solves with the barrier (0: nothing touched)
   /// Triangle pairs of the result's surface that intersect (CountSelfIntersections), and of the
   /// equilibrium without self-contact where self-contact changed it.
   int SelfIntersections = 0;
