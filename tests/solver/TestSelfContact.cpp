@@ -394,3 +394,47 @@ TEST(SelfContact, TheShellOfAnOpenStripRolledShutDoesNotPassThroughItself)
     }
   }
 }
+
+TEST(SelfContact, OffPatternBlocksAreInTheProductsAndNotInTheFactoredPart)
+{
+  const RingPair bars;
+  SpringBlender blender;
+  blender.Build({ bars.Straight.Points, bars.Bent.Points }, bars.Straight.Triangles);
+  const BlendResult held = blender.Blend(AlphaWeights(1.6));
+  ASSERT_GT(held.SelfContactPairs, 0);
+  const SpringNetwork& network = blender.Network();
+  const double dhat =
+    0.002 * BoundingBoxDiagonal(bars.Straight.Points.topRows(network.NumberOfSurfacePoints));
+  const SelfContactBarrier barrier(
+    network.SurfaceTriangles, blender.ShapeCoordinates(), dhat, 1.0 / dhat);
+  const Points& x = held.Coordinates;
+  const DegreesOfFreedom dofs(network.NumberOfPoints, {});
+  HessianAssembly springs(network, dofs), both(network, dofs);
+  springs.Assemble(held.RestLengths, x, true, 0.0, {});
+  both.Assemble(held.RestLengths, x, true, 0.0, { &barrier });
+  EXPECT_TRUE(springs.OffPattern().empty());
+  EXPECT_FALSE(both.OffPattern().empty()) << "a point and a triangle's corners: no spring";
+  DenseSink dense(network.NumberOfPoints);
+  barrier.AddHessian(x, true, dense);
+  const Eigen::VectorXd v = Eigen::VectorXd::LinSpaced(3 * network.NumberOfPoints, -1.0, 2.0);
+  const Eigen::VectorXd expected = springs.Multiply(v) + dense.H * v;
+  EXPECT_LT(
+    (both.Multiply(v) - expected).cwiseAbs().maxCoeff(), 1e-9 * expected.cwiseAbs().maxCoeff());
+  // The factored part: everything but the off-pattern blocks, still positive semi-definite.
+  const Eigen::MatrixXd lower = Eigen::MatrixXd(both.Lower());
+  const Eigen::MatrixXd factored =
+    lower + lower.transpose() - Eigen::MatrixXd(lower.diagonal().asDiagonal());
+  Eigen::MatrixXd offPattern = Eigen::MatrixXd::Zero(v.size(), v.size());
+  for (const HessianAssembly::OffPatternBlock& block : both.OffPattern())
+  {
+    offPattern.block<3, 3>(3 * block.Row, 3 * block.Col) += block.Block;
+    offPattern.block<3, 3>(3 * block.Col, 3 * block.Row) += block.Block.transpose();
+  }
+  const Eigen::MatrixXd springsDense = Eigen::MatrixXd(springs.Lower());
+  const Eigen::MatrixXd springsFull =
+    springsDense + springsDense.transpose() - Eigen::MatrixXd(springsDense.diagonal().asDiagonal());
+  EXPECT_LT((factored + offPattern - springsFull - dense.H).cwiseAbs().maxCoeff(),
+    1e-9 * dense.H.cwiseAbs().maxCoeff());
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(factored - springsFull);
+  EXPECT_GT(eigen.eigenvalues().minCoeff(), -1e-9 * dense.H.norm());
+}
