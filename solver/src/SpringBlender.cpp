@@ -113,6 +113,11 @@ bool SpringBlender::Internals::ResolveSelfContact(const std::vector<double>& wei
   }
   const int substeps = std::max(
     1, static_cast<int>(std::ceil(WeightDistance(from, weights) / MaxWarmStartGap - 1e-9)));
+  // Newton's steps see the barrier's curvature (its Hessian), L-BFGS only what its pairs
+  // learnt, and the barrier is stiff near contact: the self-contact solves are Newton's, as the
+  // pressing ones are.
+  EquilibriumOptions barrierOptions = options;
+  barrierOptions.Method = EquilibriumMethod::TruncatedNewton;
   for (int step = 1; step <= substeps; ++step)
   {
     std::vector<double> w(weights.size());
@@ -121,7 +126,7 @@ bool SpringBlender::Internals::ResolveSelfContact(const std::vector<double>& wei
     {
       w[k] = step == substeps ? weights[k] : (1.0 - t) * from[k] + t * weights[k];
     }
-    result.Report = SolveAt(w, coordinates, rest, options, {}, barrier);
+    result.Report = SolveAt(w, coordinates, rest, barrierOptions, {}, barrier);
     result.TotalIterations += result.Report.Iterations;
     result.TotalFactorizations += result.Report.Factorizations;
     result.TotalTimings += result.Report.Timings;

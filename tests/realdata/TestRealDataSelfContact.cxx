@@ -13,7 +13,6 @@
 #include "vtkPointData.h"
 #include "vtkSphere.h"
 #include "vtkSpringBlendFilter.h"
-#include "vtkSpringBlendOBJReader.h"
 #include "vtkUnstructuredGrid.h"
 
 #include "springblend/Geometry.h"
@@ -30,18 +29,6 @@ using namespace springblend_test;
 namespace
 {
 const std::string Data = SPRINGBLEND_SHARED_DATA "/";
-
-vtkSmartPointer<vtkPolyData> Read(const std::string& path)
-{
-  if (path.substr(path.size() - 4) != ".obj")
-  {
-    return ReadPly(path);
-  }
-  vtkNew<vtkSpringBlendOBJReader> reader;
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  return reader->GetOutput();
-}
 
 /// The polygons of `surface` split as fans.
 springblend::Triangles Triangulate(vtkPolyData* surface)
@@ -89,8 +76,8 @@ protected:
     {
       GTEST_SKIP() << "no " << Data + source;
     }
-    Source = Read(Data + source);
-    Target = Read(Data + target);
+    Source = ReadSurface(Data + source);
+    Target = ReadSurface(Data + target);
     Diagonal = std::sqrt(Source->GetLength2());
   }
 
@@ -122,11 +109,6 @@ protected:
     return result;
   }
 };
-
-double MaxDistance(vtkPolyData* a, vtkPolyData* b)
-{
-  return (ToPoints(a) - ToPoints(b)).rowwise().norm().maxCoeff();
-}
 
 } // namespace
 
@@ -207,7 +189,7 @@ TEST_F(SelfContact, BlendsThatDoNotTouchThemselvesAreUnchanged)
       on->Update();
       secondsOff += Field(off->GetSurfaceOutput(), "SolveSeconds");
       secondsOn += Field(on->GetSurfaceOutput(), "SolveSeconds");
-      EXPECT_LT(MaxDistance(off->GetSurfaceOutput(), on->GetSurfaceOutput()), 1e-5 * Diagonal)
+      EXPECT_LT(MaxPointDistance(off->GetSurfaceOutput(), on->GetSurfaceOutput()), 1e-5 * Diagonal)
         << target << " alpha " << step / 4.0;
       EXPECT_EQ(Field(on->GetSurfaceOutput(), "SelfContactPairs"), 0.0) << target;
       EXPECT_EQ(Field(on->GetSurfaceOutput(), "SelfIntersections"), 0.0) << target;
