@@ -3,7 +3,9 @@
 // given: a warm sweep of Alpha over [0, 1] with self-contact off and on (median step, the
 // largest difference of the results), cold blends extrapolated to the given weights (triangle
 // pairs that intersect, time and Newton iterations, off and on), and how the check of a free
-// blend and the barrier's energy grow with the surface (icospheres). Asserts nothing.
+// blend and the barrier's energy grow with the surface (icospheres). The free blends use the
+// filter's default method (L-BFGS on the kept factor; --newton: truncated Newton); the
+// barrier solves are always Newton's. Asserts nothing.
 #include "TestShapes.h"
 
 #include "springblend/Blend.h"
@@ -24,6 +26,9 @@ using namespace springblend;
 
 namespace
 {
+
+/// The free blends' method: the filter's default (L-BFGS on the kept factor) unless --newton.
+EquilibriumOptions Options;
 
 double Now()
 {
@@ -62,10 +67,10 @@ void Sweep(const springblend_test::Surface& a, const springblend_test::Surface& 
     {
       const std::vector<double> weights = AlphaWeights(static_cast<double>(step) / steps);
       double start = Now();
-      const BlendResult x = off->Blend(weights);
+      const BlendResult x = off->Blend(weights, Options);
       times[0].push_back(Now() - start);
       start = Now();
-      const BlendResult y = on->Blend(weights);
+      const BlendResult y = on->Blend(weights, Options);
       times[1].push_back(Now() - start);
       largestDifference = std::max(
         largestDifference, (x.Coordinates - y.Coordinates).rowwise().norm().maxCoeff() / diagonal);
@@ -85,7 +90,7 @@ void Extrapolate(
   {
     const auto blender = MakeBlender(a, b, selfContact);
     const double start = Now();
-    const BlendResult result = blender->Blend(AlphaWeights(alpha));
+    const BlendResult result = blender->Blend(AlphaWeights(alpha), Options);
     const double seconds = Now() - start;
     std::printf("  alpha %.2f self-contact %-3s: %3d intersecting triangle pairs, %2d pairs "
                 "held, %d barrier solves, %3d iterations, converged %d, %.2f s\n",
@@ -144,10 +149,16 @@ int main(int argc, char** argv)
   int steps = 8, repetitions = 3;
   std::vector<double> extrapolations;
   std::vector<std::string> files;
+  Options.Method = EquilibriumMethod::FactoredQuasiNewton;
+  Options.MaxIterations = 1000;
   for (int i = 1; i < argc; ++i)
   {
     const std::string arg = argv[i];
-    if (arg == "--steps" && i + 1 < argc)
+    if (arg == "--newton")
+    {
+      Options.Method = EquilibriumMethod::TruncatedNewton;
+    }
+    else if (arg == "--steps" && i + 1 < argc)
     {
       steps = std::atoi(argv[++i]);
     }
@@ -167,7 +178,7 @@ int main(int argc, char** argv)
   if (files.size() % 2 != 0)
   {
     std::fprintf(stderr,
-      "usage: springblend_selfcontact_bench [--steps N] [--repetitions R] "
+      "usage: springblend_selfcontact_bench [--newton] [--steps N] [--repetitions R] "
       "[--extrapolate ALPHA]... SOURCE.ply TARGET.ply [SOURCE TARGET]...\n");
     return 1;
   }
