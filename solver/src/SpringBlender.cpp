@@ -72,6 +72,74 @@ void SpringBlender::Internals::SolveFreeBlend(const std::vector<double>& weights
   }
 }
 
+/// Self-contact after the free solve (docs/method.md, section 7): nothing to do where the free
+/// equilibrium comes nowhere near itself; else the barrier solve, from the free equilibrium
+/// where it does not intersect itself, from the nearest intersection-free blend (or shape)
+/// in substeps otherwise.
+bool SpringBlender::Internals::ResolveSelfContact(const std::vector<double>& weights,
+  const EquilibriumOptions& options, BlendedRestLengths& rest, BlendResult& result)
+{
+  const SelfContactBarrier* barrier = SelfContactTerm();
+  const Triangles& surface = Network.SurfaceTriangles;
+  const std::vector<SelfContactPair> active = barrier->ActivePairs(result.Coordinates);
+  double smallest = barrier->Distance();
+  for (const SelfContactPair& pair : active)
+  {
+    smallest = std::min(smallest, pair.Distance);
+  }
+  result.FreeSelfIntersections = CountSelfIntersections(result.Coordinates, surface);
+  if (active.empty() && result.FreeSelfIntersections == 0)
+  {
+    SelfSolved.Add(weights, result.Coordinates); // touches nothing: also a self-contact blend
+    result.SelfContact.assign(result.Coordinates.rows(), 0);
+    return false;
+  }
+  std::vector<double> from = weights;
+  Points coordinates = result.Coordinates;
+  if (result.FreeSelfIntersections > 0 || !(smallest > 0.0))
+  {
+    if (SelfSolved.Empty())
+    {
+      result.Warnings.push_back("self-contact: every shape intersects itself, so no blend can "
+                                "start from one that does not; no self-contact solve");
+      result.SelfContact =
+        SelfContactBarrier::HeldPoints(active, static_cast<int>(result.Coordinates.rows()));
+      result.SelfContactPairs = static_cast<int>(active.size());
+      return false;
+    }
+    const SolvedBlend& nearest = SelfSolved.Nearest(weights);
+    from = nearest.Weights;
+    coordinates = nearest.Coordinates;
+  }
+  const int substeps = std::max(
+    1, static_cast<int>(std::ceil(WeightDistance(from, weights) / MaxWarmStartGap - 1e-9)));
+  // Newton's steps see the barrier's curvature (its Hessian), L-BFGS only what its pairs
+  // learnt, and the barrier is stiff near contact: the self-contact solves are Newton's, as the
+  // pressing ones are.
+  EquilibriumOptions barrierOptions = options;
+  barrierOptions.Method = EquilibriumMethod::TruncatedNewton;
+  for (int step = 1; step <= substeps; ++step)
+  {
+    std::vector<double> w(weights.size());
+    const double t = static_cast<double>(step) / substeps;
+    for (size_t k = 0; k < w.size(); ++k)
+    {
+      w[k] = step == substeps ? weights[k] : (1.0 - t) * from[k] + t * weights[k];
+    }
+    result.Report = SolveAt(w, coordinates, rest, barrierOptions, {}, barrier);
+    result.TotalIterations += result.Report.Iterations;
+    result.TotalFactorizations += result.Report.Factorizations;
+    result.TotalTimings += result.Report.Timings;
+    ++result.SelfContactSolves;
+    if (result.Report.Aborted)
+    {
+      break;
+    }
+  }
+  result.Coordinates = std::move(coordinates);
+  return true;
+}
+
 SpringBlender::SpringBlender()
   : Impl(new Internals)
 {
@@ -116,6 +184,39 @@ void SpringBlender::SetVolumeStiffness(double stiffness)
     this->Impl->VolumeStiffness = stiffness;
     this->Impl->SeedWarmStarts();
   }
+}
+
+void SpringBlender::SetSelfContact(const SelfContactOptions& options)
+{
+  if (!(options.Distance > 0.0) || !std::isfinite(options.Distance))
+  {
+    throw Error("the self-contact distance must be a finite fraction of the diagonal > 0, got " +
+      std::to_string(options.Distance));
+  }
+  if (!(options.Stiffness > 0.0) || !std::isfinite(options.Stiffness))
+  {
+    throw Error("the self-contact stiffness must be a finite number > 0, got " +
+      std::to_string(options.Stiffness));
+  }
+  if (options.ExcludedRings < 1)
+  {
+    throw Error("the self-contact exclusion needs at least one ring, got " +
+      std::to_string(options.ExcludedRings));
+  }
+  SelfContactOptions& current = this->Impl->SelfContact;
+  if (options.Enabled != current.Enabled || options.Distance != current.Distance ||
+    options.Stiffness != current.Stiffness || options.ExcludedRings != current.ExcludedRings)
+  {
+    current = options;
+    this->Impl->SelfBarrier.reset();
+    this->Impl->SeedSelfContactStarts();
+    this->Impl->Pressed.Forget();
+  }
+}
+
+const SelfContactOptions& SpringBlender::SelfContact() const
+{
+  return this->Impl->SelfContact;
 }
 
 double SpringBlender::VolumeStiffness() const
@@ -204,7 +305,8 @@ std::vector<int> SpringBlender::SetInBetweens(int target, const std::vector<InBe
       impl.Embedding, inverted.back()));
   }
   impl.Rig.SetInBetweens(target, std::move(embedded));
-  impl.MakeSolver(); // the inversion barrier guards the in-betweens too
+  impl.MakeSolver();        // the inversion barrier guards the in-betweens too
+  impl.SelfBarrier.reset(); // and the self-contact barrier is zero at them
   impl.SeedWarmStarts();
   return inverted;
 }
@@ -272,12 +374,49 @@ BlendResult SpringBlender::Blend(const std::vector<double>& weights,
   {
     impl.SolveFreeBlend(weights, options, progress, rest, result);
   }
+  const SelfContactBarrier* selfContact = impl.SelfContactTerm();
+  // Where self-contact leaves the free blend as it is, its check already gave the figures.
+  bool checked = false;
+  if (selfContact && !resumeContact && !result.Report.Aborted)
+  {
+    checked = !impl.ResolveSelfContact(weights, options, rest, result);
+  }
   result.LinearCoordinates = impl.LinearCoordinates(weights);
   if (pressing && !result.Report.Aborted)
   {
     const std::unique_ptr<VolumeTerm> volume = impl.MakeVolumeTerm(weights);
-    impl.Pressed.Press(*impl.Solver, impl.Network, weights, resumeContact, rest.RestLengths,
-      volume.get(), *contact, options, result);
+    std::vector<const EnergyTerm*> others;
+    if (volume)
+    {
+      others.push_back(volume.get());
+    }
+    if (selfContact)
+    {
+      others.push_back(selfContact);
+    }
+    impl.Pressed.Press(*impl.Solver, impl.Network, weights, resumeContact, rest.RestLengths, others,
+      *contact, options, result);
+    checked = checked && result.ContactRounds == 0;
+  }
+  if (checked)
+  {
+    result.SelfIntersections = result.FreeSelfIntersections;
+  }
+  else
+  {
+    const std::vector<SelfContactPair> active =
+      selfContact ? selfContact->ActivePairs(result.Coordinates) : std::vector<SelfContactPair>();
+    result.SelfContact =
+      SelfContactBarrier::HeldPoints(active, static_cast<int>(result.Coordinates.rows()));
+    result.SelfContactPairs = static_cast<int>(active.size());
+    result.SelfIntersections =
+      CountSelfIntersections(result.Coordinates, impl.Network.SurfaceTriangles);
+  }
+  if (result.SelfIntersections > 0)
+  {
+    result.Warnings.push_back(
+      "the blended surface intersects itself: " + std::to_string(result.SelfIntersections) +
+      " triangle pairs" + (selfContact ? "" : " (self-contact is off)"));
   }
   result.RestLengths = std::move(rest.RestLengths);
   result.ClampedRestLengths = rest.Clamped;

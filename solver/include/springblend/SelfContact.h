@@ -1,0 +1,129 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// SpringBlend solver: self-contact of the surface, a barrier between the surface's points and
+// triangles and between its edges that keeps parts of the surface that are not neighbours on
+// the rest surface from passing through each other.
+//
+// For every pair (point p, triangle T) and (edge e, edge f) that is not excluded, with
+// distance d below the contact distance dhat, the energy gains IPC's clamped log barrier
+// (Li et al. 2020)
+//
+//     kappa b(d),  b(d) = -(d - dhat)^2 log(d / dhat)  for 0 < d < dhat, 0 beyond,
+//
+// (edge pairs times IPC's mollifier of nearly parallel edges): zero, with two derivatives, at
+// and beyond dhat, so a blend whose surface comes nowhere near itself is not changed at all;
+// infinite at d = 0, so a line search that never increases the energy never lets a pair touch
+// at an iterate, and StepBound (a conservative advance by distances, as IPC's additive CCD)
+// keeps pairs from passing through each other between two iterates. Excluded are the pairs
+// that are neighbours on the rest surface: a point within `ExcludedRings` edges of a corner of
+// the triangle (or of an end of the other edge). A pair that is closer than 2 dhat in one of
+// the shapes (parts that nearly touch in the source or a target: closed lips) gets the reach
+// half its smallest distance in the shapes instead of dhat, so the barrier is zero at every
+// shape (as the inversion barrier's reach is), and a pair at zero distance in a shape is left
+// out. docs/method.md, section 7, gives the formulas.
+#pragma once
+
+#include "springblend/EnergyTerm.h"
+#include "springblend/Types.h"
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+namespace springblend
+{
+
+/// The self-contact of a blend (SpringBlender::SetSelfContact).
+struct SelfContactOptions
+{
+  /// Whether the blend's surface is kept from passing through itself.
+  bool Enabled = true;
+  /// The contact distance dhat as a fraction of the source surface's bounding-box diagonal
+  /// (> 0): parts closer than this push each other apart.
+  double Distance = 0.002;
+  /// Pairs within this many surface edges of each other on the rest surface are neighbours,
+  /// never in contact (>= 1).
+  int ExcludedRings = 2;
+  /// The barrier stiffness kappa in units of (largest spring stiffness x mean rest length) /
+  /// dhat: the push of a fully compressed average spring at about half the contact distance.
+  double Stiffness = 1.0;
+};
+
+/// One pair of the barrier: a point and a triangle, or two edges (4 network point ids).
+struct SelfContactPair
+{
+  bool EdgeEdge = false;
+  std::array<int, 4> Points = { 0, 0, 0, 0 }; ///< p, a, b, c or e0, e1, f0, f1
+  int First = 0, Second = 0;                  ///< point and triangle, or the two edge ids
+  double Distance = 0.0;                      ///< between the primitives, where found
+};
+
+class SelfContactBarrier : public EnergyTerm
+{
+public:
+  /// Over `triangles` (#F by 3 network point ids: the surface), with the `shapes` (#P by 3
+  /// each, source first: the rest surface, and the shapes at which the barrier must be zero),
+  /// the absolute contact distance `distance` > 0 and the barrier stiffness `stiffness` > 0.
+  /// Throws Error on a non-positive distance or stiffness.
+  SelfContactBarrier(const Triangles& triangles, const std::vector<Points>& shapes, double distance,
+    double stiffness, int excludedRings = 2);
+
+  double Energy(const Points& points, Eigen::VectorXd* gradient) const override;
+  /// Per pair the exact 12 x 12 Hessian of kappa b(d) (with `project`: its eigenvalues clamped
+  /// at zero, IPC's projection); blocks between a point and a triangle's corners go to the
+  /// assembly's separately stored part, as springs do not couple them.
+  void AddHessian(const Points& points, bool project, HessianSink& add) const override;
+  bool IsRigidlyInvariant() const override { return true; }
+  double CurvatureScale() const override { return Stiffness; }
+  /// The largest t in (0, 1] such that no pair reaches zero distance on the straight move
+  /// from + t (to - from): per pair, advances of 0.9 d / (the largest relative move of its
+  /// points, the pair's mean move taken out) until its distance is below a tenth of the
+  /// start's (additive CCD, Li et al. 2021; at most 64 advances, then the bound so far).
+  double StepBound(const Points& from, const Points& to) const override;
+
+  /// The pairs closer than the contact distance at `points` (not excluded).
+  std::vector<SelfContactPair> ActivePairs(const Points& points) const;
+  /// Per network point (#P), 1 where an active pair holds it (its point, the triangle's
+  /// corners, the edges' ends).
+  std::vector<int> HeldPoints(const Points& points) const;
+  static std::vector<int> HeldPoints(const std::vector<SelfContactPair>& active, int pointCount);
+  /// The smallest distance over the pairs closer than the contact distance (the contact
+  /// distance when there is none).
+  double SmallestDistance(const Points& points) const;
+
+  double Distance() const { return Dhat; }
+  /// kappa.
+  double Stiffness = 1.0;
+
+private:
+  /// Calls `visit(pair, points, case, squared distance, reach)` for the pairs not excluded
+  /// whose primitives' boxes come within `reach` at `points` (reach: the pair's own).
+  template <class Visit>
+  void ForEachCandidate(const Points& points, double reach, Visit&& visit) const;
+  /// The pairs whose triangles' boxes swept from `from` to `to` overlap and that can come to
+  /// zero distance before t = reachable().
+  template <class Reachable, class Visit>
+  void ForEachCandidateSwept(
+    const Points& from, const Points& to, Reachable reachable, Visit&& visit) const;
+  template <class Visit>
+  void Generate(int f, int g, Visit& visit) const;
+  bool Excluded(const SelfContactPair& pair) const;
+  bool WithinRings(int a, int b) const;
+
+  Triangles Tris;
+  Eigen::Matrix<int, Eigen::Dynamic, 2, Eigen::RowMajor> Edges;
+  Eigen::Matrix<int, Eigen::Dynamic, 3, Eigen::RowMajor> TriangleEdges; ///< per triangle
+  std::vector<int> PointOwner;         ///< the first triangle at each point (-1: none)
+  std::vector<int> EdgeOwner;          ///< the first triangle at each edge
+  std::vector<std::vector<int>> Rings; ///< per point, the sorted points within the rings
+  /// The reach of the pairs closer than 2 dhat in a shape (0: left out), by pair key.
+  std::unordered_map<std::uint64_t, double> ShapeReach;
+  double PairReach(const SelfContactPair& pair) const;
+  Eigen::VectorXd EdgeMollifierEps; ///< per edge, 1e-3 x its rest length^2
+  double Dhat = 0.0;
+  int PointCount = 0;
+  int RingCount = 2;
+};
+
+} // namespace springblend

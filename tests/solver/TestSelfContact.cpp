@@ -1,0 +1,440 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Self-contact: the barrier's gradient and Hessian against finite differences in every case of
+// closest features, the step bound that stops a point before it passes through a triangle,
+// the self-intersection count, and blends of a bar folded onto itself that stay
+// intersection-free while blends that do not touch themselves are unchanged.
+#include "TestShapes.h"
+
+#include "HessianAssembly.h"
+#include "springblend/Blend.h"
+#include "springblend/EquilibriumSolver.h"
+#include "springblend/Geometry.h"
+#include "springblend/SelfContact.h"
+#include "springblend/SelfIntersection.h"
+#include "springblend/SpringBlender.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+
+#include <map>
+
+using namespace springblend;
+
+namespace
+{
+
+/// Collects a term's Hessian blocks into a dense matrix.
+class DenseSink : public HessianSink
+{
+public:
+  explicit DenseSink(int points)
+    : H(Eigen::MatrixXd::Zero(3 * points, 3 * points))
+  {
+  }
+  void Add(int i, int j, const Eigen::Matrix3d& block) override
+  {
+    H.block<3, 3>(3 * i, 3 * j) += block;
+    if (i != j)
+    {
+      H.block<3, 3>(3 * j, 3 * i) += block.transpose();
+    }
+  }
+  void AddTetBlocks(Eigen::Index, const std::array<Eigen::Matrix3d, 10>&) override {}
+  Eigen::MatrixXd H;
+};
+
+/// Two triangles far apart at rest (so no pair is excluded by the rest distance): (0, 1, 2)
+/// and (3, 4, 5).
+struct TwoTriangles
+{
+  Triangles Faces;
+  Points Rest;
+  TwoTriangles()
+    : Faces(2, 3)
+    , Rest(6, 3)
+  {
+    Faces << 0, 1, 2, 3, 4, 5;
+    Rest << 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 10, 1, 0, 10, 0, 1, 10;
+  }
+};
+
+Eigen::VectorXd Flatten(const Points& x)
+{
+  return Eigen::Map<const Eigen::VectorXd>(x.data(), x.size());
+}
+
+Points Unflatten(const Eigen::VectorXd& v)
+{
+  return Eigen::Map<const Points>(v.data(), v.size() / 3, 3);
+}
+
+/// Checks the gradient and the exact Hessian of `term` at `x` against central differences.
+void ExpectDerivativesMatch(const EnergyTerm& term, const Points& x, const std::string& what)
+{
+  Eigen::VectorXd gradient = Eigen::VectorXd::Zero(x.size());
+  const double energy = term.Energy(x, &gradient);
+  ASSERT_TRUE(std::isfinite(energy)) << what;
+  ASSERT_GT(energy, 0.0) << what << ": no pair within the contact distance";
+  DenseSink sink(static_cast<int>(x.rows()));
+  term.AddHessian(x, false, sink);
+  const double h = 1e-6;
+  const Eigen::VectorXd v = Flatten(x);
+  for (Eigen::Index k = 0; k < v.size(); ++k)
+  {
+    Eigen::VectorXd plus = v, minus = v;
+    plus[k] += h;
+    minus[k] -= h;
+    Eigen::VectorXd gPlus = Eigen::VectorXd::Zero(v.size()), gMinus = gPlus;
+    const double ePlus = term.Energy(Unflatten(plus), &gPlus);
+    const double eMinus = term.Energy(Unflatten(minus), &gMinus);
+    const double scale = gradient.cwiseAbs().maxCoeff();
+    EXPECT_NEAR((ePlus - eMinus) / (2 * h), gradient[k], 1e-5 * scale) << what << " dof " << k;
+    const Eigen::VectorXd column = (gPlus - gMinus) / (2 * h);
+    const double hScale = sink.H.cwiseAbs().maxCoeff();
+    EXPECT_LT((column - sink.H.col(k)).cwiseAbs().maxCoeff(), 1e-4 * hScale)
+      << what << " Hessian column " << k;
+  }
+  EXPECT_LT((sink.H - sink.H.transpose()).cwiseAbs().maxCoeff(), 1e-9 * sink.H.norm()) << what;
+  // The projection is positive semi-definite.
+  DenseSink projected(static_cast<int>(x.rows()));
+  term.AddHessian(x, true, projected);
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(projected.H);
+  EXPECT_GT(eigen.eigenvalues().minCoeff(), -1e-9 * projected.H.norm()) << what;
+}
+
+} // namespace
+
+TEST(SelfContact, GradientAndHessianMatchFiniteDifferencesInEveryCase)
+{
+  const TwoTriangles shape;
+  const SelfContactBarrier barrier(shape.Faces, { shape.Rest }, 0.2, 3.0);
+  const Points lower = shape.Rest.topRows(3);
+  const std::map<std::string, Eigen::Matrix3d> uppers = {
+    // Corner 3 above the inside of (0, 1, 2): point-plane (and edge pairs).
+    { "point-plane",
+      (Eigen::Matrix3d() << 0.2, 0.25, 0.08, 1.5, 0.3, 0.9, 0.4, 1.6, 1.0).finished() },
+    // Corner 3 beside edge (0, 1): point-edge.
+    { "point-edge",
+      (Eigen::Matrix3d() << 0.5, -0.1, 0.05, 0.6, -1.5, 0.4, 1.4, -1.2, 0.9).finished() },
+    // Corner 3 beyond corner 0: point-point.
+    { "point-point",
+      (Eigen::Matrix3d() << -0.07, -0.05, 0.06, -1.4, -0.3, 0.6, -0.2, -1.5, 0.7).finished() },
+    // Edge (3, 4) crossing over edge (1, 2): edge-edge.
+    { "edge-edge",
+      (Eigen::Matrix3d() << 0.3, 0.3, 0.09, 1.1, 1.0, 0.12, 1.5, 1.9, 1.3).finished() },
+    // Nearly parallel edges over edge (0, 1): the mollifier's range.
+    { "parallel edges",
+      (Eigen::Matrix3d() << 0.1, -0.05, 0.1, 0.9, -0.0502, 0.1003, 0.5, -1.0, 1.5).finished() },
+  };
+  for (const auto& [what, upper] : uppers)
+  {
+    Points x(6, 3);
+    x.topRows(3) = lower;
+    x.bottomRows(3) = upper;
+    ExpectDerivativesMatch(barrier, x, what);
+  }
+}
+
+TEST(SelfContact, NothingWithinTheContactDistanceIsZeroAndNeighboursAreExcluded)
+{
+  const TwoTriangles shape;
+  const SelfContactBarrier barrier(shape.Faces, { shape.Rest }, 0.2, 1.0);
+  Eigen::VectorXd gradient = Eigen::VectorXd::Zero(18);
+  EXPECT_EQ(barrier.Energy(shape.Rest, &gradient), 0.0);
+  EXPECT_EQ(gradient.norm(), 0.0);
+  // A strip of triangles: its neighbours (within two rings) never touch each other, however
+  // close they come.
+  const springblend_test::Surface sphere = springblend_test::MakeSphere(2);
+  const SelfContactBarrier own(sphere.Triangles, { sphere.Points }, 0.3, 1.0);
+  EXPECT_TRUE(own.ActivePairs(sphere.Points).empty());
+  EXPECT_EQ(own.Energy(sphere.Points, nullptr), 0.0);
+  EXPECT_THROW(SelfContactBarrier(shape.Faces, { shape.Rest }, 0.0, 1.0), Error);
+}
+
+TEST(SelfContact, TheStepBoundStopsAPointBeforeItPassesThroughATriangle)
+{
+  const TwoTriangles shape;
+  const SelfContactBarrier barrier(shape.Faces, { shape.Rest }, 0.05, 1.0);
+  Points from = shape.Rest;
+  from.bottomRows(3).col(2).setConstant(0.5); // the upper triangle flat at z = 0.5
+  from.row(3) << 0.2, 0.2, 0.5;
+  Points to = from;
+  to.row(3) << 0.2, 0.2, -0.5; // corner 3 would pass through (0, 1, 2)
+  const double t = barrier.StepBound(from, to);
+  EXPECT_GT(t, 0.0);
+  EXPECT_LT(t, 0.5); // the plane is at t = 0.5
+  const Points at = from + t * (to - from);
+  EXPECT_GT(at(3, 2), 0.0);
+  // A move that keeps away is not bounded.
+  Points away = from;
+  away.row(3) << 0.2, 0.2, 2.0;
+  EXPECT_EQ(barrier.StepBound(from, away), 1.0);
+  // Edges that would cross: edge (3, 4) swept down through edge (1, 2).
+  Points edgesFrom = shape.Rest;
+  edgesFrom.bottomRows(3) << 0.3, 0.3, 0.5, 1.1, 1.0, 0.5, 1.5, 1.9, 1.0;
+  Points edgesTo = edgesFrom;
+  edgesTo.bottomRows(3).col(2).array() -= 1.0;
+  const double te = barrier.StepBound(edgesFrom, edgesTo);
+  EXPECT_LT(te, 0.5);
+  EXPECT_EQ(CountSelfIntersections(edgesFrom + te * (edgesTo - edgesFrom), shape.Faces), 0);
+}
+
+TEST(SelfIntersection, CountsCrossingTrianglesAndNotNeighbours)
+{
+  TwoTriangles shape;
+  EXPECT_EQ(CountSelfIntersections(shape.Rest, shape.Faces), 0);
+  Points x = shape.Rest;
+  x.bottomRows(3) << 0.2, 0.2, -0.5, 0.3, 0.2, 0.5, 0.2, 0.3, 0.5; // pierces (0, 1, 2)
+  EXPECT_EQ(CountSelfIntersections(x, shape.Faces), 1);
+  const auto pairs = SelfIntersectingTrianglePairs(x, shape.Faces);
+  ASSERT_EQ(pairs.size(), 1u);
+  EXPECT_EQ(pairs[0], std::make_pair(0, 1));
+  // A closed sphere: none; one that shares a corner and folds through: one.
+  const springblend_test::Surface sphere = springblend_test::MakeSphere(2);
+  EXPECT_EQ(CountSelfIntersections(sphere.Points, sphere.Triangles), 0);
+  Triangles shared(2, 3);
+  shared << 0, 1, 2, 0, 3, 4;
+  Points fan(5, 3);
+  fan << 0, 0, 0, 2, 0, 0, 0, 2, 0, 0.5, 0.7, -1, 0.5, 0.7, 1; // edge (3, 4) crosses (0, 1, 2)
+  EXPECT_EQ(CountSelfIntersections(fan, shared), 1);
+  fan.row(4) << 0.5, 0.7, -0.5;
+  EXPECT_EQ(CountSelfIntersections(fan, shared), 0);
+}
+
+namespace
+{
+/// A bar and the same bar bent by 5 radians: extrapolated beyond 1.3 its ends pass through
+/// each other (the ring closes) unless self-contact holds them.
+struct RingPair
+{
+  springblend_test::Surface Straight, Bent;
+  RingPair()
+    : Straight(springblend_test::MakeBar(12, 24, 6.0, 0.5, 0.0))
+    , Bent(springblend_test::MakeBar(12, 24, 6.0, 0.5, 5.0))
+  {
+  }
+};
+} // namespace
+
+TEST(SelfContact, ABarBentIntoARingDoesNotPassThroughItself)
+{
+  const RingPair bars;
+  SpringBlender free, held;
+  free.Build({ bars.Straight.Points, bars.Bent.Points }, bars.Straight.Triangles);
+  held.Build({ bars.Straight.Points, bars.Bent.Points }, bars.Straight.Triangles);
+  SelfContactOptions off;
+  off.Enabled = false;
+  free.SetSelfContact(off);
+  for (double alpha : { 0.5, 1.0, 1.4, 1.6, 2.0 })
+  {
+    const BlendResult a = free.Blend(AlphaWeights(alpha));
+    const BlendResult b = held.Blend(AlphaWeights(alpha));
+    ASSERT_TRUE(a.Report.Converged && b.Report.Converged) << alpha;
+    const int before = CountSelfIntersections(a.Coordinates, bars.Straight.Triangles);
+    const int after = CountSelfIntersections(b.Coordinates, bars.Straight.Triangles);
+    EXPECT_EQ(a.SelfIntersections, before);
+    EXPECT_EQ(b.SelfIntersections, after);
+    EXPECT_EQ(after, 0) << alpha;
+    if (alpha <= 1.0)
+    {
+      // Nowhere near itself: exactly the blend without self-contact.
+      EXPECT_EQ(before, 0);
+      EXPECT_EQ(b.SelfContactSolves, 0);
+      EXPECT_EQ((a.Coordinates - b.Coordinates).cwiseAbs().maxCoeff(), 0.0) << alpha;
+      EXPECT_EQ(std::count(b.SelfContact.begin(), b.SelfContact.end(), 1), 0);
+    }
+    else
+    {
+      EXPECT_GT(before, 0) << alpha << ": the ring no longer closes through itself";
+      EXPECT_GT(b.SelfContactSolves, 0);
+      EXPECT_GT(b.SelfContactPairs, 0);
+      EXPECT_GT(std::count(b.SelfContact.begin(), b.SelfContact.end(), 1), 0);
+      EXPECT_FALSE(a.Warnings.empty()); // the free blend says that it intersects itself
+    }
+  }
+}
+
+TEST(SelfContact, TheLineSearchNeverLetsTheRingPassThroughBetweenIterates)
+{
+  const RingPair bars;
+  SpringBlender blender;
+  blender.Build({ bars.Straight.Points, bars.Bent.Points }, bars.Straight.Triangles);
+  const SpringNetwork& network = blender.Network();
+  const std::vector<Points>& shapes = blender.ShapeCoordinates();
+  // From the bent shape straight to the rest lengths of weight 2 (no substeps), under the
+  // barrier alone: iterate k is the result of a fresh solve stopped after k iterations.
+  const double alpha = 2.0;
+  const Eigen::VectorXd& r0 = blender.ShapeRestLengths()[0];
+  const Eigen::VectorXd& r1 = blender.ShapeRestLengths()[1];
+  const Eigen::VectorXd rest = ((1 - alpha) * r0 + alpha * r1).cwiseMax(0.05 * r0.cwiseMin(r1));
+  const double dhat = 0.002 * BoundingBoxDiagonal(shapes[0].topRows(network.NumberOfSurfacePoints));
+  const SelfContactBarrier barrier(
+    network.SurfaceTriangles, shapes, dhat, network.Stiffness.maxCoeff() * r0.mean() / dhat);
+  for (int k = 1; k <= 12; ++k)
+  {
+    EquilibriumSolver solver(network);
+    Points x = shapes[1];
+    EquilibriumOptions options;
+    options.MaxIterations = k;
+    solver.Solve(rest, x, options, {}, { &barrier });
+    EXPECT_EQ(CountSelfIntersections(x, network.SurfaceTriangles), 0) << "iterate " << k;
+    EXPECT_TRUE(std::isfinite(barrier.Energy(x, nullptr))) << "iterate " << k;
+  }
+  {
+    EquilibriumSolver solver(network);
+    Points x = shapes[1];
+    EquilibriumOptions options;
+    options.MaxIterations = 1000;
+    const EquilibriumReport report = solver.Solve(rest, x, options, {}, { &barrier });
+    EXPECT_TRUE(report.Converged) << report.Iterations << " iterations";
+    EXPECT_EQ(CountSelfIntersections(x, network.SurfaceTriangles), 0);
+  }
+  // Without the barrier the same solve passes through itself.
+  EquilibriumSolver solver(network);
+  Points x = shapes[1];
+  solver.Solve(rest, x);
+  EXPECT_GT(CountSelfIntersections(x, network.SurfaceTriangles), 0);
+}
+
+TEST(SelfContact, WrongOptionsAreRefusedWithTheirFault)
+{
+  const RingPair bars;
+  SpringBlender blender;
+  blender.Build({ bars.Straight.Points, bars.Bent.Points }, bars.Straight.Triangles);
+  SelfContactOptions options;
+  options.Distance = 0.0;
+  try
+  {
+    blender.SetSelfContact(options);
+    FAIL() << "a zero contact distance was taken";
+  }
+  catch (const Error& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("self-contact distance"), std::string::npos);
+  }
+  options.Distance = std::nan("");
+  EXPECT_THROW(blender.SetSelfContact(options), Error);
+  options.Distance = 0.002;
+  options.Stiffness = -1.0;
+  EXPECT_THROW(blender.SetSelfContact(options), Error);
+  options.Stiffness = 1.0;
+  options.ExcludedRings = 0;
+  EXPECT_THROW(blender.SetSelfContact(options), Error);
+  EXPECT_TRUE(blender.SelfContact().Enabled); // unchanged by the refused options
+}
+
+namespace
+{
+/// An open strip (nx by ny points, length 6, width 1) rolled about the y axis by `angle`
+/// radians: an open surface, so the blender gives it a shell network.
+springblend_test::Surface MakeRolledStrip(int nx, int ny, double angle)
+{
+  springblend_test::Surface strip;
+  strip.Points.resize(nx * ny, 3);
+  const double length = 6.0;
+  for (int i = 0; i < nx; ++i)
+  {
+    const double s = length * (static_cast<double>(i) / (nx - 1) - 0.5);
+    for (int j = 0; j < ny; ++j)
+    {
+      const double y = static_cast<double>(j) / (ny - 1);
+      if (angle == 0.0)
+      {
+        strip.Points.row(i * ny + j) << s, y, 0.0;
+      }
+      else
+      {
+        const double radius = length / angle, phi = s / radius;
+        strip.Points.row(i * ny + j) << radius * std::sin(phi), y, radius * (1.0 - std::cos(phi));
+      }
+    }
+  }
+  strip.Triangles.resize(2 * (nx - 1) * (ny - 1), 3);
+  int t = 0;
+  for (int i = 0; i + 1 < nx; ++i)
+  {
+    for (int j = 0; j + 1 < ny; ++j)
+    {
+      const int a = i * ny + j, b = (i + 1) * ny + j;
+      strip.Triangles.row(t++) << a, b, b + 1;
+      strip.Triangles.row(t++) << a, b + 1, a + 1;
+    }
+  }
+  return strip;
+}
+} // namespace
+
+TEST(SelfContact, TheShellOfAnOpenStripRolledShutDoesNotPassThroughItself)
+{
+  const springblend_test::Surface flat = MakeRolledStrip(49, 7, 0.0);
+  const springblend_test::Surface rolled = MakeRolledStrip(49, 7, 1.5 * M_PI);
+  SpringBlender free, held;
+  const BuildReport report = free.Build({ flat.Points, rolled.Points }, flat.Triangles);
+  ASSERT_TRUE(report.Shell);
+  held.Build({ flat.Points, rolled.Points }, flat.Triangles);
+  SelfContactOptions off;
+  off.Enabled = false;
+  free.SetSelfContact(off);
+  for (double alpha : { 1.0, 1.6 })
+  {
+    const BlendResult a = free.Blend(AlphaWeights(alpha));
+    const BlendResult b = held.Blend(AlphaWeights(alpha));
+    ASSERT_TRUE(a.Report.Converged && b.Report.Converged) << alpha;
+    EXPECT_EQ(CountSelfIntersections(b.Coordinates, flat.Triangles), 0) << alpha;
+    if (alpha == 1.0)
+    {
+      EXPECT_EQ((a.Coordinates - b.Coordinates).cwiseAbs().maxCoeff(), 0.0);
+    }
+    else
+    {
+      EXPECT_GT(CountSelfIntersections(a.Coordinates, flat.Triangles), 0)
+        << "the strip no longer rolls through itself";
+      EXPECT_GT(b.SelfContactPairs, 0);
+    }
+  }
+}
+
+TEST(SelfContact, OffPatternBlocksAreInTheProductsAndNotInTheFactoredPart)
+{
+  const RingPair bars;
+  SpringBlender blender;
+  blender.Build({ bars.Straight.Points, bars.Bent.Points }, bars.Straight.Triangles);
+  const BlendResult held = blender.Blend(AlphaWeights(1.6));
+  ASSERT_GT(held.SelfContactPairs, 0);
+  const SpringNetwork& network = blender.Network();
+  const double dhat =
+    0.002 * BoundingBoxDiagonal(bars.Straight.Points.topRows(network.NumberOfSurfacePoints));
+  const SelfContactBarrier barrier(
+    network.SurfaceTriangles, blender.ShapeCoordinates(), dhat, 1.0 / dhat);
+  const Points& x = held.Coordinates;
+  const DegreesOfFreedom dofs(network.NumberOfPoints, {});
+  HessianAssembly springs(network, dofs), both(network, dofs);
+  springs.Assemble(held.RestLengths, x, true, 0.0, {});
+  both.Assemble(held.RestLengths, x, true, 0.0, { &barrier });
+  EXPECT_TRUE(springs.OffPattern().empty());
+  EXPECT_FALSE(both.OffPattern().empty()) << "a point and a triangle's corners: no spring";
+  DenseSink dense(network.NumberOfPoints);
+  barrier.AddHessian(x, true, dense);
+  const Eigen::VectorXd v = Eigen::VectorXd::LinSpaced(3 * network.NumberOfPoints, -1.0, 2.0);
+  const Eigen::VectorXd expected = springs.Multiply(v) + dense.H * v;
+  EXPECT_LT(
+    (both.Multiply(v) - expected).cwiseAbs().maxCoeff(), 1e-9 * expected.cwiseAbs().maxCoeff());
+  // The factored part: everything but the off-pattern blocks, still positive semi-definite.
+  const Eigen::MatrixXd lower = Eigen::MatrixXd(both.Lower());
+  const Eigen::MatrixXd factored =
+    lower + lower.transpose() - Eigen::MatrixXd(lower.diagonal().asDiagonal());
+  Eigen::MatrixXd offPattern = Eigen::MatrixXd::Zero(v.size(), v.size());
+  for (const HessianAssembly::OffPatternBlock& block : both.OffPattern())
+  {
+    offPattern.block<3, 3>(3 * block.Row, 3 * block.Col) += block.Block;
+    offPattern.block<3, 3>(3 * block.Col, 3 * block.Row) += block.Block.transpose();
+  }
+  const Eigen::MatrixXd springsDense = Eigen::MatrixXd(springs.Lower());
+  const Eigen::MatrixXd springsFull =
+    springsDense + springsDense.transpose() - Eigen::MatrixXd(springsDense.diagonal().asDiagonal());
+  EXPECT_LT((factored + offPattern - springsFull - dense.H).cwiseAbs().maxCoeff(),
+    1e-9 * dense.H.cwiseAbs().maxCoeff());
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(factored - springsFull);
+  EXPECT_GT(eigen.eigenvalues().minCoeff(), -1e-9 * dense.H.norm());
+}
