@@ -294,11 +294,13 @@ std::vector<int> SpringBlender::SetInBetweens(int target, const std::vector<InBe
     if (impl.ShellGeometry && shape.Surface.rows() == impl.Network.NumberOfSurfacePoints)
     {
       // A shell network carries its shell into an in-between as into a target.
-      embedded.push_back({ shape.Position,
-        CarryShell(*impl.ShellGeometry, shape.Surface, impl.Network.SurfaceTriangles) });
-      embedded.back().RestLengths = impl.Network.Lengths(embedded.back().Coordinates);
-      embedded.back().TetVolumes =
-        TetrahedronVolumes(embedded.back().Coordinates, impl.Network.Tets);
+      EmbeddedInBetween carried;
+      carried.Position = shape.Position;
+      carried.Coordinates =
+        CarryShell(*impl.ShellGeometry, shape.Surface, impl.Network.SurfaceTriangles);
+      carried.RestLengths = impl.Network.Lengths(carried.Coordinates);
+      carried.TetVolumes = TetrahedronVolumes(carried.Coordinates, impl.Network.Tets);
+      embedded.push_back(std::move(carried));
       continue;
     }
     embedded.push_back(EmbedInBetween(impl.Network, impl.Shapes[0], shape.Position, shape.Surface,
