@@ -118,6 +118,10 @@ protected:
 TEST_F(SelfContact, FingerFoldedBeyondItsTargetDoesNotPassThroughItself)
 {
   Load("finger/finger0.ply", "finger/finger1.ply");
+  if (IsSkipped())
+  {
+    return;
+  }
   for (double alpha : { 1.3, 1.6 })
   {
     const Blended free = BlendAt(alpha, false);
@@ -174,6 +178,10 @@ TEST_F(SelfContact, BlendsThatDoNotTouchThemselvesAreUnchanged)
          std::make_pair("cactus/cactus0.ply", "cactus/cactus15.ply") })
   {
     Load(source, target);
+    if (IsSkipped())
+    {
+      return;
+    }
     if (!Source)
     {
       return;
@@ -204,6 +212,10 @@ TEST_F(SelfContact, BlendsThatDoNotTouchThemselvesAreUnchanged)
 TEST_F(SelfContact, FingerPressedIntoASphereWhileFolding)
 {
   Load("finger/finger0.ply", "finger/finger1.ply");
+  if (IsSkipped())
+  {
+    return;
+  }
   const springblend::Points source = ToPoints(Source);
   const Blended folded = BlendAt(1.3, true);
   const springblend::Points x = ToPoints(folded.Surface);
