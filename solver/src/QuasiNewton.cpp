@@ -84,17 +84,12 @@ EquilibriumReport EquilibriumSolver::Internals::MinimizeQuasiNewton(
     state.CurvatureScales.push_back(term->CurvatureScale());
   }
   int sinceFactorization = 0;
-  if (factored)
-  {
-    // The kept factor, where it was made with the same terms; else one here.
-    if (!(options.ReuseFactorization && Cholesky.HasFactor() &&
-          FactorCurvatureScales == state.CurvatureScales) &&
-      Dofs.FreePoints > 0 && !FactorProjected(state, points))
-    {
-      return report; // not converged: Minimize goes on with truncated Newton
-    }
-  }
-  else if (!Laplacian)
+  // The kept factor, where it was made with the same terms; else one at the first iteration
+  // that needs a step (a solve that starts at its equilibrium factors nothing).
+  bool needFactor = factored &&
+    !(options.ReuseFactorization && Cholesky.HasFactor() &&
+      FactorCurvatureScales == state.CurvatureScales);
+  if (!factored && !Laplacian)
   {
     ScopedTimer timer(report.Timings.Factorization);
     Laplacian.reset(
@@ -129,14 +124,15 @@ EquilibriumReport EquilibriumSolver::Internals::MinimizeQuasiNewton(
       report.Converged = true;
       break;
     }
-    if (factored && ++sinceFactorization > options.RefactorQuasiNewtonIterations)
+    if (factored && (needFactor || ++sinceFactorization > options.RefactorQuasiNewtonIterations))
     {
-      // Slow: a factor at the current point, and the memory starts again.
+      // No factor yet, or slow: a factor at the current point, and the memory starts again.
       if (!FactorProjected(state, points))
       {
         break; // not converged: Minimize goes on with truncated Newton
       }
       bfgs.Clear();
+      needFactor = false;
       sinceFactorization = 1;
     }
     Eigen::VectorXd step = bfgs.Direction(g);

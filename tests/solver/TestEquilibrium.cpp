@@ -327,3 +327,18 @@ TEST(Equilibrium, FactoredQuasiNewtonRefactorsWhenSlowAndReusesTheFactorOtherwis
   ASSERT_TRUE(small.Converged);
   EXPECT_EQ(small.Factorizations, 0) << "the kept factor was not reused";
 }
+
+TEST(Equilibrium, FactoredQuasiNewtonFactorsNothingAtAnEquilibrium)
+{
+  // A solve that starts at its equilibrium (a blend at a shape itself) returns at once: no
+  // factorization (at 137k points one costs a minute).
+  const Fixture ball = MakeBall();
+  EquilibriumSolver solver(ball.Network);
+  EquilibriumOptions options;
+  options.Method = EquilibriumMethod::FactoredQuasiNewton;
+  Points points = ball.Rest;
+  const EquilibriumReport report = solver.Solve(ball.Network.Lengths(ball.Rest), points, options);
+  EXPECT_TRUE(report.Converged);
+  EXPECT_EQ(report.Factorizations, 0);
+  EXPECT_EQ(report.Iterations, 0);
+}
