@@ -16,32 +16,19 @@ import shutil
 import sys
 import tempfile
 
-from paraview import servermanager
 from paraview.simple import *  # noqa: F401,F403 (LoadPlugin adds SpringBlend here)
+
+from pvchecks import FAILURES, check, fetch
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkCommonCore import vtkOutputWindow, vtkStringOutputWindow
 
 import numpy as np
 
-FAILURES = []
 
 # Frames 1, 2, 3 and 5: the bend and the variation (finger1 and finger_var as the targets).
 CHANNELS = "frame,bend,variation\n1,0.25,0\n2,0.5,0.2\n3,1,0\n5,0.75,0.1\n"
 FRAMES = [1.0, 2.0, 3.0, 5.0]
 WEIGHTS = {1.0: [0.25, 0.0], 2.0: [0.5, 0.2], 3.0: [1.0, 0.0], 5.0: [0.75, 0.1]}
-
-
-def check(condition, message):
-    """Record a failed expectation and go on, so one run reports every fault."""
-    if not condition:
-        FAILURES.append(message)
-        print("FAIL: " + message, file=sys.stderr)
-    return condition
-
-
-def fetch(proxy, port):
-    """One output port's data as it is (field data kept; see test_plugin.py)."""
-    return servermanager.Fetch(proxy, 0, None, port)
 
 
 def points(data):

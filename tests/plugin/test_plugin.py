@@ -10,24 +10,9 @@ time as Alpha, and checks the time steps, the outputs and their arrays. Exits no
 import os
 import sys
 
-from paraview import servermanager
 from paraview.simple import *  # noqa: F401,F403 (LoadPlugin adds SpringBlend here)
 
-FAILURES = []
-
-
-def check(condition, message):
-    """Record a failed expectation and go on, so one run reports every fault."""
-    if not condition:
-        FAILURES.append(message)
-        print("FAIL: " + message, file=sys.stderr)
-    return condition
-
-
-def fetch(proxy, port):
-    """Bring one output port's data to the client as it is (arg1=0 makes the reduction a
-    pass-through, so field data survive; the default append helpers would drop them)."""
-    return servermanager.Fetch(proxy, 0, None, port)
+from pvchecks import FAILURES, check, fetch
 
 
 def field_value(data, name):
