@@ -51,6 +51,19 @@ inline bool InvertsAny(const std::vector<bool>& valid, const Points& points, con
   return false;
 }
 
+/// `later`, a solve that went on after (or redid) `earlier`, reports both: the earlier one's
+/// start energy and the counts and timings of the two together.
+inline void AddEarlierSolve(EquilibriumReport& later, const EquilibriumReport& earlier)
+{
+  later.InitialEnergy = earlier.InitialEnergy;
+  later.Iterations += earlier.Iterations;
+  later.Factorizations += earlier.Factorizations;
+  later.ProjectedFallbacks += earlier.ProjectedFallbacks;
+  later.KrylovSteps += earlier.KrylovSteps;
+  later.KrylovIterations += earlier.KrylovIterations;
+  later.Timings += earlier.Timings;
+}
+
 /// The largest point move of a 3#free step.
 inline double LargestMove(const Eigen::VectorXd& step)
 {

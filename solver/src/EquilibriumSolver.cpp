@@ -8,6 +8,7 @@
 namespace springblend
 {
 
+using equilibrium::AddEarlierSolve;
 using equilibrium::InvertsAny;
 
 EquilibriumSolver::EquilibriumSolver(const SpringNetwork& network, std::vector<bool> fixedPoints)
@@ -76,13 +77,7 @@ EquilibriumReport EquilibriumSolver::Solve(const Eigen::VectorXd& restLengths, P
   withBarrier.push_back(&barrier);
   points = start;
   EquilibriumReport again = impl.Minimize(restLengths, points, options, callback, withBarrier);
-  again.InitialEnergy = report.InitialEnergy;
-  again.Iterations += report.Iterations;
-  again.Factorizations += report.Factorizations;
-  again.ProjectedFallbacks += report.ProjectedFallbacks;
-  again.KrylovSteps += report.KrylovSteps;
-  again.KrylovIterations += report.KrylovIterations;
-  again.Timings += report.Timings;
+  AddEarlierSolve(again, report);
   again.BarrierSolves = 1;
   return again;
 }

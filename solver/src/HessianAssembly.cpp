@@ -309,7 +309,6 @@ void HessianAssembly::AddTetBlocks(Eigen::Index t, const std::array<Eigen::Matri
       this->AddPointBlock(f, lower[a * (a + 1) / 2 + a]);
     }
   }
-  double* values = Hessian.valuePtr();
   const int* slots = TetPairSlots[t].data();
   const unsigned transposed = TetPairTransposed[t];
   for (int a = 1, p = 0; a < 4; ++a)
@@ -317,31 +316,11 @@ void HessianAssembly::AddTetBlocks(Eigen::Index t, const std::array<Eigen::Matri
     for (int b = 0; b < a; ++b, ++p)
     {
       const int* column = slots + 3 * p;
-      if (column[0] == NotStored)
+      if (column[0] != NotStored)
       {
-        continue;
-      }
-      const Eigen::Matrix3d& block = lower[a * (a + 1) / 2 + b];
-      // In each of the stored block's three columns its rows are contiguous.
-      if (transposed & (1u << p))
-      {
-        for (int c = 0; c < 3; ++c)
-        {
-          for (int r = 0; r < 3; ++r)
-          {
-            values[column[c] + r] += block(c, r);
-          }
-        }
-      }
-      else
-      {
-        for (int c = 0; c < 3; ++c)
-        {
-          for (int r = 0; r < 3; ++r)
-          {
-            values[column[c] + r] += block(r, c);
-          }
-        }
+        const Eigen::Matrix3d& block = lower[a * (a + 1) / 2 + b];
+        this->AddLowerBlock(
+          column, transposed & (1u << p) ? Eigen::Matrix3d(block.transpose()) : block);
       }
     }
   }

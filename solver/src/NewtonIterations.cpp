@@ -111,10 +111,7 @@ EquilibriumReport EquilibriumSolver::Internals::Minimize(const Eigen::VectorXd& 
     return first;
   }
   EquilibriumReport report = MinimizeTruncatedNewton(restLengths, points, options, callback, terms);
-  report.InitialEnergy = first.InitialEnergy;
-  report.Iterations += first.Iterations;
-  report.Factorizations += first.Factorizations;
-  report.Timings += first.Timings;
+  equilibrium::AddEarlierSolve(report, first);
   if (options.RecordEnergies && !report.Energies.empty())
   {
     first.Energies.insert(first.Energies.end(), report.Energies.begin() + 1, report.Energies.end());
