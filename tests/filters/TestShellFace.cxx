@@ -5,6 +5,7 @@
 // inverted tet, the distortion bound, the same answer on every path, the input's points and
 // cells on output 2.
 #include "FilterTestUtilities.h"
+#include "ShellFaceChecks.h"
 
 #include "vtkCellArray.h"
 #include "vtkIdList.h"
@@ -107,37 +108,7 @@ TEST(ShellFace, TheSyntheticFaceIsAnOpenSurfaceWithFourBoundaryLoops)
 TEST(ShellFace, AColdBlendConvergesWithoutInvertedTetsAndWithinTheBound)
 {
   const Masks& masks = TheMasks();
-  vtkNew<MessageObserver> messages;
-  auto filter = masks.MakeFilter();
-  messages->Observe(filter);
-  filter->SetAlpha(0.5);
-  filter->Update();
-  ASSERT_TRUE(messages->Errors.empty()) << messages->AllErrors();
-  vtkUnstructuredGrid* mesh = filter->GetMeshOutput();
-  const vtkIdType n = masks.Source->GetNumberOfPoints();
-  EXPECT_GT(mesh->GetNumberOfPoints(), n) << "no shell behind the open face";
-  EXPECT_EQ(Field(mesh, "Converged"), 1.0);
-  EXPECT_EQ(Field(mesh, "InvertedTets"), 0.0);
-  EXPECT_EQ(Field(mesh, "EmbeddingInvertedTets"), 0.0);
-  // Output 2 is the input's points and cells, in the input's order.
-  vtkPolyData* surface = filter->GetSurfaceOutput();
-  ASSERT_EQ(surface->GetNumberOfPoints(), n);
-  ASSERT_EQ(surface->GetNumberOfPolys(), masks.Source->GetNumberOfPolys());
-  EXPECT_EQ(FirstDifferentPolygon(masks.Source, surface), -1);
-  const auto spring = MeanAreaDistortionAndBound(surface, masks.Source, masks.Target, 0.5);
-  const double linear = Field(mesh, "LinearTriangleAreaDistortionMean");
-  EXPECT_LE(spring.first, std::max(linear, 1.1 * spring.second));
-  std::cout << "mask alpha 0.5: " << Field(mesh, "Iterations") << " iterations, "
-            << Field(mesh, "SolveSeconds") << " s, mean area distortion " << spring.first
-            << " (linear " << linear << ", bound " << spring.second << ")\n";
-  // Newton, the validation path: converged like a closed shape, the same equilibrium.
-  auto newton = masks.MakeFilter();
-  newton->SetEquilibriumMethodToNewton();
-  newton->SetAlpha(0.5);
-  newton->Update();
-  EXPECT_EQ(Field(newton->GetMeshOutput(), "Converged"), 1.0);
-  EXPECT_LE(Field(newton->GetMeshOutput(), "Iterations"), 20.0);
-  EXPECT_LT(MaxPointDistance(newton->GetSurfaceOutput(), surface), 1e-4 * masks.Diagonal);
+  CheckShellFaceBlend(masks.Source, masks.Target, "mask");
 }
 
 TEST(ShellFace, ASweepLandsOnTheColdBlend)

@@ -5,6 +5,7 @@
 // interpolated-length bound allow, and do not depend on the history; a sweep and a cold blend
 // agree on the finger and the cactus too.
 #include "FilterTestUtilities.h"
+#include "ShellFaceChecks.h"
 
 #include "vtkSpringBlendFilter.h"
 #include "vtkUnstructuredGrid.h"
@@ -108,45 +109,10 @@ class Face : public Shapes
 {
 };
 
-/// A cold Alpha 0.5 on the face: a shell, converged like a closed shape, no inverted tet, the
-/// source's points and cells on output 2, distortion within max(linear, 1.1 x the bound).
+/// A cold Alpha 0.5 on the face: the checks of ShellFaceChecks.h.
 TEST_P(Face, ShellBlendConvergesAndDistortsLittle)
 {
-  auto filter = MakeFilter();
-  vtkNew<MessageObserver> messages;
-  messages->Observe(filter);
-  filter->SetAlpha(0.5);
-  filter->Update();
-  ASSERT_TRUE(messages->Errors.empty()) << messages->AllErrors();
-  vtkUnstructuredGrid* mesh = filter->GetMeshOutput();
-  const vtkIdType n = Source->GetNumberOfPoints();
-  EXPECT_GT(mesh->GetNumberOfPoints(), n) << "no shell behind the open face";
-  EXPECT_EQ(Field(mesh, "Converged"), 1.0);
-  EXPECT_EQ(Field(mesh, "InvertedTets"), 0.0);
-  EXPECT_EQ(Field(mesh, "EmbeddingInvertedTets"), 0.0);
-  vtkPolyData* surface = filter->GetSurfaceOutput();
-  ASSERT_EQ(surface->GetNumberOfPoints(), n);
-  ASSERT_EQ(surface->GetNumberOfPolys(), Source->GetNumberOfPolys());
-  EXPECT_EQ(FirstDifferentPolygon(Source, surface), -1);
-  const auto spring = MeanAreaDistortionAndBound(surface, Source, Target, 0.5);
-  const double linear = Field(mesh, "LinearTriangleAreaDistortionMean");
-  EXPECT_LE(spring.first, std::max(linear, 1.1 * spring.second));
-  std::cout << GetParam().second << " alpha 0.5: " << Field(mesh, "Iterations") << " iterations, "
-            << Field(mesh, "SolveSeconds") << " s, mean area distortion " << spring.first
-            << " (linear " << linear << ", bound " << spring.second << ")\n";
-  // Newton, the validation path, converges like on a closed shape (no negative-curvature
-  // stalls: at most 20 iterations) to the same equilibrium as the default L-BFGS.
-  auto newton = MakeFilter();
-  newton->SetEquilibriumMethodToNewton();
-  newton->SetAlpha(0.5);
-  newton->Update();
-  vtkUnstructuredGrid* newtonMesh = newton->GetMeshOutput();
-  EXPECT_EQ(Field(newtonMesh, "Converged"), 1.0);
-  EXPECT_LE(Field(newtonMesh, "Iterations"), 20.0);
-  EXPECT_LT(
-    MaxPointDistance(newton->GetSurfaceOutput(), surface), 1e-4 * std::sqrt(Source->GetLength2()));
-  std::cout << "  Newton: " << Field(newtonMesh, "Iterations") << " iterations, "
-            << Field(newtonMesh, "SolveSeconds") << " s\n";
+  CheckShellFaceBlend(Source, Target, GetParam().second);
 }
 
 INSTANTIATE_TEST_SUITE_P(RealData, Face,
