@@ -56,28 +56,30 @@ springblend::Points ToPoints(vtkPolyData* data)
   return points;
 }
 
-vtkSmartPointer<vtkPolyData> ReadPly(const std::string& path)
+namespace
 {
-  vtkNew<vtkPLYReader> reader;
+/// The output of a reader of type Reader for `path`, copied (the reader goes).
+template <class Reader>
+vtkSmartPointer<vtkPolyData> Read(const std::string& path)
+{
+  vtkNew<Reader> reader;
   reader->SetFileName(path.c_str());
   reader->Update();
   auto output = vtkSmartPointer<vtkPolyData>::New();
   output->DeepCopy(reader->GetOutput());
   return output;
 }
+} // namespace
+
+vtkSmartPointer<vtkPolyData> ReadPly(const std::string& path)
+{
+  return Read<vtkPLYReader>(path);
+}
 
 vtkSmartPointer<vtkPolyData> ReadSurface(const std::string& path)
 {
-  if (path.size() < 4 || path.substr(path.size() - 4) != ".obj")
-  {
-    return ReadPly(path);
-  }
-  vtkNew<vtkSpringBlendOBJReader> reader;
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  auto output = vtkSmartPointer<vtkPolyData>::New();
-  output->DeepCopy(reader->GetOutput());
-  return output;
+  const bool obj = path.size() >= 4 && path.substr(path.size() - 4) == ".obj";
+  return obj ? Read<vtkSpringBlendOBJReader>(path) : ReadPly(path);
 }
 
 vtkIdType FirstDifferentPolygon(vtkPolyData* a, vtkPolyData* b)
