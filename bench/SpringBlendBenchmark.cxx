@@ -61,6 +61,8 @@ struct Sweep
 double VolumeStiffness = -1.0;
 /// The filter's EquilibriumMethod for every sweep; negative: the filter's default.
 int Method = -1;
+/// The filter's LinearSolver for every sweep; negative: the filter's default.
+int Linear = -1;
 
 Sweep RunSweep(vtkPolyData* source, vtkPolyData* target, int steps, const std::string& name)
 {
@@ -72,6 +74,10 @@ Sweep RunSweep(vtkPolyData* source, vtkPolyData* target, int steps, const std::s
   if (Method >= 0)
   {
     filter->SetEquilibriumMethod(Method);
+  }
+  if (Linear >= 0)
+  {
+    filter->SetLinearSolver(Linear);
   }
   filter->SetSourceData(source);
   filter->SetTargetData(target);
@@ -126,6 +132,16 @@ Sweep RunSweep(vtkPolyData* source, vtkPolyData* target, int steps, const std::s
   return sweep;
 }
 
+/// Where a later step's solver time went (field data SolveTimings), one line.
+void PrintTimings(const Sweep& sweep, const char* what)
+{
+  const double* t = sweep.Timings;
+  std::printf("  %s: solver %.1f ms = assembly %.1f + factorization %.1f + triangular solves "
+              "%.1f (%.1f solves) + energy %.1f + other %.1f\n",
+    what, 1000 * sweep.Solve, 1000 * t[0], 1000 * t[1], 1000 * t[2], t[4], 1000 * t[3],
+    1000 * (sweep.Solve - t[0] - t[1] - t[2] - t[3]));
+}
+
 int Scaling(int steps, int largest)
 {
   std::printf("%9s %9s %9s %9s %7s %7s %10s %10s %8s %8s %9s %8s %7s %7s\n", "surface", "points",
@@ -160,6 +176,7 @@ int Scaling(int steps, int largest)
       static_cast<long long>(sweep.Springs), sweep.Build, sweep.Tetrahedralize, sweep.Embed,
       sweep.First, 1000 * sweep.MedianStep, sweep.Iterations, sweep.Factorizations,
       exponent.c_str(), usage.ru_maxrss / 1024.0, sweep.EmbeddingInverted, sweep.MostInverted);
+    PrintTimings(sweep, "per later step (mean)");
     std::fflush(stdout);
     previousSize = size;
     previousTime = sweep.MedianStep;
@@ -197,6 +214,18 @@ int main(int argc, char* argv[])
         return 2;
       }
     }
+    else if (!std::strcmp(argv[i], "--linear") && i + 1 < argc)
+    {
+      const std::string name = argv[++i];
+      Linear = name == "cholesky" ? vtkSpringBlendFilter::CHOLESKY
+        : name == "multigrid"     ? vtkSpringBlendFilter::MULTIGRID
+                                  : -2;
+      if (Linear == -2)
+      {
+        std::fprintf(stderr, "--linear: cholesky or multigrid, not %s\n", name.c_str());
+        return 2;
+      }
+    }
     else if (!std::strcmp(argv[i], "--volume-stiffness") && i + 1 < argc)
     {
       VolumeStiffness = std::atof(argv[++i]);
@@ -222,7 +251,7 @@ int main(int argc, char* argv[])
   {
     std::fprintf(stderr,
       "usage: %s [--steps N] [--repetitions R] [--volume-stiffness K] [--method "
-      "newton|laplacian|factored] SOURCE "
+      "newton|laplacian|factored] [--linear cholesky|multigrid] SOURCE "
       "TARGET [...]\n",
       argv[0]);
     return 2;
@@ -253,12 +282,7 @@ int main(int argc, char* argv[])
       sweep.Build, Median(firsts), 1000 * Median(medians), 1000 * Median(slowest),
       Median(iterations), Median(factorizations), usage.ru_maxrss / 1024.0, sweep.EmbeddingInverted,
       sweep.MostInverted);
-    const double* t = sweep.Timings;
-    std::printf(
-      "  per later step (mean, last repetition): solver %.1f ms = assembly %.1f + "
-      "factorization %.1f + triangular solves %.1f (%.1f solves) + energy %.1f + other %.1f\n",
-      1000 * sweep.Solve, 1000 * t[0], 1000 * t[1], 1000 * t[2], t[4], 1000 * t[3],
-      1000 * (sweep.Solve - t[0] - t[1] - t[2] - t[3]));
+    PrintTimings(sweep, "per later step (mean, last repetition)");
   }
   return 0;
 }

@@ -243,6 +243,7 @@ void vtkSpringBlendFilter::UpdateNetwork(const std::vector<vtkPolyData*>& inputs
   options.Embedding.Equilibrium.Tolerance = this->Tolerance;
   options.Embedding.Equilibrium.GradientTolerance = this->Tolerance;
   options.Embedding.Equilibrium.MaxIterations = this->MaxIterations;
+  options.Embedding.Equilibrium.Linear = static_cast<springblend::LinearSolver>(this->LinearSolver);
   this->UpdateProgress(0.0);
   const springblend::BuildReport report = impl.Blender.Build(impl.Surfaces, impl.Triangles, options,
     [this](double fraction)
@@ -354,6 +355,7 @@ void vtkSpringBlendFilter::Blend(
   options.Hessian = this->UseExactHessian ? springblend::HessianMode::ExactWhereDefinite
                                           : springblend::HessianMode::Projected;
   options.Method = static_cast<springblend::EquilibriumMethod>(this->EquilibriumMethod);
+  options.Linear = static_cast<springblend::LinearSolver>(this->LinearSolver);
   springblend::ContactOptions contact;
   contact.Tolerance = this->ContactTolerance;
   for (const auto& obstacle : obstacles)
@@ -477,6 +479,7 @@ void vtkSpringBlendFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "UseExactHessian: " << this->UseExactHessian << "\n";
   os << indent << "VolumeStiffness: " << this->VolumeStiffness << "\n";
   os << indent << "EquilibriumMethod: " << this->EquilibriumMethod << "\n";
+  os << indent << "LinearSolver: " << this->LinearSolver << "\n";
   os << indent << "SelfCollision: " << this->SelfCollision << "\n";
   os << indent << "SelfContactDistance: " << this->SelfContactDistance << "\n";
   os << indent << "UseTimeAsAlpha: " << this->UseTimeAsAlpha << "\n";

@@ -257,6 +257,26 @@ public:
   ///@}
 
   ///@{
+  /// The linear algebra under NEWTON and FACTORED_QUASI_NEWTON (the kept inverse of the
+  /// projected Hessian): AUTOMATIC (default) multigrid from 200,000 free unknowns (about
+  /// 67k network points) on, Cholesky below; CHOLESKY a sparse Cholesky factor, exact, whose
+  /// cost grows like n^2 and memory like n^(4/3) for a 3D network; MULTIGRID smoothed-aggregation
+  /// algebraic multigrid, approximate, whose cost and memory grow like the network
+  /// (bench/README.md). The result is the same to the Tolerance. docs/method.md, section 5.
+  enum LinearSolvers
+  {
+    CHOLESKY = 0,
+    MULTIGRID = 1,
+    AUTOMATIC = 2
+  };
+  vtkSetClampMacro(LinearSolver, int, CHOLESKY, AUTOMATIC);
+  vtkGetMacro(LinearSolver, int);
+  void SetLinearSolverToCholesky() { this->SetLinearSolver(CHOLESKY); }
+  void SetLinearSolverToMultigrid() { this->SetLinearSolver(MULTIGRID); }
+  void SetLinearSolverToAutomatic() { this->SetLinearSolver(AUTOMATIC); }
+  ///@}
+
+  ///@{
   /// Stiffness k_V of the volume term, which pulls every tet's volume to the blend of its
   /// volumes in the shapes (docs/method.md): default 1.0, >= 0; 0 is the paper's pure spring
   /// network. Volumetric networks only. A change re-solves without rebuilding the network.
@@ -399,6 +419,7 @@ protected:
   bool UseExactHessian = false;
   double VolumeStiffness = 1.0;
   int EquilibriumMethod = FACTORED_QUASI_NEWTON;
+  int LinearSolver = AUTOMATIC;
   bool SelfCollision = true;
   double SelfContactDistance = 0.002;
   bool UseTimeAsAlpha = false;

@@ -245,6 +245,8 @@ vtkSmartPointer<vtkFieldData> MakeFieldData(const BlendOutputs& blend)
   AddFieldValue(fieldData, "Converged", result.Report.Converged ? 1.0 : 0.0);
   AddFieldValue(fieldData, "Iterations", result.TotalIterations);
   AddFieldValue(fieldData, "Factorizations", result.TotalFactorizations);
+  // 0 Cholesky, 1 multigrid (vtkSpringBlendFilter::LinearSolvers): what Automatic chose.
+  AddFieldValue(fieldData, "LinearSolver", static_cast<double>(result.Report.Linear));
   AddFieldValue(fieldData, "Residual", result.Report.Residual);
   AddFieldValue(fieldData, "Energy", result.Report.Energy);
   AddDistortion(fieldData, "",

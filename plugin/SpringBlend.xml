@@ -445,6 +445,28 @@
         </Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="LinearSolver"
+                         label="Linear Solver"
+                         command="SetLinearSolver"
+                         number_of_elements="1"
+                         default_values="2"
+                         panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="2" text="Automatic" />
+          <Entry value="0" text="Cholesky" />
+          <Entry value="1" text="Multigrid" />
+        </EnumerationDomain>
+        <Documentation>
+          The linear algebra under Newton and L-BFGS on the kept factor.
+          Automatic (default): multigrid from 200,000 free unknowns (about 67k
+          network points) on, Cholesky below. Cholesky: a sparse Cholesky
+          factor, exact, whose cost grows like n^2 and memory like n^(4/3).
+          Multigrid: smoothed-aggregation algebraic multigrid, whose cost and
+          memory grow like the network. The result is the same to the
+          Tolerance.
+        </Documentation>
+      </IntVectorProperty>
+
       <IntVectorProperty name="UseExactHessian"
                          label="Use Exact Hessian"
                          command="SetUseExactHessian"
@@ -629,6 +651,7 @@
         <Property name="MaxIterations" />
         <Property name="UseExactHessian" />
         <Property name="EquilibriumMethod" />
+        <Property name="LinearSolver" />
       </PropertyGroup>
       <PropertyGroup label="Contact">
         <Property name="ObstacleFunction" />

@@ -12,7 +12,9 @@ add_library(springblend_solver STATIC
   src/Geometry.cpp
   src/HessianAssembly.cpp
   src/InversionBarrier.cpp
+  src/HessianInverse.cpp
   src/LineSearch.cpp
+  src/Multigrid.cpp
   src/NetworkBuild.cpp
   src/NewtonIterations.cpp
   src/QuasiNewton.cpp

@@ -5,8 +5,8 @@
 #pragma once
 
 #include "HessianAssembly.h"
+#include "HessianInverse.h"
 #include "RigidMotion.h"
-#include "SparseCholesky.h"
 #include "SpringLaplacian.h"
 #include "Timing.h"
 
@@ -82,7 +82,10 @@ struct EquilibriumSolver::Internals
   const SpringNetwork& Network;
   DegreesOfFreedom Dofs;
   HessianAssembly Assembly;
-  SparseCholesky Cholesky;
+  /// The kept inverse of the projected Hessian, of the kind InverseKind (made by the first
+  /// solve that needs one, again when a solve asks for another kind).
+  std::unique_ptr<HessianInverse> Inverse;
+  LinearSolver InverseKind = LinearSolver::Cholesky;
   std::vector<double> FactorCurvatureScales; ///< the kept factor's terms' CurvatureScale
   std::vector<bool> GuardedTets;             ///< the inversion barrier's tets ...
   Eigen::VectorXd BarrierSizes;              ///< ... their sizes (empty: no barrier) ...
@@ -95,8 +98,39 @@ struct EquilibriumSolver::Internals
     , Dofs(network.NumberOfPoints, fixed)
     , Assembly(network, Dofs)
   {
-    Cholesky.AnalyzePattern(Assembly.Lower());
   }
+
+  /// The kind `options` ask for, Automatic resolved by the size of this network.
+  LinearSolver KindFor(const EquilibriumOptions& options) const
+  {
+    if (options.Linear != LinearSolver::Automatic)
+    {
+      return options.Linear;
+    }
+    return 3 * Dofs.FreePoints >= options.MultigridUnknowns ? LinearSolver::Multigrid
+                                                            : LinearSolver::Cholesky;
+  }
+
+  /// The kept inverse of `kind` (a new, empty one where the kept one is of another kind).
+  HessianInverse& InverseOf(LinearSolver kind)
+  {
+    if (!Inverse || InverseKind != kind)
+    {
+      Inverse = HessianInverse::Create(kind, Assembly.Lower());
+      InverseKind = kind;
+    }
+    return *Inverse;
+  }
+
+  /// Whether a kept inverse of `kind` was made with the terms of `state`.
+  bool HasInverseFor(const equilibrium::SolveState& state) const
+  {
+    return Inverse && InverseKind == KindFor(state.Options) && Inverse->HasFactor() &&
+      FactorCurvatureScales == state.CurvatureScales;
+  }
+
+  /// A new inverse of the Hessian assembled last (at `points`); false where it failed.
+  bool FactorizeAssembled(equilibrium::SolveState& state, const Points& points);
 
   Eigen::VectorXd SolveWithLaplacian(const Eigen::VectorXd& b)
   {
@@ -109,7 +143,7 @@ struct EquilibriumSolver::Internals
   {
     ScopedTimer timer(TriangularSeconds);
     ++TriangularSolves;
-    return Cholesky.Solve(b);
+    return Inverse->Solve(b);
   }
 
   /// The total energy (springs and the other terms) at `x`; its gradient into `g` when given.
@@ -151,6 +185,10 @@ struct EquilibriumSolver::Internals
   }
 
   EquilibriumReport Minimize(const Eigen::VectorXd& restLengths, Points& points,
+    const EquilibriumOptions& options, const IterationCallback& callback,
+    const std::vector<const EnergyTerm*>& terms);
+  /// Minimize without the report's Linear.
+  EquilibriumReport MinimizeWith(const Eigen::VectorXd& restLengths, Points& points,
     const EquilibriumOptions& options, const IterationCallback& callback,
     const std::vector<const EnergyTerm*>& terms);
   EquilibriumReport MinimizeTruncatedNewton(const Eigen::VectorXd& restLengths, Points& points,

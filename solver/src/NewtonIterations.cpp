@@ -12,6 +12,13 @@ namespace springblend
 using equilibrium::LargestMove;
 using equilibrium::SolveState;
 
+namespace
+{
+/// The conjugate gradients' iteration limits are this many times larger with a multigrid
+/// preconditioner than with the kept factor.
+constexpr int MultigridKrylovScale = 4;
+}
+
 /// Truncated Newton with the kept factor as the preconditioner: CG on the exact Hessian stops
 /// at a direction of negative curvature (its iterate so far still descends); if that happens
 /// at once, CG on the projected (always definite) Hessian. Empty when no sound step came out.
@@ -22,12 +29,15 @@ Eigen::VectorXd EquilibriumSolver::Internals::KrylovStep(
   const LinearOperator multiply = [this](const Eigen::VectorXd& v) { return Assembly.Multiply(v); };
   const LinearOperator precondition = [this](const Eigen::VectorXd& r)
   { return SolveWithFactor(r); };
+  // A multigrid cycle is a weaker preconditioner than the kept factor: more iterations, each
+  // cheaper than a triangular solve.
+  const int scale = Inverse->IsExact() ? 1 : MultigridKrylovScale;
   Eigen::VectorXd step;
   for (const bool project : { !options.KrylovExactHessian, true })
   {
     this->Assemble(state, points, project);
-    const KrylovResult cg = PreconditionedConjugateGradient(
-      multiply, precondition, g, options.MaxKrylovIterations, options.KrylovTolerance, step);
+    const KrylovResult cg = PreconditionedConjugateGradient(multiply, precondition, g,
+      scale * options.MaxKrylovIterations, options.KrylovTolerance, step);
     state.Report.KrylovIterations += cg.Iterations;
     if (cg.Status == KrylovStatus::NegativeCurvature && step.size() == 0 && !project)
     {
@@ -38,7 +48,7 @@ Eigen::VectorXd EquilibriumSolver::Internals::KrylovStep(
     {
       step.resize(0);
     }
-    else if (cg.Iterations > options.RefactorKrylovIterations)
+    else if (cg.Iterations > scale * options.RefactorKrylovIterations)
     {
       state.Refactor = true; // this step is fine, but the factorization has grown stale
     }
@@ -59,22 +69,17 @@ Eigen::VectorXd EquilibriumSolver::Internals::FactorizedStep(
   for (int attempt = 0; attempt < 2; ++attempt)
   {
     this->Assemble(state, points, !exact);
-    bool factored = false;
+    if (FactorizeAssembled(state, points))
     {
-      ScopedTimer timer(report.Timings.Factorization);
-      factored = Cholesky.Factorize(Assembly.Lower());
-    }
-    ++report.Factorizations;
-    if (factored)
-    {
-      FactorCurvatureScales = state.CurvatureScales;
-      step = SolveWithFactor(-g);
-      if (step.allFinite() && step.dot(g) < 0.0)
+      // An exact factor's solve is the Newton step; an approximate inverse preconditions
+      // conjugate gradients for it.
+      step = Inverse->IsExact() ? SolveWithFactor(-g) : KrylovStep(state, points, g);
+      if (step.size() > 0 && step.allFinite() && step.dot(g) < 0.0)
       {
         break;
       }
     }
-    Cholesky.Reset();
+    Inverse->Reset();
     step.resize(0);
     if (!exact)
     {
@@ -87,11 +92,46 @@ Eigen::VectorXd EquilibriumSolver::Internals::FactorizedStep(
   {
     ++report.ProjectedFallbacks;
   }
-  state.Refactor = !state.Options.ReuseFactorization || !Cholesky.HasFactor();
+  state.Refactor = !state.Options.ReuseFactorization || !Inverse->HasFactor();
   return step;
 }
 
+bool EquilibriumSolver::Internals::FactorizeAssembled(
+  equilibrium::SolveState& state, const Points& points)
+{
+  HessianInverse& inverse = InverseOf(KindFor(state.Options));
+  Eigen::MatrixX3d nodes(Dofs.FreePoints, 3);
+  for (size_t p = 0; p < Dofs.FreeIndex.size(); ++p)
+  {
+    if (Dofs.FreeIndex[p] >= 0)
+    {
+      nodes.row(Dofs.FreeIndex[p]) = points.row(p);
+    }
+  }
+  bool factored = false;
+  {
+    ScopedTimer timer(state.Report.Timings.Factorization);
+    factored = inverse.Factorize(Assembly.Lower(), nodes);
+  }
+  ++state.Report.Factorizations;
+  if (factored)
+  {
+    FactorCurvatureScales = state.CurvatureScales;
+  }
+  return factored;
+}
+
 EquilibriumReport EquilibriumSolver::Internals::Minimize(const Eigen::VectorXd& restLengths,
+  Points& points, const EquilibriumOptions& options, const IterationCallback& callback,
+  const std::vector<const EnergyTerm*>& terms)
+{
+  EquilibriumReport report = MinimizeWith(restLengths, points, options, callback, terms);
+  report.Linear =
+    options.Method == EquilibriumMethod::QuasiNewton ? LinearSolver::Cholesky : KindFor(options);
+  return report;
+}
+
+EquilibriumReport EquilibriumSolver::Internals::MinimizeWith(const Eigen::VectorXd& restLengths,
   Points& points, const EquilibriumOptions& options, const IterationCallback& callback,
   const std::vector<const EnergyTerm*>& terms)
 {
@@ -158,8 +198,7 @@ EquilibriumReport EquilibriumSolver::Internals::MinimizeTruncatedNewton(
   // gradients on the current Hessian: a Newton step for a few triangular solves. It is reused
   // across solves only with the same terms (their CurvatureScale): a contact penalty changes
   // the energy itself, not just the rest lengths.
-  state.Refactor = !(options.ReuseFactorization && impl.Cholesky.HasFactor() &&
-    impl.FactorCurvatureScales == state.CurvatureScales);
+  state.Refactor = !(options.ReuseFactorization && impl.HasInverseFor(state));
   for (int iteration = 0; iteration < options.MaxIterations; ++iteration)
   {
     const Eigen::VectorXd g = impl.Dofs.Restrict(gradient);

@@ -55,17 +55,7 @@ bool EquilibriumSolver::Internals::FactorProjected(
   equilibrium::SolveState& state, const Points& points)
 {
   this->Assemble(state, points, true);
-  bool factored = false;
-  {
-    ScopedTimer timer(state.Report.Timings.Factorization);
-    factored = Cholesky.Factorize(Assembly.Lower());
-  }
-  ++state.Report.Factorizations;
-  if (factored)
-  {
-    FactorCurvatureScales = state.CurvatureScales;
-  }
-  return factored;
+  return FactorizeAssembled(state, points);
 }
 
 /// L-BFGS with the spring Laplacian (QuasiNewton) or the kept factor of the projected Hessian
@@ -86,9 +76,7 @@ EquilibriumReport EquilibriumSolver::Internals::MinimizeQuasiNewton(
   int sinceFactorization = 0;
   // The kept factor, where it was made with the same terms; else one at the first iteration
   // that needs a step (a solve that starts at its equilibrium factors nothing).
-  bool needFactor = factored &&
-    !(options.ReuseFactorization && Cholesky.HasFactor() &&
-      FactorCurvatureScales == state.CurvatureScales);
+  bool needFactor = factored && !(options.ReuseFactorization && HasInverseFor(state));
   if (!factored && !Laplacian)
   {
     ScopedTimer timer(report.Timings.Factorization);

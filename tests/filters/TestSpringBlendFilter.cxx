@@ -163,6 +163,36 @@ TEST(SpringBlendFilter, TheVolumeTermKeepsTheVolumeWithinATenthOfAPercent)
   EXPECT_TRUE(messages->Errors.empty()) << messages->AllErrors();
 }
 
+TEST(SpringBlendFilter, MultigridGivesTheCholeskyBlend)
+{
+  // The finger (8.4k unknowns) at Alpha 0.5 and at 0.8 (warm-started) with either linear
+  // algebra: the same surface to the tolerance; Automatic takes Cholesky at this size.
+  const Pair fingers = Fingers();
+  vtkNew<MessageObserver> messages;
+  auto cholesky = MakeFilter(fingers, messages);
+  auto multigrid = MakeFilter(fingers, messages);
+  EXPECT_EQ(cholesky->GetLinearSolver(), vtkSpringBlendFilter::AUTOMATIC);
+  multigrid->SetLinearSolverToMultigrid();
+  for (const double alpha : { 0.5, 0.8 })
+  {
+    cholesky->SetAlpha(alpha);
+    multigrid->SetAlpha(alpha);
+    cholesky->Update();
+    multigrid->Update();
+    vtkUnstructuredGrid* a = cholesky->GetMeshOutput();
+    vtkUnstructuredGrid* b = multigrid->GetMeshOutput();
+    EXPECT_EQ(Field(a, "Converged"), 1.0);
+    EXPECT_EQ(Field(b, "Converged"), 1.0);
+    EXPECT_EQ(Field(a, "LinearSolver"), vtkSpringBlendFilter::CHOLESKY);
+    EXPECT_EQ(Field(b, "LinearSolver"), vtkSpringBlendFilter::MULTIGRID);
+    EXPECT_LT(MaxPointDistance(cholesky->GetSurfaceOutput(), multigrid->GetSurfaceOutput()),
+      1e-4 * Diagonal(fingers.Source))
+      << "Alpha " << alpha;
+    EXPECT_EQ(Field(b, "InvertedTets"), 0.0);
+  }
+  EXPECT_TRUE(messages->Errors.empty()) << messages->AllErrors();
+}
+
 TEST(SpringBlendFilter, ChangingAlphaReusesTheNetworkAndChangingAnInputRebuildsIt)
 {
   const Pair bars = Bars();

@@ -5,6 +5,7 @@ add_executable(springblend_solver_tests
   TestEnergy.cpp
   TestEquilibrium.cpp
   TestHessian.cpp
+  TestMultigrid.cpp
   TestNetwork.cpp
   TestRig.cpp
   TestSelfContact.cpp

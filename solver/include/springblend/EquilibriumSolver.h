@@ -49,8 +49,28 @@ enum class EquilibriumMethod : int
   FactoredQuasiNewton = 2,
 };
 
+/// The linear algebra under the Newton and L-BFGS iterations (the kept inverse of the
+/// projected Hessian): one class each behind HessianInverse (solver/src/HessianInverse.h).
+enum class LinearSolver : int
+{
+  /// A sparse Cholesky factor (CHOLMOD supernodal): exact, its cost grows like n^2 for a 3D
+  /// network and its memory like n^(4/3).
+  Cholesky = 0,
+  /// Smoothed-aggregation algebraic multigrid (one V-cycle): approximate, its cost and memory
+  /// grow like the network.
+  Multigrid = 1,
+  /// Multigrid where the free unknowns are at least EquilibriumOptions::MultigridUnknowns,
+  /// Cholesky below.
+  Automatic = 2,
+};
+
 struct EquilibriumOptions
 {
+  /// The kept inverse of the projected Hessian ...
+  LinearSolver Linear = LinearSolver::Automatic;
+  /// ... Automatic: multigrid from this many free unknowns (3 per point) on. On the bent bar's
+  /// 6-step sweep the two break even at 16k surface points (99k unknowns); bench/README.md.
+  int MultigridUnknowns = 200000;
   /// How the equilibrium is found; both stop at the same convergence test.
   EquilibriumMethod Method = EquilibriumMethod::TruncatedNewton;
   /// QuasiNewton: the (s, y) pairs L-BFGS keeps.
@@ -126,6 +146,8 @@ struct EquilibriumReport
   int KrylovSteps = 0;        ///< steps solved by preconditioned conjugate gradients
   int KrylovIterations = 0;   ///< their conjugate-gradient iterations
   int BarrierSolves = 0;      ///< 1 where the solve was redone with the inversion barrier
+  /// The linear algebra used (Automatic resolved by the network's size).
+  LinearSolver Linear = LinearSolver::Cholesky;
   double InitialEnergy = 0.0;
   double Energy = 0.0;          ///< at the returned configuration
   double Step = 0.0;            ///< the last step's largest point move / diagonal

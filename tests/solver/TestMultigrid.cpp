@@ -1,0 +1,153 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The multigrid inverse of the projected Hessian: a hierarchy of several levels, a symmetric
+// positive definite cycle that makes conjugate gradients converge in a few iterations, and
+// equilibria equal to the Cholesky ones with either method; Automatic picks by size.
+#include "TestShapes.h"
+
+// The solver's private units (solver/src) are tested directly.
+#include "ConjugateGradient.h"
+#include "HessianAssembly.h"
+#include "Multigrid.h"
+
+#include "springblend/EquilibriumSolver.h"
+#include "springblend/Geometry.h"
+
+#include <gtest/gtest.h>
+
+#include <iostream>
+
+using namespace springblend;
+
+namespace
+{
+
+using springblend_test::Perturbed;
+
+/// A ball large enough for a hierarchy (about 2k points, 6k unknowns).
+springblend_test::Ball MakeBall()
+{
+  return springblend_test::MakeBall(3, { 1.0, 0.1 });
+}
+
+} // namespace
+
+TEST(Multigrid, ACycleIsSymmetricPositiveDefiniteAndPreconditionsTheHessian)
+{
+  const springblend_test::Ball ball = MakeBall();
+  const Points x = Perturbed(ball.Rest, 0.03, 51);
+  const Eigen::VectorXd rest = ball.Network.Lengths(Perturbed(ball.Rest, 0.03, 52));
+  const DegreesOfFreedom dofs(ball.Network.NumberOfPoints, {});
+  HessianAssembly assembly(ball.Network, dofs);
+  assembly.Assemble(rest, x, true, 1e-6 * ball.Network.Stiffness.mean(), {});
+  AggregationMultigrid multigrid;
+  ASSERT_TRUE(multigrid.Setup(assembly.Lower(), x));
+  const std::vector<int> sizes = multigrid.LevelSizes();
+  ASSERT_GE(sizes.size(), 2u) << "no coarse level";
+  EXPECT_EQ(sizes.front(), 3 * ball.Network.NumberOfPoints);
+  for (size_t l = 1; l < sizes.size(); ++l)
+  {
+    EXPECT_LT(sizes[l], sizes[l - 1] / 4) << "level " << l << " hardly coarser";
+  }
+
+  const Eigen::VectorXd u = Eigen::VectorXd::Random(sizes.front());
+  const Eigen::VectorXd v = Eigen::VectorXd::Random(sizes.front());
+  const Eigen::VectorXd mu = multigrid.Apply(u), mv = multigrid.Apply(v);
+  EXPECT_NEAR(u.dot(mv), v.dot(mu), 1e-9 * u.norm() * mv.norm()); // symmetric
+  EXPECT_GT(u.dot(mu), 0.0);                                      // positive
+  EXPECT_GT(v.dot(mv), 0.0);
+
+  // Conjugate gradients on the Hessian: the cycle needs a few iterations, a tenth of Jacobi's.
+  const LinearOperator multiply = [&](const Eigen::VectorXd& w) { return assembly.Multiply(w); };
+  const LinearOperator cycle = [&](const Eigen::VectorXd& r) { return multigrid.Apply(r); };
+  const Eigen::VectorXd diagonal = assembly.Lower().diagonal();
+  const LinearOperator jacobi = [&](const Eigen::VectorXd& r) -> Eigen::VectorXd
+  { return r.cwiseQuotient(diagonal); };
+  Eigen::VectorXd a, b;
+  const KrylovResult withCycle = PreconditionedConjugateGradient(multiply, cycle, u, 2000, 1e-8, a);
+  const KrylovResult withJacobi =
+    PreconditionedConjugateGradient(multiply, jacobi, u, 2000, 1e-8, b);
+  ASSERT_EQ(withCycle.Status, KrylovStatus::Converged);
+  EXPECT_LT((assembly.Multiply(a) + u).norm(), 1e-7 * u.norm());
+  EXPECT_LT(withCycle.Iterations, 60);
+  EXPECT_LT(10 * withCycle.Iterations, withJacobi.Iterations);
+  std::cout << "levels";
+  for (int size : sizes)
+  {
+    std::cout << " " << size;
+  }
+  std::cout << "; CG iterations to 1e-8: multigrid " << withCycle.Iterations << ", Jacobi "
+            << withJacobi.Iterations << "\n";
+}
+
+TEST(Multigrid, ANegativeDefiniteMatrixFailsAndKeepsNothing)
+{
+  const springblend_test::Ball ball = MakeBall();
+  const DegreesOfFreedom dofs(ball.Network.NumberOfPoints, {});
+  HessianAssembly assembly(ball.Network, dofs);
+  assembly.Assemble(ball.Network.Lengths(ball.Rest), ball.Rest, true, 0.0, {});
+  SparseCholesky::Matrix negative = -assembly.Lower();
+  AggregationMultigrid multigrid;
+  EXPECT_FALSE(multigrid.Setup(negative, ball.Rest));
+  EXPECT_FALSE(multigrid.HasHierarchy());
+}
+
+class MultigridEquilibrium : public ::testing::TestWithParam<EquilibriumMethod>
+{
+};
+
+TEST_P(MultigridEquilibrium, ReachesTheCholeskyEquilibrium)
+{
+  // Large changes of the rest lengths (the hierarchy is rebuilt and refreshed on the way):
+  // the same minimum as with the Cholesky factor, the energy never increasing.
+  const springblend_test::Ball ball = MakeBall();
+  const Eigen::VectorXd rest = ball.Network.Lengths(Perturbed(ball.Rest, 0.04, 53));
+  Points cholesky = Perturbed(ball.Rest, 0.08, 54);
+  Points multigrid = cholesky;
+  EquilibriumOptions options;
+  options.Method = GetParam();
+  options.MaxIterations = 500;
+  options.RecordEnergies = true;
+  options.Linear = LinearSolver::Cholesky;
+  EquilibriumSolver choleskySolver(ball.Network);
+  const EquilibriumReport a = choleskySolver.Solve(rest, cholesky, options);
+  options.Linear = LinearSolver::Multigrid;
+  EquilibriumSolver multigridSolver(ball.Network);
+  const EquilibriumReport b = multigridSolver.Solve(rest, multigrid, options);
+  ASSERT_TRUE(a.Converged);
+  ASSERT_TRUE(b.Converged) << b.Iterations << " iterations, residual " << b.Residual;
+  EXPECT_EQ(a.Linear, LinearSolver::Cholesky);
+  EXPECT_EQ(b.Linear, LinearSolver::Multigrid);
+  for (size_t i = 1; i < b.Energies.size(); ++i)
+  {
+    EXPECT_LE(b.Energies[i], b.Energies[i - 1]) << "iteration " << i;
+  }
+  EXPECT_LT(std::abs(b.Energy - a.Energy), 1e-9 * b.InitialEnergy);
+  EXPECT_LT(
+    RigidDeviation(multigrid, cholesky, multigrid.rows()), 1e-4 * BoundingBoxDiagonal(cholesky));
+  std::cout << "iterations: Cholesky " << a.Iterations << " (" << a.Factorizations
+            << " factorizations), multigrid " << b.Iterations << " (" << b.Factorizations
+            << " setups)\n";
+}
+
+INSTANTIATE_TEST_SUITE_P(Equilibrium, MultigridEquilibrium,
+  ::testing::Values(EquilibriumMethod::TruncatedNewton, EquilibriumMethod::FactoredQuasiNewton));
+
+TEST(Multigrid, AutomaticPicksMultigridFromMultigridUnknownsOn)
+{
+  const springblend_test::Ball ball = MakeBall();
+  const Eigen::VectorXd rest = ball.Network.Lengths(Perturbed(ball.Rest, 0.02, 55));
+  EquilibriumOptions options;
+  options.Method = EquilibriumMethod::FactoredQuasiNewton;
+  ASSERT_EQ(options.Linear, LinearSolver::Automatic);
+  const int unknowns = 3 * ball.Network.NumberOfPoints;
+  for (const int threshold : { unknowns + 1, unknowns })
+  {
+    options.MultigridUnknowns = threshold;
+    Points x = ball.Rest;
+    EquilibriumSolver solver(ball.Network);
+    const EquilibriumReport report = solver.Solve(rest, x, options);
+    EXPECT_TRUE(report.Converged);
+    EXPECT_EQ(
+      report.Linear, threshold > unknowns ? LinearSolver::Cholesky : LinearSolver::Multigrid);
+  }
+}
