@@ -93,6 +93,7 @@ set(CMAKE_INSTALL_RPATH "$ORIGIN" "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}" "$ORIGIN/
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Threads REQUIRED)
 find_package(TetGen REQUIRED)
 # CHOLMOD's supernodal Cholesky is the fast path; without it the solver factors with Eigen's
 # SimplicialLLT (solver/CMakeLists.txt defines SPRINGBLEND_HAVE_CHOLMOD when it is used).

@@ -142,7 +142,7 @@ void PrintTimings(const Sweep& sweep, const char* what)
     1000 * (sweep.Solve - t[0] - t[1] - t[2] - t[3]));
 }
 
-int Scaling(int steps, int largest)
+int Scaling(int steps, int smallest, int largest)
 {
   std::printf("%9s %9s %9s %9s %7s %7s %10s %10s %8s %8s %9s %8s %7s %7s\n", "surface", "points",
     "springs", "build_s", "tet_s", "embed_s", "first_s", "step_ms", "it/step", "fac/step",
@@ -154,6 +154,10 @@ int Scaling(int steps, int largest)
     if (around * (along + 1) > largest)
     {
       break;
+    }
+    if (around * (along + 1) < smallest)
+    {
+      continue;
     }
     auto source =
       springblend_test::ToPolyData(springblend_test::MakeBar(around, along, 8.0, 1.0, 0.0));
@@ -188,7 +192,7 @@ int Scaling(int steps, int largest)
 
 int main(int argc, char* argv[])
 {
-  int steps = 36, repetitions = 1, largest = 100000;
+  int steps = 36, repetitions = 1, smallest = 0, largest = 100000;
   bool scaling = false;
   std::vector<std::string> files;
   for (int i = 1; i < argc; ++i)
@@ -238,6 +242,10 @@ int main(int argc, char* argv[])
     {
       largest = std::atoi(argv[++i]);
     }
+    else if (!std::strcmp(argv[i], "--smallest") && i + 1 < argc)
+    {
+      smallest = std::atoi(argv[++i]);
+    }
     else
     {
       files.push_back(argv[i]);
@@ -245,15 +253,15 @@ int main(int argc, char* argv[])
   }
   if (scaling)
   {
-    return Scaling(steps, largest);
+    return Scaling(steps, smallest, largest);
   }
   if (files.size() < 2 || files.size() % 2)
   {
     std::fprintf(stderr,
       "usage: %s [--steps N] [--repetitions R] [--volume-stiffness K] [--method "
-      "newton|laplacian|factored] [--linear cholesky|multigrid] SOURCE "
-      "TARGET [...]\n",
-      argv[0]);
+      "newton|laplacian|factored] [--linear cholesky|multigrid] SOURCE TARGET [...]\n"
+      "       %s --scaling [--smallest SURFACE_POINTS] [--largest SURFACE_POINTS] [...]\n",
+      argv[0], argv[0]);
     return 2;
   }
   std::printf("%-28s %7s %7s %8s %9s %9s %9s %7s %7s %8s %7s %7s\n", "shape", "points", "springs",

@@ -43,7 +43,8 @@ target_include_directories(springblend_solver PUBLIC
   "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
 target_link_libraries(springblend_solver
   PUBLIC Eigen3::Eigen
-  PRIVATE TetGen::TetGen ${CMAKE_DL_LIBS}) # dlsym: OpenBLAS's thread count (SparseCholesky.cpp)
+  PRIVATE TetGen::TetGen ${CMAKE_DL_LIBS} # dlsym: OpenBLAS's thread count (SparseCholesky.cpp)
+  Threads::Threads) # the multigrid's Galerkin products on two threads (Multigrid.cpp)
 # CHOLMOD where the top level found it and SPRINGBLEND_USE_CHOLMOD is on; else Eigen's
 # SimplicialLLT.
 if (SPRINGBLEND_CHOLMOD_ENABLED)

@@ -144,7 +144,6 @@ EmbeddingResult EmbedInterior(const SpringNetwork& network, const Points& source
   std::vector<bool> fixed(network.NumberOfPoints, false);
   std::fill(fixed.begin(), fixed.begin() + surfaceCount, true);
   EquilibriumSolver solver(network, fixed);
-  solver.SetInversionBarrier({ source });
   const Eigen::VectorXd restLengths = network.Lengths(source);
   const double sourceVolume = sourceVolumes.sum();
   // The surface reaches the target in Substeps steps, each from the last one's interior.
@@ -164,8 +163,12 @@ EmbeddingResult EmbedInterior(const SpringNetwork& network, const Points& source
     {
       terms.push_back(&volume);
     }
-    result.Report =
-      solver.Solve(restLengths, result.Coordinates, options.Equilibrium, callback, terms);
+    // No global redo with the inversion barrier where this solve inverts tets: the
+    // untangling below fixes them locally, from here. On the 64k bent bar the redo from the
+    // start crawled (line-search steps of 1e-3 against the barrier: 805 s in all).
+    EquilibriumOptions unguarded = options.Equilibrium;
+    unguarded.PreventInversion = false;
+    result.Report = solver.Solve(restLengths, result.Coordinates, unguarded, callback, terms);
     result.TotalIterations += result.Report.Iterations;
     if (result.Report.Aborted)
     {

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <thread>
 #include <vector>
 
 namespace springblend
@@ -16,8 +17,6 @@ namespace
 
 using RowMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
 
-/// Below this many unknowns a level is factored instead of coarsened further.
-constexpr int CoarsestUnknowns = 1500;
 constexpr int MostLevels = 10;
 /// Rigid motions per aggregate (3 translations, 3 rotations).
 constexpr int Modes = 6;
@@ -26,6 +25,11 @@ constexpr int Modes = 6;
 /// bent bar (5,148 unknowns, 500 entries per row) made 3 aggregates, and the V-cycle did
 /// little (51 L-BFGS iterations per step); with 0.08 (Vanek's value) 726, 32 iterations.
 constexpr double CoarseStrengthThreshold = 0.08;
+/// Only the finest level's prolongator is smoothed; the coarser ones are the tentative ones
+/// (plain aggregation). Smoothed there too, the third level of the 64k bent bar (3,108
+/// unknowns) was 90 % dense and its Galerkin products most of a setup: 56 s per step of the
+/// 6-step sweep (3.2 setups per step at 7 s each) against 34 s (3.6 s each), with the same
+/// iterations.
 /// Setup rebuilds the whole hierarchy every this many calls; between, only the finest level
 /// takes the new matrix. Measured on the bent bar's 6-step sweep (4k / 16k surface points):
 /// rebuilding every time 1044 / 7466 ms per step (the Galerkin products dominate), never
@@ -39,6 +43,37 @@ struct Level
   RowMatrix P;                     ///< prolongator to this level from the next coarser one
   RowMatrix R;                     ///< P^T
 };
+
+/// a b, the rows of `a` shared between two threads on a machine with more than one core
+/// (Eigen's sparse products are serial; the Galerkin products are most of a setup).
+RowMatrix Product(const RowMatrix& a, const RowMatrix& b)
+{
+  const Eigen::Index rows = a.rows();
+  if (rows < 5000 || std::thread::hardware_concurrency() < 2)
+  {
+    return a * b;
+  }
+  const Eigen::Index half = rows / 2;
+  RowMatrix top, bottom;
+  std::thread worker([&] { top = a.topRows(half) * b; });
+  bottom = a.bottomRows(rows - half) * b;
+  worker.join();
+  RowMatrix result(rows, b.cols());
+  const Eigen::Index upper = top.nonZeros();
+  result.resizeNonZeros(upper + bottom.nonZeros());
+  std::copy(top.valuePtr(), top.valuePtr() + upper, result.valuePtr());
+  std::copy(bottom.valuePtr(), bottom.valuePtr() + bottom.nonZeros(), result.valuePtr() + upper);
+  std::copy(top.innerIndexPtr(), top.innerIndexPtr() + upper, result.innerIndexPtr());
+  std::copy(bottom.innerIndexPtr(), bottom.innerIndexPtr() + bottom.nonZeros(),
+    result.innerIndexPtr() + upper);
+  int* outer = result.outerIndexPtr();
+  std::copy(top.outerIndexPtr(), top.outerIndexPtr() + half + 1, outer);
+  for (Eigen::Index r = 1; r <= rows - half; ++r)
+  {
+    outer[half + r] = static_cast<int>(upper) + bottom.outerIndexPtr()[r];
+  }
+  return result;
+}
 
 /// Node of every unknown, from the first unknown of every node (nodes + 1 entries).
 std::vector<int> NodeOfUnknowns(const std::vector<int>& starts)
@@ -273,6 +308,7 @@ struct AggregationMultigrid::Internals
 {
   std::vector<Level> Levels;
   SparseCholesky Coarsest;
+  int CoarsestUnknowns = 1500;
   bool Ready = false;
   int Refreshes = 0;
 
@@ -292,9 +328,10 @@ struct AggregationMultigrid::Internals
   }
 };
 
-AggregationMultigrid::AggregationMultigrid()
+AggregationMultigrid::AggregationMultigrid(int coarsestUnknowns)
   : Impl(new Internals)
 {
+  this->Impl->CoarsestUnknowns = std::max(coarsestUnknowns, 1);
 }
 
 AggregationMultigrid::~AggregationMultigrid() = default;
@@ -342,7 +379,7 @@ bool AggregationMultigrid::Setup(const Matrix& lower, const Eigen::MatrixX3d& no
   {
     Level& level = impl.Levels.back();
     const int size = static_cast<int>(level.A.rows());
-    if (size <= CoarsestUnknowns || static_cast<int>(impl.Levels.size()) == MostLevels)
+    if (size <= impl.CoarsestUnknowns || static_cast<int>(impl.Levels.size()) == MostLevels)
     {
       break;
     }
@@ -357,20 +394,28 @@ bool AggregationMultigrid::Setup(const Matrix& lower, const Eigen::MatrixX3d& no
     {
       break; // coarsening stalls: factor this level
     }
-    const double radius = InvertDiagonal(level.A, level.InverseDiagonal)
-      ? JacobiSpectralRadius(level.A, level.InverseDiagonal)
-      : 0.0;
+    const bool finest = impl.Levels.size() == 1;
+    const double radius = !InvertDiagonal(level.A, level.InverseDiagonal) ? 0.0
+      : finest ? JacobiSpectralRadius(level.A, level.InverseDiagonal)
+               : 1.0;
     if (!(radius > 0.0) || !std::isfinite(radius))
     {
       impl.Levels.clear();
       return false; // not positive definite
     }
-    const double omega = 4.0 / (3.0 * radius);
-    const RowMatrix ap = level.A * tentative;
-    const RowMatrix jacobi = (omega * level.InverseDiagonal).asDiagonal() * ap;
-    level.P = tentative - jacobi;
+    if (finest)
+    {
+      const double omega = 4.0 / (3.0 * radius);
+      const RowMatrix ap = Product(level.A, tentative);
+      const RowMatrix jacobi = (omega * level.InverseDiagonal).asDiagonal() * ap;
+      level.P = tentative - jacobi;
+    }
+    else
+    {
+      level.P = tentative;
+    }
     level.R = level.P.transpose();
-    const RowMatrix coarse = level.R * RowMatrix(level.A * level.P);
+    const RowMatrix coarse = Product(level.R, Product(level.A, level.P));
     Level next;
     next.A = coarse;
     impl.Levels.push_back(std::move(next));

@@ -5,12 +5,13 @@
 // 3D network; a multigrid hierarchy costs like its matrix. This one is the classical smoothed
 // aggregation of Vanek, Mandel and Brezina (1996) for elasticity: points are grouped into
 // aggregates over the matrix graph, each aggregate carries the six rigid motions of its points
-// (the near-null space of a spring network's Hessian) as its coarse unknowns, the tentative
-// prolongator is smoothed by one damped Jacobi step, and the coarse matrices are Galerkin
-// products. A V-cycle with one forward Gauss-Seidel sweep before and one backward sweep after
-// the coarse correction is a symmetric positive definite approximation of A^-1: a preconditioner
-// for conjugate gradients and an initial Hessian for L-BFGS. The coarsest level is factored by
-// SparseCholesky. docs/method.md, section 3.
+// (the near-null space of a spring network's Hessian) as its coarse unknowns, the finest
+// level's tentative prolongator is smoothed by one damped Jacobi step (the coarser ones are
+// not: their matrices would fill in), and the coarse matrices are Galerkin products. A V-cycle with
+// one forward Gauss-Seidel sweep before and one backward sweep after the coarse correction is a
+// symmetric positive definite approximation of A^-1: a preconditioner for conjugate gradients and
+// an initial Hessian for L-BFGS. The coarsest level is factored by SparseCholesky. docs/method.md,
+// section 5.
 #pragma once
 
 #include "SparseCholesky.h"
@@ -27,7 +28,8 @@ class AggregationMultigrid
 public:
   using Matrix = SparseCholesky::Matrix;
 
-  AggregationMultigrid();
+  /// Levels with at most `coarsestUnknowns` unknowns are factored, not coarsened further.
+  explicit AggregationMultigrid(int coarsestUnknowns = 1500);
   ~AggregationMultigrid();
   AggregationMultigrid(const AggregationMultigrid&) = delete;
   AggregationMultigrid& operator=(const AggregationMultigrid&) = delete;

@@ -43,8 +43,11 @@ Eigen::VectorXd EquilibriumSolver::Internals::KrylovStep(
     {
       continue;
     }
-    if (cg.Status == KrylovStatus::NotConverged || step.size() == 0 || !step.allFinite() ||
-      !(step.dot(g) < 0.0))
+    // With the exact factor, CG that has not converged means a stale factor: refactor and
+    // solve directly. An approximate inverse has nothing better to offer: its iterate, where
+    // it descends, is the (truncated) Newton step.
+    const bool unfinished = cg.Status == KrylovStatus::NotConverged && Inverse->IsExact();
+    if (unfinished || step.size() == 0 || !step.allFinite() || !(step.dot(g) < 0.0))
     {
       step.resize(0);
     }

@@ -31,18 +31,25 @@ springblend_test::Ball MakeBall()
 
 } // namespace
 
-TEST(Multigrid, ACycleIsSymmetricPositiveDefiniteAndPreconditionsTheHessian)
+class MultigridCycle : public ::testing::TestWithParam<int>
 {
-  const springblend_test::Ball ball = MakeBall();
+};
+
+TEST_P(MultigridCycle, IsSymmetricPositiveDefiniteAndPreconditionsTheHessian)
+{
+  // Large enough (more than 5k unknowns) for the Galerkin products on two threads; factored
+  // at 1,500 unknowns (two levels) or at 100 (more: the coarser levels are not smoothed).
+  const springblend_test::Ball ball = springblend_test::MakeBall(4, { 1.0, 0.1 });
   const Points x = Perturbed(ball.Rest, 0.03, 51);
   const Eigen::VectorXd rest = ball.Network.Lengths(Perturbed(ball.Rest, 0.03, 52));
   const DegreesOfFreedom dofs(ball.Network.NumberOfPoints, {});
   HessianAssembly assembly(ball.Network, dofs);
   assembly.Assemble(rest, x, true, 1e-6 * ball.Network.Stiffness.mean(), {});
-  AggregationMultigrid multigrid;
+  AggregationMultigrid multigrid(GetParam());
   ASSERT_TRUE(multigrid.Setup(assembly.Lower(), x));
   const std::vector<int> sizes = multigrid.LevelSizes();
-  ASSERT_GE(sizes.size(), 2u) << "no coarse level";
+  ASSERT_GE(sizes.size(), GetParam() < 1000 ? 3u : 2u) << "too few levels";
+  EXPECT_LE(sizes.back(), GetParam());
   EXPECT_EQ(sizes.front(), 3 * ball.Network.NumberOfPoints);
   for (size_t l = 1; l < sizes.size(); ++l)
   {
@@ -78,6 +85,8 @@ TEST(Multigrid, ACycleIsSymmetricPositiveDefiniteAndPreconditionsTheHessian)
   std::cout << "; CG iterations to 1e-8: multigrid " << withCycle.Iterations << ", Jacobi "
             << withJacobi.Iterations << "\n";
 }
+
+INSTANTIATE_TEST_SUITE_P(Multigrid, MultigridCycle, ::testing::Values(1500, 100));
 
 TEST(Multigrid, ANegativeDefiniteMatrixFailsAndKeepsNothing)
 {

@@ -77,7 +77,8 @@ struct EquilibriumOptions
   int QuasiNewtonPairs = 10;
   /// FactoredQuasiNewton: a solve that has taken this many iterations since its last
   /// factorization refactors at its current point and starts its memory again (8: more
-  /// factorizations; 15, 20: more iterations; both slower on the finger and cactus sweeps).
+  /// factorizations; 15, 20: more iterations; both slower on the finger and cactus sweeps;
+  /// 24, 40 and a rule on the time spent since the factor: no faster on a face's sweep).
   int RefactorQuasiNewtonIterations = 12;
   /// Converged when the largest point step is below Tolerance x bounding-box diagonal ...
   double Tolerance = 1e-6;
