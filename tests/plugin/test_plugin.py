@@ -102,6 +102,18 @@ def main(argv):
         check(alpha is not None and abs(alpha - t) < 1e-9,
               "Surface field data Alpha is %s, not the time" % alpha + where)
 
+    # The linear algebra: Automatic takes Cholesky at the finger's size, Multigrid on request.
+    check(blend.LinearSolver == "Automatic", "LinearSolver default is %s" % blend.LinearSolver)
+    check(field_value(mesh, "LinearSolver") == 0,
+          "Automatic used %s, not Cholesky (0)" % field_value(mesh, "LinearSolver"))
+    blend.LinearSolver = "Multigrid"
+    blend.UpdatePipeline(times[len(times) // 2])
+    mesh = fetch(blend, 0)
+    check(field_value(mesh, "LinearSolver") == 1 and field_value(mesh, "Converged") == 1,
+          "with LinearSolver Multigrid: field data LinearSolver %s, Converged %s"
+          % (field_value(mesh, "LinearSolver"), field_value(mesh, "Converged")))
+    blend.LinearSolver = "Automatic"
+
     # Blend Distortion measures the Surface output against the two shapes.
     blend.UseTimeAsAlpha = 0
     blend.Alpha = 0.5
