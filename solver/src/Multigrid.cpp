@@ -267,6 +267,13 @@ double JacobiSpectralRadius(const RowMatrix& A, const Eigen::VectorXd& inverseDi
   return radius;
 }
 
+/// The whole symmetric matrix, row major, from its lower triangle.
+RowMatrix WholeMatrix(const SparseCholesky::Matrix& lower)
+{
+  const SparseCholesky::Matrix whole = lower.selfadjointView<Eigen::Lower>();
+  return whole;
+}
+
 /// The inverse of A's diagonal; false where an entry is not positive (A is not definite).
 bool InvertDiagonal(const RowMatrix& A, Eigen::VectorXd& inverse)
 {
@@ -344,8 +351,7 @@ bool AggregationMultigrid::Setup(const Matrix& lower, const Eigen::MatrixX3d& no
     // Only the finest level takes the new matrix: its smoother sees the current stiffness,
     // the coarse corrections are those of a recent Hessian.
     Level& finest = impl.Levels.front();
-    const Matrix full = lower.selfadjointView<Eigen::Lower>();
-    finest.A = full;
+    finest.A = WholeMatrix(lower);
     if (InvertDiagonal(finest.A, finest.InverseDiagonal))
     {
       return true;
@@ -370,10 +376,7 @@ bool AggregationMultigrid::Setup(const Matrix& lower, const Eigen::MatrixX3d& no
   starts.back() = static_cast<int>(3 * nodes.rows());
 
   Level finest;
-  {
-    const Matrix full = lower.selfadjointView<Eigen::Lower>();
-    finest.A = full;
-  }
+  finest.A = WholeMatrix(lower);
   impl.Levels.push_back(std::move(finest));
   while (true)
   {
