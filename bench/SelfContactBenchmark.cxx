@@ -112,11 +112,25 @@ void Scaling()
     const double build = Now() - start;
     const Points x = springblend_test::Perturbed(sphere.Points, 1e-3, 7);
     const int repetitions = 5;
+    // Each evaluation a dhat further along x: the barrier searches its pairs anew every time
+    // (it keeps them only while no point has moved dhat / 2).
+    auto shifted = [&](double by)
+    {
+      Points y = x;
+      y.col(0).array() += by;
+      return y;
+    };
+    std::vector<Points> far, near;
+    for (int r = 0; r < repetitions; ++r)
+    {
+      far.push_back(shifted((r + 1) * dhat));
+      near.push_back(shifted(1e-3 * dhat * r));
+    }
     start = Now();
     size_t active = 0;
     for (int r = 0; r < repetitions; ++r)
     {
-      active = barrier.ActivePairs(x).size();
+      active = barrier.ActivePairs(far[r]).size();
     }
     const double check = (Now() - start) / repetitions;
     start = Now();
@@ -126,19 +140,26 @@ void Scaling()
       crossing = CountSelfIntersections(x, sphere.Triangles);
     }
     const double count = (Now() - start) / repetitions;
-    start = Now();
     Eigen::VectorXd gradient = Eigen::VectorXd::Zero(x.size());
+    start = Now();
     for (int r = 0; r < repetitions; ++r)
     {
-      barrier.Energy(x, &gradient);
+      barrier.Energy(far[r], &gradient);
     }
     const double energy = (Now() - start) / repetitions;
+    barrier.Energy(near[0], &gradient);
+    start = Now();
+    for (int r = 0; r < repetitions; ++r)
+    {
+      barrier.Energy(near[r], &gradient);
+    }
+    const double kept = (Now() - start) / repetitions;
     const double f = static_cast<double>(sphere.Triangles.rows());
     std::printf("  %6ld triangles: barrier set-up %7.1f ms; pairs in reach %6.2f ms (%3.0f ns); "
-                "intersection count %6.2f ms (%3.0f ns); energy and gradient %6.2f ms (%3.0f ns); "
-                "%zu pairs, %d crossings\n",
+                "intersection count %6.2f ms (%3.0f ns); energy and gradient %6.2f ms (%3.0f ns), "
+                "from the kept pairs %6.3f ms; %zu pairs, %d crossings\n",
       static_cast<long>(sphere.Triangles.rows()), 1e3 * build, 1e3 * check, 1e9 * check / f,
-      1e3 * count, 1e9 * count / f, 1e3 * energy, 1e9 * energy / f, active, crossing);
+      1e3 * count, 1e9 * count / f, 1e3 * energy, 1e9 * energy / f, 1e3 * kept, active, crossing);
   }
 }
 

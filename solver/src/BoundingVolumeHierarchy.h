@@ -47,10 +47,19 @@ public:
   template <class Visit>
   void ForEachOverlappingPair(Visit&& visit) const
   {
-    if (!Nodes.empty())
-    {
-      SelfPairs(0, visit);
-    }
+    ForEachOverlappingPairWhile(
+      [&](int i, int j)
+      {
+        visit(i, j);
+        return true;
+      });
+  }
+
+  /// The same until `visit(i, j)` returns false; returns whether every pair was visited.
+  template <class Visit>
+  bool ForEachOverlappingPairWhile(Visit&& visit) const
+  {
+    return Nodes.empty() || SelfPairs(0, visit);
   }
 
 private:
@@ -63,7 +72,7 @@ private:
   int Build(int begin, int end);
 
   template <class Visit>
-  void SelfPairs(int n, Visit& visit) const
+  bool SelfPairs(int n, Visit& visit) const
   {
     const Node& node = Nodes[n];
     if (node.Left < 0)
@@ -72,27 +81,26 @@ private:
       {
         for (int b = a + 1; b < node.End; ++b)
         {
-          if (Boxes[Order[a]].Overlaps(Boxes[Order[b]]))
+          if (Boxes[Order[a]].Overlaps(Boxes[Order[b]]) && !visit(Order[a], Order[b]))
           {
-            visit(Order[a], Order[b]);
+            return false;
           }
         }
       }
-      return;
+      return true;
     }
-    SelfPairs(node.Left, visit);
-    SelfPairs(node.Right, visit);
-    Pairs(node.Left, node.Right, visit);
+    return SelfPairs(node.Left, visit) && SelfPairs(node.Right, visit) &&
+      Pairs(node.Left, node.Right, visit);
   }
 
   template <class Visit>
-  void Pairs(int m, int n, Visit& visit) const
+  bool Pairs(int m, int n, Visit& visit) const
   {
     const Node& a = Nodes[m];
     const Node& b = Nodes[n];
     if (!a.Bounds.Overlaps(b.Bounds))
     {
-      return;
+      return true;
     }
     if (a.Left < 0 && b.Left < 0)
     {
@@ -100,25 +108,20 @@ private:
       {
         for (int j = b.Begin; j < b.End; ++j)
         {
-          if (Boxes[Order[i]].Overlaps(Boxes[Order[j]]))
+          if (Boxes[Order[i]].Overlaps(Boxes[Order[j]]) && !visit(Order[i], Order[j]))
           {
-            visit(Order[i], Order[j]);
+            return false;
           }
         }
       }
-      return;
+      return true;
     }
     // Descend into the node with more primitives (a leaf stays whole).
     if (b.Left < 0 || (a.Left >= 0 && a.End - a.Begin >= b.End - b.Begin))
     {
-      Pairs(a.Left, n, visit);
-      Pairs(a.Right, n, visit);
+      return Pairs(a.Left, n, visit) && Pairs(a.Right, n, visit);
     }
-    else
-    {
-      Pairs(m, b.Left, visit);
-      Pairs(m, b.Right, visit);
-    }
+    return Pairs(m, b.Left, visit) && Pairs(m, b.Right, visit);
   }
 
   std::vector<Box> Boxes;

@@ -122,6 +122,14 @@ struct EquilibriumSolver::Internals
     return *Inverse;
   }
 
+  /// Whether a solve with the kept inverse is the Newton step of the Hessian assembled last:
+  /// an exact factor of it, with no blocks off the factor's pattern (self-contact pairs make
+  /// the factor a preconditioner only: their coupling is not in it).
+  bool SolveIsNewtonStep() const
+  {
+    return Inverse && Inverse->IsExact() && Assembly.OffPattern().empty();
+  }
+
   /// Whether a kept inverse of `kind` was made with the terms of `state`.
   bool HasInverseFor(const equilibrium::SolveState& state) const
   {

@@ -44,9 +44,10 @@ Eigen::VectorXd EquilibriumSolver::Internals::KrylovStep(
       continue;
     }
     // With the exact factor, CG that has not converged means a stale factor: refactor and
-    // solve directly. An approximate inverse has nothing better to offer: its iterate, where
-    // it descends, is the (truncated) Newton step.
-    const bool unfinished = cg.Status == KrylovStatus::NotConverged && Inverse->IsExact();
+    // solve directly. An approximate inverse (or a factor without the self-contact pairs'
+    // coupling) has nothing better to offer: its iterate, where it descends, is the
+    // (truncated) Newton step.
+    const bool unfinished = cg.Status == KrylovStatus::NotConverged && SolveIsNewtonStep();
     if (unfinished || step.size() == 0 || !step.allFinite() || !(step.dot(g) < 0.0))
     {
       step.resize(0);
@@ -74,9 +75,9 @@ Eigen::VectorXd EquilibriumSolver::Internals::FactorizedStep(
     this->Assemble(state, points, !exact);
     if (FactorizeAssembled(state, points))
     {
-      // An exact factor's solve is the Newton step; an approximate inverse preconditions
-      // conjugate gradients for it.
-      step = Inverse->IsExact() ? SolveWithFactor(-g) : KrylovStep(state, points, g);
+      // An exact factor's solve is the Newton step; an approximate inverse, or a factor that
+      // leaves out the self-contact pairs' coupling, preconditions conjugate gradients for it.
+      step = SolveIsNewtonStep() ? SolveWithFactor(-g) : KrylovStep(state, points, g);
       if (step.size() > 0 && step.allFinite() && step.dot(g) < 0.0)
       {
         break;
@@ -174,7 +175,10 @@ EquilibriumReport EquilibriumSolver::Internals::MinimizeTruncatedNewton(
     {}, report, {} };
   for (const EnergyTerm* term : terms)
   {
-    state.CurvatureScales.push_back(term->CurvatureScale());
+    if (!term->IsLocal())
+    {
+      state.CurvatureScales.push_back(term->CurvatureScale());
+    }
   }
   const double diagonal = std::max(BoundingBoxDiagonal(points), 1e-300);
   const double forceScale = std::max(

@@ -71,7 +71,10 @@ EquilibriumReport EquilibriumSolver::Internals::MinimizeQuasiNewton(
     factored ? options.Regularization * Network.Stiffness.mean() : 0.0, {}, report, {} };
   for (const EnergyTerm* term : terms)
   {
-    state.CurvatureScales.push_back(term->CurvatureScale());
+    if (!term->IsLocal())
+    {
+      state.CurvatureScales.push_back(term->CurvatureScale());
+    }
   }
   int sinceFactorization = 0;
   // The kept factor, where it was made with the same terms; else one at the first iteration

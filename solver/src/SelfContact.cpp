@@ -37,6 +37,12 @@ std::uint64_t EdgeEdgeKey(int e, int f)
     static_cast<std::uint32_t>(std::max(e, f));
 }
 
+std::uint64_t PairKey(const SelfContactPair& pair)
+{
+  return pair.EdgeEdge ? EdgeEdgeKey(pair.First, pair.Second)
+                       : PointTriangleKey(pair.First, pair.Second);
+}
+
 Quad Gather(const Points& points, const std::array<int, 4>& ids)
 {
   Quad x;
@@ -106,6 +112,7 @@ SelfContactBarrier::SelfContactBarrier(const Triangles& triangles,
   {
     throw Error("a self-contact triangle names a point that is not in the rest shape");
   }
+  Cache.reset(new CandidateCache);
   Edges = UniqueEdges(triangles);
   std::map<std::pair<int, int>, int> edgeIds;
   for (Eigen::Index e = 0; e < Edges.rows(); ++e)
@@ -130,6 +137,7 @@ SelfContactBarrier::SelfContactBarrier(const Triangles& triangles,
       if (PointOwner[a] < 0)
       {
         PointOwner[a] = static_cast<int>(t);
+        SurfacePoints.push_back(a);
       }
       neighbours[a].push_back(b);
       neighbours[b].push_back(a);
@@ -176,13 +184,12 @@ SelfContactBarrier::SelfContactBarrier(const Triangles& triangles,
     {
       throw Error("the self-contact shapes differ in their number of points");
     }
-    ForEachCandidate(shape, 2.0 * Dhat,
+    ForEachCandidateByTree(shape, 2.0 * Dhat,
       [&](const SelfContactPair& pair, const Quad&, const Case&, double squared, double)
       {
         if (squared < 4.0 * Dhat * Dhat)
         {
-          const std::uint64_t key = pair.EdgeEdge ? EdgeEdgeKey(pair.First, pair.Second)
-                                                  : PointTriangleKey(pair.First, pair.Second);
+          const std::uint64_t key = PairKey(pair);
           const double reach = 0.5 * std::sqrt(std::max(squared, 0.0));
           auto [where, added] = ShapeReach.emplace(key, reach);
           where->second = added ? reach : std::min(where->second, reach);
@@ -197,8 +204,7 @@ double SelfContactBarrier::PairReach(const SelfContactPair& pair) const
   {
     return Dhat;
   }
-  const auto where = ShapeReach.find(pair.EdgeEdge ? EdgeEdgeKey(pair.First, pair.Second)
-                                                   : PointTriangleKey(pair.First, pair.Second));
+  const auto where = ShapeReach.find(PairKey(pair));
   return where == ShapeReach.end() ? Dhat : where->second;
 }
 
@@ -207,59 +213,37 @@ bool SelfContactBarrier::WithinRings(int a, int b) const
   return std::binary_search(Rings[a].begin(), Rings[a].end(), b);
 }
 
-bool SelfContactBarrier::Excluded(const SelfContactPair& pair) const
-{
-  const std::array<int, 4>& ids = pair.Points;
-  if (pair.EdgeEdge)
-  {
-    for (int i = 0; i < 2; ++i)
-    {
-      for (int j = 2; j < 4; ++j)
-      {
-        if (WithinRings(ids[i], ids[j]))
-        {
-          return true;
-        }
-      }
-    }
-    return false;
-  }
-  for (int j = 1; j < 4; ++j)
-  {
-    if (WithinRings(ids[0], ids[j]))
-    {
-      return true;
-    }
-  }
-  return false;
-}
-
 /// The pairs of triangles f and g: each point, edge, is taken from the one triangle that owns
-/// it, so every pair is visited once however many triangles meet there.
+/// it, so every pair is visited once however many triangles meet there. Which corners of f
+/// are rest-surface neighbours of which corners of g is looked up once (nine lookups, not one
+/// per pair and corner).
 template <class Visit>
 void SelfContactBarrier::Generate(int f, int g, Visit& visit) const
 {
-  if (RingCount >= 2)
+  std::array<std::array<bool, 3>, 3> near{};
+  for (int i = 0; i < 3; ++i)
   {
-    // Triangles that share a corner: every pair of theirs is within two rings (most of the
-    // overlapping boxes are such neighbours).
-    for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
     {
-      for (int j = 0; j < 3; ++j)
+      // Triangles that share a corner: every pair of theirs is within two rings (most of
+      // the overlapping boxes are such neighbours).
+      if (RingCount >= 2 && Tris(f, i) == Tris(g, j))
       {
-        if (Tris(f, i) == Tris(g, j))
-        {
-          return;
-        }
+        return;
       }
+      near[i][j] = WithinRings(Tris(f, i), Tris(g, j));
     }
   }
-  for (const auto& [own, other] : { std::make_pair(f, g), std::make_pair(g, f) })
+  for (int side = 0; side < 2; ++side)
   {
+    const int own = side == 0 ? f : g;
+    const int other = side == 0 ? g : f;
     for (int c = 0; c < 3; ++c)
     {
       const int p = Tris(own, c);
-      if (PointOwner[p] != own)
+      const bool excluded = side == 0 ? (near[c][0] || near[c][1] || near[c][2])
+                                      : (near[0][c] || near[1][c] || near[2][c]);
+      if (PointOwner[p] != own || excluded)
       {
         continue;
       }
@@ -267,12 +251,10 @@ void SelfContactBarrier::Generate(int f, int g, Visit& visit) const
       pair.Points = { p, Tris(other, 0), Tris(other, 1), Tris(other, 2) };
       pair.First = p;
       pair.Second = other;
-      if (!Excluded(pair))
-      {
-        visit(pair);
-      }
+      visit(pair);
     }
   }
+  // Edge c of a triangle joins its corners c and c + 1.
   for (int i = 0; i < 3; ++i)
   {
     const int e = TriangleEdges(f, i);
@@ -283,7 +265,8 @@ void SelfContactBarrier::Generate(int f, int g, Visit& visit) const
     for (int j = 0; j < 3; ++j)
     {
       const int h = TriangleEdges(g, j);
-      if (EdgeOwner[h] != g)
+      const int i1 = (i + 1) % 3, j1 = (j + 1) % 3;
+      if (EdgeOwner[h] != g || near[i][j] || near[i][j1] || near[i1][j] || near[i1][j1])
       {
         continue;
       }
@@ -292,16 +275,14 @@ void SelfContactBarrier::Generate(int f, int g, Visit& visit) const
       pair.Points = { Edges(e, 0), Edges(e, 1), Edges(h, 0), Edges(h, 1) };
       pair.First = e;
       pair.Second = h;
-      if (!Excluded(pair))
-      {
-        visit(pair);
-      }
+      visit(pair);
     }
   }
 }
 
 template <class Visit>
-void SelfContactBarrier::ForEachCandidate(const Points& points, double reach, Visit&& visit) const
+void SelfContactBarrier::ForEachCandidateByTree(
+  const Points& points, double reach, Visit&& visit) const
 {
   std::vector<Box> boxes(Tris.rows());
   for (Eigen::Index t = 0; t < Tris.rows(); ++t)
@@ -315,21 +296,87 @@ void SelfContactBarrier::ForEachCandidate(const Points& points, double reach, Vi
   const BoundingVolumeHierarchy tree(std::move(boxes));
   auto narrow = [&](const SelfContactPair& pair)
   {
-    const double pairReach = PairReach(pair);
-    if (!(pairReach > 0.0))
-    {
-      return; // at zero distance in a shape
-    }
     const Quad x = Gather(points, pair.Points);
     const Case c = Classify(pair, x);
-    visit(pair, x, c, distance::SquaredDistance(distance::Seed<double>(x), c), pairReach);
+    const double squared = distance::SquaredDistance(distance::Seed<double>(x), c);
+    if (!(squared < reach * reach))
+    {
+      return; // (a pair's own reach is at most the one asked for)
+    }
+    const double pairReach = PairReach(pair);
+    if (pairReach > 0.0) // (0: at zero distance in a shape)
+    {
+      visit(pair, x, c, squared, pairReach);
+    }
   };
   tree.ForEachOverlappingPair([&](int f, int g) { Generate(f, g, narrow); });
 }
 
+bool SelfContactBarrier::NearCache(const Points& points) const
+{
+  if (!Cache->Valid)
+  {
+    return false;
+  }
+  const double margin = CacheMargin() * CacheMargin();
+  for (int p : SurfacePoints)
+  {
+    if ((points.row(p) - Cache->Anchor.row(p)).squaredNorm() > margin)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+void SelfContactBarrier::UpdateCache(const Points& points) const
+{
+  if (NearCache(points))
+  {
+    return;
+  }
+  std::vector<std::pair<std::uint64_t, std::pair<SelfContactPair, double>>> found;
+  ForEachCandidateByTree(points, Dhat + 2.0 * CacheMargin(),
+    [&](const SelfContactPair& pair, const Quad&, const Case&, double, double reach) {
+      found.push_back({ PairKey(pair), { pair, reach } });
+    });
+  std::sort(
+    found.begin(), found.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  CandidateCache& cache = *Cache;
+  cache.Pairs.clear();
+  cache.Reach.clear();
+  for (const auto& [key, pairReach] : found)
+  {
+    cache.Pairs.push_back(pairReach.first);
+    cache.Reach.push_back(pairReach.second);
+  }
+  cache.Anchor = points;
+  cache.Valid = true;
+}
+
+template <class Visit>
+void SelfContactBarrier::ForEachCandidate(const Points& points, Visit&& visit) const
+{
+  const double reach = Dhat;
+  std::lock_guard<std::mutex> guard(Cache->Lock);
+  UpdateCache(points);
+  const CandidateCache& cache = *Cache;
+  for (size_t k = 0; k < cache.Pairs.size(); ++k)
+  {
+    const SelfContactPair& pair = cache.Pairs[k];
+    const Quad x = Gather(points, pair.Points);
+    const Case c = Classify(pair, x);
+    const double squared = distance::SquaredDistance(distance::Seed<double>(x), c);
+    if (squared < reach * reach)
+    {
+      visit(pair, x, c, squared, std::min(cache.Reach[k], reach));
+    }
+  }
+}
+
 template <class Reachable, class Visit>
-void SelfContactBarrier::ForEachCandidateSwept(
-  const Points& from, const Points& to, Reachable reachable, Visit&& visit) const
+bool SelfContactBarrier::ForEachCandidateSwept(const Points& from, const Points& to,
+  Reachable reachable, Visit&& visit, std::int64_t budget) const
 {
   std::vector<Box> boxes(Tris.rows()), starts(Tris.rows());
   for (Eigen::Index t = 0; t < Tris.rows(); ++t)
@@ -349,9 +396,14 @@ void SelfContactBarrier::ForEachCandidateSwept(
       visit(pair);
     }
   };
-  tree.ForEachOverlappingPair(
+  std::int64_t overlapping = 0;
+  return tree.ForEachOverlappingPairWhile(
     [&](int f, int g)
     {
+      if (++overlapping > budget)
+      {
+        return false;
+      }
       // Two triangles that cannot come closer than (1 - gap) of their boxes' distance within
       // the bound so far: their corners' moves less a common translation (the mean) bound
       // how fast any pair of theirs approaches (parts that move together: most of a step).
@@ -372,11 +424,11 @@ void SelfContactBarrier::ForEachCandidateSwept(
       }
       const Eigen::Vector3d gaps =
         (starts[g].Min - starts[f].Max).cwiseMax(starts[f].Min - starts[g].Max).cwiseMax(0.0);
-      if ((1.0 - BoundGap) * gaps.norm() >= reachable() * 2.0 * relative)
+      if ((1.0 - BoundGap) * gaps.norm() < reachable() * 2.0 * relative)
       {
-        return;
+        Generate(f, g, withReach);
       }
-      Generate(f, g, withReach);
+      return true;
     });
 }
 
@@ -384,7 +436,7 @@ double SelfContactBarrier::Energy(const Points& points, Eigen::VectorXd* gradien
 {
   double energy = 0.0;
   bool touching = false;
-  ForEachCandidate(points, Dhat,
+  ForEachCandidate(points,
     [&](const SelfContactPair& pair, const Quad& x, const Case& c, double squared, double reach)
     {
       if (squared >= reach * reach)
@@ -400,14 +452,15 @@ double SelfContactBarrier::Energy(const Points& points, Eigen::VectorXd* gradien
         pair.EdgeEdge ? 1e-3 * EdgeMollifierEps[pair.First] * EdgeMollifierEps[pair.Second] : 0.0;
       if (!gradient)
       {
-        energy += Stiffness * PairBarrier<double>(x, c, eps, reach);
+        energy += PairStiffness(reach) * PairBarrier<double>(x, c, eps, reach);
         return;
       }
       const Jet<false> b = PairBarrier<Jet<false>>(x, c, eps, reach);
-      energy += Stiffness * b.v;
+      const double kappa = PairStiffness(reach);
+      energy += kappa * b.v;
       for (int i = 0; i < 4; ++i)
       {
-        gradient->segment<3>(3 * pair.Points[i]) += Stiffness * b.g.segment<3>(3 * i);
+        gradient->segment<3>(3 * pair.Points[i]) += kappa * b.g.segment<3>(3 * i);
       }
     });
   return touching ? std::numeric_limits<double>::infinity() : energy;
@@ -415,7 +468,7 @@ double SelfContactBarrier::Energy(const Points& points, Eigen::VectorXd* gradien
 
 void SelfContactBarrier::AddHessian(const Points& points, bool project, HessianSink& add) const
 {
-  ForEachCandidate(points, Dhat,
+  ForEachCandidate(points,
     [&](const SelfContactPair& pair, const Quad& x, const Case& c, double squared, double reach)
     {
       if (squared >= reach * reach || !(squared > 0.0))
@@ -424,7 +477,8 @@ void SelfContactBarrier::AddHessian(const Points& points, bool project, HessianS
       }
       const double eps =
         pair.EdgeEdge ? 1e-3 * EdgeMollifierEps[pair.First] * EdgeMollifierEps[pair.Second] : 0.0;
-      Eigen::Matrix<double, 12, 12> H = Stiffness * PairBarrier<Jet<true>>(x, c, eps, reach).h;
+      Eigen::Matrix<double, 12, 12> H =
+        PairStiffness(reach) * PairBarrier<Jet<true>>(x, c, eps, reach).h;
       if (project)
       {
         const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 12, 12>> eigen(H);
@@ -448,69 +502,99 @@ void SelfContactBarrier::AddHessian(const Points& points, bool project, HessianS
 double SelfContactBarrier::StepBound(const Points& from, const Points& to) const
 {
   double bound = 1.0;
-  ForEachCandidateSwept(
-    from, to, [&] { return bound; },
-    [&](const SelfContactPair& pair)
+  const Points* end = &to;
+  auto advance = [&](const SelfContactPair& pair)
+  {
+    const Quad x0 = Gather(from, pair.Points);
+    const Quad x1 = Gather(*end, pair.Points);
+    // The distance is blind to a common translation: take the mean move out of the four
+    // (ACCD), so that parts moving together bound nothing.
+    Quad move;
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (int i = 0; i < 4; ++i)
     {
-      const Quad x0 = Gather(from, pair.Points);
-      const Quad x1 = Gather(to, pair.Points);
-      // The distance is blind to a common translation: take the mean move out of the four
-      // (ACCD), so that parts moving together bound nothing.
-      Quad move;
-      Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+      move[i] = x1[i] - x0[i];
+      mean += 0.25 * move[i];
+    }
+    for (int i = 0; i < 4; ++i)
+    {
+      move[i] -= mean;
+    }
+    const double reach = RelativeMove(pair, move);
+    if (!(reach > 0.0))
+    {
+      return;
+    }
+    auto distanceAt = [&](double t)
+    {
+      Quad x;
       for (int i = 0; i < 4; ++i)
       {
-        move[i] = x1[i] - x0[i];
-        mean += 0.25 * move[i];
+        x[i] = x0[i] + t * move[i]; // (without the common translation)
       }
-      for (int i = 0; i < 4; ++i)
-      {
-        move[i] -= mean;
-      }
-      const double reach = RelativeMove(pair, move);
-      if (!(reach > 0.0))
+      return std::sqrt(distance::SquaredDistance(distance::Seed<double>(x), Classify(pair, x)));
+    };
+    const double d0 = distanceAt(0.0);
+    double step = (1.0 - BoundGap) * d0 / reach;
+    if (!(d0 > 0.0) || step >= bound)
+    {
+      return; // cannot come below a tenth of its distance within the bound
+    }
+    double t = 0.0;
+    for (int iteration = 0; iteration < 64; ++iteration)
+    {
+      if (t + step >= bound)
       {
         return;
       }
-      auto distanceAt = [&](double t)
+      t += step;
+      const double d = distanceAt(t);
+      if (d < BoundGap * d0)
       {
-        Quad x;
-        for (int i = 0; i < 4; ++i)
-        {
-          x[i] = x0[i] + t * move[i]; // (without the common translation)
-        }
-        return std::sqrt(distance::SquaredDistance(distance::Seed<double>(x), Classify(pair, x)));
-      };
-      const double d0 = distanceAt(0.0);
-      double advance = (1.0 - BoundGap) * d0 / reach;
-      if (!(d0 > 0.0) || advance >= bound)
-      {
-        return; // cannot come below a tenth of its distance within the bound
+        break;
       }
-      double t = 0.0;
-      for (int iteration = 0; iteration < 64; ++iteration)
+      step = 0.9 * d / reach;
+    }
+    bound = std::min(bound, t);
+  };
+  {
+    // A move that stays within the kept pairs' margin: a pair that touches on it is one of
+    // them (both its primitives moved at most the margin from where they were found).
+    std::lock_guard<std::mutex> guard(Cache->Lock);
+    if (NearCache(from) && NearCache(to))
+    {
+      for (const SelfContactPair& pair : Cache->Pairs)
       {
-        if (t + advance >= bound)
-        {
-          return;
-        }
-        t += advance;
-        const double d = distanceAt(t);
-        if (d < BoundGap * d0)
-        {
-          break;
-        }
-        advance = 0.9 * d / reach;
+        advance(pair);
       }
-      bound = std::min(bound, t);
-    });
-  return bound;
+      return bound;
+    }
+  }
+  // A long step (a whole jaw swept across the mouth) makes the swept boxes of a part overlap
+  // all of each other: past a budget of overlapping boxes, the step is halved and its bound
+  // taken (the line search then starts from that fraction), so that the cost stays linear.
+  const std::int64_t budget = 64 * static_cast<std::int64_t>(Tris.rows()) + 4096;
+  Points shorter;
+  double scale = 1.0;
+  for (int halving = 0; halving < 40; ++halving)
+  {
+    bound = 1.0;
+    if (ForEachCandidateSwept(
+          from, *end, [&] { return bound; }, advance, budget))
+    {
+      return scale * bound;
+    }
+    scale *= 0.5;
+    shorter = from + scale * (to - from);
+    end = &shorter;
+  }
+  return 0.0;
 }
 
 std::vector<SelfContactPair> SelfContactBarrier::ActivePairs(const Points& points) const
 {
   std::vector<SelfContactPair> pairs;
-  ForEachCandidate(points, Dhat,
+  ForEachCandidate(points,
     [&](const SelfContactPair& pair, const Quad&, const Case&, double squared, double reach)
     {
       if (squared < reach * reach)
@@ -544,7 +628,7 @@ std::vector<int> SelfContactBarrier::HeldPoints(
 double SelfContactBarrier::SmallestDistance(const Points& points) const
 {
   double smallest = Dhat;
-  ForEachCandidate(points, Dhat,
+  ForEachCandidate(points,
     [&](const SelfContactPair&, const Quad&, const Case&, double squared, double reach)
     {
       if (squared < reach * reach)

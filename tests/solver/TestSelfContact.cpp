@@ -180,6 +180,104 @@ TEST(SelfContact, TheStepBoundStopsAPointBeforeItPassesThroughATriangle)
   EXPECT_EQ(CountSelfIntersections(edgesFrom + te * (edgesTo - edgesFrom), shape.Faces), 0);
 }
 
+namespace
+{
+/// Two square sheets of n x n points, side 1, one at z = 0 and one at z = `gap`: 2 (n-1)^2
+/// triangles each, far apart at rest (z = 10) so that no pair's reach is shortened.
+struct TwoSheets
+{
+  Triangles Faces;
+  Points Rest, Near;
+  TwoSheets(int n, double gap)
+  {
+    Rest.resize(2 * n * n, 3);
+    Faces.resize(4 * (n - 1) * (n - 1), 3);
+    int t = 0;
+    for (int sheet = 0; sheet < 2; ++sheet)
+    {
+      const int first = sheet * n * n;
+      for (int i = 0; i < n; ++i)
+      {
+        for (int j = 0; j < n; ++j)
+        {
+          Rest.row(first + i * n + j) << double(i) / (n - 1), double(j) / (n - 1), 10.0 * sheet;
+        }
+      }
+      for (int i = 0; i + 1 < n; ++i)
+      {
+        for (int j = 0; j + 1 < n; ++j)
+        {
+          const int a = first + i * n + j, b = a + n;
+          Faces.row(t++) << a, b, b + 1;
+          Faces.row(t++) << a, b + 1, a + 1;
+        }
+      }
+    }
+    Near = Rest;
+    Near.bottomRows(n * n).col(2).setConstant(gap);
+  }
+};
+} // namespace
+
+/// The pairs kept from one evaluation serve the next ones while the surface moves less than
+/// half the contact distance: energies, gradients and the active pairs are those of a barrier
+/// that searches afresh, after small moves (kept pairs) and after large ones (a new search).
+TEST(SelfContact, KeptPairsGiveWhatAFreshSearchGives)
+{
+  const double dhat = 0.05;
+  const TwoSheets sheets(12, 0.6 * dhat);
+  const SelfContactBarrier kept(sheets.Faces, { sheets.Rest }, dhat, 1.0);
+  Eigen::VectorXd g0 = Eigen::VectorXd::Zero(3 * sheets.Rest.rows());
+  EXPECT_GT(kept.Energy(sheets.Near, &g0), 0.0);
+  std::srand(7);
+  for (const double scale : { 0.2 * dhat, 0.45 * dhat, 3.0 * dhat, 0.1 * dhat })
+  {
+    // Random moves of at most `scale` per coordinate (sqrt(3) scale per point).
+    const Points moved = sheets.Near + scale * Points::Random(sheets.Rest.rows(), 3);
+    const SelfContactBarrier fresh(sheets.Faces, { sheets.Rest }, dhat, 1.0);
+    Eigen::VectorXd gk = Eigen::VectorXd::Zero(3 * moved.rows()), gf = gk;
+    const double ek = kept.Energy(moved, &gk);
+    const double ef = fresh.Energy(moved, &gf);
+    EXPECT_NEAR(ek, ef, 1e-12 * std::max(1.0, std::abs(ef))) << scale;
+    EXPECT_LT((gk - gf).norm(), 1e-10 * std::max(1.0, gf.norm())) << scale;
+    EXPECT_EQ(kept.ActivePairs(moved).size(), fresh.ActivePairs(moved).size()) << scale;
+    EXPECT_GT(fresh.ActivePairs(moved).size(), 0u) << scale;
+  }
+  // A point that crosses a triangle within the margin of the kept pairs is stopped before
+  // it: a corner of the upper sheet 0.3 dhat above the lower one moved 0.45 dhat down.
+  const TwoSheets close(12, 0.3 * dhat);
+  const SelfContactBarrier near(close.Faces, { close.Rest }, dhat, 1.0);
+  EXPECT_GT(near.Energy(close.Near, nullptr), 0.0); // the pairs are kept at close.Near
+  const int corner = static_cast<int>(close.Rest.rows()) - 12 * 6 - 6; // an inner point
+  Points down = close.Near;
+  down(corner, 2) -= 0.45 * dhat;
+  const double t = near.StepBound(close.Near, down);
+  EXPECT_GT(t, 0.0);
+  EXPECT_LT(t, 0.3 / 0.45);
+  EXPECT_EQ(CountSelfIntersections(close.Near + t * (down - close.Near), close.Faces), 0);
+}
+
+/// A long step that sweeps a whole sheet sideways through the other (the swept boxes of its
+/// triangles all overlap each other) is bounded before it crosses, without a search over
+/// every pair of the sheet (the step is halved until the overlaps fit a linear budget).
+TEST(SelfContact, ALongSweepOfAWholePartIsBoundedBeforeItCrosses)
+{
+  const double dhat = 0.01;
+  const TwoSheets sheets(40, 0.5);
+  const SelfContactBarrier barrier(sheets.Faces, { sheets.Rest }, dhat, 1.0);
+  Points to = sheets.Near;
+  to.bottomRows(40 * 40).col(0).array() += 3.0; // 3 sheet widths sideways ...
+  to.bottomRows(40 * 40).col(2).array() -= 1.0; // ... and down through z = 0 at t = 0.5
+  const double t = barrier.StepBound(sheets.Near, to);
+  EXPECT_GT(t, 0.0);
+  EXPECT_LT(t, 0.5);
+  EXPECT_EQ(CountSelfIntersections(sheets.Near + t * (to - sheets.Near), sheets.Faces), 0);
+  // Where the move is short the bound is not cut: straight down by a tenth of the gap.
+  Points down = sheets.Near;
+  down.bottomRows(40 * 40).col(2).array() -= 0.05;
+  EXPECT_EQ(barrier.StepBound(sheets.Near, down), 1.0);
+}
+
 TEST(SelfIntersection, CountsCrossingTrianglesAndNotNeighbours)
 {
   TwoTriangles shape;

@@ -50,6 +50,12 @@ public:
   /// changes the Hessian too much for the old factor to help).
   virtual double CurvatureScale() const = 0;
 
+  /// Whether the term's Hessian touches only a few points at a time (the pairs of surface
+  /// self-contact): a factorization made without it is then reused as the preconditioner of
+  /// the Hessian with it (conjugate gradients take a few more iterations for a low-rank
+  /// change; where they take too many, the usual rule refactors).
+  virtual bool IsLocal() const { return false; }
+
   /// The largest fraction t in [0, 1] of the straight move from `from` to `to` (#P by 3 each)
   /// that the term lets a line search take (self-contact: no pass-through between iterates).
   virtual double StepBound(const Points& from, const Points& to) const

@@ -20,6 +20,13 @@
 // half its smallest distance in the shapes instead of dhat, so the barrier is zero at every
 // shape (as the inversion barrier's reach is), and a pair at zero distance in a shape is left
 // out. docs/method.md, section 7, gives the formulas.
+//
+// The broad phase (a box tree over the triangles) is the cost of an evaluation, and a solve
+// evaluates at points that move little: the pairs closer than 2 dhat at one configuration are
+// kept, and while no surface point has moved more than dhat / 2 from it they hold every pair
+// closer than dhat (and every pair that can touch on a step that stays that close), so the
+// evaluations there visit only them. Pairs are visited in a fixed order (by their key), so an
+// evaluation does not depend on where the kept list was made.
 #pragma once
 
 #include "springblend/EnergyTerm.h"
@@ -28,6 +35,8 @@
 #include <Eigen/Core>
 
 #include <cstdint>
+#include <memory>
+#include <mutex>
 #include <unordered_map>
 #include <vector>
 
@@ -76,6 +85,7 @@ public:
   void AddHessian(const Points& points, bool project, HessianSink& add) const override;
   bool IsRigidlyInvariant() const override { return true; }
   double CurvatureScale() const override { return Stiffness; }
+  bool IsLocal() const override { return true; }
   /// The largest t in (0, 1] such that no pair reaches zero distance on the straight move
   /// from + t (to - from): per pair, advances of 0.9 d / (the largest relative move of its
   /// points, the pair's mean move taken out) until its distance is below a tenth of the
@@ -98,17 +108,28 @@ public:
 
 private:
   /// Calls `visit(pair, points, case, squared distance, reach)` for the pairs not excluded
-  /// whose primitives' boxes come within `reach` at `points` (reach: the pair's own).
+  /// that are closer than dhat at `points` (reach: the pair's own), from the kept pairs.
   template <class Visit>
-  void ForEachCandidate(const Points& points, double reach, Visit&& visit) const;
+  void ForEachCandidate(const Points& points, Visit&& visit) const;
   /// The pairs whose triangles' boxes swept from `from` to `to` overlap and that can come to
-  /// zero distance before t = reachable().
+  /// zero distance before t = reachable(); false (and not all visited) where more than
+  /// `budget` pairs of boxes overlap.
   template <class Reachable, class Visit>
-  void ForEachCandidateSwept(
-    const Points& from, const Points& to, Reachable reachable, Visit&& visit) const;
+  bool ForEachCandidateSwept(const Points& from, const Points& to, Reachable reachable,
+    Visit&& visit, std::int64_t budget) const;
+  /// Calls `visit` as ForEachCandidate for the pairs closer than `reach` (passed on: the
+  /// pair's own, at most `reach`), by the box tree, every time.
+  template <class Visit>
+  void ForEachCandidateByTree(const Points& points, double reach, Visit&& visit) const;
   template <class Visit>
   void Generate(int f, int g, Visit& visit) const;
-  bool Excluded(const SelfContactPair& pair) const;
+  /// The kept pairs (Cache), made anew at `points` unless they were made within
+  /// CacheMargin() of them; the caller holds the cache's lock.
+  void UpdateCache(const Points& points) const;
+  /// Whether every surface point of `points` is within CacheMargin() of the kept pairs'
+  /// configuration.
+  bool NearCache(const Points& points) const;
+  double CacheMargin() const { return 0.5 * Dhat; }
   bool WithinRings(int a, int b) const;
 
   Triangles Tris;
@@ -120,10 +141,27 @@ private:
   /// The reach of the pairs closer than 2 dhat in a shape (0: left out), by pair key.
   std::unordered_map<std::uint64_t, double> ShapeReach;
   double PairReach(const SelfContactPair& pair) const;
+  /// kappa dhat / reach: a pair of a shorter reach pushes as hard at the same fraction of it
+  /// (the barrier's force grows with its reach: b(r u) = r^2 b_1(u)), so that parts that
+  /// nearly touch in a shape (closed lips) are held apart at a fraction of their gap there,
+  /// not at an exponentially small distance.
+  double PairStiffness(double reach) const { return Stiffness * Dhat / reach; }
   Eigen::VectorXd EdgeMollifierEps; ///< per edge, 1e-3 x its rest length^2
   double Dhat = 0.0;
   int PointCount = 0;
   int RingCount = 2;
+  std::vector<int> SurfacePoints; ///< the points of the triangles
+
+  /// The pairs closer than dhat + 2 CacheMargin() at Anchor, with their reach, by key.
+  struct CandidateCache
+  {
+    std::mutex Lock;
+    bool Valid = false;
+    Points Anchor;
+    std::vector<SelfContactPair> Pairs;
+    std::vector<double> Reach;
+  };
+  std::unique_ptr<CandidateCache> Cache;
 };
 
 } // namespace springblend
