@@ -220,17 +220,26 @@ bool SelfContactBarrier::WithinRings(int a, int b) const
 template <class Visit>
 void SelfContactBarrier::Generate(int f, int g, Visit& visit) const
 {
+  if (RingCount >= 2)
+  {
+    // Triangles that share a corner: every pair of theirs is within two rings (most of the
+    // overlapping boxes are such neighbours).
+    for (int i = 0; i < 3; ++i)
+    {
+      for (int j = 0; j < 3; ++j)
+      {
+        if (Tris(f, i) == Tris(g, j))
+        {
+          return;
+        }
+      }
+    }
+  }
   std::array<std::array<bool, 3>, 3> near{};
   for (int i = 0; i < 3; ++i)
   {
     for (int j = 0; j < 3; ++j)
     {
-      // Triangles that share a corner: every pair of theirs is within two rings (most of
-      // the overlapping boxes are such neighbours).
-      if (RingCount >= 2 && Tris(f, i) == Tris(g, j))
-      {
-        return;
-      }
       near[i][j] = WithinRings(Tris(f, i), Tris(g, j));
     }
   }
@@ -355,10 +364,17 @@ void SelfContactBarrier::UpdateCache(const Points& points) const
 }
 
 template <class Visit>
-void SelfContactBarrier::ForEachCandidate(const Points& points, Visit&& visit) const
+void SelfContactBarrier::ForEachCandidate(const Points& points, Visit&& visit, bool keep) const
 {
   const double reach = Dhat;
   std::lock_guard<std::mutex> guard(Cache->Lock);
+  if (!keep && !NearCache(points))
+  {
+    // A one-off query (the check of a free blend): a search at dhat costs a third of one at
+    // the kept pairs' 2 dhat.
+    ForEachCandidateByTree(points, Dhat, visit);
+    return;
+  }
   UpdateCache(points);
   const CandidateCache& cache = *Cache;
   for (size_t k = 0; k < cache.Pairs.size(); ++k)
@@ -594,7 +610,8 @@ double SelfContactBarrier::StepBound(const Points& from, const Points& to) const
 std::vector<SelfContactPair> SelfContactBarrier::ActivePairs(const Points& points) const
 {
   std::vector<SelfContactPair> pairs;
-  ForEachCandidate(points,
+  ForEachCandidate(
+    points,
     [&](const SelfContactPair& pair, const Quad&, const Case&, double squared, double reach)
     {
       if (squared < reach * reach)
@@ -602,7 +619,8 @@ std::vector<SelfContactPair> SelfContactBarrier::ActivePairs(const Points& point
         pairs.push_back(pair);
         pairs.back().Distance = std::sqrt(std::max(squared, 0.0));
       }
-    });
+    },
+    false);
   return pairs;
 }
 
@@ -628,14 +646,16 @@ std::vector<int> SelfContactBarrier::HeldPoints(
 double SelfContactBarrier::SmallestDistance(const Points& points) const
 {
   double smallest = Dhat;
-  ForEachCandidate(points,
+  ForEachCandidate(
+    points,
     [&](const SelfContactPair&, const Quad&, const Case&, double squared, double reach)
     {
       if (squared < reach * reach)
       {
         smallest = std::min(smallest, std::sqrt(std::max(squared, 0.0)));
       }
-    });
+    },
+    false);
   return smallest;
 }
 

@@ -108,9 +108,11 @@ public:
 
 private:
   /// Calls `visit(pair, points, case, squared distance, reach)` for the pairs not excluded
-  /// that are closer than dhat at `points` (reach: the pair's own), from the kept pairs.
+  /// that are closer than dhat at `points` (reach: the pair's own), from the kept pairs
+  /// (searched anew where they are too far; without `keep`, a search at dhat that keeps
+  /// nothing instead).
   template <class Visit>
-  void ForEachCandidate(const Points& points, Visit&& visit) const;
+  void ForEachCandidate(const Points& points, Visit&& visit, bool keep = true) const;
   /// The pairs whose triangles' boxes swept from `from` to `to` overlap and that can come to
   /// zero distance before t = reachable(); false (and not all visited) where more than
   /// `budget` pairs of boxes overlap.
