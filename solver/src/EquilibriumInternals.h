@@ -31,7 +31,7 @@ struct SolveState
   const EquilibriumOptions& Options;
   std::vector<const EnergyTerm*> Terms; ///< beside the springs
   double Shift = 0.0;                   ///< the diagonal regularization
-  std::vector<double> CurvatureScales;  ///< of the terms
+  std::vector<double> CurvatureScales;  ///< of the terms (FactorCurvatureScalesOf)
   EquilibriumReport& Report;
   bool Refactor = false;    ///< the next step needs a new factorization
   bool ExactFailed = false; ///< once indefinite here, the exact Hessian waits for the end
@@ -62,6 +62,21 @@ inline void AddEarlierSolve(EquilibriumReport& later, const EquilibriumReport& e
   later.KrylovSteps += earlier.KrylovSteps;
   later.KrylovIterations += earlier.KrylovIterations;
   later.Timings += earlier.Timings;
+}
+
+/// The CurvatureScale of the `terms` that a kept factor must have been made with: all but
+/// the local ones (EnergyTerm::IsLocal), which a factor without them still preconditions.
+inline std::vector<double> FactorCurvatureScalesOf(const std::vector<const EnergyTerm*>& terms)
+{
+  std::vector<double> scales;
+  for (const EnergyTerm* term : terms)
+  {
+    if (!term->IsLocal())
+    {
+      scales.push_back(term->CurvatureScale());
+    }
+  }
+  return scales;
 }
 
 /// The largest point move of a 3#free step.

@@ -172,14 +172,7 @@ EquilibriumReport EquilibriumSolver::Internals::MinimizeTruncatedNewton(
   const SpringNetwork& network = impl.Network;
   EquilibriumReport report;
   SolveState state{ restLengths, options, terms, options.Regularization * network.Stiffness.mean(),
-    {}, report, {} };
-  for (const EnergyTerm* term : terms)
-  {
-    if (!term->IsLocal())
-    {
-      state.CurvatureScales.push_back(term->CurvatureScale());
-    }
-  }
+    equilibrium::FactorCurvatureScalesOf(terms), report, {} };
   const double diagonal = std::max(BoundingBoxDiagonal(points), 1e-300);
   const double forceScale = std::max(
     network.Stiffness.maxCoeff() * (restLengths.size() ? restLengths.mean() : 1.0), 1e-300);

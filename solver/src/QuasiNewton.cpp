@@ -68,14 +68,8 @@ EquilibriumReport EquilibriumSolver::Internals::MinimizeQuasiNewton(
   EquilibriumReport report;
   const bool factored = options.Method == EquilibriumMethod::FactoredQuasiNewton;
   equilibrium::SolveState state{ restLengths, options, terms,
-    factored ? options.Regularization * Network.Stiffness.mean() : 0.0, {}, report, {} };
-  for (const EnergyTerm* term : terms)
-  {
-    if (!term->IsLocal())
-    {
-      state.CurvatureScales.push_back(term->CurvatureScale());
-    }
-  }
+    factored ? options.Regularization * Network.Stiffness.mean() : 0.0,
+    equilibrium::FactorCurvatureScalesOf(terms), report, {} };
   int sinceFactorization = 0;
   // The kept factor, where it was made with the same terms; else one at the first iteration
   // that needs a step (a solve that starts at its equilibrium factors nothing).
