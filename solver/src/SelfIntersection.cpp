@@ -3,6 +3,7 @@
 #include "springblend/SelfIntersection.h"
 
 #include "BoundingVolumeHierarchy.h"
+#include "PrimitiveDistance.h"
 
 #include <Eigen/Geometry>
 
@@ -90,10 +91,9 @@ bool TrianglesIntersect(const Points& points, const Triangles& triangles, int f,
   return false;
 }
 
-} // namespace
-
-std::vector<std::pair<int, int>> SelfIntersectingTrianglePairs(
-  const Points& points, const Triangles& triangles)
+/// The triangles' boxes, each grown by `margin`.
+BoundingVolumeHierarchy TriangleTree(
+  const Points& points, const Triangles& triangles, double margin)
 {
   std::vector<Box> boxes(triangles.rows());
   for (Eigen::Index t = 0; t < triangles.rows(); ++t)
@@ -102,8 +102,140 @@ std::vector<std::pair<int, int>> SelfIntersectingTrianglePairs(
     {
       boxes[t].Grow(points.row(triangles(t, c)).transpose());
     }
+    boxes[t].Inflate(margin);
   }
-  const BoundingVolumeHierarchy tree(std::move(boxes));
+  return BoundingVolumeHierarchy(std::move(boxes));
+}
+
+/// Squared distance of point p to the triangle (a, b, c).
+double PointTriangleSquaredDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+  const Eigen::Vector3d& b, const Eigen::Vector3d& c)
+{
+  const std::array<Eigen::Vector3d, 4> x = { p, a, b, c };
+  return distance::SquaredDistance(distance::Seed<double>(x), distance::ClassifyPointTriangle(x));
+}
+
+/// Squared distance of the segments (p, q) and (a, b).
+double SegmentsSquaredDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& q,
+  const Eigen::Vector3d& a, const Eigen::Vector3d& b)
+{
+  const std::array<Eigen::Vector3d, 4> x = { p, q, a, b };
+  return distance::SquaredDistance(distance::Seed<double>(x), distance::ClassifyEdgeEdge(x));
+}
+
+/// Whether two triangles that do not cross come closer than sqrt(tolerance2) where they are
+/// not joined. Any common point of two triangles lies on an edge of one of them, so it is
+/// enough to measure the corners against the other triangle and the edges against the other's
+/// edges, leaving out the features through shared corners (which touch there by construction).
+/// NaN (a degenerate triangle) counts as near.
+bool TrianglesNear(
+  const Points& points, const Triangles& triangles, int f, int g, double tolerance2)
+{
+  const int t[2] = { f, g };
+  auto corner = [&](int which, int i) -> Eigen::Vector3d
+  { return points.row(triangles(t[which], i)).transpose(); };
+  auto isShared = [&](int which, int i)
+  {
+    const int id = triangles(t[which], i);
+    const int other = t[1 - which];
+    return triangles(other, 0) == id || triangles(other, 1) == id || triangles(other, 2) == id;
+  };
+  auto near = [tolerance2](double d2) { return !(d2 >= tolerance2); };
+  int shared = 0;
+  for (int i = 0; i < 3; ++i)
+  {
+    shared += isShared(0, i) ? 1 : 0;
+  }
+  if (shared == 3)
+  {
+    return true; // the same triangle twice
+  }
+  for (int which = 0; which < 2; ++which)
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      if (!isShared(which, i) &&
+        near(PointTriangleSquaredDistance(
+          corner(which, i), corner(1 - which, 0), corner(1 - which, 1), corner(1 - which, 2))))
+      {
+        return true;
+      }
+    }
+  }
+  for (int i = 0; i < 3; ++i)
+  {
+    for (int j = 0; j < 3; ++j)
+    {
+      // Edges (i, i + 1) of f and (j, j + 1) of g, where they have no end in common.
+      const int fEnds[2] = { triangles(f, i), triangles(f, (i + 1) % 3) };
+      const int gEnds[2] = { triangles(g, j), triangles(g, (j + 1) % 3) };
+      if (fEnds[0] == gEnds[0] || fEnds[0] == gEnds[1] || fEnds[1] == gEnds[0] ||
+        fEnds[1] == gEnds[1])
+      {
+        continue;
+      }
+      if (near(SegmentsSquaredDistance(
+            corner(0, i), corner(0, (i + 1) % 3), corner(1, j), corner(1, (j + 1) % 3))))
+      {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+/// Whether triangle t has (nearly) no area: its area below the tolerance times its longest
+/// edge.
+bool Degenerate(const Points& points, const Triangles& triangles, Eigen::Index t, double tolerance)
+{
+  const Eigen::Vector3d a = points.row(triangles(t, 0)).transpose();
+  const Eigen::Vector3d b = points.row(triangles(t, 1)).transpose();
+  const Eigen::Vector3d c = points.row(triangles(t, 2)).transpose();
+  const double longest = std::max({ (b - a).norm(), (c - b).norm(), (a - c).norm() });
+  return !((b - a).cross(c - a).norm() > tolerance * longest);
+}
+
+} // namespace
+
+SelfIntersectionScreen ScreenSelfIntersections(
+  const Points& points, const Triangles& triangles, double tolerance)
+{
+  SelfIntersectionScreen screen;
+  for (Eigen::Index t = 0; t < triangles.rows(); ++t)
+  {
+    screen.NearPairs += Degenerate(points, triangles, t, tolerance) ? 1 : 0;
+  }
+  const BoundingVolumeHierarchy tree = TriangleTree(points, triangles, tolerance);
+  const double tolerance2 = tolerance * tolerance;
+  tree.ForEachOverlappingPair(
+    [&](int f, int g)
+    {
+      if (TrianglesIntersect(points, triangles, f, g))
+      {
+        screen.Crossing.emplace_back(std::min(f, g), std::max(f, g));
+      }
+      else if (TrianglesNear(points, triangles, f, g, tolerance2))
+      {
+        ++screen.NearPairs;
+      }
+    });
+  std::sort(screen.Crossing.begin(), screen.Crossing.end());
+  std::vector<int> crossing;
+  for (const auto& pair : screen.Crossing)
+  {
+    crossing.push_back(pair.first);
+    crossing.push_back(pair.second);
+  }
+  std::sort(crossing.begin(), crossing.end());
+  screen.CrossingTriangles =
+    static_cast<int>(std::unique(crossing.begin(), crossing.end()) - crossing.begin());
+  return screen;
+}
+
+std::vector<std::pair<int, int>> SelfIntersectingTrianglePairs(
+  const Points& points, const Triangles& triangles)
+{
+  const BoundingVolumeHierarchy tree = TriangleTree(points, triangles, 0.0);
   std::vector<std::pair<int, int>> pairs;
   tree.ForEachOverlappingPair(
     [&](int f, int g)

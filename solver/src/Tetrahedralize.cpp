@@ -2,6 +2,7 @@
 #include "springblend/Tetrahedralize.h"
 
 #include "springblend/Geometry.h"
+#include "springblend/SelfIntersection.h"
 
 #ifndef TETLIBRARY // FindTetGen may define it already
 #define TETLIBRARY
@@ -84,15 +85,28 @@ TetMesh Tetrahedralize(
   }
 
   // TetGen 1.5 reports failure by throwing an int, but only after freeing its mesh, which its
-  // destructor then frees again: any failure inside tetrahedralize() crashes the process. So
-  // first run the detection mode (-d), which never fails, and refuse a self-intersecting
-  // surface before the constrained mode can crash on it.
+  // destructor then frees again: any failure inside tetrahedralize() crashes the process. So a
+  // self-intersecting surface is refused before the constrained mode can crash on it. The
+  // screen (a box tree, about 50 ms at 33k triangles) decides the clear cases: crossings are
+  // refused, and a surface with no pair closer than 1e-6 of its diagonal where it is not joined
+  // is clean. Only a surface with near contacts (touching, folded, degenerate triangles) goes
+  // to TetGen's detection mode (-d), which never fails but is slow: 9.9 s at 33k triangles,
+  // more than the tetrahedralization itself (5.6 s).
   {
-    tetgenio detected;
-    RunTetGen("pdQ", in, detected, "TetGen could not read the surface");
-    if (detected.numberoftrifaces > 0)
+    const double tolerance = 1e-6 * BoundingBoxDiagonal(surface);
+    const SelfIntersectionScreen screen = ScreenSelfIntersections(surface, triangles, tolerance);
+    if (!screen.Crossing.empty())
     {
-      throw SelfIntersectionError(detected.numberoftrifaces);
+      throw SelfIntersectionError(screen.CrossingTriangles);
+    }
+    if (screen.NearPairs > 0)
+    {
+      tetgenio detected;
+      RunTetGen("pdQ", in, detected, "TetGen could not read the surface");
+      if (detected.numberoftrifaces > 0)
+      {
+        throw SelfIntersectionError(detected.numberoftrifaces);
+      }
     }
   }
 

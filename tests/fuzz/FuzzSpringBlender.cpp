@@ -39,6 +39,28 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
       }
     }
   }
+  if (bytes.OneIn(3))
+  {
+    // The source moved too: a few points set anywhere or onto other points (folds, touching
+    // and crossing parts, degenerate triangles), which the screen before TetGen's constrained
+    // mode must refuse or send to its detection mode, never to a crash.
+    const int count = static_cast<int>(points[0].rows());
+    for (int moved = 1 + bytes.Choice(4); moved > 0; --moved)
+    {
+      const int p = bytes.Choice(count);
+      if (bytes.OneIn(2))
+      {
+        points[0].row(p) = points[0].row(bytes.Choice(count));
+      }
+      else
+      {
+        for (int c = 0; c < 3; ++c)
+        {
+          points[0](p, c) = bytes.Next(-1.5, 1.5);
+        }
+      }
+    }
+  }
   springblend::BuildOptions build;
   build.Mode = static_cast<springblend::NetworkMode>(bytes.Choice(3));
   build.Stiffness.Bending = bytes.Next(0.0, 1.0);

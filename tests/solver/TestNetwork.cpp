@@ -4,6 +4,7 @@
 #include "TestShapes.h"
 
 #include "springblend/Geometry.h"
+#include "springblend/SelfIntersection.h"
 #include "springblend/SpringNetwork.h"
 #include "springblend/Tetrahedralize.h"
 
@@ -99,4 +100,88 @@ TEST(Tetrahedralize, RefusesASelfIntersectingSurfaceWithAnError)
   both.Triangles.resize(2 * a.Triangles.rows(), 3);
   both.Triangles << a.Triangles, (a.Triangles.array() + static_cast<int>(a.Points.rows()));
   EXPECT_THROW(Tetrahedralize(both.Points, both.Triangles), SelfIntersectionError);
+}
+
+TEST(SelfIntersectionScreen, CleanSurfacesHaveNeitherCrossingsNorNearPairs)
+{
+  const springblend_test::Surface sphere = springblend_test::MakeSphere(3);
+  const springblend_test::Surface bar = springblend_test::MakeBar(16, 64, 8.0, 1.0, M_PI / 2);
+  for (const auto* surface : { &sphere, &bar })
+  {
+    const SelfIntersectionScreen screen = ScreenSelfIntersections(
+      surface->Points, surface->Triangles, 1e-6 * BoundingBoxDiagonal(surface->Points));
+    EXPECT_TRUE(screen.Crossing.empty());
+    EXPECT_EQ(screen.NearPairs, 0);
+  }
+}
+
+namespace
+{
+
+/// Two copies of `a`'s triangles over `points` (the first a.Points rows for the first copy).
+Triangles TwoCopies(const springblend_test::Surface& a)
+{
+  Triangles triangles(2 * a.Triangles.rows(), 3);
+  triangles << a.Triangles, (a.Triangles.array() + static_cast<int>(a.Points.rows()));
+  return triangles;
+}
+
+} // namespace
+
+TEST(SelfIntersectionScreen, TellsCrossingsFromContactsAndTetGenDecidesTheContacts)
+{
+  const springblend_test::Surface a = springblend_test::MakeSphere(2);
+  const Triangles triangles = TwoCopies(a);
+  const double tolerance = 1e-6 * 4.0;
+  // Overlapping: crossing pairs, counted by triangle.
+  Points overlapping(2 * a.Points.rows(), 3);
+  overlapping << a.Points, (a.Points.rowwise() + Eigen::RowVector3d(0.5, 0.1, 0.05));
+  const SelfIntersectionScreen crossing =
+    ScreenSelfIntersections(overlapping, triangles, tolerance);
+  EXPECT_FALSE(crossing.Crossing.empty());
+  EXPECT_GE(crossing.CrossingTriangles, 3);
+  EXPECT_LE(crossing.CrossingTriangles, 2 * static_cast<int>(crossing.Crossing.size()));
+  // Touching at one point (the sphere is point-symmetric: its reflection through its largest-x
+  // corner has a corner there): no crossing, but a contact the crossing test does not see.
+  Eigen::Index largest = 0;
+  a.Points.col(0).maxCoeff(&largest);
+  Points touching(2 * a.Points.rows(), 3);
+  touching << a.Points, ((-a.Points).rowwise() + 2.0 * a.Points.row(largest));
+  const SelfIntersectionScreen contact = ScreenSelfIntersections(touching, triangles, tolerance);
+  EXPECT_TRUE(contact.Crossing.empty());
+  EXPECT_GT(contact.NearPairs, 0);
+  // Apart by more than the tolerance: clean.
+  Points apart = touching;
+  apart.bottomRows(a.Points.rows()).col(0).array() += 1e-3;
+  const SelfIntersectionScreen clean = ScreenSelfIntersections(apart, triangles, tolerance);
+  EXPECT_TRUE(clean.Crossing.empty());
+  EXPECT_EQ(clean.NearPairs, 0);
+  // The contact goes to TetGen's detection as before the screen, and the call ends in an error,
+  // not a crash (TetGen merges the two touching corners); the clean pair is tetrahedralized
+  // (two components, the screen alone deciding it).
+  EXPECT_THROW(Tetrahedralize(touching, triangles), Error);
+  const TetMesh two = Tetrahedralize(apart, triangles);
+  EXPECT_NEAR(TetrahedronVolumes(two.Coordinates, two.Tets).sum(),
+    2.0 * SignedVolume(a.Points, a.Triangles), 1e-9);
+}
+
+TEST(SelfIntersectionScreen, FoldedNeighboursAndDuplicatesAreNear)
+{
+  // Two triangles across the edge (0, 1), both on the side y > 0 of it in one plane: folded
+  // onto each other. Their crossing test leaves neighbours out; the screen does not.
+  Points points(4, 3);
+  points << 0, 0, 0, 1, 0, 0, 0.3, 1, 0, 0.6, 0.8, 0;
+  Triangles folded(2, 3);
+  folded << 0, 1, 2, 1, 0, 3;
+  EXPECT_TRUE(ScreenSelfIntersections(points, folded, 1e-9).Crossing.empty());
+  EXPECT_EQ(ScreenSelfIntersections(points, folded, 1e-9).NearPairs, 1);
+  // Unfolded (the second below the edge): clean.
+  points(3, 1) = -0.8;
+  EXPECT_EQ(ScreenSelfIntersections(points, folded, 1e-9).NearPairs, 0);
+  // The same triangle twice, and a triangle without area.
+  Triangles twice(2, 3);
+  twice << 0, 1, 2, 2, 1, 0;
+  EXPECT_EQ(ScreenSelfIntersections(points, twice, 1e-9).NearPairs, 1);
+  points.row(2) = 0.5 * (points.row(0) + points.row(1));
+  EXPECT_GE(ScreenSelfIntersections(points, folded.topRows(1), 1e-9).NearPairs, 1);
 }

@@ -26,4 +26,24 @@ std::vector<std::pair<int, int>> SelfIntersectingTrianglePairs(
 /// The number of SelfIntersectingTrianglePairs.
 int CountSelfIntersections(const Points& points, const Triangles& triangles);
 
+/// What a surface has that a constrained tetrahedralization (TetGen's -p) refuses.
+struct SelfIntersectionScreen
+{
+  /// The crossing pairs (SelfIntersectingTrianglePairs).
+  std::vector<std::pair<int, int>> Crossing;
+  /// The triangles in them, each once.
+  int CrossingTriangles = 0;
+  /// Pairs that do not cross but come within the tolerance of each other where they are not
+  /// joined (a corner on or near another triangle, edges that touch, neighbours folded onto
+  /// each other, duplicate or zero-area triangles): the degenerate cases the crossing test
+  /// leaves out, which an exact test must decide.
+  int NearPairs = 0;
+};
+
+/// The crossing pairs of `triangles` and the pairs closer than `tolerance` where they are not
+/// joined, by one box-tree walk (boxes grown by the tolerance). A surface with neither is
+/// free of self-intersections, touching included, to that tolerance.
+SelfIntersectionScreen ScreenSelfIntersections(
+  const Points& points, const Triangles& triangles, double tolerance);
+
 } // namespace springblend
