@@ -21,7 +21,15 @@ namespace springblend
 
 struct EmbeddingOptions
 {
-  EquilibriumOptions Equilibrium; ///< each substep's solve
+  /// Each substep's solve; L-BFGS on the kept factor by default (the 16k bent bar's embedding:
+  /// 8.7 s by truncated Newton, 5.3 s so; the same tets inverted on the finger, the cactus and
+  /// the bars).
+  EquilibriumOptions Equilibrium = []
+  {
+    EquilibriumOptions options;
+    options.Method = EquilibriumMethod::FactoredQuasiNewton;
+    return options;
+  }();
   /// The surface reaches the target in this many steps along the straight line (1: at once,
   /// which was best on the finger and the cactus: the straight path of a bending surface folds
   /// its inner side and flips tets there in every small step).
