@@ -168,6 +168,14 @@ EmbeddingResult EmbedInterior(const SpringNetwork& network, const Points& source
     // start crawled (line-search steps of 1e-3 against the barrier: 805 s in all).
     EquilibriumOptions unguarded = options.Equilibrium;
     unguarded.PreventInversion = false;
+    // L-BFGS wants an exact initial Hessian against the stiff volume term: on a multigrid
+    // V-cycle its line searches crawled (the 64k bent bar's embedding: over 9 minutes, against
+    // 70-96 s by truncated Newton).
+    if (unguarded.Method == EquilibriumMethod::FactoredQuasiNewton &&
+      solver.LinearSolverFor(unguarded) != LinearSolver::Cholesky)
+    {
+      unguarded.Method = EquilibriumMethod::TruncatedNewton;
+    }
     result.Report = solver.Solve(restLengths, result.Coordinates, unguarded, callback, terms);
     result.TotalIterations += result.Report.Iterations;
     if (result.Report.Aborted)

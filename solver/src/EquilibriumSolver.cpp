@@ -46,6 +46,11 @@ int EquilibriumSolver::NumberOfFreeDegreesOfFreedom() const
   return 3 * this->Impl->Dofs.FreePoints;
 }
 
+LinearSolver EquilibriumSolver::LinearSolverFor(const EquilibriumOptions& options) const
+{
+  return this->Impl->KindFor(options);
+}
+
 EquilibriumReport EquilibriumSolver::Solve(const Eigen::VectorXd& restLengths, Points& points,
   const EquilibriumOptions& options, const IterationCallback& callback,
   const std::vector<const EnergyTerm*>& terms)

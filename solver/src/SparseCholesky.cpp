@@ -117,6 +117,12 @@ Eigen::VectorXd SparseCholesky::Solve(const Eigen::VectorXd& b) const
   return this->Impl->Factorization.solve(b);
 }
 
+Eigen::MatrixXd SparseCholesky::Solve(const Eigen::MatrixXd& b) const
+{
+  const SingleBlasThread oneThread;
+  return this->Impl->Factorization.solve(b);
+}
+
 const char* SparseCholesky::BackendName()
 {
 #ifdef SPRINGBLEND_HAVE_CHOLMOD

@@ -38,6 +38,8 @@ public:
   void Reset();
   /// x = A^-1 b with the kept factor.
   Eigen::VectorXd Solve(const Eigen::VectorXd& b) const;
+  /// X = A^-1 B for several right-hand sides at once (one pass over the factor for all).
+  Eigen::MatrixXd Solve(const Eigen::MatrixXd& b) const;
   /// Which implementation this build uses ("CHOLMOD supernodal", "Eigen SimplicialLLT").
   static const char* BackendName();
 

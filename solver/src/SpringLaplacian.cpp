@@ -49,20 +49,12 @@ SpringLaplacian::SpringLaplacian(
 
 Eigen::VectorXd SpringLaplacian::Solve(const Eigen::VectorXd& r) const
 {
+  // The three coordinates as the columns of one right-hand side: one pass over the factor for
+  // all three (the factor's entries are read from memory once, not three times).
+  using Rows = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
+  const Eigen::MatrixXd columns = Eigen::Map<const Rows>(r.data(), FreePoints, 3);
   Eigen::VectorXd z(r.size());
-  Eigen::VectorXd column(FreePoints);
-  for (int c = 0; c < 3; ++c)
-  {
-    for (Eigen::Index p = 0; p < FreePoints; ++p)
-    {
-      column[p] = r[3 * p + c];
-    }
-    const Eigen::VectorXd solved = Factor.Solve(column);
-    for (Eigen::Index p = 0; p < FreePoints; ++p)
-    {
-      z[3 * p + c] = solved[p];
-    }
-  }
+  Eigen::Map<Rows>(z.data(), FreePoints, 3) = Factor.Solve(columns);
   return z;
 }
 

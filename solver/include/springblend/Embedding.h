@@ -23,7 +23,7 @@ struct EmbeddingOptions
 {
   /// Each substep's solve; L-BFGS on the kept factor by default (the 16k bent bar's embedding:
   /// 8.7 s by truncated Newton, 5.3 s so; the same tets inverted on the finger, the cactus and
-  /// the bars).
+  /// the bars), truncated Newton where the linear algebra is multigrid (Embedding.cpp).
   EquilibriumOptions Equilibrium = []
   {
     EquilibriumOptions options;

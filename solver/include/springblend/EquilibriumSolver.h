@@ -180,6 +180,9 @@ public:
 
   int NumberOfFreeDegreesOfFreedom() const;
 
+  /// The linear algebra a solve with `options` uses here (Automatic resolved by the size).
+  LinearSolver LinearSolverFor(const EquilibriumOptions& options) const;
+
   /// The inversion barrier (PreventInversion) over `shapes` (all network points of each shape,
   /// source first): it keeps valid the tets that are valid in every shape (a blend towards a
   /// shape in which a tet is inverted must be free to invert it), and it reaches no shape: a
