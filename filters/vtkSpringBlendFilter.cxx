@@ -244,8 +244,6 @@ void vtkSpringBlendFilter::UpdateNetwork(const std::vector<vtkPolyData*>& inputs
   options.Embedding.Equilibrium.GradientTolerance = this->Tolerance;
   options.Embedding.Equilibrium.MaxIterations = this->MaxIterations;
   options.Embedding.Equilibrium.Linear = static_cast<springblend::LinearSolver>(this->LinearSolver);
-  options.Embedding.Equilibrium.Method =
-    static_cast<springblend::EquilibriumMethod>(this->EquilibriumMethod);
   this->UpdateProgress(0.0);
   const springblend::BuildReport report = impl.Blender.Build(impl.Surfaces, impl.Triangles, options,
     [this](double fraction)

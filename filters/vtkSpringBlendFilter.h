@@ -229,9 +229,8 @@ public:
   ///@}
 
   ///@{
-  /// How a free blend, and the embedding of the interior in every target at the network
-  /// build, find their equilibrium (all stop at the same convergence test; contact solves
-  /// always use Newton): FACTORED_QUASI_NEWTON (default) L-BFGS whose initial Hessian is
+  /// How a free blend finds its equilibrium (all stop at the same convergence test; contact
+  /// solves always use Newton): FACTORED_QUASI_NEWTON (default) L-BFGS whose initial Hessian is
   /// the kept sparse Cholesky factor of the projected Hessian, refactored when it gets slow
   /// (one triangular solve per iteration, no Hessian assembly between factorizations; 2-3x
   /// faster per step than Newton on sweeps, bench/README.md); NEWTON truncated Newton (CG on
