@@ -20,7 +20,13 @@ public:
   }
   bool HasFactor() const override { return this->Factor.HasFactor(); }
   void Reset() override { this->Factor.Reset(); }
-  Eigen::VectorXd Solve(const Eigen::VectorXd& b) const override { return this->Factor.Solve(b); }
+  /// To single precision: every use of the kept inverse (the preconditioner of conjugate
+  /// gradients, L-BFGS's initial Hessian, a Newton step that the line search and the
+  /// convergence test check against the exact gradient) needs no more.
+  Eigen::VectorXd Solve(const Eigen::VectorXd& b) const override
+  {
+    return this->Factor.SolveApproximately(b);
+  }
   bool IsExact() const override { return true; }
   const char* Name() const override { return SparseCholesky::BackendName(); }
 

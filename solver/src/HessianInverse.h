@@ -36,7 +36,8 @@ public:
   virtual void Reset() = 0;
   /// x = A^-1 b (exact) or an approximation of it (symmetric and positive definite in b).
   virtual Eigen::VectorXd Solve(const Eigen::VectorXd& b) const = 0;
-  /// Whether Solve is exact: a Newton step, not only a preconditioner.
+  /// Whether Solve is exact (to single precision, which a Newton step that the line search
+  /// checks needs no more than): a Newton step, not only a preconditioner.
   virtual bool IsExact() const = 0;
   /// What it is, for reports ("CHOLMOD supernodal", "aggregation multigrid").
   virtual const char* Name() const = 0;

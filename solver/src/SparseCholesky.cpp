@@ -10,6 +10,9 @@
 
 #include <dlfcn.h>
 
+#include <algorithm>
+#include <vector>
+
 namespace springblend
 {
 
@@ -68,10 +71,118 @@ private:
 
 } // namespace
 
+#ifdef SPRINGBLEND_HAVE_CHOLMOD
+/// CHOLMOD's supernodal LL^T with its factor readable (Eigen keeps it protected).
+class SupernodalFactorization
+  : public Eigen::CholmodSupernodalLLT<SparseCholesky::Matrix, Eigen::Lower>
+{
+public:
+  const cholmod_factor* Factor() const { return this->m_cholmodFactor; }
+};
+
+/// A single-precision copy of a supernodal factor L (P A P^T = L L^T) and the two triangular
+/// solves with it. A solve with the factor reads every entry of L twice and does two flops per
+/// entry read: its time is memory traffic, which single precision halves. For the uses that
+/// only need an approximate inverse (the preconditioner of conjugate gradients, L-BFGS's
+/// initial Hessian), whose result is checked against the exact gradient anyway.
+class SingleFactor
+{
+public:
+  void Copy(const cholmod_factor& L)
+  {
+    const int n = static_cast<int>(L.n);
+    const int count = static_cast<int>(L.nsuper);
+    const int* perm = static_cast<const int*>(L.Perm);
+    const int* super = static_cast<const int*>(L.super);
+    const int* pi = static_cast<const int*>(L.pi);
+    const int* px = static_cast<const int*>(L.px);
+    const int* rows = static_cast<const int*>(L.s);
+    const double* x = static_cast<const double*>(L.x);
+    this->Perm.assign(perm, perm + n);
+    this->Super.assign(super, super + count + 1);
+    this->RowStart.assign(pi, pi + count + 1);
+    this->ValueStart.assign(px, px + count + 1);
+    this->Rows.assign(rows, rows + pi[count]);
+    this->Values.resize(static_cast<size_t>(px[count]));
+    std::copy(x, x + px[count], this->Values.begin());
+    this->Largest = 0;
+    for (int s = 0; s < count; ++s)
+    {
+      this->Largest = std::max(this->Largest, pi[s + 1] - pi[s]);
+    }
+  }
+  void Clear()
+  {
+    this->Values.clear();
+    this->Values.shrink_to_fit();
+  }
+  bool Empty() const { return this->Values.empty(); }
+
+  Eigen::VectorXd Solve(const Eigen::VectorXd& b) const
+  {
+    using Block = Eigen::Map<const Eigen::MatrixXf>;
+    const int n = static_cast<int>(this->Perm.size());
+    const int count = static_cast<int>(this->Super.size()) - 1;
+    Eigen::VectorXf y(n);
+    for (int i = 0; i < n; ++i)
+    {
+      y[i] = static_cast<float>(b[this->Perm[i]]);
+    }
+    Eigen::VectorXf work(this->Largest);
+    for (int s = 0; s < count; ++s) // L z = y
+    {
+      const int first = this->Super[s], columns = this->Super[s + 1] - first;
+      const int rows = this->RowStart[s + 1] - this->RowStart[s], below = rows - columns;
+      const Block block(this->Values.data() + this->ValueStart[s], rows, columns);
+      auto ys = y.segment(first, columns);
+      block.topRows(columns).triangularView<Eigen::Lower>().solveInPlace(ys);
+      if (below > 0)
+      {
+        work.head(below).noalias() = block.bottomRows(below) * ys;
+        const int* index = this->Rows.data() + this->RowStart[s] + columns;
+        for (int r = 0; r < below; ++r)
+        {
+          y[index[r]] -= work[r];
+        }
+      }
+    }
+    for (int s = count; s-- > 0;) // L^T w = z
+    {
+      const int first = this->Super[s], columns = this->Super[s + 1] - first;
+      const int rows = this->RowStart[s + 1] - this->RowStart[s], below = rows - columns;
+      const Block block(this->Values.data() + this->ValueStart[s], rows, columns);
+      auto ys = y.segment(first, columns);
+      if (below > 0)
+      {
+        const int* index = this->Rows.data() + this->RowStart[s] + columns;
+        for (int r = 0; r < below; ++r)
+        {
+          work[r] = y[index[r]];
+        }
+        ys.noalias() -= block.bottomRows(below).transpose() * work.head(below);
+      }
+      block.topRows(columns).triangularView<Eigen::Lower>().transpose().solveInPlace(ys);
+    }
+    Eigen::VectorXd result(n);
+    for (int i = 0; i < n; ++i)
+    {
+      result[this->Perm[i]] = y[i];
+    }
+    return result;
+  }
+
+private:
+  std::vector<int> Perm, Super, RowStart, ValueStart, Rows;
+  std::vector<float> Values;
+  int Largest = 0;
+};
+#endif
+
 struct SparseCholesky::Internals
 {
 #ifdef SPRINGBLEND_HAVE_CHOLMOD
-  Eigen::CholmodSupernodalLLT<Matrix, Eigen::Lower> Factorization;
+  SupernodalFactorization Factorization;
+  mutable SingleFactor Single; ///< its single-precision copy, made when first needed
 #else
   Eigen::SimplicialLLT<Matrix, Eigen::Lower> Factorization;
 #endif
@@ -98,6 +209,9 @@ bool SparseCholesky::Factorize(const Matrix& lower)
 {
   this->Impl->Factorization.factorize(lower);
   this->Impl->HasFactor = this->Impl->Factorization.info() == Eigen::Success;
+#ifdef SPRINGBLEND_HAVE_CHOLMOD
+  this->Impl->Single.Clear(); // made by the first approximate solve with this factor
+#endif
   return this->Impl->HasFactor;
 }
 
@@ -115,6 +229,26 @@ Eigen::VectorXd SparseCholesky::Solve(const Eigen::VectorXd& b) const
 {
   const SingleBlasThread oneThread;
   return this->Impl->Factorization.solve(b);
+}
+
+Eigen::VectorXd SparseCholesky::SolveApproximately(const Eigen::VectorXd& b) const
+{
+#ifdef SPRINGBLEND_HAVE_CHOLMOD
+  SingleFactor& single = this->Impl->Single;
+  if (single.Empty() && this->Impl->HasFactor)
+  {
+    const cholmod_factor* L = this->Impl->Factorization.Factor();
+    if (L->is_super && L->is_ll && L->xtype == CHOLMOD_REAL && L->itype == CHOLMOD_INT)
+    {
+      single.Copy(*L);
+    }
+  }
+  if (!single.Empty())
+  {
+    return single.Solve(b);
+  }
+#endif
+  return this->Solve(b);
 }
 
 Eigen::MatrixXd SparseCholesky::Solve(const Eigen::MatrixXd& b) const

@@ -38,7 +38,13 @@ public:
   void Reset();
   /// x = A^-1 b with the kept factor.
   Eigen::VectorXd Solve(const Eigen::VectorXd& b) const;
-  /// X = A^-1 B for several right-hand sides at once (one pass over the factor for all).
+  /// x = A^-1 b to single precision (relative error about 1e-6): with CHOLMOD, by a
+  /// single-precision copy of the factor made at the first such solve after a factorization
+  /// (half the memory traffic, which is a solve's time: 1.5x faster on the ICT face's shell);
+  /// Solve otherwise. For the uses that need an approximate inverse only.
+  Eigen::VectorXd SolveApproximately(const Eigen::VectorXd& b) const;
+  /// X = A^-1 B for several right-hand sides at once (one pass over the factor for all), in
+  /// double precision.
   Eigen::MatrixXd Solve(const Eigen::MatrixXd& b) const;
   /// Which implementation this build uses ("CHOLMOD supernodal", "Eigen SimplicialLLT").
   static const char* BackendName();

@@ -8,10 +8,12 @@
 #include "ConjugateGradient.h"
 #include "HessianAssembly.h"
 #include "Multigrid.h"
+#include "SparseCholesky.h"
 
 #include "springblend/EquilibriumSolver.h"
 #include "springblend/Geometry.h"
 
+#include <Eigen/Cholesky>
 #include <gtest/gtest.h>
 
 #include <iostream>
@@ -159,4 +161,35 @@ TEST(Multigrid, AutomaticPicksMultigridFromMultigridUnknownsOn)
     EXPECT_EQ(
       report.Linear, threshold > unknowns ? LinearSolver::Cholesky : LinearSolver::Multigrid);
   }
+}
+
+TEST(SparseCholesky, SolvesToSinglePrecisionAndFailsOnIndefinite)
+{
+  // The projected Hessian of a ball's network (plus a small shift): the factor's solves (the
+  // approximate one in single precision where CHOLMOD is there) against Eigen's dense LL^T.
+  const springblend_test::Ball ball = springblend_test::MakeBall(1, {});
+  const std::vector<bool> fixed(ball.Network.NumberOfPoints, false);
+  const DegreesOfFreedom dofs(ball.Network.NumberOfPoints, fixed);
+  HessianAssembly assembly(ball.Network, dofs);
+  const Eigen::VectorXd rest = ball.Network.Lengths(ball.Rest);
+  assembly.Assemble(rest, 1.1 * ball.Rest, true, 1e-3, {});
+  SparseCholesky factor;
+  factor.AnalyzePattern(assembly.Lower());
+  ASSERT_TRUE(factor.Factorize(assembly.Lower()));
+  const Eigen::MatrixXd dense = Eigen::MatrixXd(assembly.Lower()).selfadjointView<Eigen::Lower>();
+  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(dense.rows(), -1.0, 2.0);
+  const Eigen::VectorXd exact = dense.llt().solve(b);
+  EXPECT_LT((factor.SolveApproximately(b) - exact).norm(), 1e-5 * exact.norm());
+  EXPECT_LT((factor.Solve(b) - exact).norm(), 1e-10 * exact.norm());
+  const Eigen::MatrixXd columns = Eigen::MatrixXd::Random(dense.rows(), 3);
+  EXPECT_LT((factor.Solve(columns) - dense.llt().solve(columns)).norm(),
+    1e-10 * dense.llt().solve(columns).norm());
+  // Negated: not positive definite, no factor kept; factored again, the approximate solve
+  // follows the new factor (not the single-precision copy of the last one).
+  const SparseCholesky::Matrix negated = -assembly.Lower();
+  EXPECT_FALSE(factor.Factorize(negated));
+  EXPECT_FALSE(factor.HasFactor());
+  const SparseCholesky::Matrix doubled = 2.0 * assembly.Lower();
+  ASSERT_TRUE(factor.Factorize(doubled));
+  EXPECT_LT((factor.SolveApproximately(b) - 0.5 * exact).norm(), 1e-5 * exact.norm());
 }
