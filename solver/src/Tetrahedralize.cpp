@@ -92,21 +92,19 @@ TetMesh Tetrahedralize(
   // is clean. Only a surface with near contacts (touching, folded, degenerate triangles) goes
   // to TetGen's detection mode (-d), which never fails but is slow: 9.9 s at 33k triangles,
   // more than the tetrahedralization itself (5.6 s).
+  const double tolerance = 1e-6 * BoundingBoxDiagonal(surface);
+  const SelfIntersectionScreen screen = ScreenSelfIntersections(surface, triangles, tolerance);
+  if (!screen.Crossing.empty())
   {
-    const double tolerance = 1e-6 * BoundingBoxDiagonal(surface);
-    const SelfIntersectionScreen screen = ScreenSelfIntersections(surface, triangles, tolerance);
-    if (!screen.Crossing.empty())
+    throw SelfIntersectionError(screen.CrossingTriangles);
+  }
+  if (screen.NearPairs > 0)
+  {
+    tetgenio detected;
+    RunTetGen("pdQ", in, detected, "TetGen could not read the surface");
+    if (detected.numberoftrifaces > 0)
     {
-      throw SelfIntersectionError(screen.CrossingTriangles);
-    }
-    if (screen.NearPairs > 0)
-    {
-      tetgenio detected;
-      RunTetGen("pdQ", in, detected, "TetGen could not read the surface");
-      if (detected.numberoftrifaces > 0)
-      {
-        throw SelfIntersectionError(detected.numberoftrifaces);
-      }
+      throw SelfIntersectionError(detected.numberoftrifaces);
     }
   }
 
@@ -123,9 +121,14 @@ TetMesh Tetrahedralize(
   switches << "YQ";
   tetgenio out;
   RunTetGen(switches.str(), in, out, "TetGen could not tetrahedralize the surface");
+  // Where the surface touches itself, TetGen may merge the points that meet: say so.
+  const std::string touching = screen.NearPairs == 0
+    ? std::string()
+    : " (the surface touches itself: " + std::to_string(screen.NearPairs) +
+      " pairs of triangles, or triangles without area, within 1e-6 of its diagonal)";
   if (out.numberofpoints < in.numberofpoints || out.numberoftetrahedra == 0)
   {
-    throw Error("TetGen produced no tetrahedra for the surface");
+    throw Error("TetGen produced no tetrahedra for the surface" + touching);
   }
 
   TetMesh mesh;
@@ -135,7 +138,7 @@ TetMesh Tetrahedralize(
   {
     if ((mesh.Coordinates.row(p) - surface.row(p)).norm() > 0.0)
     {
-      throw Error("TetGen moved or reordered surface point " + std::to_string(p));
+      throw Error("TetGen moved or reordered surface point " + std::to_string(p) + touching);
     }
   }
   mesh.Tets.resize(out.numberoftetrahedra, 4);

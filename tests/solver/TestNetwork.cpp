@@ -156,10 +156,19 @@ TEST(SelfIntersectionScreen, TellsCrossingsFromContactsAndTetGenDecidesTheContac
   const SelfIntersectionScreen clean = ScreenSelfIntersections(apart, triangles, tolerance);
   EXPECT_TRUE(clean.Crossing.empty());
   EXPECT_EQ(clean.NearPairs, 0);
-  // The contact goes to TetGen's detection as before the screen, and the call ends in an error,
-  // not a crash (TetGen merges the two touching corners); the clean pair is tetrahedralized
-  // (two components, the screen alone deciding it).
-  EXPECT_THROW(Tetrahedralize(touching, triangles), Error);
+  // The contact goes to TetGen's detection as before the screen, and the call ends in an error
+  // that says the surface touches itself, not a crash (TetGen merges the two touching corners);
+  // the clean pair is tetrahedralized (two components, the screen alone deciding it).
+  try
+  {
+    Tetrahedralize(touching, triangles);
+    ADD_FAILURE() << "a surface that touches itself was tetrahedralized";
+  }
+  catch (const Error& error)
+  {
+    EXPECT_NE(std::string(error.what()).find("the surface touches itself"), std::string::npos)
+      << error.what();
+  }
   const TetMesh two = Tetrahedralize(apart, triangles);
   EXPECT_NEAR(TetrahedronVolumes(two.Coordinates, two.Tets).sum(),
     2.0 * SignedVolume(a.Points, a.Triangles), 1e-9);
