@@ -87,8 +87,8 @@ TetMesh Tetrahedralize(
   // TetGen 1.5 reports failure by throwing an int, but only after freeing its mesh, which its
   // destructor then frees again: any failure inside tetrahedralize() crashes the process. So a
   // self-intersecting surface is refused before the constrained mode can crash on it. The
-  // screen (a box tree, about 50 ms at 33k triangles) decides the clear cases: crossings are
-  // refused, and a surface with no pair closer than 1e-6 of its diagonal where it is not joined
+  // screen (a box tree, 0.2 s at 33k triangles, 1.2 s at 131k) decides the clear cases: crossings
+  // are refused, and a surface with no pair closer than 1e-6 of its diagonal where it is not joined
   // is clean. Only a surface with near contacts (touching, folded, degenerate triangles) goes
   // to TetGen's detection mode (-d), which never fails but is slow: 9.9 s at 33k triangles,
   // more than the tetrahedralization itself (5.6 s).
