@@ -120,7 +120,6 @@ public:
 
   Eigen::VectorXd Solve(const Eigen::VectorXd& b) const
   {
-    using Block = Eigen::Map<const Eigen::MatrixXf>;
     const int n = static_cast<int>(this->Perm.size());
     const int count = static_cast<int>(this->Super.size()) - 1;
     Eigen::VectorXf y(n);
@@ -131,37 +130,31 @@ public:
     Eigen::VectorXf work(this->Largest);
     for (int s = 0; s < count; ++s) // L z = y
     {
-      const int first = this->Super[s], columns = this->Super[s + 1] - first;
-      const int rows = this->RowStart[s + 1] - this->RowStart[s], below = rows - columns;
-      const Block block(this->Values.data() + this->ValueStart[s], rows, columns);
-      auto ys = y.segment(first, columns);
-      block.topRows(columns).triangularView<Eigen::Lower>().solveInPlace(ys);
-      if (below > 0)
+      const Supernode node = this->Node(s);
+      auto ys = y.segment(node.First, node.Columns);
+      node.Block.topRows(node.Columns).triangularView<Eigen::Lower>().solveInPlace(ys);
+      if (node.Below > 0)
       {
-        work.head(below).noalias() = block.bottomRows(below) * ys;
-        const int* index = this->Rows.data() + this->RowStart[s] + columns;
-        for (int r = 0; r < below; ++r)
+        work.head(node.Below).noalias() = node.Block.bottomRows(node.Below) * ys;
+        for (int r = 0; r < node.Below; ++r)
         {
-          y[index[r]] -= work[r];
+          y[node.BelowRows[r]] -= work[r];
         }
       }
     }
     for (int s = count; s-- > 0;) // L^T w = z
     {
-      const int first = this->Super[s], columns = this->Super[s + 1] - first;
-      const int rows = this->RowStart[s + 1] - this->RowStart[s], below = rows - columns;
-      const Block block(this->Values.data() + this->ValueStart[s], rows, columns);
-      auto ys = y.segment(first, columns);
-      if (below > 0)
+      const Supernode node = this->Node(s);
+      auto ys = y.segment(node.First, node.Columns);
+      if (node.Below > 0)
       {
-        const int* index = this->Rows.data() + this->RowStart[s] + columns;
-        for (int r = 0; r < below; ++r)
+        for (int r = 0; r < node.Below; ++r)
         {
-          work[r] = y[index[r]];
+          work[r] = y[node.BelowRows[r]];
         }
-        ys.noalias() -= block.bottomRows(below).transpose() * work.head(below);
+        ys.noalias() -= node.Block.bottomRows(node.Below).transpose() * work.head(node.Below);
       }
-      block.topRows(columns).triangularView<Eigen::Lower>().transpose().solveInPlace(ys);
+      node.Block.topRows(node.Columns).triangularView<Eigen::Lower>().transpose().solveInPlace(ys);
     }
     Eigen::VectorXd result(n);
     for (int i = 0; i < n; ++i)
@@ -172,6 +165,23 @@ public:
   }
 
 private:
+  /// Supernode s: columns First.. First + Columns - 1, a dense column-major block of their
+  /// rows (the diagonal block on top, Below more rows under it, at BelowRows).
+  struct Supernode
+  {
+    int First, Columns, Below;
+    Eigen::Map<const Eigen::MatrixXf> Block;
+    const int* BelowRows;
+  };
+  Supernode Node(int s) const
+  {
+    const int first = this->Super[s], columns = this->Super[s + 1] - first;
+    const int rows = this->RowStart[s + 1] - this->RowStart[s];
+    return { first, columns, rows - columns,
+      Eigen::Map<const Eigen::MatrixXf>(this->Values.data() + this->ValueStart[s], rows, columns),
+      this->Rows.data() + this->RowStart[s] + columns };
+  }
+
   std::vector<int> Perm, Super, RowStart, ValueStart, Rows;
   std::vector<float> Values;
   int Largest = 0;

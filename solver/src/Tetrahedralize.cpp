@@ -92,7 +92,8 @@ TetMesh Tetrahedralize(
   // is clean. Only a surface with near contacts (touching, folded, degenerate triangles) goes
   // to TetGen's detection mode (-d), which never fails but is slow: 9.9 s at 33k triangles,
   // more than the tetrahedralization itself (5.6 s).
-  const double tolerance = 1e-6 * BoundingBoxDiagonal(surface);
+  constexpr double screenTolerance = 1e-6; // of the diagonal
+  const double tolerance = screenTolerance * BoundingBoxDiagonal(surface);
   const SelfIntersectionScreen screen = ScreenSelfIntersections(surface, triangles, tolerance);
   if (!screen.Crossing.empty())
   {
@@ -125,7 +126,8 @@ TetMesh Tetrahedralize(
   const std::string touching = screen.NearPairs == 0
     ? std::string()
     : " (the surface touches itself: " + std::to_string(screen.NearPairs) +
-      " pairs of triangles, or triangles without area, within 1e-6 of its diagonal)";
+      " pairs of triangles, or triangles without area, within " + std::to_string(screenTolerance) +
+      " of its diagonal)";
   if (out.numberofpoints < in.numberofpoints || out.numberoftetrahedra == 0)
   {
     throw Error("TetGen produced no tetrahedra for the surface" + touching);
