@@ -23,6 +23,7 @@ add_library(springblend_solver STATIC
   src/SelfContact.cpp
   src/SelfIntersection.cpp
   src/ShapeValidation.cpp
+  src/SingleSupernodal.cpp
   src/SparseCholesky.cpp
   src/SpringBlender.cpp
   src/SpringEnergy.cpp

@@ -13,7 +13,8 @@ namespace
 class CholeskyInverse final : public HessianInverse
 {
 public:
-  explicit CholeskyInverse(const Matrix& pattern) { this->Factor.AnalyzePattern(pattern); }
+  /// Ordered by points (three unknowns each).
+  explicit CholeskyInverse(const Matrix& pattern) { this->Factor.AnalyzePattern(pattern, 3); }
   bool Factorize(const Matrix& lower, const Eigen::MatrixX3d&) override
   {
     return this->Factor.Factorize(lower);
@@ -23,15 +24,12 @@ public:
   /// To single precision: every use of the kept inverse (the preconditioner of conjugate
   /// gradients, L-BFGS's initial Hessian, a Newton step that the line search and the
   /// convergence test check against the exact gradient) needs no more.
-  Eigen::VectorXd Solve(const Eigen::VectorXd& b) const override
-  {
-    return this->Factor.SolveApproximately(b);
-  }
+  Eigen::VectorXd Solve(const Eigen::VectorXd& b) const override { return this->Factor.Solve(b); }
   bool IsExact() const override { return true; }
   const char* Name() const override { return SparseCholesky::BackendName(); }
 
 private:
-  SparseCholesky Factor;
+  SparseCholesky Factor{ SparseCholesky::Precision::Single };
 };
 
 class MultigridInverse final : public HessianInverse

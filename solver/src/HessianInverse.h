@@ -5,7 +5,7 @@
 // (positive definite) Hessian that is made now and then and applied often: the preconditioner
 // of the truncated Newton's conjugate gradients and the initial Hessian of L-BFGS. Exact (a
 // sparse Cholesky factor: its solve is also a Newton step) or approximate (a multigrid cycle:
-// only a preconditioner). Another backend (single precision, a GPU, distributed) is one more
+// only a preconditioner). Another backend (a GPU, distributed) is one more
 // implementation of this class.
 #pragma once
 

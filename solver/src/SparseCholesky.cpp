@@ -3,6 +3,10 @@
 #include "SparseCholesky.h"
 
 #ifdef SPRINGBLEND_HAVE_CHOLMOD
+#include "SingleSupernodal.h"
+#endif
+
+#ifdef SPRINGBLEND_HAVE_CHOLMOD
 #include <Eigen/CholmodSupport>
 #else
 #include <Eigen/SparseCholesky>
@@ -78,130 +82,85 @@ class SupernodalFactorization
 {
 public:
   const cholmod_factor* Factor() const { return this->m_cholmodFactor; }
-};
 
-/// A single-precision copy of a supernodal factor L (P A P^T = L L^T) and the two triangular
-/// solves with it. A solve with the factor reads every entry of L twice and does two flops per
-/// entry read: its time is memory traffic, which single precision halves. For the uses that
-/// only need an approximate inverse (the preconditioner of conjugate gradients, L-BFGS's
-/// initial Hessian), whose result is checked against the exact gradient anyway.
-class SingleFactor
-{
-public:
-  void Copy(const cholmod_factor& L)
+  /// The symbolic analysis with a fill-reducing ordering that keeps the matrix's blocks of
+  /// `blockSize` unknowns together (a point's three coordinates): CHOLMOD's orderings (AMD,
+  /// and METIS where AMD fills much) on the block graph, blockSize^2 times smaller than the
+  /// matrix's (ICT face's shell: 0.66 -> 0.44 s, the same fill).
+  void AnalyzeByBlocks(const SparseCholesky::Matrix& lower, int blockSize)
   {
-    const int n = static_cast<int>(L.n);
-    const int count = static_cast<int>(L.nsuper);
-    const int* perm = static_cast<const int*>(L.Perm);
-    const int* super = static_cast<const int*>(L.super);
-    const int* pi = static_cast<const int*>(L.pi);
-    const int* px = static_cast<const int*>(L.px);
-    const int* rows = static_cast<const int*>(L.s);
-    const double* x = static_cast<const double*>(L.x);
-    this->Perm.assign(perm, perm + n);
-    this->Super.assign(super, super + count + 1);
-    this->RowStart.assign(pi, pi + count + 1);
-    this->ValueStart.assign(px, px + count + 1);
-    this->Rows.assign(rows, rows + pi[count]);
-    this->Values.resize(static_cast<size_t>(px[count]));
-    std::copy(x, x + px[count], this->Values.begin());
-    this->Largest = 0;
-    for (int s = 0; s < count; ++s)
+    const int n = static_cast<int>(lower.rows());
+    const int blocks = n / blockSize;
+    std::vector<Eigen::Triplet<double, int>> entries;
+    entries.reserve(static_cast<size_t>(lower.nonZeros() / blockSize));
+    for (int j = 0; j < n; j += blockSize)
     {
-      this->Largest = std::max(this->Largest, pi[s + 1] - pi[s]);
-    }
-  }
-  void Clear()
-  {
-    this->Values.clear();
-    this->Values.shrink_to_fit();
-  }
-  bool Empty() const { return this->Values.empty(); }
-
-  Eigen::VectorXd Solve(const Eigen::VectorXd& b) const
-  {
-    const int n = static_cast<int>(this->Perm.size());
-    const int count = static_cast<int>(this->Super.size()) - 1;
-    Eigen::VectorXf y(n);
-    for (int i = 0; i < n; ++i)
-    {
-      y[i] = static_cast<float>(b[this->Perm[i]]);
-    }
-    Eigen::VectorXf work(this->Largest);
-    for (int s = 0; s < count; ++s) // L z = y
-    {
-      const Supernode node = this->Node(s);
-      auto ys = y.segment(node.First, node.Columns);
-      node.Block.topRows(node.Columns).triangularView<Eigen::Lower>().solveInPlace(ys);
-      if (node.Below > 0)
+      for (SparseCholesky::Matrix::InnerIterator it(lower, j); it; ++it)
       {
-        work.head(node.Below).noalias() = node.Block.bottomRows(node.Below) * ys;
-        for (int r = 0; r < node.Below; ++r)
-        {
-          y[node.BelowRows[r]] -= work[r];
-        }
+        entries.emplace_back(it.row() / blockSize, j / blockSize, 1.0);
       }
     }
-    for (int s = count; s-- > 0;) // L^T w = z
+    SparseCholesky::Matrix graph(blocks, blocks);
+    graph.setFromTriplets(entries.begin(), entries.end());
+    const SparseCholesky::Matrix& constGraph = graph;
+    cholmod_sparse blockGraph = Eigen::viewAsCholmod(constGraph.selfadjointView<Eigen::Lower>());
+    cholmod_common& common = this->cholmod();
+    const int methods = common.nmethods;
+    common.nmethods = 3; // AMD and METIS, the one with less fill (0 tries METIS only sometimes)
+    cholmod_factor* ordered = cholmod_analyze(&blockGraph, &common);
+    common.nmethods = methods;
+    if (!ordered)
     {
-      const Supernode node = this->Node(s);
-      auto ys = y.segment(node.First, node.Columns);
-      if (node.Below > 0)
+      this->analyzePattern(lower);
+      return;
+    }
+    std::vector<int> perm(static_cast<size_t>(n));
+    const int* blockPerm = static_cast<const int*>(ordered->Perm);
+    for (int k = 0; k < blocks; ++k)
+    {
+      for (int c = 0; c < blockSize; ++c)
       {
-        for (int r = 0; r < node.Below; ++r)
-        {
-          work[r] = y[node.BelowRows[r]];
-        }
-        ys.noalias() -= node.Block.bottomRows(node.Below).transpose() * work.head(node.Below);
+        perm[blockSize * k + c] = blockSize * blockPerm[k] + c;
       }
-      node.Block.topRows(node.Columns).triangularView<Eigen::Lower>().transpose().solveInPlace(ys);
     }
-    Eigen::VectorXd result(n);
-    for (int i = 0; i < n; ++i)
+    cholmod_free_factor(&ordered, &common);
+    if (this->m_cholmodFactor)
     {
-      result[this->Perm[i]] = y[i];
+      cholmod_free_factor(&this->m_cholmodFactor, &common);
     }
-    return result;
+    const int ordering = common.method[0].ordering;
+    common.nmethods = 1;
+    common.method[0].ordering = CHOLMOD_GIVEN;
+    cholmod_sparse A = Eigen::viewAsCholmod(lower.selfadjointView<Eigen::Lower>());
+    this->m_cholmodFactor = cholmod_analyze_p(&A, perm.data(), nullptr, 0, &common);
+    common.nmethods = methods;
+    common.method[0].ordering = ordering;
+    this->m_isInitialized = true;
+    this->m_info = this->m_cholmodFactor ? Eigen::Success : Eigen::NumericalIssue;
+    this->m_analysisIsOk = this->m_cholmodFactor != nullptr;
+    this->m_factorizationIsOk = false;
   }
-
-private:
-  /// Supernode s: columns First.. First + Columns - 1, a dense column-major block of their
-  /// rows (the diagonal block on top, Below more rows under it, at BelowRows).
-  struct Supernode
-  {
-    int First, Columns, Below;
-    Eigen::Map<const Eigen::MatrixXf> Block;
-    const int* BelowRows;
-  };
-  Supernode Node(int s) const
-  {
-    const int first = this->Super[s], columns = this->Super[s + 1] - first;
-    const int rows = this->RowStart[s + 1] - this->RowStart[s];
-    return { first, columns, rows - columns,
-      Eigen::Map<const Eigen::MatrixXf>(this->Values.data() + this->ValueStart[s], rows, columns),
-      this->Rows.data() + this->RowStart[s] + columns };
-  }
-
-  std::vector<int> Perm, Super, RowStart, ValueStart, Rows;
-  std::vector<float> Values;
-  int Largest = 0;
 };
+
 #endif
 
 struct SparseCholesky::Internals
 {
 #ifdef SPRINGBLEND_HAVE_CHOLMOD
   SupernodalFactorization Factorization;
-  mutable SingleFactor Single; ///< its single-precision copy, made when first needed
+  SingleSupernodalFactor Single; ///< Precision::Single: the factor, on CHOLMOD's analysis
+  bool UsesSingle = false;       ///< whether the kept factor is Single's
 #else
   Eigen::SimplicialLLT<Matrix, Eigen::Lower> Factorization;
 #endif
+  Precision Kind = Precision::Double;
   bool HasFactor = false;
 };
 
-SparseCholesky::SparseCholesky()
+SparseCholesky::SparseCholesky(Precision precision)
   : Impl(new Internals)
 {
+  this->Impl->Kind = precision;
 #ifdef SPRINGBLEND_HAVE_CHOLMOD
   this->Impl->Factorization.cholmod().print = 0; // failures are expected (indefinite Hessians)
 #endif
@@ -209,19 +168,48 @@ SparseCholesky::SparseCholesky()
 
 SparseCholesky::~SparseCholesky() = default;
 
-void SparseCholesky::AnalyzePattern(const Matrix& lower)
+void SparseCholesky::AnalyzePattern(const Matrix& lower, int blockSize)
 {
-  this->Impl->Factorization.analyzePattern(lower);
   this->Impl->HasFactor = false;
+#ifdef SPRINGBLEND_HAVE_CHOLMOD
+  this->Impl->UsesSingle = false;
+  if (blockSize > 1 && lower.rows() >= blockSize && lower.rows() % blockSize == 0)
+  {
+    this->Impl->Factorization.AnalyzeByBlocks(lower, blockSize);
+  }
+  else
+  {
+    this->Impl->Factorization.analyzePattern(lower);
+  }
+  const cholmod_factor* symbolic = this->Impl->Factorization.Factor();
+  if (this->Impl->Kind == Precision::Single && symbolic)
+  {
+    this->Impl->Single.Analyze(*symbolic, lower);
+  }
+#else
+  (void)blockSize;
+  this->Impl->Factorization.analyzePattern(lower);
+#endif
 }
 
 bool SparseCholesky::Factorize(const Matrix& lower)
 {
+#ifdef SPRINGBLEND_HAVE_CHOLMOD
+  Internals& impl = *this->Impl;
+  if (impl.Kind == Precision::Single && impl.Single.IsAnalyzed())
+  {
+    impl.UsesSingle = impl.Single.Factorize(lower);
+    if (impl.UsesSingle)
+    {
+      impl.HasFactor = true;
+      return true;
+    }
+    // Not positive in single precision: the double factorization decides (a matrix that
+    // passes is too ill-conditioned for single-precision solves, which it then does not get).
+  }
+#endif
   this->Impl->Factorization.factorize(lower);
   this->Impl->HasFactor = this->Impl->Factorization.info() == Eigen::Success;
-#ifdef SPRINGBLEND_HAVE_CHOLMOD
-  this->Impl->Single.Clear(); // made by the first approximate solve with this factor
-#endif
   return this->Impl->HasFactor;
 }
 
@@ -238,31 +226,37 @@ void SparseCholesky::Reset()
 Eigen::VectorXd SparseCholesky::Solve(const Eigen::VectorXd& b) const
 {
   const SingleBlasThread oneThread;
+#ifdef SPRINGBLEND_HAVE_CHOLMOD
+  if (this->Impl->UsesSingle)
+  {
+    return this->Impl->Single.Solve(b);
+  }
+#endif
   return this->Impl->Factorization.solve(b);
 }
 
-Eigen::VectorXd SparseCholesky::SolveApproximately(const Eigen::VectorXd& b) const
+bool SparseCholesky::IsSinglePrecision() const
 {
 #ifdef SPRINGBLEND_HAVE_CHOLMOD
-  SingleFactor& single = this->Impl->Single;
-  if (single.Empty() && this->Impl->HasFactor)
-  {
-    const cholmod_factor* L = this->Impl->Factorization.Factor();
-    if (L->is_super && L->is_ll && L->xtype == CHOLMOD_REAL && L->itype == CHOLMOD_INT)
-    {
-      single.Copy(*L);
-    }
-  }
-  if (!single.Empty())
-  {
-    return single.Solve(b);
-  }
+  return this->Impl->HasFactor && this->Impl->UsesSingle;
+#else
+  return false;
 #endif
-  return this->Solve(b);
 }
 
 Eigen::MatrixXd SparseCholesky::Solve(const Eigen::MatrixXd& b) const
 {
+#ifdef SPRINGBLEND_HAVE_CHOLMOD
+  if (this->Impl->UsesSingle)
+  {
+    Eigen::MatrixXd x(b.rows(), b.cols());
+    for (Eigen::Index c = 0; c < b.cols(); ++c)
+    {
+      x.col(c) = this->Impl->Single.Solve(b.col(c));
+    }
+    return x;
+  }
+#endif
   const SingleBlasThread oneThread;
   return this->Impl->Factorization.solve(b);
 }

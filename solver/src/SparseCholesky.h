@@ -5,7 +5,7 @@
 // per sparsity pattern, numeric factorizations that may fail (an indefinite exact Hessian is
 // expected), solves with the kept factor, and nothing else. CHOLMOD's supernodal LL^T where
 // the build found it (SPRINGBLEND_HAVE_CHOLMOD), Eigen's SimplicialLLT otherwise; another
-// backend (single precision, multigrid, a GPU) is one more implementation of this class.
+// backend (multigrid, a GPU) is one more implementation of this class.
 #pragma once
 
 #include <Eigen/Core>
@@ -21,30 +21,39 @@ class SparseCholesky
 public:
   /// The lower triangle of a symmetric matrix, column major.
   using Matrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
+  /// What the numeric factorizations and solves keep. Single: with CHOLMOD, a
+  /// single-precision supernodal factor on CHOLMOD's analysis (SingleSupernodal.h; 3x faster
+  /// to factor and half the memory traffic to solve with, relative error about 1e-6), for the
+  /// uses that need an approximate inverse only; where a pivot is not positive in single
+  /// precision, CHOLMOD's double factorization decides and is kept. Without CHOLMOD both are
+  /// Eigen's double SimplicialLLT.
+  enum class Precision
+  {
+    Double,
+    Single,
+  };
 
-  SparseCholesky();
+  explicit SparseCholesky(Precision precision = Precision::Double);
   ~SparseCholesky();
   SparseCholesky(const SparseCholesky&) = delete;
   SparseCholesky& operator=(const SparseCholesky&) = delete;
 
   /// Symbolic analysis (fill-reducing ordering) of the pattern of `lower`; forgets any factor.
-  void AnalyzePattern(const Matrix& lower);
+  /// `blockSize` > 1 (3: a point's coordinates) orders the graph of the matrix's blocks of that
+  /// many unknowns instead of the matrix's own (blockSize^2 times smaller, the same fill).
+  void AnalyzePattern(const Matrix& lower, int blockSize = 1);
   /// Numeric factorization of `lower` (same pattern as analyzed). False where the matrix is
   /// not positive definite; the factor is then gone.
   bool Factorize(const Matrix& lower);
   /// Whether a factor is kept.
   bool HasFactor() const;
+  /// Whether the kept factor is the single-precision one.
+  bool IsSinglePrecision() const;
   /// Forget the factor (the next solve needs a new factorization).
   void Reset();
-  /// x = A^-1 b with the kept factor.
+  /// x = A^-1 b with the kept factor, in its precision.
   Eigen::VectorXd Solve(const Eigen::VectorXd& b) const;
-  /// x = A^-1 b to single precision (relative error about 1e-6): with CHOLMOD, by a
-  /// single-precision copy of the factor made at the first such solve after a factorization
-  /// (half the memory traffic, which is a solve's time: 1.5x faster on the ICT face's shell);
-  /// Solve otherwise. For the uses that need an approximate inverse only.
-  Eigen::VectorXd SolveApproximately(const Eigen::VectorXd& b) const;
-  /// X = A^-1 B for several right-hand sides at once (one pass over the factor for all), in
-  /// double precision.
+  /// X = A^-1 B for several right-hand sides at once (one pass over a double factor for all).
   Eigen::MatrixXd Solve(const Eigen::MatrixXd& b) const;
   /// Which implementation this build uses ("CHOLMOD supernodal", "Eigen SimplicialLLT").
   static const char* BackendName();

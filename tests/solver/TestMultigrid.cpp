@@ -17,6 +17,7 @@
 #include <gtest/gtest.h>
 
 #include <iostream>
+#include <string>
 
 using namespace springblend;
 
@@ -163,33 +164,70 @@ TEST(Multigrid, AutomaticPicksMultigridFromMultigridUnknownsOn)
   }
 }
 
-TEST(SparseCholesky, SolvesToSinglePrecisionAndFailsOnIndefinite)
+TEST(SparseCholesky, FactorsInBothPrecisionsLikeADenseFactorAndFailsOnIndefinite)
 {
-  // The projected Hessian of a ball's network (plus a small shift): the factor's solves (the
-  // approximate one in single precision where CHOLMOD is there) against Eigen's dense LL^T.
-  const springblend_test::Ball ball = springblend_test::MakeBall(1, {});
+  // The projected Hessian of a ball's network (plus a small shift): solves with the factor,
+  // ordered by unknowns and by points, in double and in single precision (the own supernodal
+  // factorization where CHOLMOD is there), against Eigen's dense LL^T.
+  const springblend_test::Ball ball = springblend_test::MakeBall(2, {});
   const std::vector<bool> fixed(ball.Network.NumberOfPoints, false);
   const DegreesOfFreedom dofs(ball.Network.NumberOfPoints, fixed);
   HessianAssembly assembly(ball.Network, dofs);
   const Eigen::VectorXd rest = ball.Network.Lengths(ball.Rest);
   assembly.Assemble(rest, 1.1 * ball.Rest, true, 1e-3, {});
-  SparseCholesky factor;
-  factor.AnalyzePattern(assembly.Lower());
-  ASSERT_TRUE(factor.Factorize(assembly.Lower()));
   const Eigen::MatrixXd dense = Eigen::MatrixXd(assembly.Lower()).selfadjointView<Eigen::Lower>();
   const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(dense.rows(), -1.0, 2.0);
   const Eigen::VectorXd exact = dense.llt().solve(b);
-  EXPECT_LT((factor.SolveApproximately(b) - exact).norm(), 1e-5 * exact.norm());
-  EXPECT_LT((factor.Solve(b) - exact).norm(), 1e-10 * exact.norm());
   const Eigen::MatrixXd columns = Eigen::MatrixXd::Random(dense.rows(), 3);
-  EXPECT_LT((factor.Solve(columns) - dense.llt().solve(columns)).norm(),
-    1e-10 * dense.llt().solve(columns).norm());
-  // Negated: not positive definite, no factor kept; factored again, the approximate solve
-  // follows the new factor (not the single-precision copy of the last one).
-  const SparseCholesky::Matrix negated = -assembly.Lower();
-  EXPECT_FALSE(factor.Factorize(negated));
-  EXPECT_FALSE(factor.HasFactor());
-  const SparseCholesky::Matrix doubled = 2.0 * assembly.Lower();
-  ASSERT_TRUE(factor.Factorize(doubled));
-  EXPECT_LT((factor.SolveApproximately(b) - 0.5 * exact).norm(), 1e-5 * exact.norm());
+  const Eigen::MatrixXd exactColumns = dense.llt().solve(columns);
+  for (const auto precision :
+    { SparseCholesky::Precision::Double, SparseCholesky::Precision::Single })
+  {
+    const bool single = precision == SparseCholesky::Precision::Single &&
+      std::string(SparseCholesky::BackendName()) == "CHOLMOD supernodal";
+    // Single precision: the rounding of the factor times the condition number (about 1e3
+    // here); one step of refinement shows the factor is this matrix's.
+    const double bound = single ? 1e-3 : 1e-10;
+    for (const int blockSize : { 1, 3 })
+    {
+      SCOPED_TRACE(
+        std::string(single ? "single" : "double") + ", blocks of " + std::to_string(blockSize));
+      SparseCholesky factor(precision);
+      factor.AnalyzePattern(assembly.Lower(), blockSize);
+      ASSERT_TRUE(factor.Factorize(assembly.Lower()));
+      EXPECT_EQ(factor.IsSinglePrecision(), single);
+      const Eigen::VectorXd x = factor.Solve(b);
+      EXPECT_LT((x - exact).norm(), bound * exact.norm());
+      const Eigen::VectorXd refined = x + factor.Solve(Eigen::VectorXd(b - dense * x));
+      EXPECT_LT((refined - exact).norm(), 1e-7 * exact.norm());
+      EXPECT_LT((factor.Solve(columns) - exactColumns).norm(), bound * exactColumns.norm());
+      // Negated: not positive definite, no factor kept; factored again, the solves follow the
+      // new factor.
+      const SparseCholesky::Matrix negated = -assembly.Lower();
+      EXPECT_FALSE(factor.Factorize(negated));
+      EXPECT_FALSE(factor.HasFactor());
+      const SparseCholesky::Matrix doubled = 2.0 * assembly.Lower();
+      ASSERT_TRUE(factor.Factorize(doubled));
+      EXPECT_LT((factor.Solve(b) - 0.5 * exact).norm(), bound * exact.norm());
+    }
+  }
+}
+
+TEST(SparseCholesky, AMatrixSingularInSinglePrecisionGetsTheDoubleFactor)
+{
+  // [1, 1 - 1e-9; 1 - 1e-9, 1]: positive definite (eigenvalues 1e-9 and 2), singular once
+  // rounded to single precision. The single-precision factorization fails, the double one is
+  // kept, and the solve is exact to double precision's share of the condition number (2e9).
+  SparseCholesky::Matrix lower(2, 2);
+  lower.insert(0, 0) = 1.0;
+  lower.insert(1, 0) = 1.0 - 1e-9;
+  lower.insert(1, 1) = 1.0;
+  lower.makeCompressed();
+  SparseCholesky factor(SparseCholesky::Precision::Single);
+  factor.AnalyzePattern(lower);
+  ASSERT_TRUE(factor.Factorize(lower));
+  EXPECT_FALSE(factor.IsSinglePrecision());
+  const Eigen::Vector2d b(1.0, -1.0); // along the small eigenvalue's vector: x = b / 1e-9
+  const Eigen::VectorXd x = factor.Solve(Eigen::VectorXd(b));
+  EXPECT_LT((x - b / 1e-9).norm(), 1e-5 * (b / 1e-9).norm());
 }

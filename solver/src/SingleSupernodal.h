@@ -1,0 +1,77 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// SpringBlend solver: a single-precision supernodal Cholesky factor on CHOLMOD's symbolic
+// analysis (used by SparseCholesky.cpp where the build has CHOLMOD).
+//
+// CHOLMOD 3 (SuiteSparse 5, Debian 12) factors in double precision only. The kept inverse of
+// the projected Hessian needs no more than single precision (it is the preconditioner of
+// conjugate gradients and L-BFGS's initial Hessian, checked against the exact gradient), and a
+// factorization is mostly dense updates and memory traffic, both twice as fast in float. This
+// class takes CHOLMOD's ordering and supernodes and does the numeric part itself,
+// right-looking: each supernode's diagonal block by LAPACK's spotrf, the rows below it by
+// strsm, its whole update by one ssyrk, scattered into the supernodes of its rows. One BLAS call
+// per supernode where CHOLMOD's left-looking code makes one per pair of supernodes: on the ICT
+// face's shell (67k unknowns, 19 million entries in L) 0.30-0.41 s against CHOLMOD's
+// 1.0-1.4 s.
+#pragma once
+
+#include <cholmod.h>
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+
+#include <vector>
+
+namespace springblend
+{
+
+class SingleSupernodalFactor
+{
+public:
+  /// The lower triangle of a symmetric matrix, column major, compressed.
+  using Matrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
+
+  /// Takes the structure of CHOLMOD's supernodal symbolic factor of `lower` (ordering,
+  /// supernodes, their rows) and finds where each stored entry of `lower` goes in the factor.
+  /// False where the symbolic factor is not supernodal or does not hold `lower`'s pattern.
+  bool Analyze(const cholmod_factor& symbolic, const Matrix& lower);
+  bool IsAnalyzed() const { return !this->Positions.empty(); }
+  /// The numeric factorization of `lower` (the analyzed pattern). False where a pivot is not
+  /// positive in single precision; the factor is then gone.
+  bool Factorize(const Matrix& lower);
+  bool HasFactor() const { return !this->Values.empty(); }
+  /// Forget the factor (not the analysis).
+  void Clear();
+  /// x = A^-1 b to single precision (relative error about 1e-6 x the condition number's
+  /// share).
+  Eigen::VectorXd Solve(const Eigen::VectorXd& b) const;
+  /// Entries of the factor (for tests and reports).
+  long Entries() const { return this->ValueStart.empty() ? 0 : this->ValueStart.back(); }
+
+private:
+  /// Supernode s: columns First .. First + Columns - 1, a dense column-major block of their
+  /// rows at Values[Offset] (the diagonal block on top, Below more rows under it, at
+  /// BelowRows).
+  struct Supernode
+  {
+    int First, Columns, Below;
+    long Offset;
+    const int* BelowRows;
+  };
+  Supernode Node(int s) const;
+  /// Subtracts supernode `node`'s update (`update`, Below x Below, lower) from the supernodes
+  /// that own its rows.
+  void Scatter(const Supernode& node, const float* update, std::vector<int>& relative);
+
+  std::vector<int> Perm;       ///< factor row i is the matrix's row Perm[i]
+  std::vector<int> Super;      ///< first column of each supernode, then n
+  std::vector<int> RowStart;   ///< each supernode's first entry in Rows, then their count
+  std::vector<int> ValueStart; ///< each supernode's first entry in Values, then their count
+  std::vector<int> Rows;       ///< each supernode's rows, ascending
+  std::vector<int> Owner;      ///< per column, its supernode
+  std::vector<int> Positions;  ///< per stored entry of the analyzed matrix, its place in Values
+  long LargestUpdate = 0;      ///< entries of the largest supernode update
+  int LargestRows = 0;         ///< rows of the tallest supernode
+  std::vector<float> Values;
+};
+
+} // namespace springblend
