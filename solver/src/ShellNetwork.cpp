@@ -115,7 +115,8 @@ Points SmoothedVertexNormals(const Points& surface, const Triangles& triangles, 
       normals.row(triangles(k, corner)) += area;
     }
   }
-  const auto edges = UniqueEdges(triangles);
+  const Eigen::Matrix<int, Eigen::Dynamic, 2, Eigen::RowMajor> edges =
+    rounds > 0 ? UniqueEdges(triangles) : Eigen::Matrix<int, Eigen::Dynamic, 2, Eigen::RowMajor>();
   for (int round = 0; round <= rounds; ++round)
   {
     for (Eigen::Index i = 0; i < normals.rows(); ++i)
@@ -144,19 +145,30 @@ Points SmoothedVertexNormals(const Points& surface, const Triangles& triangles, 
 namespace
 {
 
-/// Per point, the direction of the back: the smoothed normal mixed with the raw one by
-/// `smoothing` (1: smoothed only), unit length.
-Points ShellDirections(
-  const Points& surface, const Triangles& triangles, int rounds, const Eigen::VectorXd& smoothing)
+/// A shape's raw and smoothed vertex normals, which the back's directions mix.
+struct ShapeNormals
 {
-  const Points raw = SmoothedVertexNormals(surface, triangles, 0);
-  Points directions = SmoothedVertexNormals(surface, triangles, rounds);
+  ShapeNormals(const Points& surface, const Triangles& triangles, int rounds)
+    : Raw(SmoothedVertexNormals(surface, triangles, 0))
+    , Smoothed(SmoothedVertexNormals(surface, triangles, rounds))
+  {
+  }
+  Points Raw, Smoothed;
+};
+
+/// All shell points of a shape whose surface points are `surface` and normals `normals`: per
+/// point, the back's direction is the smoothed normal mixed with the raw one by the shell's
+/// Smoothing (1: smoothed only), unit length.
+Points ShellPoints(const Shell& shell, const Points& surface, const ShapeNormals& normals)
+{
+  Points directions = normals.Smoothed;
   for (Eigen::Index i = 0; i < directions.rows(); ++i)
   {
-    directions.row(i) = smoothing[i] * directions.row(i) + (1.0 - smoothing[i]) * raw.row(i);
+    directions.row(i) =
+      shell.Smoothing[i] * directions.row(i) + (1.0 - shell.Smoothing[i]) * normals.Raw.row(i);
     directions.row(i).normalize();
   }
-  return directions;
+  return LayerPoints(surface, directions, shell.Depth, shell.Side, shell.Layers);
 }
 
 /// Per tet of the shell points `x` of one shape (surface `surface`): 1 where it is flat
@@ -201,13 +213,18 @@ std::vector<int> ThinWhereFlat(Shell& shell, const std::vector<Points>& shapes,
   const Triangles& triangles, std::vector<bool>& thinned)
 {
   const Eigen::Index n = shapes[0].rows();
+  std::vector<ShapeNormals> normals; // the same in every round: only depth and mix change
+  for (const Points& shape : shapes)
+  {
+    normals.emplace_back(shape, triangles, shell.NormalSmoothing);
+  }
   for (int round = 0;; ++round)
   {
     std::vector<int> flat(shell.Tets.rows(), 0);
-    for (const Points& shape : shapes)
+    for (size_t k = 0; k < shapes.size(); ++k)
     {
       const std::vector<int> f =
-        FlatTets(shell, CarryShell(shell, shape, triangles), shape, triangles);
+        FlatTets(shell, ShellPoints(shell, shapes[k], normals[k]), shapes[k], triangles);
       for (size_t t = 0; t < f.size(); ++t)
       {
         flat[t] = std::max(flat[t], f[t]);
@@ -290,9 +307,7 @@ SpringNetwork BuildShellNetwork(
 
 Points CarryShell(const Shell& shell, const Points& surface, const Triangles& triangles)
 {
-  return LayerPoints(surface,
-    ShellDirections(surface, triangles, shell.NormalSmoothing, shell.Smoothing), shell.Depth,
-    shell.Side, shell.Layers);
+  return ShellPoints(shell, surface, ShapeNormals(surface, triangles, shell.NormalSmoothing));
 }
 
 } // namespace springblend
