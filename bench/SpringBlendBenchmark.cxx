@@ -5,7 +5,7 @@
 //
 //   springblend_bench [--steps N] [--repetitions R] [--volume-stiffness K] [--method
 //   newton|laplacian|factored] SOURCE TARGET [...] springblend_bench --scaling [--steps N]
-//   [--largest SURFACE_POINTS]
+//   [--smallest SURFACE_POINTS] [--largest SURFACE_POINTS] (default 100000: the last row)
 //
 // --scaling blends a straight bar into a bent one (90 degrees) at growing resolutions and
 // prints the time per step against the size with the growth exponent between sizes.
@@ -147,18 +147,32 @@ int Scaling(int steps, int smallest, int largest)
   std::printf("%9s %9s %9s %9s %7s %7s %10s %10s %8s %8s %9s %8s %7s %7s\n", "surface", "points",
     "springs", "build_s", "tet_s", "embed_s", "first_s", "step_ms", "it/step", "fac/step",
     "exponent", "peak_MB", "emb_inv", "inv");
-  double previousSize = 0.0, previousTime = 0.0;
-  for (int around = 16;; around *= 2)
+  // The bar's length is 8 radii (4 x as many points along as around: about square surface
+  // cells); the series doubles the points around, and ends with a row at `largest` where the
+  // doubling stopped short of it by more than a fifth (the default: 1k, 4k, 16k, 66k, 99k).
+  const auto surfacePoints = [](int around) { return around * (4 * around + 1); };
+  std::vector<int> rows;
+  int doubled = 16;
+  for (; surfacePoints(doubled) <= largest; doubled *= 2)
   {
-    const int along = 4 * around; // the bar's length is 8 radii: about square surface cells
-    if (around * (along + 1) > largest)
+    if (surfacePoints(doubled) >= smallest)
     {
-      break;
+      rows.push_back(doubled);
     }
-    if (around * (along + 1) < smallest)
-    {
-      continue;
-    }
+  }
+  int last = doubled / 2;
+  while (surfacePoints(last + 1) <= largest)
+  {
+    ++last;
+  }
+  if (surfacePoints(last) >= smallest && surfacePoints(last) > 1.2 * surfacePoints(doubled / 2))
+  {
+    rows.push_back(last);
+  }
+  double previousSize = 0.0, previousTime = 0.0;
+  for (const int around : rows)
+  {
+    const int along = 4 * around;
     auto source =
       springblend_test::ToPolyData(springblend_test::MakeBar(around, along, 8.0, 1.0, 0.0));
     auto target =
