@@ -72,6 +72,12 @@ void SpringBlender::Internals::SolveFreeBlend(const std::vector<double>& weights
   }
 }
 
+namespace
+{
+/// The conjugate gradients' relative residual in the self-contact (barrier) solves.
+constexpr double BarrierKrylovTolerance = 0.1;
+}
+
 /// Self-contact after the free solve (docs/method.md, section 7): nothing to do where the free
 /// equilibrium comes nowhere near itself; else the barrier solve, from the free equilibrium
 /// where it does not intersect itself, from the nearest intersection-free blend (or shape)
@@ -118,6 +124,12 @@ bool SpringBlender::Internals::ResolveSelfContact(const std::vector<double>& wei
   // pressing ones are.
   EquilibriumOptions barrierOptions = options;
   barrierOptions.Method = EquilibriumMethod::TruncatedNewton;
+  // The pairs' blocks are outside the kept factor, so each costs conjugate gradients an
+  // iteration or two; to 1e-2 of the gradient they often ran to their limit, which also
+  // refactors. To 1e-1 the Newton iterations are the same or fewer and cheaper: ICT face
+  // mouthSmile_L cold at 0.5, 9.1-9.7 -> 5.0-5.4 s (one lip pair; the same energy to 1e-12);
+  // finger at 1.3, 2.4-3.1 -> 1.5-1.8 s (41 pairs); at 1.6 unchanged; 0 intersections.
+  barrierOptions.KrylovTolerance = std::max(options.KrylovTolerance, BarrierKrylovTolerance);
   for (int step = 1; step <= substeps; ++step)
   {
     std::vector<double> w(weights.size());
