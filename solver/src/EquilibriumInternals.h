@@ -169,6 +169,20 @@ struct EquilibriumSolver::Internals
     return Inverse->Solve(b);
   }
 
+  /// H^-1 b with the fresh factor of the Hessian assembled last: a Newton step. A
+  /// single-precision factor's solve is refined once (x += H^-1 (b - H x)), since its error,
+  /// small against the step, is not small against a stiff penalty's force (a pressing contact:
+  /// the finger pressed by a blocking sphere took 56 s instead of 8.5).
+  Eigen::VectorXd NewtonSolve(const Eigen::VectorXd& b)
+  {
+    Eigen::VectorXd x = SolveWithFactor(b);
+    if (Inverse->IsSinglePrecision())
+    {
+      x += SolveWithFactor(Eigen::VectorXd(b - Assembly.Multiply(x)));
+    }
+    return x;
+  }
+
   /// The total energy (springs and the other terms) at `x`; its gradient into `g` when given.
   double Energy(equilibrium::SolveState& state, const Points& x, Eigen::VectorXd* g) const
   {

@@ -26,6 +26,7 @@ public:
   /// convergence test check against the exact gradient) needs no more.
   Eigen::VectorXd Solve(const Eigen::VectorXd& b) const override { return this->Factor.Solve(b); }
   bool IsExact() const override { return true; }
+  bool IsSinglePrecision() const override { return this->Factor.IsSinglePrecision(); }
   const char* Name() const override { return SparseCholesky::BackendName(); }
 
 private:

@@ -39,6 +39,9 @@ public:
   /// Whether Solve is exact (to single precision, which a Newton step that the line search
   /// checks needs no more than): a Newton step, not only a preconditioner.
   virtual bool IsExact() const = 0;
+  /// Whether the kept factor is exact to single precision only (Solve's relative error about
+  /// 1e-6 x the condition number's share).
+  virtual bool IsSinglePrecision() const { return false; }
   /// What it is, for reports ("CHOLMOD supernodal", "aggregation multigrid").
   virtual const char* Name() const = 0;
 

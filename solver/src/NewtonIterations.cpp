@@ -77,7 +77,7 @@ Eigen::VectorXd EquilibriumSolver::Internals::FactorizedStep(
     {
       // An exact factor's solve is the Newton step; an approximate inverse, or a factor that
       // leaves out the self-contact pairs' coupling, preconditions conjugate gradients for it.
-      step = SolveIsNewtonStep() ? SolveWithFactor(-g) : KrylovStep(state, points, g);
+      step = SolveIsNewtonStep() ? NewtonSolve(-g) : KrylovStep(state, points, g);
       if (step.size() > 0 && step.allFinite() && step.dot(g) < 0.0)
       {
         break;
