@@ -23,7 +23,6 @@ add_library(springblend_solver STATIC
   src/SelfContact.cpp
   src/SelfIntersection.cpp
   src/ShapeValidation.cpp
-  src/SingleSupernodal.cpp
   src/SparseCholesky.cpp
   src/SpringBlender.cpp
   src/SpringEnergy.cpp
@@ -51,6 +50,8 @@ target_link_libraries(springblend_solver
 if (SPRINGBLEND_CHOLMOD_ENABLED)
   target_compile_definitions(springblend_solver PRIVATE SPRINGBLEND_HAVE_CHOLMOD)
   target_link_libraries(springblend_solver PRIVATE CHOLMOD::CHOLMOD)
+  # The single-precision factor on CHOLMOD's analysis (LAPACK's spotrf, BLAS's strsm/ssyrk).
+  target_sources(springblend_solver PRIVATE src/SingleSupernodal.cpp)
 endif ()
 target_compile_options(springblend_solver PRIVATE -Wall -Wextra)
 
