@@ -4,9 +4,7 @@
 
 #ifdef SPRINGBLEND_HAVE_CHOLMOD
 #include "SingleSupernodal.h"
-#endif
 
-#ifdef SPRINGBLEND_HAVE_CHOLMOD
 #include <Eigen/CholmodSupport>
 #else
 #include <Eigen/SparseCholesky>
@@ -105,10 +103,12 @@ public:
     const SparseCholesky::Matrix& constGraph = graph;
     cholmod_sparse blockGraph = Eigen::viewAsCholmod(constGraph.selfadjointView<Eigen::Lower>());
     cholmod_common& common = this->cholmod();
-    const int methods = common.nmethods;
+    const int methods = common.nmethods, supernodal = common.supernodal;
     common.nmethods = 3; // AMD and METIS, the one with less fill (0 tries METIS only sometimes)
+    common.supernodal = CHOLMOD_SIMPLICIAL; // only its ordering is used
     cholmod_factor* ordered = cholmod_analyze(&blockGraph, &common);
     common.nmethods = methods;
+    common.supernodal = supernodal;
     if (!ordered)
     {
       this->analyzePattern(lower);
