@@ -38,14 +38,11 @@ public:
   /// The numeric factorization of `lower` (the analyzed pattern). False where a pivot is not
   /// positive in single precision; the factor is then gone.
   bool Factorize(const Matrix& lower);
-  bool HasFactor() const { return !this->Values.empty(); }
   /// Forget the factor (not the analysis).
   void Clear();
   /// x = A^-1 b to single precision (relative error about 1e-6 x the condition number's
   /// share).
   Eigen::VectorXd Solve(const Eigen::VectorXd& b) const;
-  /// Entries of the factor (for tests and reports).
-  long Entries() const { return this->ValueStart.empty() ? 0 : this->ValueStart.back(); }
 
 private:
   /// Supernode s: columns First .. First + Columns - 1, a dense column-major block of their
