@@ -225,13 +225,13 @@ void SparseCholesky::Reset()
 
 Eigen::VectorXd SparseCholesky::Solve(const Eigen::VectorXd& b) const
 {
-  const SingleBlasThread oneThread;
 #ifdef SPRINGBLEND_HAVE_CHOLMOD
   if (this->Impl->UsesSingle)
   {
-    return this->Impl->Single.Solve(b);
+    return this->Impl->Single.Solve(b); // Eigen's kernels: no BLAS threads to set
   }
 #endif
+  const SingleBlasThread oneThread;
   return this->Impl->Factorization.solve(b);
 }
 
