@@ -241,6 +241,8 @@ struct EquilibriumSolver::Internals
     equilibrium::SolveState& state, const Points& points, const Eigen::VectorXd& g);
   Eigen::VectorXd FactorizedStep(
     equilibrium::SolveState& state, const Points& points, const Eigen::VectorXd& g);
+  double ExtendStep(equilibrium::SolveState& state, Points& points, const Eigen::VectorXd& step,
+    double slope, double& energy, Eigen::VectorXd& gradient);
 
   /// The Newton direction at `points` for the free gradient `g`: a truncated Newton step
   /// with the kept factor when it is fresh enough (`krylov` true), else one with a new

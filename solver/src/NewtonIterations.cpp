@@ -17,6 +17,11 @@ namespace
 /// The conjugate gradients' iteration limits are this many times larger with a multigrid
 /// preconditioner than with the kept factor.
 constexpr int MultigridKrylovScale = 4;
+/// A full step goes on (ExtendStep) where the energy's slope along it at its end is still this
+/// fraction of the slope at its start ...
+constexpr double ExtendSlopeFraction = 0.1;
+/// ... at most this many times, each as long as the steps so far together.
+constexpr int MaxStepExtensions = 8;
 }
 
 /// Truncated Newton with the kept factor as the preconditioner: CG on the exact Hessian stops
@@ -59,6 +64,49 @@ Eigen::VectorXd EquilibriumSolver::Internals::KrylovStep(
     break;
   }
   return step;
+}
+
+/// After a full step that still descends steeply at its end (the energy along it is far from
+/// its minimum: a log barrier's 1/d force, whose Newton step only doubles a pair's distance),
+/// go on along the same direction in steps of doubling length while the energy decreases and
+/// the terms' step bound allows. Returns how much further than the full step was taken (0: not
+/// at all); `points`, `energy` and `gradient` are then at the new point.
+double EquilibriumSolver::Internals::ExtendStep(SolveState& state, Points& points,
+  const Eigen::VectorXd& step, double slope, double& energy, Eigen::VectorXd& gradient)
+{
+  if (!(Dofs.Restrict(gradient).dot(step) < ExtendSlopeFraction * slope))
+  {
+    return 0.0;
+  }
+  double taken = 0.0;
+  double length = 1.0;
+  Points trial;
+  Eigen::VectorXd trialGradient;
+  for (int doubling = 0; doubling < MaxStepExtensions; ++doubling)
+  {
+    const Eigen::VectorXd further = length * step;
+    if (StepBound(state, points, further) < 1.0)
+    {
+      break;
+    }
+    trial = points;
+    Dofs.AddStep(trial, points, further, 1.0);
+    const double e = Energy(state, trial, &trialGradient);
+    if (!(e < energy))
+    {
+      break;
+    }
+    points.swap(trial);
+    gradient.swap(trialGradient);
+    energy = e;
+    taken += length;
+    length *= 2.0;
+    if (!(Dofs.Restrict(gradient).dot(step) < ExtendSlopeFraction * slope))
+    {
+      break;
+    }
+  }
+  return taken;
 }
 
 /// The Newton direction by a new factorization: the exact Hessian where definite (when
@@ -234,6 +282,15 @@ EquilibriumReport EquilibriumSolver::Internals::MinimizeTruncatedNewton(
       trial = points;
       gradient.swap(trialGradient);
       energy = search.Energy;
+      if (search.Step == 1.0 && !small)
+      {
+        const double further = impl.ExtendStep(state, points, step, g.dot(step), energy, gradient);
+        if (further > 0.0)
+        {
+          trial = points;
+          report.Step += further * largestMove / diagonal;
+        }
+      }
     }
     if (options.RecordEnergies)
     {

@@ -12,6 +12,13 @@
 namespace springblend
 {
 
+namespace
+{
+/// FactoredQuasiNewton: a line search that had to cut the step to this fraction, after the
+/// first step from a factor, refactors at the next iteration.
+constexpr double StaleFactorStep = 0.125;
+}
+
 LimitedMemoryBfgs::LimitedMemoryBfgs(
   int pairs, std::function<Eigen::VectorXd(const Eigen::VectorXd&)> initial)
   : Pairs(pairs)
@@ -164,6 +171,10 @@ EquilibriumReport EquilibriumSolver::Internals::MinimizeQuasiNewton(
     }
     const Eigen::VectorXd gNext = Dofs.Restrict(trialGradient);
     bfgs.Update(search.Step * step, gNext - g);
+    if (factored && search.Step <= StaleFactorStep && sinceFactorization > 1)
+    {
+      needFactor = true; // the factor no longer models the energy here (a jaw that turned)
+    }
     points.swap(trial);
     trial = points;
     g = gNext;

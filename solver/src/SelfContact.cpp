@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <limits>
 #include <map>
+#include <queue>
 
 namespace springblend
 {
@@ -88,7 +89,8 @@ double RelativeMove(const SelfContactPair& pair, const Quad& move)
 } // namespace
 
 SelfContactBarrier::SelfContactBarrier(const Triangles& triangles,
-  const std::vector<Points>& shapes, double distance, double stiffness, int excludedRings)
+  const std::vector<Points>& shapes, double distance, double stiffness, int excludedRings,
+  double excludedDistance)
   : Stiffness(stiffness)
   , Tris(triangles)
   , Dhat(distance)
@@ -143,8 +145,10 @@ SelfContactBarrier::SelfContactBarrier(const Triangles& triangles,
       neighbours[b].push_back(a);
     }
   }
-  // The rings: every point within `excludedRings` edges, by breadth-first search.
+  // The rings: every point within `excludedRings` edges, by breadth-first search, and every
+  // point within `excludedDistance` along the rest surface's edges, by Dijkstra's search.
   Rings.resize(PointCount);
+  std::vector<double> along(PointCount, std::numeric_limits<double>::infinity());
   for (int p = 0; p < PointCount; ++p)
   {
     if (PointOwner[p] < 0)
@@ -168,7 +172,44 @@ SelfContactBarrier::SelfContactBarrier(const Triangles& triangles,
       }
       front.swap(next);
     }
+    if (excludedDistance > 0.0)
+    {
+      using Item = std::pair<double, int>;
+      std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+      std::vector<int> reached;
+      along[p] = 0.0;
+      reached.push_back(p);
+      queue.push({ 0.0, p });
+      while (!queue.empty())
+      {
+        const auto [d, q] = queue.top();
+        queue.pop();
+        if (d > along[q])
+        {
+          continue;
+        }
+        for (int r : neighbours[q])
+        {
+          const double through = d + (rest.row(q) - rest.row(r)).norm();
+          if (through <= excludedDistance && through < along[r])
+          {
+            if (std::isinf(along[r]))
+            {
+              reached.push_back(r);
+            }
+            along[r] = through;
+            queue.push({ through, r });
+          }
+        }
+      }
+      for (int r : reached)
+      {
+        along[r] = std::numeric_limits<double>::infinity();
+      }
+      ring.insert(ring.end(), reached.begin(), reached.end());
+    }
     std::sort(ring.begin(), ring.end());
+    ring.erase(std::unique(ring.begin(), ring.end()), ring.end());
     Rings[p] = std::move(ring);
   }
   EdgeMollifierEps.resize(Edges.rows());
@@ -176,36 +217,29 @@ SelfContactBarrier::SelfContactBarrier(const Triangles& triangles,
   {
     EdgeMollifierEps[e] = (rest.row(Edges(e, 0)) - rest.row(Edges(e, 1))).squaredNorm();
   }
-  // Parts that nearly touch in a shape: the reach is half their smallest distance there, so
-  // that the barrier is zero at every shape.
   for (const Points& shape : shapes)
   {
     if (shape.rows() != PointCount)
     {
       throw Error("the self-contact shapes differ in their number of points");
     }
-    ForEachCandidateByTree(shape, 2.0 * Dhat,
-      [&](const SelfContactPair& pair, const Quad&, const Case&, double squared, double)
-      {
-        if (squared < 4.0 * Dhat * Dhat)
-        {
-          const std::uint64_t key = PairKey(pair);
-          const double reach = 0.5 * std::sqrt(std::max(squared, 0.0));
-          auto [where, added] = ShapeReach.emplace(key, reach);
-          where->second = added ? reach : std::min(where->second, reach);
-        }
-      });
   }
+  Shapes = shapes;
 }
 
 double SelfContactBarrier::PairReach(const SelfContactPair& pair) const
 {
-  if (ShapeReach.empty())
+  // Parts that nearly touch in a shape: the reach is half their smallest distance there, so
+  // that the barrier is zero at every shape. Asked of the pairs closer than 2 dhat at an
+  // evaluation only, one distance per shape.
+  double squared = 4.0 * Dhat * Dhat;
+  for (const Points& shape : Shapes)
   {
-    return Dhat;
+    const Quad x = Gather(shape, pair.Points);
+    squared =
+      std::min(squared, distance::SquaredDistance(distance::Seed<double>(x), Classify(pair, x)));
   }
-  const auto where = ShapeReach.find(PairKey(pair));
-  return where == ShapeReach.end() ? Dhat : where->second;
+  return 0.5 * std::sqrt(std::max(squared, 0.0));
 }
 
 bool SelfContactBarrier::WithinRings(int a, int b) const

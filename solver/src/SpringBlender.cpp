@@ -215,9 +215,15 @@ void SpringBlender::SetSelfContact(const SelfContactOptions& options)
     throw Error("the self-contact exclusion needs at least one ring, got " +
       std::to_string(options.ExcludedRings));
   }
+  if (!(options.ExcludedDistance >= 0.0) || !std::isfinite(options.ExcludedDistance))
+  {
+    throw Error("the self-contact excluded distance must be a finite number >= 0, got " +
+      std::to_string(options.ExcludedDistance));
+  }
   SelfContactOptions& current = this->Impl->SelfContact;
   if (options.Enabled != current.Enabled || options.Distance != current.Distance ||
-    options.Stiffness != current.Stiffness || options.ExcludedRings != current.ExcludedRings)
+    options.Stiffness != current.Stiffness || options.ExcludedRings != current.ExcludedRings ||
+    options.ExcludedDistance != current.ExcludedDistance)
   {
     current = options;
     this->Impl->SelfBarrier.reset();

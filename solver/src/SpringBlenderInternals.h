@@ -114,7 +114,8 @@ struct SpringBlender::Internals
         shapes.push_back(std::move(shape));
       }
       SelfBarrier.reset(new SelfContactBarrier(Network.SurfaceTriangles, shapes, dhat,
-        SelfContact.Stiffness * force / dhat, SelfContact.ExcludedRings));
+        SelfContact.Stiffness * force / dhat, SelfContact.ExcludedRings,
+        SelfContact.ExcludedDistance * dhat));
     }
     return SelfBarrier.get();
   }

@@ -152,6 +152,71 @@ TEST(SelfContact, NothingWithinTheContactDistanceIsZeroAndNeighboursAreExcluded)
   EXPECT_THROW(SelfContactBarrier(shape.Faces, { shape.Rest }, 0.0, 1.0), Error);
 }
 
+namespace
+{
+/// A flat n x n grid of unit spacing, two triangles per square.
+springblend_test::Surface MakeFlatGrid(int n)
+{
+  springblend_test::Surface grid;
+  grid.Points.resize(n * n, 3);
+  for (int i = 0; i < n; ++i)
+  {
+    for (int j = 0; j < n; ++j)
+    {
+      grid.Points.row(i * n + j) << i, j, 0.0;
+    }
+  }
+  grid.Triangles.resize(2 * (n - 1) * (n - 1), 3);
+  int t = 0;
+  for (int i = 0; i + 1 < n; ++i)
+  {
+    for (int j = 0; j + 1 < n; ++j)
+    {
+      const int a = i * n + j, b = a + n;
+      grid.Triangles.row(t++) << a, b, b + 1;
+      grid.Triangles.row(t++) << a, b + 1, a + 1;
+    }
+  }
+  return grid;
+}
+} // namespace
+
+TEST(SelfContact, PartsOfOneSheetWithinTheExcludedDistanceNeverTouchButAFoldDoes)
+{
+  // Triangles small against the contact distance (lips, eyelids): points three and more edges
+  // apart on one flat sheet are closer than it. Squeezed in its plane, the sheet brings them
+  // within their reach (half their rest distance); the distance exclusion leaves them out,
+  // the ring exclusion alone does not.
+  const springblend_test::Surface grid = MakeFlatGrid(12);
+  const double dhat = 3.0;
+  Points squeezed = grid.Points;
+  squeezed.leftCols(2) *= 0.4;
+  const SelfContactBarrier rings(grid.Triangles, { grid.Points }, dhat, 1.0, 2, 0.0);
+  EXPECT_FALSE(rings.ActivePairs(squeezed).empty());
+  const SelfContactBarrier excluded(grid.Triangles, { grid.Points }, dhat, 1.0, 2, 4.0 * dhat);
+  EXPECT_TRUE(excluded.ActivePairs(squeezed).empty());
+  EXPECT_EQ(excluded.Energy(squeezed, nullptr), 0.0);
+  // Folded double (the half x > 5.5 turned over onto the other, 0.5 above it): parts far
+  // apart along the sheet come within the contact distance and are held apart.
+  Points folded = grid.Points;
+  for (Eigen::Index p = 0; p < folded.rows(); ++p)
+  {
+    const double x = grid.Points(p, 0);
+    if (x > 5.5)
+    {
+      const double turned = (x - 5.5) * 3.14159265358979 / 0.5; // the fold's two points
+      folded(p, 0) = x > 6.0 ? 11.5 - x : 5.5 + 0.25 * std::sin(turned);
+      folded(p, 2) = x > 6.0 ? 0.5 : 0.25 * (1.0 - std::cos(turned));
+    }
+  }
+  const std::vector<SelfContactPair> held = excluded.ActivePairs(folded);
+  ASSERT_FALSE(held.empty());
+  for (const SelfContactPair& pair : held)
+  {
+    EXPECT_LT(pair.Distance, dhat);
+  }
+}
+
 TEST(SelfContact, TheStepBoundStopsAPointBeforeItPassesThroughATriangle)
 {
   const TwoTriangles shape;

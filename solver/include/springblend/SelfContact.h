@@ -15,7 +15,10 @@
 // at an iterate, and StepBound (a conservative advance by distances, as IPC's additive CCD)
 // keeps pairs from passing through each other between two iterates. Excluded are the pairs
 // that are neighbours on the rest surface: a point within `ExcludedRings` edges of a corner of
-// the triangle (or of an end of the other edge). A pair that is closer than 2 dhat in one of
+// the triangle (or of an end of the other edge), or within `ExcludedDistance` contact
+// distances of one along the rest surface's edges (where triangles are small against dhat,
+// parts of one smooth sheet several edges apart are closer than dhat: on the ICT face's lips
+// and eyelids 117,000 of 117,400 kept pairs were such). A pair that is closer than 2 dhat in one of
 // the shapes (parts that nearly touch in the source or a target: closed lips) gets the reach
 // half its smallest distance in the shapes instead of dhat, so the barrier is zero at every
 // shape (as the inversion barrier's reach is), and a pair at zero distance in a shape is left
@@ -37,7 +40,6 @@
 #include <cstdint>
 #include <memory>
 #include <mutex>
-#include <unordered_map>
 #include <vector>
 
 namespace springblend
@@ -54,6 +56,10 @@ struct SelfContactOptions
   /// Pairs within this many surface edges of each other on the rest surface are neighbours,
   /// never in contact (>= 1).
   int ExcludedRings = 2;
+  /// ... and so are pairs within this many contact distances of each other along the rest
+  /// surface's edges (>= 0): where the triangles are small against the contact distance
+  /// (lips, eyelids), parts of one smooth sheet more than two edges apart are closer than it.
+  double ExcludedDistance = 4.0;
   /// The barrier stiffness kappa in units of (largest spring stiffness x mean rest length) /
   /// dhat: the push of a fully compressed average spring at about half the contact distance.
   double Stiffness = 1.0;
@@ -76,7 +82,7 @@ public:
   /// the absolute contact distance `distance` > 0 and the barrier stiffness `stiffness` > 0.
   /// Throws Error on a non-positive distance or stiffness.
   SelfContactBarrier(const Triangles& triangles, const std::vector<Points>& shapes, double distance,
-    double stiffness, int excludedRings = 2);
+    double stiffness, int excludedRings = 2, double excludedDistance = 0.0);
 
   double Energy(const Points& points, Eigen::VectorXd* gradient) const override;
   /// Per pair the exact 12 x 12 Hessian of kappa b(d) (with `project`: its eigenvalues clamped
@@ -140,8 +146,10 @@ private:
   std::vector<int> PointOwner;         ///< the first triangle at each point (-1: none)
   std::vector<int> EdgeOwner;          ///< the first triangle at each edge
   std::vector<std::vector<int>> Rings; ///< per point, the sorted points within the rings
-  /// The reach of the pairs closer than 2 dhat in a shape (0: left out), by pair key.
-  std::unordered_map<std::uint64_t, double> ShapeReach;
+  /// The shapes at which the barrier is zero (source first).
+  std::vector<Points> Shapes;
+  /// dhat, or half the pair's smallest distance in the shapes where that is less (0: at zero
+  /// distance in a shape, left out).
   double PairReach(const SelfContactPair& pair) const;
   /// kappa dhat / reach: a pair of a shorter reach pushes as hard at the same fraction of it
   /// (the barrier's force grows with its reach: b(r u) = r^2 b_1(u)), so that parts that
