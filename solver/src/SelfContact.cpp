@@ -27,6 +27,10 @@ using Quad = std::array<Eigen::Vector3d, 4>;
 /// The fraction of a pair's starting distance the step bound lets it come to (IPC's s).
 constexpr double BoundGap = 0.1;
 
+/// Points within the excluded distance along the rest surface are neighbours where that way
+/// is at most this many times their straight distance (one sheet, no fold between them).
+constexpr double SheetDetour = 1.5;
+
 std::uint64_t PointTriangleKey(int p, int t)
 {
   return (static_cast<std::uint64_t>(p) << 32) | static_cast<std::uint32_t>(t);
@@ -204,9 +208,15 @@ SelfContactBarrier::SelfContactBarrier(const Triangles& triangles,
       }
       for (int r : reached)
       {
+        // One smooth sheet between them: the way along the surface is about the straight
+        // one. Across a fold (the lips at a corner of the mouth) it is much longer, and the
+        // pair stays.
+        if (along[r] <= SheetDetour * (rest.row(p) - rest.row(r)).norm())
+        {
+          ring.push_back(r);
+        }
         along[r] = std::numeric_limits<double>::infinity();
       }
-      ring.insert(ring.end(), reached.begin(), reached.end());
     }
     std::sort(ring.begin(), ring.end());
     ring.erase(std::unique(ring.begin(), ring.end()), ring.end());

@@ -16,7 +16,8 @@
 // keeps pairs from passing through each other between two iterates. Excluded are the pairs
 // that are neighbours on the rest surface: a point within `ExcludedRings` edges of a corner of
 // the triangle (or of an end of the other edge), or within `ExcludedDistance` contact
-// distances of one along the rest surface's edges (where triangles are small against dhat,
+// distances of one along the rest surface's edges by a way at most 1.5 times the straight
+// distance (one sheet, no fold between them; where triangles are small against dhat,
 // parts of one smooth sheet several edges apart are closer than dhat: on the ICT face's lips
 // and eyelids 117,000 of 117,400 kept pairs were such). A pair that is closer than 2 dhat in one of
 // the shapes (parts that nearly touch in the source or a target: closed lips) gets the reach
@@ -57,8 +58,10 @@ struct SelfContactOptions
   /// never in contact (>= 1).
   int ExcludedRings = 2;
   /// ... and so are pairs within this many contact distances of each other along the rest
-  /// surface's edges (>= 0): where the triangles are small against the contact distance
-  /// (lips, eyelids), parts of one smooth sheet more than two edges apart are closer than it.
+  /// surface's edges (>= 0), by a way at most 1.5 times their straight distance: where the
+  /// triangles are small against the contact distance (lips, eyelids), parts of one smooth
+  /// sheet more than two edges apart are closer than it. Across a fold (closed lips) the way
+  /// is longer, and such pairs stay.
   double ExcludedDistance = 4.0;
   /// The barrier stiffness kappa in units of (largest spring stiffness x mean rest length) /
   /// dhat: the push of a fully compressed average spring at about half the contact distance.
