@@ -22,6 +22,9 @@ constexpr int MultigridKrylovScale = 4;
 constexpr double ExtendSlopeFraction = 0.1;
 /// ... at most this many times, each as long as the steps so far together.
 constexpr int MaxStepExtensions = 8;
+/// A solve where a fresh Newton step below the tolerance decreases the energy no more has
+/// converged with its gradient up to this many times the gradient tolerance.
+constexpr double StalledGradientFactor = 10.0;
 }
 
 /// Truncated Newton with the kept factor as the preconditioner: CG on the exact Hessian stops
@@ -301,16 +304,25 @@ EquilibriumReport EquilibriumSolver::Internals::MinimizeTruncatedNewton(
       report.Converged = true;
       break;
     }
-    if (!search.Accepted)
+    // A step the line search had to cut to a negligible move (below a thousandth of the
+    // tolerance) is no progress either: at the precision of the energy nothing decreases.
+    const bool negligible =
+      search.Accepted && search.Step * largestMove / diagonal < 1e-3 * options.Tolerance;
+    if (!search.Accepted || negligible)
     {
       if (krylov)
       {
         state.Refactor = true; // retry with a fresh factorization before giving up
         continue;
       }
-      // No decrease along a Newton direction: at the precision of the energy, this is the
-      // minimum if the gradient is small; otherwise the solve is stuck.
-      report.Converged = report.Residual < options.GradientTolerance;
+      // No decrease along a Newton direction from a fresh factor: at the precision of the
+      // energy, this is the minimum if the gradient is small, or if the Newton step itself is
+      // below the tolerance with the gradient within ten times its (a stiff contact penalty
+      // leaves the gradient at 1.01 times the tolerance where no step decreases the energy
+      // any more); otherwise the solve is stuck.
+      report.Converged = report.Residual < options.GradientTolerance ||
+        (largestMove / diagonal < options.Tolerance &&
+          report.Residual < StalledGradientFactor * options.GradientTolerance);
       break;
     }
     if (callback && !callback(report.Iterations, energy))

@@ -14,9 +14,10 @@ namespace springblend
 
 namespace
 {
-/// FactoredQuasiNewton: a line search that had to cut the step to this fraction, after the
-/// first step from a factor, refactors at the next iteration.
+/// FactoredQuasiNewton: StaleFactorCuts line searches in a row that had to cut the step to
+/// StaleFactorStep or less, after the first step from a factor, refactor at the next iteration.
 constexpr double StaleFactorStep = 0.125;
+constexpr int StaleFactorCuts = 2;
 }
 
 LimitedMemoryBfgs::LimitedMemoryBfgs(
@@ -78,6 +79,7 @@ EquilibriumReport EquilibriumSolver::Internals::MinimizeQuasiNewton(
     factored ? options.Regularization * Network.Stiffness.mean() : 0.0,
     equilibrium::FactorCurvatureScalesOf(terms), report, {} };
   int sinceFactorization = 0;
+  int cutSteps = 0; // line searches in a row that cut the step to StaleFactorStep or less
   // The kept factor, where it was made with the same terms; else one at the first iteration
   // that needs a step (a solve that starts at its equilibrium factors nothing).
   bool needFactor = factored && !(options.ReuseFactorization && HasInverseFor(state));
@@ -171,7 +173,8 @@ EquilibriumReport EquilibriumSolver::Internals::MinimizeQuasiNewton(
     }
     const Eigen::VectorXd gNext = Dofs.Restrict(trialGradient);
     bfgs.Update(search.Step * step, gNext - g);
-    if (factored && search.Step <= StaleFactorStep && sinceFactorization > 1)
+    cutSteps = search.Step <= StaleFactorStep ? cutSteps + 1 : 0;
+    if (factored && cutSteps >= StaleFactorCuts && sinceFactorization > StaleFactorCuts)
     {
       needFactor = true; // the factor no longer models the energy here (a jaw that turned)
     }

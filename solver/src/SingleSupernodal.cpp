@@ -3,6 +3,8 @@
 #include "SingleSupernodal.h"
 
 #include <algorithm>
+#include <numeric>
+#include <thread>
 
 extern "C"
 {
@@ -78,7 +80,171 @@ bool SingleSupernodalFactor::Analyze(const cholmod_factor& symbolic, const Matri
     }
   }
   this->Positions = std::move(positions);
+  this->SplitTree();
   return true;
+}
+
+namespace
+{
+/// A factor with fewer entries than this is solved on one thread (starting one costs more).
+constexpr long ParallelSolveEntries = 1L << 20;
+/// The split goes down the tree until the two halves differ by at most this fraction (at
+/// most MaxSplitDescents supernodes down) ...
+constexpr double SplitImbalance = 0.05;
+constexpr int MaxSplitDescents = 256;
+/// ... and is used where the top and the larger half hold at most this fraction of the
+/// entries.
+constexpr double LargestSplitCost = 0.85;
+}
+
+void SingleSupernodalFactor::SplitTree()
+{
+  this->Halves[0].clear();
+  this->Halves[1].clear();
+  this->Top.clear();
+  const int count = static_cast<int>(this->Super.size()) - 1;
+  if (this->ValueStart.back() < ParallelSolveEntries || std::thread::hardware_concurrency() < 2)
+  {
+    return;
+  }
+  std::vector<int> parent(count, -1), firstDescendant(count);
+  std::vector<long> work(count);
+  std::vector<std::vector<int>> children(count);
+  std::iota(firstDescendant.begin(), firstDescendant.end(), 0);
+  for (int s = 0; s < count; ++s)
+  {
+    work[s] += this->ValueStart[s + 1] - this->ValueStart[s];
+    const Supernode node = this->Node(s);
+    if (node.Below > 0)
+    {
+      parent[s] = this->Owner[node.BelowRows[0]];
+      if (parent[s] <= s)
+      {
+        return; // not postordered
+      }
+      work[parent[s]] += work[s];
+      firstDescendant[parent[s]] = std::min(firstDescendant[parent[s]], firstDescendant[s]);
+      children[parent[s]].push_back(s);
+    }
+  }
+  std::vector<int> subtrees, top, descended;
+  for (int s = 0; s < count; ++s)
+  {
+    if (parent[s] < 0)
+    {
+      subtrees.push_back(s);
+    }
+  }
+  long all = 0;
+  for (int r : subtrees)
+  {
+    all += work[r];
+  }
+  // Down the tree from the roots: the largest subtree's root goes to the top and its children
+  // to the list, for as long as the list cannot be dealt into two even halves; of the splits
+  // met, the one whose top plus larger half holds the fewest entries (the time on two
+  // threads) is taken.
+  long topWork = 0, bestCost = all;
+  std::vector<int> bin[2];
+  for (int descent = 0; descent < MaxSplitDescents && !subtrees.empty(); ++descent)
+  {
+    // Largest first, each to the lighter half.
+    std::sort(subtrees.begin(), subtrees.end(), [&](int a, int b) { return work[a] > work[b]; });
+    long load[2] = { 0, 0 };
+    std::vector<int> dealt[2];
+    for (int r : subtrees)
+    {
+      const int b = load[0] <= load[1] ? 0 : 1;
+      dealt[b].push_back(r);
+      load[b] += work[r];
+    }
+    const long larger = std::max(load[0], load[1]);
+    if (!dealt[1].empty() && topWork + larger < bestCost)
+    {
+      bestCost = topWork + larger;
+      bin[0] = dealt[0];
+      bin[1] = dealt[1];
+      top = descended;
+    }
+    if (larger - std::min(load[0], load[1]) <= SplitImbalance * larger)
+    {
+      break;
+    }
+    const int r = subtrees.front();
+    topWork += this->ValueStart[r + 1] - this->ValueStart[r];
+    descended.push_back(r);
+    subtrees.erase(subtrees.begin());
+    subtrees.insert(subtrees.end(), children[r].begin(), children[r].end());
+  }
+  if (bestCost > LargestSplitCost * all)
+  {
+    return; // no split worth a thread
+  }
+  if (bin[0].empty() || bin[1].empty())
+  {
+    return;
+  }
+  for (int b = 0; b < 2; ++b)
+  {
+    std::sort(bin[b].begin(), bin[b].end());
+    for (int r : bin[b])
+    {
+      for (int d = firstDescendant[r]; d < r; ++d)
+      {
+        if (parent[d] < firstDescendant[r] || parent[d] > r)
+        {
+          this->Halves[0].clear();
+          this->Halves[1].clear();
+          return; // a subtree that is not a range of supernodes: not postordered
+        }
+      }
+      this->Halves[b].push_back({ firstDescendant[r], r });
+    }
+  }
+  std::sort(top.begin(), top.end());
+  this->Top = std::move(top);
+}
+
+void SingleSupernodalFactor::Forward(int first, int last, float* y, float* work) const
+{
+  using Block = Eigen::Map<const Eigen::MatrixXf>;
+  for (int s = first; s <= last; ++s)
+  {
+    const Supernode node = this->Node(s);
+    const Block block(this->Values.data() + node.Offset, node.Columns + node.Below, node.Columns);
+    Eigen::Map<Eigen::VectorXf> ys(y + node.First, node.Columns);
+    block.topRows(node.Columns).triangularView<Eigen::Lower>().solveInPlace(ys);
+    if (node.Below > 0)
+    {
+      Eigen::Map<Eigen::VectorXf> w(work, node.Below);
+      w.noalias() = block.bottomRows(node.Below) * ys;
+      for (int r = 0; r < node.Below; ++r)
+      {
+        y[node.BelowRows[r]] -= work[r];
+      }
+    }
+  }
+}
+
+void SingleSupernodalFactor::Backward(int first, int last, float* y, float* work) const
+{
+  using Block = Eigen::Map<const Eigen::MatrixXf>;
+  for (int s = last; s >= first; --s)
+  {
+    const Supernode node = this->Node(s);
+    const Block block(this->Values.data() + node.Offset, node.Columns + node.Below, node.Columns);
+    Eigen::Map<Eigen::VectorXf> ys(y + node.First, node.Columns);
+    if (node.Below > 0)
+    {
+      for (int r = 0; r < node.Below; ++r)
+      {
+        work[r] = y[node.BelowRows[r]];
+      }
+      ys.noalias() -= block.bottomRows(node.Below).transpose() *
+        Eigen::Map<const Eigen::VectorXf>(work, node.Below);
+    }
+    block.topRows(node.Columns).triangularView<Eigen::Lower>().transpose().solveInPlace(ys);
+  }
 }
 
 SingleSupernodalFactor::Supernode SingleSupernodalFactor::Node(int s) const
@@ -179,37 +345,62 @@ Eigen::VectorXd SingleSupernodalFactor::Solve(const Eigen::VectorXd& b) const
   {
     y[i] = static_cast<float>(b[this->Perm[i]]);
   }
-  Eigen::VectorXf work(this->LargestRows);
-  using Block = Eigen::Map<const Eigen::MatrixXf>;
-  for (int s = 0; s < count; ++s) // L z = y
+  std::vector<float> work(static_cast<size_t>(this->LargestRows));
+  if (this->Top.empty() && this->Halves[0].empty())
   {
-    const Supernode node = this->Node(s);
-    const Block block(this->Values.data() + node.Offset, node.Columns + node.Below, node.Columns);
-    auto ys = y.segment(node.First, node.Columns);
-    block.topRows(node.Columns).triangularView<Eigen::Lower>().solveInPlace(ys);
-    if (node.Below > 0)
-    {
-      work.head(node.Below).noalias() = block.bottomRows(node.Below) * ys;
-      for (int r = 0; r < node.Below; ++r)
-      {
-        y[node.BelowRows[r]] -= work[r];
-      }
-    }
+    this->Forward(0, count - 1, y.data(), work.data());
+    this->Backward(0, count - 1, y.data(), work.data());
   }
-  for (int s = count; s-- > 0;) // L^T w = z
+  else
   {
-    const Supernode node = this->Node(s);
-    const Block block(this->Values.data() + node.Offset, node.Columns + node.Below, node.Columns);
-    auto ys = y.segment(node.First, node.Columns);
-    if (node.Below > 0)
+    // The halves' subtrees on two threads. Forward, each writes its own columns and those of
+    // the top (its subtrees' ancestors): each on its own copy, the top's changes added after.
+    std::vector<float> otherWork(work.size());
+    Eigen::VectorXf other = y;
+    const Eigen::VectorXf start = y;
+    auto half = [this](int b, float* x, float* w, bool forward)
     {
-      for (int r = 0; r < node.Below; ++r)
+      for (const auto& [first, last] : this->Halves[b])
       {
-        work[r] = y[node.BelowRows[r]];
+        if (forward)
+        {
+          this->Forward(first, last, x, w);
+        }
+        else
+        {
+          this->Backward(first, last, x, w);
+        }
       }
-      ys.noalias() -= block.bottomRows(node.Below).transpose() * work.head(node.Below);
+    };
+    {
+      std::thread worker([&] { half(1, other.data(), otherWork.data(), true); });
+      half(0, y.data(), work.data(), true);
+      worker.join();
     }
-    block.topRows(node.Columns).triangularView<Eigen::Lower>().transpose().solveInPlace(ys);
+    for (const auto& [first, last] : this->Halves[1])
+    {
+      const int from = this->Super[first], to = this->Super[last + 1];
+      y.segment(from, to - from) = other.segment(from, to - from);
+    }
+    for (int s : this->Top)
+    {
+      const int from = this->Super[s], to = this->Super[s + 1];
+      y.segment(from, to - from) += other.segment(from, to - from) - start.segment(from, to - from);
+    }
+    for (int s : this->Top)
+    {
+      this->Forward(s, s, y.data(), work.data());
+    }
+    // Backward: the top first, then each half reads the top and writes only its own columns.
+    for (auto s = this->Top.rbegin(); s != this->Top.rend(); ++s)
+    {
+      this->Backward(*s, *s, y.data(), work.data());
+    }
+    {
+      std::thread worker([&] { half(1, y.data(), otherWork.data(), false); });
+      half(0, y.data(), work.data(), false);
+      worker.join();
+    }
   }
   Eigen::VectorXd result(n);
   for (int i = 0; i < n; ++i)

@@ -19,6 +19,7 @@
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 
+#include <utility>
 #include <vector>
 
 namespace springblend
@@ -55,6 +56,13 @@ private:
     const int* BelowRows;
   };
   Supernode Node(int s) const;
+  /// Splits the supernodal tree for two threads (Halves, Top); left empty where the factor is
+  /// too small to gain from it.
+  void SplitTree();
+  /// The triangular solves L z = y, L^T w = z in place over the supernodes `first` .. `last`
+  /// (both directions ascending in index order as given; the caller orders them).
+  void Forward(int first, int last, float* y, float* work) const;
+  void Backward(int first, int last, float* y, float* work) const;
   /// Subtracts supernode `node`'s update (`update`, Below x Below, lower) from the supernodes
   /// that own its rows.
   void Scatter(const Supernode& node, const float* update, std::vector<int>& relative);
@@ -69,6 +77,11 @@ private:
   long LargestUpdate = 0;      ///< entries of the largest supernode update
   int LargestRows = 0;         ///< rows of the tallest supernode
   std::vector<float> Values;
+  /// Two sets of whole subtrees (ranges of supernodes, postordered) with no supernode of one
+  /// an ancestor of the other's, about equal in factor entries, solved on two threads; Top,
+  /// the supernodes above them (ascending), solved by one. Empty: one thread for all.
+  std::vector<std::pair<int, int>> Halves[2];
+  std::vector<int> Top;
 };
 
 } // namespace springblend

@@ -213,6 +213,68 @@ TEST(SparseCholesky, FactorsInBothPrecisionsLikeADenseFactorAndFailsOnIndefinite
   }
 }
 
+TEST(SparseCholesky, ALargeFactorSolvedOnTwoThreadsGivesTheOneThreadAnswer)
+{
+  // A 3D grid's vector Laplacian (20^3 points, 3 unknowns each, as a Hessian has, plus a
+  // shift), ordered by points: its factor holds millions of entries, so the single-precision
+  // solve runs the tree's two halves on two threads where the machine has them. Against the
+  // double-precision factor, and refined once against the matrix.
+  const int m = 20, points = m * m * m, n = 3 * points;
+  std::vector<Eigen::Triplet<double>> entries;
+  auto id = [m](int i, int j, int k) { return (i * m + j) * m + k; };
+  const Eigen::Matrix3d coupling =
+    (Eigen::Matrix3d() << 1.0, 0.2, 0.1, 0.2, 1.0, 0.3, 0.1, 0.3, 1.0).finished();
+  auto add = [&](int p, int q, const Eigen::Matrix3d& block)
+  {
+    for (int r = 0; r < 3; ++r)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        if (3 * p + r >= 3 * q + c)
+        {
+          entries.emplace_back(3 * p + r, 3 * q + c, block(r, c));
+        }
+      }
+    }
+  };
+  for (int i = 0; i < m; ++i)
+  {
+    for (int j = 0; j < m; ++j)
+    {
+      for (int k = 0; k < m; ++k)
+      {
+        const int p = id(i, j, k);
+        add(p, p, 6.01 * coupling);
+        for (const int q : { i + 1 < m ? id(i + 1, j, k) : -1, j + 1 < m ? id(i, j + 1, k) : -1,
+               k + 1 < m ? id(i, j, k + 1) : -1 })
+        {
+          if (q >= 0)
+          {
+            add(q, p, -coupling);
+          }
+        }
+      }
+    }
+  }
+  SparseCholesky::Matrix lower(n, n);
+  lower.setFromTriplets(entries.begin(), entries.end());
+  lower.makeCompressed();
+  const SparseCholesky::Matrix full = SparseCholesky::Matrix(lower.selfadjointView<Eigen::Lower>());
+  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(n, -1.0, 2.0).array().sin();
+  SparseCholesky reference(SparseCholesky::Precision::Double);
+  reference.AnalyzePattern(lower, 3);
+  ASSERT_TRUE(reference.Factorize(lower));
+  const Eigen::VectorXd exact = reference.Solve(b);
+  SparseCholesky single(SparseCholesky::Precision::Single);
+  single.AnalyzePattern(lower, 3);
+  ASSERT_TRUE(single.Factorize(lower));
+  const Eigen::VectorXd x = single.Solve(b);
+  EXPECT_LT((x - exact).norm(), 1e-4 * exact.norm());
+  const Eigen::VectorXd refined = x + single.Solve(Eigen::VectorXd(b - full * x));
+  EXPECT_LT((refined - exact).norm(), 1e-8 * exact.norm());
+  EXPECT_EQ(single.Solve(b), x); // the same answer every time (a fixed split)
+}
+
 TEST(SparseCholesky, AMatrixSingularInSinglePrecisionGetsTheDoubleFactor)
 {
   // [1, 1 - 1e-9; 1 - 1e-9, 1]: positive definite (eigenvalues 1e-9 and 2), singular once
