@@ -2,6 +2,8 @@
 // SpringBlend solver: the single-precision supernodal Cholesky factor (SingleSupernodal.h).
 #include "SingleSupernodal.h"
 
+#include "BlasThreads.h"
+
 #include <algorithm>
 #include <numeric>
 #include <thread>
@@ -203,6 +205,13 @@ void SingleSupernodalFactor::SplitTree()
   }
   std::sort(top.begin(), top.end());
   this->Top = std::move(top);
+  this->TopOffset.assign(static_cast<size_t>(count), -1);
+  this->TopEntries = 0;
+  for (int t : this->Top)
+  {
+    this->TopOffset[t] = this->TopEntries;
+    this->TopEntries += this->ValueStart[t + 1] - this->ValueStart[t];
+  }
 }
 
 void SingleSupernodalFactor::Forward(int first, int last, float* y, float* work) const
@@ -267,34 +276,105 @@ bool SingleSupernodalFactor::Factorize(const Matrix& lower)
   {
     this->Values[this->Positions[e]] += static_cast<float>(entries[e]);
   }
+  if (this->Halves[0].empty())
+  {
+    std::vector<float> update(static_cast<size_t>(this->LargestUpdate));
+    std::vector<int> relative(static_cast<size_t>(this->LargestRows));
+    for (int s = 0; s < static_cast<int>(this->Super.size()) - 1; ++s)
+    {
+      if (!this->FactorNode(s, update.data(), relative, nullptr)) // children before parents
+      {
+        this->Clear();
+        return false;
+      }
+    }
+    return true;
+  }
+  // The two halves on two threads, each BLAS call on its caller's thread; the second half's
+  // updates of the top go to a copy of the top's supernodes, added after. Then the top, with
+  // the process's BLAS threads.
+  bool factored[2] = { true, true };
+  {
+    const SingleBlasThread oneThread;
+    std::vector<float> top(static_cast<size_t>(this->TopEntries), 0.0f);
+    std::thread worker([&] { factored[1] = this->FactorHalf(1, top.data()); });
+    factored[0] = this->FactorHalf(0, nullptr);
+    worker.join();
+    for (int s : this->Top)
+    {
+      const long size = this->ValueStart[s + 1] - this->ValueStart[s];
+      float* values = this->Values.data() + this->ValueStart[s];
+      const float* added = top.data() + this->TopOffset[s];
+      for (long e = 0; e < size; ++e)
+      {
+        values[e] += added[e];
+      }
+    }
+  }
   std::vector<float> update(static_cast<size_t>(this->LargestUpdate));
   std::vector<int> relative(static_cast<size_t>(this->LargestRows));
-  const float one = 1.0f, zero = 0.0f;
-  const int count = static_cast<int>(this->Super.size()) - 1;
-  for (int s = 0; s < count; ++s) // children before parents (CHOLMOD postorders the tree)
+  for (int s : this->Top)
   {
-    const Supernode node = this->Node(s);
-    int columns = node.Columns, below = node.Below, height = columns + below, info = 0;
-    float* block = this->Values.data() + node.Offset;
-    spotrf_("L", &columns, block, &height, &info);
-    if (info != 0)
+    factored[0] =
+      factored[0] && factored[1] && this->FactorNode(s, update.data(), relative, nullptr);
+  }
+  if (!factored[0] || !factored[1])
+  {
+    this->Clear();
+    return false;
+  }
+  return true;
+}
+
+bool SingleSupernodalFactor::FactorHalf(int half, float* top)
+{
+  long largest = 0;
+  for (const auto& [first, last] : this->Halves[half])
+  {
+    for (int s = first; s <= last; ++s)
     {
-      this->Clear();
-      return false;
+      const long below = this->Node(s).Below;
+      largest = std::max(largest, below * below);
     }
-    if (below > 0)
+  }
+  std::vector<float> update(static_cast<size_t>(largest));
+  std::vector<int> relative(static_cast<size_t>(this->LargestRows));
+  for (const auto& [first, last] : this->Halves[half])
+  {
+    for (int s = first; s <= last; ++s)
     {
-      strsm_("R", "L", "T", "N", &below, &columns, &one, block, &height, block + columns, &height);
-      ssyrk_(
-        "L", "N", &below, &columns, &one, block + columns, &height, &zero, update.data(), &below);
-      this->Scatter(node, update.data(), relative);
+      if (!this->FactorNode(s, update.data(), relative, top))
+      {
+        return false;
+      }
     }
   }
   return true;
 }
 
+bool SingleSupernodalFactor::FactorNode(
+  int s, float* update, std::vector<int>& relative, float* top)
+{
+  const float one = 1.0f, zero = 0.0f;
+  const Supernode node = this->Node(s);
+  int columns = node.Columns, below = node.Below, height = columns + below, info = 0;
+  float* block = this->Values.data() + node.Offset;
+  spotrf_("L", &columns, block, &height, &info);
+  if (info != 0)
+  {
+    return false;
+  }
+  if (below > 0)
+  {
+    strsm_("R", "L", "T", "N", &below, &columns, &one, block, &height, block + columns, &height);
+    ssyrk_("L", "N", &below, &columns, &one, block + columns, &height, &zero, update, &below);
+    this->Scatter(node, update, relative, top);
+  }
+  return true;
+}
+
 void SingleSupernodalFactor::Scatter(
-  const Supernode& node, const float* update, std::vector<int>& relative)
+  const Supernode& node, const float* update, std::vector<int>& relative, float* top)
 {
   const int* rows = node.BelowRows;
   for (int c = 0; c < node.Below;)
@@ -316,7 +396,8 @@ void SingleSupernodalFactor::Scatter(
       at = std::lower_bound(at, targetEnd, rows[i]);
       relative[i] = static_cast<int>(at - targetRows);
     }
-    float* target = this->Values.data() + this->ValueStart[t];
+    float* target = top && this->TopOffset[t] >= 0 ? top + this->TopOffset[t]
+                                                   : this->Values.data() + this->ValueStart[t];
     for (int k = c; k < next; ++k)
     {
       float* column = target + (rows[k] - this->Super[t]) * height;

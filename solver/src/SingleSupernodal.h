@@ -65,7 +65,13 @@ private:
   void Backward(int first, int last, float* y, float* work) const;
   /// Subtracts supernode `node`'s update (`update`, Below x Below, lower) from the supernodes
   /// that own its rows.
-  void Scatter(const Supernode& node, const float* update, std::vector<int>& relative);
+  /// (Into `top`, where given, for the supernodes of the top: their copy at TopOffset.)
+  void Scatter(const Supernode& node, const float* update, std::vector<int>& relative, float* top);
+  /// Supernode s's factorization and the scatter of its update (`update` holds it); false
+  /// where a pivot is not positive.
+  bool FactorNode(int s, float* update, std::vector<int>& relative, float* top);
+  /// The supernodes of half `half`, children before parents; updates of the top into `top`.
+  bool FactorHalf(int half, float* top);
 
   std::vector<int> Perm;       ///< factor row i is the matrix's row Perm[i]
   std::vector<int> Super;      ///< first column of each supernode, then n
@@ -82,6 +88,8 @@ private:
   /// the supernodes above them (ascending), solved by one. Empty: one thread for all.
   std::vector<std::pair<int, int>> Halves[2];
   std::vector<int> Top;
+  std::vector<long> TopOffset; ///< per supernode, its place in a copy of the top (-1: none)
+  long TopEntries = 0;         ///< the top's entries
 };
 
 } // namespace springblend

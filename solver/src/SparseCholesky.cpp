@@ -10,68 +10,13 @@
 #include <Eigen/SparseCholesky>
 #endif
 
-#include <dlfcn.h>
+#include "BlasThreads.h"
 
 #include <algorithm>
 #include <vector>
 
 namespace springblend
 {
-
-namespace
-{
-
-/// One BLAS thread for the triangular solves, where the process's BLAS is OpenBLAS (found at
-/// run time: Debian's libblas.so.3 is whichever implementation the system chose). A solve with
-/// the kept factor is a chain of small triangular and matrix-vector products bound by memory
-/// bandwidth: a second thread does not make it faster, and OpenBLAS's idle threads wait by
-/// spinning in sched_yield between the calls, so on a busy machine (a parallel test run, a
-/// build beside ParaView) two threads made the solves 2 to 4 times slower (cactus sweep: 145 ms
-/// of triangular solves per step with one thread, 597 ms with two). The factorizations keep
-/// the process's setting: their dense supernode updates do gain from threads.
-class SingleBlasThread
-{
-public:
-  SingleBlasThread()
-  {
-    if (Set() && Get())
-    {
-      this->Previous = Get()();
-      if (this->Previous != 1)
-      {
-        Set()(1);
-      }
-    }
-  }
-  ~SingleBlasThread()
-  {
-    if (this->Previous > 1)
-    {
-      Set()(this->Previous);
-    }
-  }
-  SingleBlasThread(const SingleBlasThread&) = delete;
-  SingleBlasThread& operator=(const SingleBlasThread&) = delete;
-
-private:
-  using SetFunction = void (*)(int);
-  using GetFunction = int (*)();
-  static SetFunction Set()
-  {
-    static const auto set =
-      reinterpret_cast<SetFunction>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"));
-    return set;
-  }
-  static GetFunction Get()
-  {
-    static const auto get =
-      reinterpret_cast<GetFunction>(dlsym(RTLD_DEFAULT, "openblas_get_num_threads"));
-    return get;
-  }
-  int Previous = 0;
-};
-
-} // namespace
 
 #ifdef SPRINGBLEND_HAVE_CHOLMOD
 /// CHOLMOD's supernodal LL^T with its factor readable (Eigen keeps it protected).
