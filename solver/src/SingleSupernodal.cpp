@@ -88,8 +88,9 @@ bool SingleSupernodalFactor::Analyze(const cholmod_factor& symbolic, const Matri
 
 namespace
 {
-/// A factor with fewer entries than this is solved on one thread (starting one costs more).
-constexpr long ParallelSolveEntries = 1L << 20;
+/// A factor with fewer entries than this is factored and solved on one thread (starting a
+/// second costs more: the finger's 0.6 million entries factored in 22 ms on one, 30 on two).
+constexpr long ParallelEntries = 1L << 20;
 /// The split goes down the tree until the two halves differ by at most this fraction (at
 /// most MaxSplitDescents supernodes down) ...
 constexpr double SplitImbalance = 0.05;
@@ -105,7 +106,7 @@ void SingleSupernodalFactor::SplitTree()
   this->Halves[1].clear();
   this->Top.clear();
   const int count = static_cast<int>(this->Super.size()) - 1;
-  if (this->ValueStart.back() < ParallelSolveEntries || std::thread::hardware_concurrency() < 2)
+  if (this->ValueStart.back() < ParallelEntries || std::thread::hardware_concurrency() < 2)
   {
     return;
   }
