@@ -305,9 +305,10 @@ EquilibriumReport EquilibriumSolver::Internals::MinimizeTruncatedNewton(
       break;
     }
     // A step the line search had to cut to a negligible move (below a thousandth of the
-    // tolerance) is no progress either: at the precision of the energy nothing decreases.
-    const bool negligible =
-      search.Accepted && search.Step * largestMove / diagonal < 1e-3 * options.Tolerance;
+    // tolerance) is no progress either: at the precision of the energy nothing decreases. (A
+    // whole step, however short, is progress: a stiff penalty's Newton steps are tiny.)
+    const bool negligible = search.Accepted && search.Step < 1.0 &&
+      search.Step * largestMove / diagonal < 1e-3 * options.Tolerance;
     if (!search.Accepted || negligible)
     {
       if (krylov)
