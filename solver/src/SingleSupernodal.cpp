@@ -181,11 +181,7 @@ void SingleSupernodalFactor::SplitTree()
   }
   if (bestCost > LargestSplitCost * all)
   {
-    return; // no split worth a thread
-  }
-  if (bin[0].empty() || bin[1].empty())
-  {
-    return;
+    return; // no split worth a thread (nor one with two halves: bestCost is then all)
   }
   for (int b = 0; b < 2; ++b)
   {
@@ -312,17 +308,20 @@ bool SingleSupernodalFactor::Factorize(const Matrix& lower)
       }
     }
   }
-  std::vector<float> update(static_cast<size_t>(this->LargestUpdate));
-  std::vector<int> relative(static_cast<size_t>(this->LargestRows));
-  for (int s : this->Top)
-  {
-    factored[0] =
-      factored[0] && factored[1] && this->FactorNode(s, update.data(), relative, nullptr);
-  }
   if (!factored[0] || !factored[1])
   {
     this->Clear();
     return false;
+  }
+  std::vector<float> update(static_cast<size_t>(this->LargestUpdate));
+  std::vector<int> relative(static_cast<size_t>(this->LargestRows));
+  for (int s : this->Top)
+  {
+    if (!this->FactorNode(s, update.data(), relative, nullptr))
+    {
+      this->Clear();
+      return false;
+    }
   }
   return true;
 }

@@ -484,6 +484,11 @@ TEST(SelfContact, WrongOptionsAreRefusedWithTheirFault)
   options.Stiffness = 1.0;
   options.ExcludedRings = 0;
   EXPECT_THROW(blender.SetSelfContact(options), Error);
+  options.ExcludedRings = 2;
+  options.ExcludedDistance = -1.0;
+  EXPECT_THROW(blender.SetSelfContact(options), Error);
+  options.ExcludedDistance = std::nan("");
+  EXPECT_THROW(blender.SetSelfContact(options), Error);
   EXPECT_TRUE(blender.SelfContact().Enabled); // unchanged by the refused options
 }
 
