@@ -42,7 +42,8 @@
  * `TriangleAreaDistortionMean`, `TriangleAreaDistortionMax`, `MaxPenetration`,
  * `ContactPoints`, `SolveSeconds`, `SolveTimings` (where the solve's time went),
  * `InvertedTets`, `ClampedRestLengths`, `SelfIntersections` (triangle pairs of the blended
- * surface that intersect; a warning when not 0), `SelfContactPairs`, and the linear blend's
+ * surface that intersect; a warning when not 0), `OwnSelfIntersections` (those of them not
+ * where the shapes themselves intersect), `SelfContactPairs`, and the linear blend's
  * `LinearVolumeError`,
  * `LinearAreaError`, `LinearTriangleAreaDistortionMean` and `LinearTriangleAreaDistortionMax`
  * for comparison. docs/method.md (section 8) defines every array and value.

@@ -262,6 +262,7 @@ vtkSmartPointer<vtkFieldData> MakeFieldData(const BlendOutputs& blend)
   AddFieldValue(fieldData, "EmbeddingInvertedTets", embeddingInvertedTets);
   AddFieldValue(fieldData, "ClampedRestLengths", result.ClampedRestLengths);
   AddFieldValue(fieldData, "SelfIntersections", result.SelfIntersections);
+  AddFieldValue(fieldData, "OwnSelfIntersections", result.OwnSelfIntersections);
   AddFieldValue(fieldData, "SelfContactPairs", result.SelfContactPairs);
   AddDistortion(fieldData, "Linear",
     springblend::ComputeDistortion(

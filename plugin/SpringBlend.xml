@@ -497,7 +497,9 @@
           does not touch itself is not changed, and the check costs a few
           milliseconds. Point data SelfContact marks the points held; field
           data SelfIntersections counts the triangle pairs of the output that
-          intersect (a warning when not 0).
+          intersect (a warning when not 0), OwnSelfIntersections those of them
+          that are not where the shapes themselves intersect (a blend may cross
+          where its shapes do, and only there).
         </Documentation>
       </IntVectorProperty>
 

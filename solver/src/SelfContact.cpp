@@ -6,6 +6,7 @@
 #include "PrimitiveDistance.h"
 
 #include "springblend/Geometry.h"
+#include "springblend/SelfIntersection.h"
 
 #include <Eigen/Eigenvalues>
 
@@ -235,6 +236,39 @@ SelfContactBarrier::SelfContactBarrier(const Triangles& triangles,
     }
   }
   Shapes = shapes;
+  // Where the shapes themselves cross: the crossing triangles, grown by the triangles that
+  // share a corner with one (a blend's crossing slides a little between its shapes').
+  std::vector<char> crossingPoint(PointCount, 0);
+  for (const Points& shape : shapes)
+  {
+    for (const auto& [f, g] : SelfIntersectingTrianglePairs(shape, triangles))
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        crossingPoint[triangles(f, c)] = crossingPoint[triangles(g, c)] = 1;
+      }
+    }
+  }
+  ShapesCross.assign(triangles.rows(), 0);
+  for (Eigen::Index t = 0; t < triangles.rows(); ++t)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      ShapesCross[t] |= crossingPoint[triangles(t, c)];
+    }
+    CrossingTriangles += ShapesCross[t];
+  }
+}
+
+int SelfContactBarrier::CountOwnIntersections(
+  const std::vector<std::pair<int, int>>& crossing) const
+{
+  int own = 0;
+  for (const auto& [f, g] : crossing)
+  {
+    own += !(ShapesCross[f] && ShapesCross[g]);
+  }
+  return own;
 }
 
 double SelfContactBarrier::PairReach(const SelfContactPair& pair) const
@@ -264,6 +298,10 @@ bool SelfContactBarrier::WithinRings(int a, int b) const
 template <class Visit>
 void SelfContactBarrier::Generate(int f, int g, Visit& visit) const
 {
+  if (ShapesCross[f] && ShapesCross[g])
+  {
+    return; // where the shapes themselves cross, a blend may cross too
+  }
   if (RingCount >= 2)
   {
     // Triangles that share a corner: every pair of theirs is within two rings (most of the

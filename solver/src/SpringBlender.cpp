@@ -80,21 +80,23 @@ constexpr double BarrierKrylovTolerance = 0.1;
 
 /// Self-contact after the free solve (docs/method.md, section 7): nothing to do where the free
 /// equilibrium comes nowhere near itself; else the barrier solve, from the free equilibrium
-/// where it does not intersect itself, from the nearest intersection-free blend (or shape)
-/// in substeps otherwise.
+/// where it has no crossing of its own (only where the shapes themselves cross), from the
+/// nearest such blend (or shape) in substeps otherwise.
 bool SpringBlender::Internals::ResolveSelfContact(const std::vector<double>& weights,
   const EquilibriumOptions& options, BlendedRestLengths& rest, BlendResult& result)
 {
   const SelfContactBarrier* barrier = SelfContactTerm();
-  const Triangles& surface = Network.SurfaceTriangles;
   const std::vector<SelfContactPair> active = barrier->ActivePairs(result.Coordinates);
   double smallest = barrier->Distance();
   for (const SelfContactPair& pair : active)
   {
     smallest = std::min(smallest, pair.Distance);
   }
-  result.FreeSelfIntersections = CountSelfIntersections(result.Coordinates, surface);
-  if (active.empty() && result.FreeSelfIntersections == 0)
+  const std::vector<std::pair<int, int>> crossing =
+    SelfIntersectingTrianglePairs(result.Coordinates, Network.SurfaceTriangles);
+  result.FreeSelfIntersections = static_cast<int>(crossing.size());
+  result.FreeOwnSelfIntersections = barrier->CountOwnIntersections(crossing);
+  if (active.empty() && result.FreeOwnSelfIntersections == 0)
   {
     SelfSolved.Add(weights, result.Coordinates); // touches nothing: also a self-contact blend
     result.SelfContact.assign(result.Coordinates.rows(), 0);
@@ -102,17 +104,8 @@ bool SpringBlender::Internals::ResolveSelfContact(const std::vector<double>& wei
   }
   std::vector<double> from = weights;
   Points coordinates = result.Coordinates;
-  if (result.FreeSelfIntersections > 0 || !(smallest > 0.0))
+  if (result.FreeOwnSelfIntersections > 0 || !(smallest > 0.0))
   {
-    if (SelfSolved.Empty())
-    {
-      result.Warnings.push_back("self-contact: every shape intersects itself, so no blend can "
-                                "start from one that does not; no self-contact solve");
-      result.SelfContact =
-        SelfContactBarrier::HeldPoints(active, static_cast<int>(result.Coordinates.rows()));
-      result.SelfContactPairs = static_cast<int>(active.size());
-      return false;
-    }
     const SolvedBlend& nearest = SelfSolved.Nearest(weights);
     from = nearest.Weights;
     coordinates = nearest.Coordinates;
@@ -421,6 +414,7 @@ BlendResult SpringBlender::Blend(const std::vector<double>& weights,
   if (checked)
   {
     result.SelfIntersections = result.FreeSelfIntersections;
+    result.OwnSelfIntersections = result.FreeOwnSelfIntersections;
   }
   else
   {
@@ -429,14 +423,21 @@ BlendResult SpringBlender::Blend(const std::vector<double>& weights,
     result.SelfContact =
       SelfContactBarrier::HeldPoints(active, static_cast<int>(result.Coordinates.rows()));
     result.SelfContactPairs = static_cast<int>(active.size());
-    result.SelfIntersections =
-      CountSelfIntersections(result.Coordinates, impl.Network.SurfaceTriangles);
+    const std::vector<std::pair<int, int>> crossing =
+      SelfIntersectingTrianglePairs(result.Coordinates, impl.Network.SurfaceTriangles);
+    result.SelfIntersections = static_cast<int>(crossing.size());
+    result.OwnSelfIntersections =
+      selfContact ? selfContact->CountOwnIntersections(crossing) : result.SelfIntersections;
   }
   if (result.SelfIntersections > 0)
   {
-    result.Warnings.push_back(
-      "the blended surface intersects itself: " + std::to_string(result.SelfIntersections) +
-      " triangle pairs" + (selfContact ? "" : " (self-contact is off)"));
+    const int shared = result.SelfIntersections - result.OwnSelfIntersections;
+    result.Warnings.push_back("the blended surface intersects itself: " +
+      std::to_string(result.SelfIntersections) + " triangle pairs" +
+      (selfContact ? (shared > 0 ? ", " + std::to_string(shared) +
+                           " of them where the shapes themselves intersect"
+                                 : std::string())
+                   : " (self-contact is off)"));
   }
   result.RestLengths = std::move(rest.RestLengths);
   result.ClampedRestLengths = rest.Clamped;

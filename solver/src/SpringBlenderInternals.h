@@ -83,15 +83,15 @@ struct SpringBlender::Internals
     Pressed.Forget();
   }
 
-  /// The self-contact solves start from the shapes that do not intersect themselves.
-  void SeedSelfContactStarts()
+  /// The self-contact solves start from the shapes (where they cross themselves the barrier
+  /// lets a blend cross too: each shape is free of crossings of its own).
+  void SeedSelfContactStarts() { SelfSolved.Seed(Shapes); }
+
+  /// The result's crossings of its own (SelfContactBarrier::CountOwnIntersections).
+  int OwnSelfIntersections(const SelfContactBarrier& barrier, const Points& coordinates) const
   {
-    std::vector<bool> clean;
-    for (const Points& shape : Shapes)
-    {
-      clean.push_back(CountSelfIntersections(shape, Network.SurfaceTriangles) == 0);
-    }
-    SelfSolved.Seed(Shapes, clean);
+    return barrier.CountOwnIntersections(
+      SelfIntersectingTrianglePairs(coordinates, Network.SurfaceTriangles));
   }
 
   /// The self-contact barrier of the network's surface (null with self-contact off): its
@@ -175,7 +175,7 @@ struct SpringBlender::Internals
   /// kept as a warm start.
   EquilibriumReport SolveAt(const std::vector<double>& weights, Points& coordinates,
     BlendedRestLengths& rest, const EquilibriumOptions& options, const IterationCallback& callback,
-    const EnergyTerm* selfContact = nullptr)
+    const SelfContactBarrier* selfContact = nullptr)
   {
     rest = Rig.RestLengths(RestLengths, weights);
     if (!selfContact)
@@ -207,7 +207,7 @@ struct SpringBlender::Internals
     {
       Solved.Add(weights, coordinates);
     }
-    else if (CountSelfIntersections(coordinates, Network.SurfaceTriangles) == 0)
+    else if (OwnSelfIntersections(*selfContact, coordinates) == 0)
     {
       SelfSolved.Add(weights, coordinates);
     }

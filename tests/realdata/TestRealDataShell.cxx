@@ -60,14 +60,21 @@ TEST_P(Shapes, SweepEqualsColdBlend)
     swept->Update();
     std::cout << GetParam().second << " sweep alpha " << step / 6.0 << ": "
               << Field(swept->GetMeshOutput(), "Iterations") << " iterations, "
-              << Field(swept->GetMeshOutput(), "SolveSeconds") << " s\n";
+              << Field(swept->GetMeshOutput(), "SolveSeconds") << " s, "
+              << Field(swept->GetMeshOutput(), "SelfIntersections")
+              << " intersecting triangle pairs\n";
+    // Self-contact is on: the surface crosses itself at most where the shapes themselves do
+    // (the ICT face's neutral and mouthSmile_L cross at the corners of the mouth).
+    EXPECT_EQ(Field(swept->GetMeshOutput(), "OwnSelfIntersections"), 0.0) << step;
   }
+  const double diagonal = std::sqrt(Source->GetLength2());
+  // At 1 the blend is the target, even where the target crosses itself.
+  EXPECT_LT(MaxPointDistance(swept->GetSurfaceOutput(), Target), 1e-4 * diagonal);
   for (double alpha : { 1.0, 0.5 })
   {
     swept->SetAlpha(alpha);
     swept->Update();
   }
-  const double diagonal = std::sqrt(Source->GetLength2());
   EXPECT_LT(MaxPointDistance(swept->GetSurfaceOutput(), cold->GetSurfaceOutput()), 1e-4 * diagonal);
 }
 

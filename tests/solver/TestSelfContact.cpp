@@ -365,6 +365,56 @@ TEST(SelfIntersection, CountsCrossingTrianglesAndNotNeighbours)
   EXPECT_EQ(CountSelfIntersections(fan, shared), 0);
 }
 
+/// Where a shape crosses itself (lips modelled through each other at the corners of a mouth)
+/// a blend may cross too, and only there: the upper sheet tilted through the lower one at the
+/// corner (0, 0) in a shape; turned to pierce it at the opposite corner instead, it is stopped
+/// before it does.
+TEST(SelfContact, WhereAShapeCrossesItselfABlendMayCrossButNowhereElse)
+{
+  const int n = 12;
+  const double dhat = 0.02;
+  const TwoSheets sheets(n, 0.0);
+  // The upper sheet's height: gap + slope (u - 0.3), u = x + y (crossing z = 0 at u = 0.2, at
+  // the corner (0, 0)) or u = 2 - x - y (at the corner (1, 1)).
+  auto tilted = [&](bool opposite)
+  {
+    Points x = sheets.Rest;
+    for (Eigen::Index p = n * n; p < x.rows(); ++p)
+    {
+      x(p, 0) += 0.031; // off the lower sheet's grid (no crossing through an edge)
+      x(p, 1) += 0.017;
+      const double u = opposite ? 2.0 - x(p, 0) - x(p, 1) : x(p, 0) + x(p, 1);
+      x(p, 2) = 0.05 + 0.5 * (u - 0.3);
+    }
+    return x;
+  };
+  const Points crossed = tilted(false), elsewhere = tilted(true);
+  ASSERT_GT(CountSelfIntersections(crossed, sheets.Faces), 0);
+  const SelfContactBarrier plain(sheets.Faces, { sheets.Rest }, dhat, 1.0);
+  const SelfContactBarrier barrier(sheets.Faces, { sheets.Rest, crossed }, dhat, 1.0);
+  EXPECT_EQ(plain.ShapeCrossingTriangles(), 0);
+  EXPECT_GT(barrier.ShapeCrossingTriangles(), 0);
+  EXPECT_LT(barrier.ShapeCrossingTriangles(), sheets.Faces.rows() / 4);
+  // At the shape: its crossings are the shape's own, and the barrier is zero there.
+  EXPECT_EQ(barrier.CountOwnIntersections(SelfIntersectingTrianglePairs(crossed, sheets.Faces)), 0);
+  EXPECT_GT(plain.CountOwnIntersections(SelfIntersectingTrianglePairs(crossed, sheets.Faces)), 0);
+  EXPECT_EQ(barrier.Energy(crossed, nullptr), 0.0);
+  // The corner point (0, 0) of the upper sheet pushed deeper through: within the region,
+  // nothing holds it.
+  Points deeper = crossed;
+  deeper(n * n, 2) -= 0.1;
+  EXPECT_EQ(barrier.StepBound(crossed, deeper), 1.0);
+  // Turned to pierce the lower sheet at the other corner: a crossing of the blend's own,
+  // stopped before it happens.
+  EXPECT_GT(
+    barrier.CountOwnIntersections(SelfIntersectingTrianglePairs(elsewhere, sheets.Faces)), 0);
+  const double t = barrier.StepBound(crossed, elsewhere);
+  EXPECT_GT(t, 0.0);
+  EXPECT_LT(t, 1.0);
+  const Points stopped = crossed + t * (elsewhere - crossed);
+  EXPECT_EQ(barrier.CountOwnIntersections(SelfIntersectingTrianglePairs(stopped, sheets.Faces)), 0);
+}
+
 namespace
 {
 /// A bar and the same bar bent by 5 radians: extrapolated beyond 1.3 its ends pass through

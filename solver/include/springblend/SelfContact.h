@@ -23,7 +23,10 @@
 // the shapes (parts that nearly touch in the source or a target: closed lips) gets the reach
 // half its smallest distance in the shapes instead of dhat, so the barrier is zero at every
 // shape (as the inversion barrier's reach is), and a pair at zero distance in a shape is left
-// out. docs/method.md, section 7, gives the formulas.
+// out. Where the shapes themselves cross (lips modelled through each other at the corners of a
+// mouth), pairs between two triangles of that region (the crossing triangles and those that
+// share a corner with them) are left out too: a blend may cross where its shapes do, and only
+// there. docs/method.md, section 7, gives the formulas.
 //
 // The broad phase (a box tree over the triangles) is the cost of an evaluation, and a solve
 // evaluates at points that move little: the pairs closer than 2 dhat at one configuration are
@@ -41,6 +44,7 @@
 #include <cstdint>
 #include <memory>
 #include <mutex>
+#include <utility>
 #include <vector>
 
 namespace springblend
@@ -111,6 +115,13 @@ public:
   /// distance when there is none).
   double SmallestDistance(const Points& points) const;
 
+  /// Of the intersecting triangle pairs `crossing` (SelfIntersectingTrianglePairs of a
+  /// blend), how many lie outside where the shapes themselves cross: the blend's own.
+  int CountOwnIntersections(const std::vector<std::pair<int, int>>& crossing) const;
+  /// The triangles of the region where the shapes cross (0: they are free of
+  /// self-intersections).
+  int ShapeCrossingTriangles() const { return CrossingTriangles; }
+
   double Distance() const { return Dhat; }
   /// kappa.
   double Stiffness = 1.0;
@@ -164,6 +175,10 @@ private:
   int PointCount = 0;
   int RingCount = 2;
   std::vector<int> SurfacePoints; ///< the points of the triangles
+  /// Per triangle, 1 in the region where a shape crosses itself: a triangle of a crossing
+  /// pair there, or one sharing a corner with such.
+  std::vector<char> ShapesCross;
+  int CrossingTriangles = 0;
 
   /// The pairs closer than dhat + 2 CacheMargin() at Anchor, with their reach, by key.
   struct CandidateCache

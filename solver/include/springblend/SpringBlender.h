@@ -102,9 +102,13 @@ struct BlendResult
   int SelfContactPairs = 0;  ///< barrier pairs closer than the contact distance, in the result
   int SelfContactSolves = 0; ///< equilibrium solves with the barrier (0: nothing touched)
   /// Triangle pairs of the result's surface that intersect (CountSelfIntersections), and of the
-  /// equilibrium without self-contact where self-contact changed it.
+  /// equilibrium without self-contact where self-contact changed it ...
   int SelfIntersections = 0;
   int FreeSelfIntersections = 0;
+  /// ... and those of them outside where the shapes themselves intersect (with self-contact
+  /// off: all of them).
+  int OwnSelfIntersections = 0;
+  int FreeOwnSelfIntersections = 0;
   std::vector<std::string> Warnings; ///< things the user should hear about
 };
 
