@@ -18,6 +18,10 @@ namespace
 /// StaleFactorStep or less, after the first step from a factor, refactor at the next iteration.
 constexpr double StaleFactorStep = 0.125;
 constexpr int StaleFactorCuts = 2;
+/// ... and after RefactorQuasiNewtonIterations with one factor, refactor unless the gradient
+/// is within this many times its tolerance (ICT face sweep: 2 of 6 factorizations saved, the
+/// first one at 2e-7 a step before it converged; finger and cactus sweeps unchanged).
+constexpr double FinishWithFactorResidual = 100.0;
 }
 
 LimitedMemoryBfgs::LimitedMemoryBfgs(
@@ -118,7 +122,15 @@ EquilibriumReport EquilibriumSolver::Internals::MinimizeQuasiNewton(
       report.Converged = true;
       break;
     }
-    if (factored && (needFactor || ++sinceFactorization > options.RefactorQuasiNewtonIterations))
+    // Slow with this factor: refactor, unless the gradient is already near its tolerance (a
+    // few more iterations cost less than a factorization; at most as many again).
+    ++sinceFactorization;
+    const bool nearlyConverged =
+      report.Residual < FinishWithFactorResidual * options.GradientTolerance &&
+      sinceFactorization <= 2 * options.RefactorQuasiNewtonIterations;
+    if (factored &&
+      (needFactor ||
+        (sinceFactorization > options.RefactorQuasiNewtonIterations && !nearlyConverged)))
     {
       // No factor yet, or slow: a factor at the current point, and the memory starts again.
       if (!FactorProjected(state, points))

@@ -3,6 +3,8 @@
 // Validation, warm starts and the contact continuation are units of their own.
 #include "SpringBlenderInternals.h"
 
+#include <limits>
+
 namespace springblend
 {
 
@@ -10,6 +12,9 @@ namespace springblend
 /// MaxWarmStartGap from its weights `from`; or, far from every solved blend, the linear blend
 /// of the shapes when its spring energy is lower (surfaces that mostly stretch, like faces; a
 /// rotating volume collapses under the linear blend and starts from the nearest solved blend).
+/// Within the gap, of the two nearest solved blends and their offsets from their linear blends
+/// carried onto this one (where parts move far between nearby weights, lips that part, that
+/// starts much closer), the start of least spring energy.
 int SpringBlender::Internals::FirstBlendSubsteps(
   const std::vector<double>& weights, std::vector<double>& from, Points& coordinates) const
 {
@@ -22,12 +27,23 @@ int SpringBlender::Internals::FirstBlendSubsteps(
   Points linear = LinearCoordinates(weights);
   if (substeps == 1)
   {
-    // Or the nearest equilibrium's offset from its linear blend carried onto this one: where
-    // parts move far between nearby weights (lips that part) it starts much closer.
-    Points carried = linear + (coordinates - LinearCoordinates(from));
-    if (SpringEnergy(Network, target, carried) < SpringEnergy(Network, target, coordinates))
+    // Two, not one: halfway between a solved blend and a shape (the jaw at 5/6 between 2/3
+    // and the open jaw), the shape's offset is the linear blend's, and the blend's can be
+    // far closer (jawOpen at 5/6 in a sweep: 34 -> 27 iterations, 3 -> 1 factorizations).
+    double lowest = std::numeric_limits<double>::infinity();
+    for (const SolvedBlend* near : Solved.Within(weights, MaxWarmStartGap + 1e-9, 2))
     {
-      coordinates = std::move(carried);
+      Points carried = linear + (near->Coordinates - LinearCoordinates(near->Weights));
+      for (const Points* start : { &near->Coordinates, static_cast<const Points*>(&carried) })
+      {
+        const double energy = SpringEnergy(Network, target, *start);
+        if (energy < lowest)
+        {
+          lowest = energy;
+          from = near->Weights;
+          coordinates = *start;
+        }
+      }
     }
     return 1;
   }

@@ -93,6 +93,29 @@ const SolvedBlend& WarmStarts::Nearest(const std::vector<double>& weights) const
     { return WeightDistance(a.Weights, weights) < WeightDistance(b.Weights, weights); });
 }
 
+std::vector<const SolvedBlend*> WarmStarts::Within(
+  const std::vector<double>& weights, double distance, size_t count) const
+{
+  std::vector<std::pair<double, const SolvedBlend*>> near;
+  for (const SolvedBlend& blend : Solved)
+  {
+    const double d = WeightDistance(blend.Weights, weights);
+    if (d <= distance)
+    {
+      near.push_back({ d, &blend });
+    }
+  }
+  // Stable: of blends equally near, the one kept first (a shape before a solved blend).
+  std::stable_sort(
+    near.begin(), near.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<const SolvedBlend*> nearest;
+  for (size_t k = 0; k < near.size() && k < count; ++k)
+  {
+    nearest.push_back(near[k].second);
+  }
+  return nearest;
+}
+
 void WarmStarts::Add(const std::vector<double>& weights, const Points& coordinates)
 {
   if (Solved.size() >= ShapeCount + MaxSolvedBlends)

@@ -38,6 +38,10 @@ public:
   bool Empty() const { return Solved.empty(); }
   /// The solved blend (or shape) nearest to `weights` (WeightDistance).
   const SolvedBlend& Nearest(const std::vector<double>& weights) const;
+  /// The solved blends (or shapes) within `distance` of `weights`, nearest first, at most
+  /// `count`.
+  std::vector<const SolvedBlend*> Within(
+    const std::vector<double>& weights, double distance, size_t count) const;
   /// Keep a solved blend (the oldest solved one goes when there are 64).
   void Add(const std::vector<double>& weights, const Points& coordinates);
 
