@@ -125,6 +125,11 @@ EquilibriumReport EquilibriumSolver::Internals::MinimizeQuasiNewton(
     // Slow with this factor: refactor, unless the gradient is already near its tolerance (a
     // few more iterations cost less than a factorization; at most as many again).
     ++sinceFactorization;
+    if (iteration == 0 && factored && options.RefactorAtStart &&
+      report.Residual >= FinishWithFactorResidual * options.GradientTolerance)
+    {
+      needFactor = true; // the kept factor was made for other rest lengths (and points)
+    }
     const bool nearlyConverged =
       report.Residual < FinishWithFactorResidual * options.GradientTolerance &&
       sinceFactorization <= 2 * options.RefactorQuasiNewtonIterations;

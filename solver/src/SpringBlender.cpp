@@ -3,6 +3,7 @@
 // Validation, warm starts and the contact continuation are units of their own.
 #include "SpringBlenderInternals.h"
 
+#include <future>
 #include <limits>
 
 namespace springblend
@@ -102,14 +103,17 @@ bool SpringBlender::Internals::ResolveSelfContact(const std::vector<double>& wei
   const EquilibriumOptions& options, BlendedRestLengths& rest, BlendResult& result)
 {
   const SelfContactBarrier* barrier = SelfContactTerm();
+  // The crossings counted on a second thread while this one finds the pairs in reach: two
+  // searches of their own, each about half of the check (ICT face: 2 x 25-45 ms an update).
+  std::future<std::vector<std::pair<int, int>>> counted = std::async(std::launch::async,
+    [&] { return SelfIntersectingTrianglePairs(result.Coordinates, Network.SurfaceTriangles); });
   const std::vector<SelfContactPair> active = barrier->ActivePairs(result.Coordinates);
   double smallest = barrier->Distance();
   for (const SelfContactPair& pair : active)
   {
     smallest = std::min(smallest, pair.Distance);
   }
-  const std::vector<std::pair<int, int>> crossing =
-    SelfIntersectingTrianglePairs(result.Coordinates, Network.SurfaceTriangles);
+  const std::vector<std::pair<int, int>> crossing = counted.get();
   result.FreeSelfIntersections = static_cast<int>(crossing.size());
   result.FreeOwnSelfIntersections = barrier->CountOwnIntersections(crossing);
   if (active.empty() && result.FreeOwnSelfIntersections == 0)

@@ -322,10 +322,23 @@ TEST(Equilibrium, FactoredQuasiNewtonRefactorsWhenSlowAndReusesTheFactorOtherwis
   ASSERT_TRUE(large.Converged);
   EXPECT_GT(large.Iterations, 3);
   EXPECT_GE(large.Factorizations, 2) << "no refactorization after 3 iterations";
-  const Eigen::VectorXd nearby = rest * (1.0 + 1e-4);
+  // The small change starts near its equilibrium (gradient within 100x its tolerance): the
+  // kept factor is reused, with or without RefactorAtStart.
+  const Eigen::VectorXd nearby = rest * (1.0 + 1e-7);
   const EquilibriumReport small = solver.Solve(nearby, points, options);
   ASSERT_TRUE(small.Converged);
   EXPECT_EQ(small.Factorizations, 0) << "the kept factor was not reused";
+  // A larger change: without RefactorAtStart the kept factor goes on; with it, the solve
+  // factors once at its start point.
+  Points again = points;
+  EquilibriumOptions keep = options;
+  keep.RefactorAtStart = false;
+  const EquilibriumReport kept = solver.Solve(rest * (1.0 + 1e-4), again, keep);
+  ASSERT_TRUE(kept.Converged);
+  EXPECT_EQ(kept.Factorizations, 0) << "RefactorAtStart off still factored";
+  const EquilibriumReport refactored = solver.Solve(rest * (1.0 + 2e-4), points, options);
+  ASSERT_TRUE(refactored.Converged);
+  EXPECT_EQ(refactored.Factorizations, 1) << "no factorization at the start of a far solve";
 }
 
 TEST(Equilibrium, FactoredQuasiNewtonFactorsNothingAtAnEquilibrium)

@@ -80,6 +80,12 @@ struct EquilibriumOptions
   /// factorizations; 15, 20: more iterations; both slower on the finger and cactus sweeps;
   /// 24, 40 and a rule on the time spent since the factor: no faster on a face's sweep).
   int RefactorQuasiNewtonIterations = 12;
+  /// FactoredQuasiNewton: a solve that starts with its gradient above 100 x GradientTolerance
+  /// factors at its start point instead of going on with a factor kept from an earlier solve
+  /// (made for other rest lengths: the 12 iterations with it made little progress). Finger's
+  /// 12-step sweep 16.3 -> 5.6 iterations per step, cactus's 36 steps 10.0 -> 5.1, each
+  /// about one factorization a step; ICT face sweeps 20-30 % fewer iterations.
+  bool RefactorAtStart = true;
   /// Converged when the largest point step is below Tolerance x bounding-box diagonal ...
   double Tolerance = 1e-6;
   /// ... and the largest gradient entry is below GradientTolerance x (largest stiffness x mean
