@@ -51,6 +51,11 @@ LinearSolver EquilibriumSolver::LinearSolverFor(const EquilibriumOptions& option
   return this->Impl->KindFor(options);
 }
 
+void EquilibriumSolver::Prepare(const EquilibriumOptions& options)
+{
+  this->Impl->InverseOf(this->Impl->KindFor(options));
+}
+
 EquilibriumReport EquilibriumSolver::Solve(const Eigen::VectorXd& restLengths, Points& points,
   const EquilibriumOptions& options, const IterationCallback& callback,
   const std::vector<const EnergyTerm*>& terms)

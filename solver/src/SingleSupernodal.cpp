@@ -390,11 +390,22 @@ void SingleSupernodalFactor::Scatter(
     const int* targetRows = this->Rows.data() + this->RowStart[t];
     const int* targetEnd = this->Rows.data() + this->RowStart[t + 1];
     const long height = targetEnd - targetRows;
+    // Both row lists are sorted and most rows follow each other in the target too: a walk.
     const int* at = targetRows;
     for (int i = c; i < node.Below; ++i)
     {
-      at = std::lower_bound(at, targetEnd, rows[i]);
+      while (*at < rows[i])
+      {
+        ++at;
+      }
       relative[i] = static_cast<int>(at - targetRows);
+    }
+    // From the first row on whose target rows follow each other without a gap to the last,
+    // the update's column is subtracted as one contiguous run (vectorized).
+    int contiguous = node.Below - 1;
+    while (contiguous > c && relative[contiguous - 1] == relative[contiguous] - 1)
+    {
+      --contiguous;
     }
     float* target = top && this->TopOffset[t] >= 0 ? top + this->TopOffset[t]
                                                    : this->Values.data() + this->ValueStart[t];
@@ -402,9 +413,15 @@ void SingleSupernodalFactor::Scatter(
     {
       float* column = target + (rows[k] - this->Super[t]) * height;
       const float* u = update + static_cast<long>(k) * node.Below;
-      for (int i = k; i < node.Below; ++i)
+      const int split = std::max(k, contiguous);
+      for (int i = k; i < split; ++i)
       {
         column[relative[i]] -= u[i];
+      }
+      float* run = column + relative[split];
+      for (int i = split; i < node.Below; ++i)
+      {
+        run[i - split] -= u[i];
       }
     }
     c = next;

@@ -73,6 +73,8 @@ struct SpringBlender::Internals
         guarded.push_back(std::move(shape));
       }
       Solver->SetInversionBarrier(guarded);
+      // A surface network's blends each make a solver of their own (SpringBlender::Blend).
+      Solver->Prepare();
     }
   }
 

@@ -341,6 +341,28 @@ TEST(Equilibrium, FactoredQuasiNewtonRefactorsWhenSlowAndReusesTheFactorOtherwis
   EXPECT_EQ(refactored.Factorizations, 1) << "no factorization at the start of a far solve";
 }
 
+TEST(Equilibrium, PreparedSolverGivesTheSameEquilibrium)
+{
+  // Prepare makes the kept factor's analysis ahead of the first solve: the solve then only
+  // factors, and reaches the same equilibrium as a solver that analyzes in its first solve.
+  const Fixture ball = MakeBall();
+  EquilibriumOptions options;
+  options.Method = EquilibriumMethod::FactoredQuasiNewton;
+  const Eigen::VectorXd rest = ball.Network.Lengths(Perturbed(ball.Rest, 0.05, 43));
+  EquilibriumSolver lazy(ball.Network);
+  Points fromLazy = Perturbed(ball.Rest, 0.1, 44);
+  const EquilibriumReport first = lazy.Solve(rest, fromLazy, options);
+  EquilibriumSolver prepared(ball.Network);
+  prepared.Prepare(options);
+  Points fromPrepared = Perturbed(ball.Rest, 0.1, 44);
+  const EquilibriumReport second = prepared.Solve(rest, fromPrepared, options);
+  ASSERT_TRUE(first.Converged);
+  ASSERT_TRUE(second.Converged);
+  EXPECT_GE(second.Factorizations, 1);
+  EXPECT_EQ(second.Iterations, first.Iterations);
+  EXPECT_LT((fromPrepared - fromLazy).cwiseAbs().maxCoeff(), 1e-12);
+}
+
 TEST(Equilibrium, FactoredQuasiNewtonFactorsNothingAtAnEquilibrium)
 {
   // A solve that starts at its equilibrium (a blend at a shape itself) returns at once: no

@@ -189,6 +189,12 @@ public:
   /// The linear algebra a solve with `options` uses here (Automatic resolved by the size).
   LinearSolver LinearSolverFor(const EquilibriumOptions& options) const;
 
+  /// The symbolic analysis (fill-reducing ordering, supernodes) of the factor that solves with
+  /// `options` keep, which the first such solve makes otherwise; nothing for multigrid. It
+  /// depends only on the network and the fixed points: a network build makes it, so that the
+  /// first blend only factors (ICT face: 0.3 s of a 1.2 s first step of a sweep).
+  void Prepare(const EquilibriumOptions& options = {});
+
   /// The inversion barrier (PreventInversion) over `shapes` (all network points of each shape,
   /// source first): it keeps valid the tets that are valid in every shape (a blend towards a
   /// shape in which a tet is inverted must be free to invert it), and it reaches no shape: a
