@@ -15,7 +15,8 @@ namespace springblend
 /// rotating volume collapses under the linear blend and starts from the nearest solved blend).
 /// Within the gap, of the two nearest solved blends and their offsets from their linear blends
 /// carried onto this one (where parts move far between nearby weights, lips that part, that
-/// starts much closer), the start of least spring energy.
+/// starts much closer), and, between two solved blends at most two gaps apart, their offsets
+/// interpolated: the start of least spring energy.
 int SpringBlender::Internals::FirstBlendSubsteps(
   const std::vector<double>& weights, std::vector<double>& from, Points& coordinates) const
 {
@@ -32,19 +33,31 @@ int SpringBlender::Internals::FirstBlendSubsteps(
     // and the open jaw), the shape's offset is the linear blend's, and the blend's can be
     // far closer (jawOpen at 5/6 in a sweep: 34 -> 27 iterations, 3 -> 1 factorizations).
     double lowest = std::numeric_limits<double>::infinity();
+    const auto consider = [&](const Points& start, const std::vector<double>& weightsOfStart)
+    {
+      const double energy = SpringEnergy(Network, target, start);
+      if (energy < lowest)
+      {
+        lowest = energy;
+        from = weightsOfStart;
+        coordinates = start;
+      }
+    };
     for (const SolvedBlend* near : Solved.Within(weights, MaxWarmStartGap + 1e-9, 2))
     {
-      Points carried = linear + (near->Coordinates - LinearCoordinates(near->Weights));
-      for (const Points* start : { &near->Coordinates, static_cast<const Points*>(&carried) })
-      {
-        const double energy = SpringEnergy(Network, target, *start);
-        if (energy < lowest)
-        {
-          lowest = energy;
-          from = near->Weights;
-          coordinates = *start;
-        }
-      }
+      consider(near->Coordinates, near->Weights);
+      consider(linear + (near->Coordinates - LinearCoordinates(near->Weights)), near->Weights);
+    }
+    // Between two (the jaw at 5/6 between 2/3 and the open jaw), their offsets interpolated
+    // start closer than either (jawOpen at 5/6 in a sweep: 21 -> 6 iterations).
+    const SolvedBlend* a = nullptr;
+    const SolvedBlend* b = nullptr;
+    double s = 0.0;
+    if (Solved.Bracket(weights, 2.0 * MaxWarmStartGap + 1e-9, a, b, s))
+    {
+      consider(linear + (1.0 - s) * (a->Coordinates - LinearCoordinates(a->Weights)) +
+          s * (b->Coordinates - LinearCoordinates(b->Weights)),
+        weights);
     }
     return 1;
   }

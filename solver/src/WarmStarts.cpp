@@ -71,6 +71,19 @@ double WeightDistance(const std::vector<double>& a, const std::vector<double>& b
   return largest;
 }
 
+double SegmentParameter(
+  const std::vector<double>& a, const std::vector<double>& b, const std::vector<double>& w)
+{
+  const WeightLine line{ b, a }; // t = 0 at b, -1 at a
+  if (!(line.SquaredLength() > 0.0))
+  {
+    return -1.0;
+  }
+  double offLine = 0.0;
+  const double s = 1.0 + line.Along(w, offLine);
+  return offLine <= 1e-9 && s > 0.0 && s < 1.0 ? s : -1.0;
+}
+
 void WarmStarts::Seed(const std::vector<Points>& shapes, const std::vector<bool>& usable)
 {
   Solved.clear();
@@ -114,6 +127,34 @@ std::vector<const SolvedBlend*> WarmStarts::Within(
     nearest.push_back(near[k].second);
   }
   return nearest;
+}
+
+bool WarmStarts::Bracket(const std::vector<double>& weights, double span, const SolvedBlend*& a,
+  const SolvedBlend*& b, double& s) const
+{
+  double tightest = span;
+  bool found = false;
+  for (size_t i = 0; i < Solved.size(); ++i)
+  {
+    for (size_t j = i + 1; j < Solved.size(); ++j)
+    {
+      const double d = WeightDistance(Solved[i].Weights, Solved[j].Weights);
+      if (d > tightest)
+      {
+        continue;
+      }
+      const double t = SegmentParameter(Solved[i].Weights, Solved[j].Weights, weights);
+      if (t > 0.0 && (!found || d < tightest))
+      {
+        found = true;
+        tightest = d;
+        a = &Solved[i];
+        b = &Solved[j];
+        s = t;
+      }
+    }
+  }
+  return found;
 }
 
 void WarmStarts::Add(const std::vector<double>& weights, const Points& coordinates)

@@ -17,6 +17,10 @@ namespace springblend
 /// The largest change of any weight (for two shapes: the change of Alpha).
 double WeightDistance(const std::vector<double>& a, const std::vector<double>& b);
 
+/// Where `w` lies on the segment from `a` to `b` (w = a + s (b - a), 0 < s < 1): s; else -1.
+double SegmentParameter(
+  const std::vector<double>& a, const std::vector<double>& b, const std::vector<double>& w);
+
 /// The largest weight change solved in one go: farther blends are reached in substeps.
 constexpr double MaxWarmStartGap = 0.25;
 
@@ -42,6 +46,10 @@ public:
   /// `count`.
   std::vector<const SolvedBlend*> Within(
     const std::vector<double>& weights, double distance, size_t count) const;
+  /// The two solved blends (or shapes) nearest to each other, at most `span` apart, with
+  /// `weights` on the segment between them (s of SegmentParameter in `s`); false if none.
+  bool Bracket(const std::vector<double>& weights, double span, const SolvedBlend*& a,
+    const SolvedBlend*& b, double& s) const;
   /// Keep a solved blend (the oldest solved one goes when there are 64).
   void Add(const std::vector<double>& weights, const Points& coordinates);
 

@@ -1,0 +1,59 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The warm starts' bracket: the two solved blends (or shapes) nearest to each other with the
+// weights between them, whose offsets the start of a blend between them interpolates.
+#include "WarmStarts.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace springblend;
+
+namespace
+{
+std::vector<double> Alpha(double alpha)
+{
+  return { 1.0 - alpha, alpha };
+}
+
+WarmStarts SolvedAt(const std::vector<double>& alphas)
+{
+  WarmStarts starts;
+  starts.Seed({ Points::Zero(1, 3), Points::Ones(1, 3) });
+  for (double alpha : alphas)
+  {
+    starts.Add(Alpha(alpha), Points::Constant(1, 3, alpha));
+  }
+  return starts;
+}
+} // namespace
+
+TEST(WarmStarts, ASegmentsParameterIsFoundOnlyStrictlyInside)
+{
+  EXPECT_NEAR(SegmentParameter(Alpha(0.2), Alpha(0.6), Alpha(0.3)), 0.25, 1e-12);
+  EXPECT_EQ(SegmentParameter(Alpha(0.2), Alpha(0.6), Alpha(0.2)), -1.0) << "an end";
+  EXPECT_EQ(SegmentParameter(Alpha(0.2), Alpha(0.6), Alpha(0.7)), -1.0) << "beyond";
+  EXPECT_EQ(SegmentParameter(Alpha(0.2), Alpha(0.2), Alpha(0.2)), -1.0) << "no segment";
+  // Three shapes: (0.5, 0.5, 0) lies between the first two shapes, (0.4, 0.4, 0.2) off it.
+  EXPECT_NEAR(SegmentParameter({ 1, 0, 0 }, { 0, 1, 0 }, { 0.5, 0.5, 0 }), 0.5, 1e-12);
+  EXPECT_EQ(SegmentParameter({ 1, 0, 0 }, { 0, 1, 0 }, { 0.4, 0.4, 0.2 }), -1.0);
+}
+
+TEST(WarmStarts, TheBracketIsTheTightestAroundTheWeightsWithinTheSpan)
+{
+  const WarmStarts starts = SolvedAt({ 0.25, 0.5, 2.0 / 3.0 });
+  const SolvedBlend* a = nullptr;
+  const SolvedBlend* b = nullptr;
+  double s = 0.0;
+  ASSERT_TRUE(starts.Bracket(Alpha(0.4), 0.5, a, b, s));
+  EXPECT_DOUBLE_EQ(a->Weights[1], 0.25);
+  EXPECT_DOUBLE_EQ(b->Weights[1], 0.5);
+  EXPECT_NEAR(s, 0.6, 1e-12);
+  // Between the last solved blend and the second shape (the jaw at 5/6).
+  ASSERT_TRUE(starts.Bracket(Alpha(5.0 / 6.0), 0.5, a, b, s));
+  EXPECT_DOUBLE_EQ(a->Weights[1], 1.0) << "the shape";
+  EXPECT_DOUBLE_EQ(b->Weights[1], 2.0 / 3.0);
+  EXPECT_NEAR(s, 0.5, 1e-12);
+  EXPECT_FALSE(starts.Bracket(Alpha(5.0 / 6.0), 0.3, a, b, s)) << "wider than the span";
+  EXPECT_FALSE(starts.Bracket(Alpha(1.2), 2.0, a, b, s)) << "beyond every solved blend";
+}
