@@ -49,15 +49,29 @@ int SpringBlender::Internals::FirstBlendSubsteps(
       consider(linear + (near->Coordinates - LinearCoordinates(near->Weights)), near->Weights);
     }
     // Between two (the jaw at 5/6 between 2/3 and the open jaw), their offsets interpolated
-    // start closer than either (jawOpen at 5/6 in a sweep: 21 -> 6 iterations).
+    // start closer than either (jawOpen at 5/6 in a sweep: 21 -> 6 iterations); with a third
+    // on their line, quadratically (the jaw at 2/3 between 1/2 and the open jaw, 1/3 beside:
+    // 15 -> 8).
     const SolvedBlend* a = nullptr;
     const SolvedBlend* b = nullptr;
     double s = 0.0;
-    if (Solved.Bracket(weights, 2.0 * MaxWarmStartGap + 1e-9, a, b, s))
+    const double span = 2.0 * MaxWarmStartGap + 1e-9;
+    if (Solved.Bracket(weights, span, a, b, s))
     {
-      consider(linear + (1.0 - s) * (a->Coordinates - LinearCoordinates(a->Weights)) +
-          s * (b->Coordinates - LinearCoordinates(b->Weights)),
-        weights);
+      const Points offsetA = a->Coordinates - LinearCoordinates(a->Weights);
+      const Points offsetB = b->Coordinates - LinearCoordinates(b->Weights);
+      consider(linear + (1.0 - s) * offsetA + s * offsetB, weights);
+      double t = 0.0;
+      if (const SolvedBlend* c = Solved.NextOnLine(*a, *b, span, t))
+      {
+        // Lagrange through the three, at parameters 0 (a), 1 (b) and t (c).
+        const double la = (s - 1.0) * (s - t) / t;
+        const double lb = s * (s - t) / (1.0 - t);
+        const double lc = s * (s - 1.0) / (t * (t - 1.0));
+        consider(linear + la * offsetA + lb * offsetB +
+            lc * (c->Coordinates - LinearCoordinates(c->Weights)),
+          weights);
+      }
     }
     return 1;
   }

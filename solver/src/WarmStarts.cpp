@@ -157,6 +157,28 @@ bool WarmStarts::Bracket(const std::vector<double>& weights, double span, const 
   return found;
 }
 
+const SolvedBlend* WarmStarts::NextOnLine(
+  const SolvedBlend& a, const SolvedBlend& b, double span, double& t) const
+{
+  const WeightLine line{ b.Weights, a.Weights }; // 0 at b, -1 at a
+  const double length = WeightDistance(a.Weights, b.Weights);
+  const SolvedBlend* next = nullptr;
+  double nearest = span;
+  for (const SolvedBlend& c : Solved)
+  {
+    double offLine = 0.0;
+    const double along = 1.0 + line.Along(c.Weights, offLine);
+    const double beyond = along < 0.0 ? -along * length : (along - 1.0) * length;
+    if (offLine <= 1e-9 && (along < -1e-9 || along > 1.0 + 1e-9) && beyond <= nearest)
+    {
+      nearest = beyond;
+      next = &c;
+      t = along;
+    }
+  }
+  return next;
+}
+
 void WarmStarts::Add(const std::vector<double>& weights, const Points& coordinates)
 {
   if (Solved.size() >= ShapeCount + MaxSolvedBlends)

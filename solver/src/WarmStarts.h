@@ -50,6 +50,11 @@ public:
   /// `weights` on the segment between them (s of SegmentParameter in `s`); false if none.
   bool Bracket(const std::vector<double>& weights, double span, const SolvedBlend*& a,
     const SolvedBlend*& b, double& s) const;
+  /// The solved blend (or shape) on the line through `a` and `b`, outside the segment between
+  /// them and nearest to it, at most `span` from the nearer end; its parameter along the line
+  /// (a at 0, b at 1) in `t`. Null if none.
+  const SolvedBlend* NextOnLine(
+    const SolvedBlend& a, const SolvedBlend& b, double span, double& t) const;
   /// Keep a solved blend (the oldest solved one goes when there are 64).
   void Add(const std::vector<double>& weights, const Points& coordinates);
 

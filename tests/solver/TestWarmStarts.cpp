@@ -57,3 +57,20 @@ TEST(WarmStarts, TheBracketIsTheTightestAroundTheWeightsWithinTheSpan)
   EXPECT_FALSE(starts.Bracket(Alpha(5.0 / 6.0), 0.3, a, b, s)) << "wider than the span";
   EXPECT_FALSE(starts.Bracket(Alpha(1.2), 2.0, a, b, s)) << "beyond every solved blend";
 }
+
+TEST(WarmStarts, TheNextOnTheLineIsTheNearestOutsideTheBracket)
+{
+  const WarmStarts starts = SolvedAt({ 1.0 / 6.0, 1.0 / 3.0, 0.5 });
+  const SolvedBlend* a = nullptr;
+  const SolvedBlend* b = nullptr;
+  double s = 0.0, t = 0.0;
+  // The jaw at 2/3: between 1/2 and the open jaw, 1/3 beside.
+  ASSERT_TRUE(starts.Bracket(Alpha(2.0 / 3.0), 0.5, a, b, s));
+  const SolvedBlend* c = starts.NextOnLine(*a, *b, 0.5, t);
+  ASSERT_NE(c, nullptr);
+  EXPECT_NEAR(c->Weights[1], 1.0 / 3.0, 1e-12);
+  // Along the line from a to b (a at 0, b at 1): a parameter outside [0, 1] that gives c.
+  EXPECT_TRUE(t < 0.0 || t > 1.0);
+  EXPECT_NEAR(a->Weights[1] + t * (b->Weights[1] - a->Weights[1]), 1.0 / 3.0, 1e-12);
+  EXPECT_EQ(starts.NextOnLine(*a, *b, 0.1, t), nullptr) << "1/6 beyond the nearer end";
+}
