@@ -210,8 +210,13 @@ EmbeddingResult EmbedInterior(const SpringNetwork& network, const Points& source
     // round follows the tangles, not the network (the 64k bent bar has 137k points).
     EquilibriumSolver local(network, NearbyInteriorFixed(network, untangle, 3));
     local.SetInversionBarrier({ source });
-    result.Report =
-      local.Solve(restLengths, result.Coordinates, options.Equilibrium, callback, { &volume });
+    // Truncated Newton whatever the blends use, as for the self-contact barrier: the stiffened
+    // tets and the barrier make a stiff problem whose Hessian L-BFGS only learns from its pairs
+    // (the 64k bent bar's first round, 3 tets: L-BFGS on the kept factor was still in its line
+    // searches after 17 minutes; truncated Newton takes 4 iterations and 1.6 s).
+    EquilibriumOptions untangling = options.Equilibrium;
+    untangling.Method = EquilibriumMethod::TruncatedNewton;
+    result.Report = local.Solve(restLengths, result.Coordinates, untangling, callback, { &volume });
     result.TotalIterations += result.Report.Iterations;
     if (result.Report.Aborted)
     {
