@@ -64,12 +64,10 @@ int SpringBlender::Internals::FirstBlendSubsteps(
       double t = 0.0;
       if (const SolvedBlend* c = Solved.NextOnLine(*a, *b, span, t))
       {
-        // Lagrange through the three, at parameters 0 (a), 1 (b) and t (c).
-        const double la = (s - 1.0) * (s - t) / t;
-        const double lb = s * (s - t) / (1.0 - t);
-        const double lc = s * (s - 1.0) / (t * (t - 1.0));
-        consider(linear + la * offsetA + lb * offsetB +
-            lc * (c->Coordinates - LinearCoordinates(c->Weights)),
+        // Through the three, at parameters 0 (a), 1 (b) and t (c).
+        const std::array<double, 3> l = QuadraticWeights(s, 0.0, 1.0, t);
+        consider(linear + l[0] * offsetA + l[1] * offsetB +
+            l[2] * (c->Coordinates - LinearCoordinates(c->Weights)),
           weights);
       }
     }

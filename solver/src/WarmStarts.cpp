@@ -71,6 +71,12 @@ double WeightDistance(const std::vector<double>& a, const std::vector<double>& b
   return largest;
 }
 
+std::array<double, 3> QuadraticWeights(double s, double t0, double t1, double t2)
+{
+  return { (s - t1) * (s - t2) / ((t0 - t1) * (t0 - t2)),
+    (s - t0) * (s - t2) / ((t1 - t0) * (t1 - t2)), (s - t0) * (s - t1) / ((t2 - t0) * (t2 - t1)) };
+}
+
 double SegmentParameter(
   const std::vector<double>& a, const std::vector<double>& b, const std::vector<double>& w)
 {
@@ -212,11 +218,8 @@ std::vector<Points> WarmStarts::Extrapolations(const std::vector<double>& weight
     if (off <= 1e-9 && t0 < -1.0 - 1e-9 && t0 >= -4.0)
     {
       const Points earliest = AlignedTo(first.Coordinates, last.Coordinates);
-      const double t1 = -1.0, t2 = 0.0;
-      const double l0 = (s - t1) * (s - t2) / ((t0 - t1) * (t0 - t2));
-      const double l1 = (s - t0) * (s - t2) / ((t1 - t0) * (t1 - t2));
-      const double l2 = (s - t0) * (s - t1) / ((t2 - t0) * (t2 - t1));
-      candidates.push_back(l0 * earliest + l1 * previous + l2 * last.Coordinates);
+      const std::array<double, 3> l = QuadraticWeights(s, t0, -1.0, 0.0);
+      candidates.push_back(l[0] * earliest + l[1] * previous + l[2] * last.Coordinates);
     }
   }
   return candidates;

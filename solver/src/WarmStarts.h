@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 
+#include <array>
 #include <deque>
 #include <vector>
 
@@ -20,6 +21,10 @@ double WeightDistance(const std::vector<double>& a, const std::vector<double>& b
 /// Where `w` lies on the segment from `a` to `b` (w = a + s (b - a), 0 < s < 1): s; else -1.
 double SegmentParameter(
   const std::vector<double>& a, const std::vector<double>& b, const std::vector<double>& w);
+
+/// The quadratic through values at parameters t0, t1 and t2, evaluated at s, as the weights of
+/// the three values (Lagrange's basis at s).
+std::array<double, 3> QuadraticWeights(double s, double t0, double t1, double t2);
 
 /// The largest weight change solved in one go: farther blends are reached in substeps.
 constexpr double MaxWarmStartGap = 0.25;

@@ -74,3 +74,15 @@ TEST(WarmStarts, TheNextOnTheLineIsTheNearestOutsideTheBracket)
   EXPECT_NEAR(a->Weights[1] + t * (b->Weights[1] - a->Weights[1]), 1.0 / 3.0, 1e-12);
   EXPECT_EQ(starts.NextOnLine(*a, *b, 0.1, t), nullptr) << "1/6 beyond the nearer end";
 }
+
+TEST(WarmStarts, QuadraticWeightsReproduceAQuadratic)
+{
+  // f(t) = 2 t^2 - 3 t + 1 through t = -2, 0.5 and 3, evaluated at 1.25 (and at a node).
+  const auto f = [](double t) { return 2.0 * t * t - 3.0 * t + 1.0; };
+  const std::array<double, 3> l = QuadraticWeights(1.25, -2.0, 0.5, 3.0);
+  EXPECT_NEAR(l[0] * f(-2.0) + l[1] * f(0.5) + l[2] * f(3.0), f(1.25), 1e-12);
+  EXPECT_NEAR(l[0] + l[1] + l[2], 1.0, 1e-12);
+  const std::array<double, 3> atNode = QuadraticWeights(0.5, -2.0, 0.5, 3.0);
+  EXPECT_NEAR(atNode[1], 1.0, 1e-12);
+  EXPECT_NEAR(atNode[0], 0.0, 1e-12);
+}
