@@ -246,8 +246,9 @@ void vtkSpringBlendFilter::UpdateNetwork(const std::vector<vtkPolyData*>& inputs
   options.Embedding.Equilibrium.Linear = static_cast<springblend::LinearSolver>(this->LinearSolver);
   this->UpdateProgress(0.0);
   const springblend::BuildReport report = impl.Blender.Build(impl.Surfaces, impl.Triangles, options,
-    [this](double fraction)
+    [this](double fraction, const std::string& phase)
     {
+      this->SetProgressText(phase.c_str());
       this->UpdateProgress(0.5 * fraction);
       return !this->CheckAbort();
     });
@@ -364,8 +365,9 @@ void vtkSpringBlendFilter::Blend(
   }
   const springblend::BlendResult blend = impl.Blender.Blend(
     weights, options,
-    [this](double fraction)
+    [this](double fraction, const std::string& phase)
     {
+      this->SetProgressText(phase.c_str());
       this->UpdateProgress(0.5 + 0.45 * fraction);
       return !this->CheckAbort();
     },

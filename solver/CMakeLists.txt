@@ -8,6 +8,7 @@ add_library(springblend_solver STATIC
   src/Contact.cpp
   src/ContactContinuation.cpp
   src/Embedding.cpp
+  src/FastWindingNumber.cpp
   src/EquilibriumSolver.cpp
   src/Geometry.cpp
   src/HessianAssembly.cpp

@@ -182,10 +182,16 @@ def _watch(blend, progress, label):
 
     def on_progress(obj, event):
         fraction = obj.GetProgress()
-        phase = "building the spring network" if fraction < 0.5 else "solving the equilibrium"
+        building = fraction < 0.5
+        # The filter names the phase under way (tetrahedralizing, embedding target 2 of 3,
+        # untangling 5 tets in target 2, ...); the line shows it within the network build.
+        detail = obj.GetProgressText() if building else None
+        phase = "building the spring network" if building else "solving the equilibrium"
+        if detail:
+            phase = f"{phase}: {detail}"
         changed = phase != phase_shown["phase"]
         phase_shown["phase"] = phase
-        done = fraction / 0.5 if fraction < 0.5 else (fraction - 0.5) / 0.5
+        done = fraction / 0.5 if building else (fraction - 0.5) / 0.5
         progress.show(f"{label()}  {phase} {100 * min(done, 1.0):3.0f} %  "
                       f"{time.perf_counter() - progress.started:6.1f} s", force=changed)
 

@@ -59,29 +59,35 @@ public:
   template <class Visit>
   bool ForEachOverlappingPairWhile(Visit&& visit) const
   {
-    return Nodes.empty() || SelfPairs(0, visit);
+    return Tree.empty() || SelfPairs(0, visit);
   }
 
-private:
   struct Node
   {
     Box Bounds;
-    int Left = -1, Right = -1; ///< children (-1: a leaf) ...
-    int Begin = 0, End = 0;    ///< ... or the leaf's range of Order
+    int Left = -1, Right = -1; ///< children (-1: a leaf)
+    int Begin = 0, End = 0;    ///< the node's range of Order (a leaf's: its primitives)
   };
+  /// The nodes, the root first; a node's children come after it (so a reverse walk visits
+  /// children before parents), and every node's primitives are Order()[Begin, End).
+  const std::vector<Node>& Nodes() const { return Tree; }
+  const std::vector<int>& Order() const { return Primitives; }
+
+private:
   int Build(int begin, int end);
 
   template <class Visit>
   bool SelfPairs(int n, Visit& visit) const
   {
-    const Node& node = Nodes[n];
+    const Node& node = Tree[n];
     if (node.Left < 0)
     {
       for (int a = node.Begin; a < node.End; ++a)
       {
         for (int b = a + 1; b < node.End; ++b)
         {
-          if (Boxes[Order[a]].Overlaps(Boxes[Order[b]]) && !visit(Order[a], Order[b]))
+          if (Boxes[Primitives[a]].Overlaps(Boxes[Primitives[b]]) &&
+            !visit(Primitives[a], Primitives[b]))
           {
             return false;
           }
@@ -96,8 +102,8 @@ private:
   template <class Visit>
   bool Pairs(int m, int n, Visit& visit) const
   {
-    const Node& a = Nodes[m];
-    const Node& b = Nodes[n];
+    const Node& a = Tree[m];
+    const Node& b = Tree[n];
     if (!a.Bounds.Overlaps(b.Bounds))
     {
       return true;
@@ -108,7 +114,8 @@ private:
       {
         for (int j = b.Begin; j < b.End; ++j)
         {
-          if (Boxes[Order[i]].Overlaps(Boxes[Order[j]]) && !visit(Order[i], Order[j]))
+          if (Boxes[Primitives[i]].Overlaps(Boxes[Primitives[j]]) &&
+            !visit(Primitives[i], Primitives[j]))
           {
             return false;
           }
@@ -125,8 +132,8 @@ private:
   }
 
   std::vector<Box> Boxes;
-  std::vector<int> Order; ///< primitives, leaf by leaf
-  std::vector<Node> Nodes;
+  std::vector<int> Primitives; ///< leaf by leaf
+  std::vector<Node> Tree;
 };
 
 } // namespace springblend

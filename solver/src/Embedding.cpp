@@ -125,7 +125,7 @@ std::vector<bool> NearbyInteriorFixed(
 } // namespace
 
 EmbeddingResult EmbedInterior(const SpringNetwork& network, const Points& source,
-  const Points& targetSurface, const EmbeddingOptions& options, const IterationCallback& callback)
+  const Points& targetSurface, const EmbeddingOptions& options, const ProgressCallback& progress)
 {
   EmbeddingResult result;
   const int surfaceCount = network.NumberOfSurfacePoints;
@@ -149,6 +149,22 @@ EmbeddingResult EmbedInterior(const SpringNetwork& network, const Points& source
   // The surface reaches the target in Substeps steps, each from the last one's interior.
   result.Coordinates = source;
   const int substeps = std::max(1, options.Substeps);
+  // The main solves take the first 80 % of the progress (a Newton solve takes about 10
+  // iterations), the untangling rounds the rest.
+  const int iterations = std::max(1, options.Equilibrium.MaxIterations);
+  const auto stage = [&](double begin, double width, const std::string& phase)
+  {
+    IterationCallback callback;
+    if (progress)
+    {
+      callback = [&progress, begin, width, phase, iterations](int iteration, double)
+      {
+        const double expected = std::min(10.0, static_cast<double>(iterations));
+        return progress(begin + width * std::min(0.95, iteration / expected), phase);
+      };
+    }
+    return callback;
+  };
   for (int step = 1; step <= substeps; ++step)
   {
     const double t = static_cast<double>(step) / substeps;
@@ -168,15 +184,8 @@ EmbeddingResult EmbedInterior(const SpringNetwork& network, const Points& source
     // start crawled (line-search steps of 1e-3 against the barrier: 805 s in all).
     EquilibriumOptions unguarded = options.Equilibrium;
     unguarded.PreventInversion = false;
-    // L-BFGS wants an exact initial Hessian against the stiff volume term: on a multigrid
-    // V-cycle its line searches crawled (the 64k bent bar's embedding: over 9 minutes, against
-    // 70-96 s by truncated Newton).
-    if (unguarded.Method == EquilibriumMethod::FactoredQuasiNewton &&
-      solver.LinearSolverFor(unguarded) != LinearSolver::Cholesky)
-    {
-      unguarded.Method = EquilibriumMethod::TruncatedNewton;
-    }
-    result.Report = solver.Solve(restLengths, result.Coordinates, unguarded, callback, terms);
+    result.Report = solver.Solve(restLengths, result.Coordinates, unguarded,
+      stage(0.8 * (step - 1) / substeps, 0.8 / substeps, "embedding"), terms);
     result.TotalIterations += result.Report.Iterations;
     if (result.Report.Aborted)
     {
@@ -190,16 +199,17 @@ EmbeddingResult EmbedInterior(const SpringNetwork& network, const Points& source
   // keeping every valid tet valid, until none is left or the rounds run out.
   const double scale = TetrahedronVolumes(result.Coordinates, network.Tets).sum() / sourceVolume;
   double factor = 1.0;
-  for (int round = 0; round < options.UntanglingRounds && options.VolumeStiffness > 0.0; ++round)
+  const int rounds = options.UntanglingRounds;
+  for (int round = 0; round < rounds && options.VolumeStiffness > 0.0; ++round)
   {
     std::vector<bool> untangle(network.Tets.rows(), false);
-    bool any = false;
+    int tangled = 0;
     for (Eigen::Index t = 0; t < network.Tets.rows(); ++t)
     {
       untangle[t] = result.Inverted[t] && network.Tets.row(t).maxCoeff() >= surfaceCount;
-      any = any || untangle[t];
+      tangled += untangle[t] ? 1 : 0;
     }
-    if (!any)
+    if (tangled == 0)
     {
       break;
     }
@@ -216,7 +226,11 @@ EmbeddingResult EmbedInterior(const SpringNetwork& network, const Points& source
     // searches after 17 minutes; truncated Newton takes 4 iterations and 1.6 s).
     EquilibriumOptions untangling = options.Equilibrium;
     untangling.Method = EquilibriumMethod::TruncatedNewton;
-    result.Report = local.Solve(restLengths, result.Coordinates, untangling, callback, { &volume });
+    untangling.MaxIterations = std::min(untangling.MaxIterations, options.UntanglingIterations);
+    result.Report = local.Solve(restLengths, result.Coordinates, untangling,
+      stage(0.8 + 0.2 * round / rounds, 0.2 / rounds,
+        "untangling " + std::to_string(tangled) + (tangled == 1 ? " tet" : " tets")),
+      { &volume });
     result.TotalIterations += result.Report.Iterations;
     if (result.Report.Aborted)
     {

@@ -62,6 +62,7 @@ inline void AddEarlierSolve(EquilibriumReport& later, const EquilibriumReport& e
   later.KrylovSteps += earlier.KrylovSteps;
   later.KrylovIterations += earlier.KrylovIterations;
   later.Timings += earlier.Timings;
+  later.Stalled = later.Stalled || earlier.Stalled;
 }
 
 /// The CurvatureScale of the `terms` that a kept factor must have been made with: all but

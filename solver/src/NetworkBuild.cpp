@@ -36,10 +36,11 @@ bool ChooseVolumetric(NetworkMode mode, const Triangles& triangles, BuildReport&
   return mode != NetworkMode::Surface;
 }
 
-/// The source's tet mesh: TetGen's constrained tetrahedralization, or the winding-number
-/// fallback (with a warning) where the surface intersects itself.
+/// The source's tet mesh: TetGen's constrained tetrahedralization; where the surface intersects
+/// itself, TetGen's on the surface with its crossings pulled apart (report.Separated: the mesh's
+/// surface points are the separated ones), or else the winding-number fallback; with a warning.
 TetMesh TetrahedralizeSource(const Points& source, const Triangles& triangles,
-  const BuildOptions& options, BuildReport& report)
+  const BuildOptions& options, const ProgressCallback& progress, BuildReport& report)
 {
   try
   {
@@ -47,12 +48,38 @@ TetMesh TetrahedralizeSource(const Points& source, const Triangles& triangles,
   }
   catch (const SelfIntersectionError& error)
   {
-    WindingNumberReport overlap;
-    TetMesh mesh = TetrahedralizeByWindingNumber(source, triangles, &overlap);
     std::ostringstream message;
     message << "the source surface intersects itself (" << error.Faces
-            << " triangles cross others), which TetGen's constrained mode refuses: using the "
-               "Delaunay tetrahedralization of the surface and interior points, keeping the "
+            << " triangles cross others), which TetGen's constrained mode refuses: ";
+    if (!error.Pairs.empty())
+    {
+      try
+      {
+        ReportProgress(
+          progress, 0.05, "separating " + std::to_string(error.Faces) + " crossing triangles");
+        SeparationReport separation;
+        const Points apart = SeparateSelfIntersections(source, triangles, error.Pairs, &separation);
+        ReportProgress(progress, 0.1, "tetrahedralizing");
+        TetMesh mesh = Tetrahedralize(apart, triangles, options.Tetrahedralization);
+        message << "tetrahedralized with " << separation.MovedPoints
+                << " surface points pulled apart (by at most " << 100.0 * separation.LargestMove
+                << " % of the diagonal, " << separation.Rounds
+                << " pushes), the interior then embedded in the surface as given";
+        report.Warnings.push_back(message.str());
+        report.Separated = true;
+        report.Separation = separation;
+        return mesh;
+      }
+      catch (const Error&)
+      {
+        // Too deep to pull apart locally (or TetGen refused the result): the global route.
+      }
+    }
+    ReportProgress(progress, 0.1, "tetrahedralizing by winding number");
+    WindingNumberReport overlap;
+    TetMesh mesh = TetrahedralizeByWindingNumber(source, triangles, &overlap);
+    message << "using the Delaunay tetrahedralization of the surface and interior points, "
+               "keeping the "
             << mesh.Tets.rows() << " tets inside by winding number";
     if (overlap.BuriedPoints > 0 || overlap.CreaseTets > 0)
     {
@@ -62,6 +89,7 @@ TetMesh TetrahedralizeSource(const Points& source, const Triangles& triangles,
     }
     report.Warnings.push_back(message.str());
     report.Fallback = true;
+    report.WindingNumberSeconds = overlap.WindingSeconds;
     return mesh;
   }
 }
@@ -79,6 +107,9 @@ void SpringBlender::Internals::EmbedTargets(const std::vector<Points>& shapes, c
   for (size_t k = 1; k < shapes.size(); ++k)
   {
     const double done = 0.2 + perTarget * static_cast<double>(k - 1);
+    const std::string target = shapes.size() == 2
+      ? std::string("target")
+      : "target " + std::to_string(k) + " of " + std::to_string(shapes.size() - 1);
     if (ShellGeometry || !volumetric)
     {
       Shapes.push_back(ShellGeometry
@@ -87,18 +118,22 @@ void SpringBlender::Internals::EmbedTargets(const std::vector<Points>& shapes, c
     }
     else
     {
-      // The embedding's progress moves with its Newton iterations (about 10 per target).
-      const IterationCallback iterations = [&](int iteration, double)
-      { return !progress || progress(done + perTarget * std::min(0.95, iteration / 10.0)); };
+      ProgressCallback embedding;
+      if (progress)
+      {
+        embedding = [&](double fraction, const std::string& phase)
+        { return progress(done + perTarget * fraction, phase + " in " + target); };
+      }
+      ReportProgress(progress, done, "embedding in " + target);
       EmbeddingResult embedded =
-        EmbedInterior(Network, source, shapes[k], options.Embedding, iterations);
+        EmbedInterior(Network, source, shapes[k], options.Embedding, embedding);
       if (embedded.Report.Aborted)
       {
         throw Aborted();
       }
       Shapes.push_back(std::move(embedded.Coordinates));
     }
-    ReportProgress(progress, done + perTarget);
+    ReportProgress(progress, done + perTarget, "embedded in " + target);
   }
   if (volumetric)
   {
@@ -176,6 +211,9 @@ BuildReport SpringBlender::Build(const std::vector<Points>& shapes, const Triang
   const int surfaceCount = static_cast<int>(shapes[0].rows());
   report.Volumetric = ChooseVolumetric(options.Mode, triangles, report);
   auto start = std::chrono::steady_clock::now();
+  ReportProgress(progress, 0.0,
+    report.Shell ? "building the shell"
+                 : (report.Volumetric ? "tetrahedralizing" : "building the surface network"));
   Points source;
   if (report.Shell)
   {
@@ -190,10 +228,33 @@ BuildReport SpringBlender::Build(const std::vector<Points>& shapes, const Triang
   }
   else if (report.Volumetric)
   {
-    TetMesh mesh = TetrahedralizeSource(shapes[0], triangles, options, report);
+    TetMesh mesh = TetrahedralizeSource(shapes[0], triangles, options, progress, report);
     impl.Network = BuildVolumetricNetwork(static_cast<int>(mesh.Coordinates.rows()), surfaceCount,
       mesh.Tets, triangles, options.Stiffness);
     source = std::move(mesh.Coordinates);
+    if (report.Separated)
+    {
+      // The separated surface's interior, embedded in the source's surface as in a target's.
+      ProgressCallback embedding;
+      if (progress)
+      {
+        embedding = [&](double fraction, const std::string& phase)
+        { return progress(0.15 + 0.05 * fraction, phase + " in the source"); };
+      }
+      ReportProgress(progress, 0.15, "embedding in the source");
+      EmbeddingResult embedded =
+        EmbedInterior(impl.Network, source, shapes[0], options.Embedding, embedding);
+      if (embedded.Report.Aborted)
+      {
+        throw Aborted();
+      }
+      source = std::move(embedded.Coordinates);
+      if (embedded.InvertedTets > 0)
+      {
+        report.Warnings.push_back("embedding the separated surface's interior in the source left " +
+          std::to_string(embedded.InvertedTets) + " tets inverted");
+      }
+    }
   }
   else
   {
@@ -201,7 +262,7 @@ BuildReport SpringBlender::Build(const std::vector<Points>& shapes, const Triang
     source = shapes[0];
   }
   report.TetrahedralizeSeconds = SecondsSince(start);
-  ReportProgress(progress, 0.2);
+  ReportProgress(progress, 0.2, report.Shell ? "shell built" : "tetrahedralized");
 
   start = std::chrono::steady_clock::now();
   impl.EmbedTargets(shapes, source, report.Volumetric, options, progress, report);

@@ -22,6 +22,14 @@ constexpr int StaleFactorCuts = 2;
 /// is within this many times its tolerance (ICT face sweep: 2 of 6 factorizations saved, the
 /// first one at 2e-7 a step before it converged; finger and cactus sweeps unchanged).
 constexpr double FinishWithFactorResidual = 100.0;
+/// A solve whose gradient has not fallen tenfold in StallWindow iterations has stalled (L-BFGS
+/// crawling against a term its pairs do not learn, as a stiff volume term): it stops, and
+/// Minimize goes on by truncated Newton from where it got.
+constexpr int StallWindow = 40;
+constexpr double StallDecrease = 0.1;
+/// ... and so has one that needs a factorization after this many (a factor that stops
+/// modelling the energy after a step or two: a blend passing tets through zero volume).
+constexpr int StallFactorizations = 8;
 }
 
 LimitedMemoryBfgs::LimitedMemoryBfgs(
@@ -114,6 +122,7 @@ EquilibriumReport EquilibriumSolver::Internals::MinimizeQuasiNewton(
   }
   Eigen::VectorXd g = Dofs.Restrict(gradient);
   Points trial = points;
+  double windowResidual = 0.0; // the residual StallWindow iterations ago
   for (int iteration = 0; iteration < options.MaxIterations && Dofs.FreePoints > 0; ++iteration)
   {
     report.Residual = g.lpNorm<Eigen::Infinity>() / forceScale;
@@ -121,6 +130,15 @@ EquilibriumReport EquilibriumSolver::Internals::MinimizeQuasiNewton(
     {
       report.Converged = true;
       break;
+    }
+    if (iteration % StallWindow == 0)
+    {
+      if (iteration > 0 && report.Residual > StallDecrease * windowResidual)
+      {
+        report.Stalled = true;
+        break;
+      }
+      windowResidual = report.Residual;
     }
     // Slow with this factor: refactor, unless the gradient is already near its tolerance (a
     // few more iterations cost less than a factorization; at most as many again).
@@ -138,6 +156,11 @@ EquilibriumReport EquilibriumSolver::Internals::MinimizeQuasiNewton(
         (sinceFactorization > options.RefactorQuasiNewtonIterations && !nearlyConverged)))
     {
       // No factor yet, or slow: a factor at the current point, and the memory starts again.
+      if (report.Factorizations >= StallFactorizations)
+      {
+        report.Stalled = true;
+        break;
+      }
       if (!FactorProjected(state, points))
       {
         break; // not converged: Minimize goes on with truncated Newton

@@ -101,7 +101,10 @@ void SpringBlender::Internals::SolveFreeBlend(const std::vector<double>& weights
     if (progress)
     {
       callback = [&](int iteration, double)
-      { return progress((step - 1 + std::min(1.0, iteration / 20.0)) / substeps); };
+      {
+        return progress(
+          (step - 1 + std::min(1.0, iteration / 20.0)) / substeps, "solving the equilibrium");
+      };
     }
     result.Report = SolveAt(w, result.Coordinates, rest, options, callback);
     result.TotalIterations += result.Report.Iterations;

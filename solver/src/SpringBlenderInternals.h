@@ -27,9 +27,10 @@ namespace springblend
 {
 
 /// Calls `progress`; throws Aborted when it asks to stop.
-inline void ReportProgress(const ProgressCallback& progress, double fraction)
+inline void ReportProgress(
+  const ProgressCallback& progress, double fraction, const std::string& phase)
 {
-  if (progress && !progress(fraction))
+  if (progress && !progress(fraction, phase))
   {
     throw Aborted();
   }

@@ -4,6 +4,8 @@
 #include "springblend/Geometry.h"
 #include "springblend/SelfIntersection.h"
 
+#include "FastWindingNumber.h"
+
 #ifndef TETLIBRARY // FindTetGen may define it already
 #define TETLIBRARY
 #endif
@@ -11,11 +13,14 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace springblend
@@ -37,6 +42,10 @@ void SetPoints(
     std::copy(extra[i].data(), extra[i].data() + 3, in.pointlist + surface.size() + 3 * i);
   }
 }
+
+/// Triangles of a surface closer than this fraction of its diagonal where they are not joined
+/// touch (Tetrahedralize's screen, SeparateSelfIntersections).
+constexpr double SelfIntersectionTolerance = 1e-6;
 
 /// tetrahedralize() with `switches`; the int TetGen throws becomes Error(`failure`).
 void RunTetGen(std::string switches, tetgenio& in, tetgenio& out, const std::string& failure)
@@ -92,12 +101,11 @@ TetMesh Tetrahedralize(
   // is clean. Only a surface with near contacts (touching, folded, degenerate triangles) goes
   // to TetGen's detection mode (-d), which never fails but is slow: 9.9 s at 33k triangles,
   // more than the tetrahedralization itself (5.6 s).
-  constexpr double screenTolerance = 1e-6; // of the diagonal
-  const double tolerance = screenTolerance * BoundingBoxDiagonal(surface);
+  const double tolerance = SelfIntersectionTolerance * BoundingBoxDiagonal(surface);
   const SelfIntersectionScreen screen = ScreenSelfIntersections(surface, triangles, tolerance);
   if (!screen.Crossing.empty())
   {
-    throw SelfIntersectionError(screen.CrossingTriangles);
+    throw SelfIntersectionError(screen.CrossingTriangles, screen.Crossing);
   }
   if (screen.NearPairs > 0)
   {
@@ -126,8 +134,8 @@ TetMesh Tetrahedralize(
   const std::string touching = screen.NearPairs == 0
     ? std::string()
     : " (the surface touches itself: " + std::to_string(screen.NearPairs) +
-      " pairs of triangles, or triangles without area, within " + std::to_string(screenTolerance) +
-      " of its diagonal)";
+      " pairs of triangles, or triangles without area, within " +
+      std::to_string(SelfIntersectionTolerance) + " of its diagonal)";
   if (out.numberofpoints < in.numberofpoints || out.numberoftetrahedra == 0)
   {
     throw Error("TetGen produced no tetrahedra for the surface" + touching);
@@ -162,31 +170,70 @@ TetMesh Tetrahedralize(
   return mesh;
 }
 
-double WindingNumber(
-  const Points& surface, const Triangles& triangles, const Eigen::Vector3d& point)
-{
-  double total = 0.0;
-  for (Eigen::Index f = 0; f < triangles.rows(); ++f)
-  {
-    const Eigen::Vector3d a = surface.row(triangles(f, 0)).transpose() - point;
-    const Eigen::Vector3d b = surface.row(triangles(f, 1)).transpose() - point;
-    const Eigen::Vector3d c = surface.row(triangles(f, 2)).transpose() - point;
-    const double la = a.norm(), lb = b.norm(), lc = c.norm();
-    // Van Oosterom and Strackee: the solid angle of the triangle seen from the point.
-    const double numerator = a.dot(b.cross(c));
-    const double denominator = la * lb * lc + a.dot(b) * lc + a.dot(c) * lb + b.dot(c) * la;
-    total += 2.0 * std::atan2(numerator, denominator);
-  }
-  return total / (4.0 * M_PI);
-}
-
 namespace
 {
+
+/// Whether a point comes within `radius` of any of `points`: a hash of cells as large as the
+/// radius, so a query looks at 27 cells (not at every point).
+class NearPointQuery
+{
+public:
+  NearPointQuery(const Points& points, double radius)
+    : Radius(radius)
+  {
+    for (Eigen::Index p = 0; p < points.rows(); ++p)
+    {
+      Cells[Key(points.row(p))].push_back(points.row(p));
+    }
+  }
+  bool Near(const Eigen::RowVector3d& q) const
+  {
+    const std::array<long, 3> center = Cell(q);
+    for (long dx = -1; dx <= 1; ++dx)
+    {
+      for (long dy = -1; dy <= 1; ++dy)
+      {
+        for (long dz = -1; dz <= 1; ++dz)
+        {
+          const auto found = Cells.find(Pack({ center[0] + dx, center[1] + dy, center[2] + dz }));
+          if (found == Cells.end())
+          {
+            continue;
+          }
+          for (const Eigen::RowVector3d& p : found->second)
+          {
+            if ((p - q).squaredNorm() < Radius * Radius)
+            {
+              return true;
+            }
+          }
+        }
+      }
+    }
+    return false;
+  }
+
+private:
+  std::array<long, 3> Cell(const Eigen::RowVector3d& q) const
+  {
+    return { static_cast<long>(std::floor(q.x() / Radius)),
+      static_cast<long>(std::floor(q.y() / Radius)),
+      static_cast<long>(std::floor(q.z() / Radius)) };
+  }
+  static unsigned long long Pack(const std::array<long, 3>& cell)
+  {
+    const auto bits = [](long v) { return static_cast<unsigned long long>(v) & 0x1fffffULL; };
+    return bits(cell[0]) | (bits(cell[1]) << 21) | (bits(cell[2]) << 42);
+  }
+  unsigned long long Key(const Eigen::RowVector3d& q) const { return Pack(Cell(q)); }
+  double Radius;
+  std::unordered_map<unsigned long long, std::vector<Eigen::RowVector3d>> Cells;
+};
 
 /// Interior points: a grid at about twice the surface's mean edge length, inside by winding
 /// number and not too close to a surface point (no slivers against the surface).
 std::vector<Eigen::RowVector3d> GridInteriorPoints(
-  const Points& surface, const Triangles& triangles)
+  const Points& surface, const Triangles& triangles, const FastWindingNumber& winding)
 {
   double edge = 0.0;
   for (Eigen::Index f = 0; f < triangles.rows(); ++f)
@@ -202,6 +249,7 @@ std::vector<Eigen::RowVector3d> GridInteriorPoints(
   {
     spacing *= 1.25;
   }
+  const NearPointQuery near(surface, 0.5 * spacing);
   std::vector<Eigen::RowVector3d> interior;
   for (double x = lower.x() + 0.5 * spacing; x < upper.x(); x += spacing)
   {
@@ -210,9 +258,7 @@ std::vector<Eigen::RowVector3d> GridInteriorPoints(
       for (double z = lower.z() + 0.5 * spacing; z < upper.z(); z += spacing)
       {
         const Eigen::RowVector3d p(x, y, z);
-        if ((surface.rowwise() - p).rowwise().squaredNorm().minCoeff() >=
-            0.25 * spacing * spacing &&
-          WindingNumber(surface, triangles, p.transpose()) > 0.5)
+        if (!near.Near(p) && winding(p.transpose()) > 0.5)
         {
           interior.push_back(p);
         }
@@ -332,8 +378,8 @@ std::vector<int> SurfaceComponents(Eigen::Index pointCount, const Triangles& tri
 /// surface point is the solid-angle share of the inside seen from it (0..1) plus 1 for every
 /// other part of the surface that encloses it: more than 1 is buried. The points of a component
 /// buried as a whole (a part inside another) are left out: nothing else would hold them.
-std::vector<bool> BuriedPoints(
-  const Points& surface, const Triangles& triangles, const std::vector<int>& components)
+std::vector<bool> BuriedPoints(const Points& surface, const Triangles& triangles,
+  const std::vector<int>& components, const FastWindingNumber& winding)
 {
   std::vector<bool> used(surface.rows(), false);
   for (Eigen::Index f = 0; f < triangles.rows(); ++f)
@@ -349,7 +395,7 @@ std::vector<bool> BuriedPoints(
   {
     if (used[p])
     {
-      buried[p] = WindingNumber(surface, triangles, surface.row(p).transpose()) > 1.0;
+      buried[p] = winding(surface.row(p).transpose()) > 1.0;
       showing[components[p]] = showing[components[p]] || !buried[p];
     }
   }
@@ -362,12 +408,131 @@ std::vector<bool> BuriedPoints(
 
 } // namespace
 
+Points SeparateSelfIntersections(const Points& surface, const Triangles& triangles,
+  const std::vector<std::pair<int, int>>& crossing, SeparationReport* report, int maxRounds)
+{
+  const double diagonal = BoundingBoxDiagonal(surface);
+  const double tolerance = SelfIntersectionTolerance * diagonal;
+  // Outward area-weighted normals at the points, the points' neighbours, the mean edge.
+  const double outward = SignedVolume(surface, triangles) < 0.0 ? -1.0 : 1.0;
+  Points normals = Points::Zero(surface.rows(), 3);
+  std::vector<std::vector<int>> neighbours(surface.rows());
+  double edge = 0.0;
+  for (Eigen::Index f = 0; f < triangles.rows(); ++f)
+  {
+    const Eigen::RowVector3d a = surface.row(triangles(f, 0));
+    const Eigen::RowVector3d b = surface.row(triangles(f, 1));
+    const Eigen::RowVector3d c = surface.row(triangles(f, 2));
+    const Eigen::RowVector3d n = outward * (b - a).cross(c - a);
+    for (int k = 0; k < 3; ++k)
+    {
+      normals.row(triangles(f, k)) += n;
+      neighbours[triangles(f, k)].push_back(triangles(f, (k + 1) % 3));
+      neighbours[triangles(f, k)].push_back(triangles(f, (k + 2) % 3));
+    }
+    edge += (b - a).norm();
+  }
+  edge /= std::max<Eigen::Index>(triangles.rows(), 1);
+  for (Eigen::Index p = 0; p < surface.rows(); ++p)
+  {
+    const double length = normals.row(p).norm();
+    if (length > 0.0)
+    {
+      normals.row(p) /= length;
+    }
+  }
+  Points separated = surface;
+  std::vector<std::pair<int, int>> pairs = crossing;
+  std::vector<char> moved(surface.rows(), 0);
+  int round = 0;
+  // Steps of 0.05, 0.075, ... mean edges: 0.05 x (1.5^8 - 1) / 0.5, about 2.5 edges in all.
+  double step = 0.05 * edge;
+  for (; round < maxRounds && !pairs.empty(); ++round, step *= 1.5)
+  {
+    std::vector<char> corner(surface.rows(), 0);
+    for (const auto& pair : pairs)
+    {
+      for (int f : { pair.first, pair.second })
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          corner[triangles(f, k)] = 1;
+        }
+      }
+    }
+    std::vector<char> ring(surface.rows(), 0);
+    for (Eigen::Index p = 0; p < surface.rows(); ++p)
+    {
+      if (corner[p])
+      {
+        for (int q : neighbours[p])
+        {
+          ring[q] = corner[q] ? 0 : 1;
+        }
+      }
+    }
+    // A fold of the surface onto itself (neighbouring triangles crossing) is undone by smoothing
+    // the corners towards their neighbours' mean; parts pressed into each other are pushed
+    // apart along the normals.
+    const Points before = separated;
+    for (Eigen::Index p = 0; p < surface.rows(); ++p)
+    {
+      if (corner[p] && !neighbours[p].empty())
+      {
+        Eigen::RowVector3d mean = Eigen::RowVector3d::Zero();
+        for (int q : neighbours[p])
+        {
+          mean += before.row(q);
+        }
+        mean /= static_cast<double>(neighbours[p].size());
+        separated.row(p) = 0.5 * (before.row(p) + mean);
+        moved[p] = 1;
+      }
+    }
+    for (Eigen::Index p = 0; p < surface.rows(); ++p)
+    {
+      const double push = corner[p] ? step : (ring[p] ? 0.5 * step : 0.0);
+      if (push > 0.0)
+      {
+        separated.row(p) -= push * normals.row(p);
+        moved[p] = 1;
+      }
+    }
+    pairs = ScreenSelfIntersections(separated, triangles, tolerance).Crossing;
+  }
+  if (!pairs.empty())
+  {
+    std::vector<int> faces;
+    for (const auto& pair : pairs)
+    {
+      faces.push_back(pair.first);
+      faces.push_back(pair.second);
+    }
+    std::sort(faces.begin(), faces.end());
+    throw SelfIntersectionError(
+      static_cast<int>(std::unique(faces.begin(), faces.end()) - faces.begin()));
+  }
+  if (report)
+  {
+    report->Rounds = round;
+    report->MovedPoints = static_cast<int>(std::count(moved.begin(), moved.end(), 1));
+    report->LargestMove = (separated - surface).rowwise().norm().maxCoeff() / diagonal;
+  }
+  return separated;
+}
+
 TetMesh TetrahedralizeByWindingNumber(
   const Points& surface, const Triangles& triangles, WindingNumberReport* report)
 {
+  auto start = std::chrono::steady_clock::now();
+  double windingSeconds = 0.0;
+  const FastWindingNumber winding(surface, triangles);
+  const std::vector<Eigen::RowVector3d> grid = GridInteriorPoints(surface, triangles, winding);
+  windingSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   Points coordinates;
   std::vector<std::array<int, 4>> tets;
-  Delaunay(surface, GridInteriorPoints(surface, triangles), coordinates, tets);
+  Delaunay(surface, grid, coordinates, tets);
+  start = std::chrono::steady_clock::now();
   // Keep the tets inside.
   std::vector<std::array<int, 4>> kept;
   for (const std::array<int, 4>& tet : tets)
@@ -377,7 +542,7 @@ TetMesh TetrahedralizeByWindingNumber(
     {
       centroid += coordinates.row(v).transpose() / 4.0;
     }
-    if (WindingNumber(surface, triangles, centroid) > 0.5)
+    if (winding(centroid) > 0.5)
     {
       kept.push_back(tet);
     }
@@ -392,7 +557,8 @@ TetMesh TetrahedralizeByWindingNumber(
   // surface springs instead of being tied to the volume around it (the other part's, which
   // moves with that part).
   const std::vector<int> components = SurfaceComponents(surface.rows(), triangles);
-  const std::vector<bool> buried = BuriedPoints(surface, triangles, components);
+  const std::vector<bool> buried = BuriedPoints(surface, triangles, components, winding);
+  windingSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const Eigen::Index delaunayCount = coordinates.rows();
   std::vector<int> copies(surface.rows(), -1);
   int copied = 0;
@@ -441,6 +607,7 @@ TetMesh TetrahedralizeByWindingNumber(
   }
   if (report)
   {
+    report->WindingSeconds = windingSeconds;
     report->BuriedPoints = copied;
     report->CreaseTets = static_cast<int>(kept.size() - separate.size());
   }

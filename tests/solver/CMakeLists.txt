@@ -10,7 +10,8 @@ add_executable(springblend_solver_tests
   TestRig.cpp
   TestSelfContact.cpp
   TestShell.cpp
-  TestWarmStarts.cpp)
+  TestWarmStarts.cpp
+  TestWindingNumber.cpp)
 target_link_libraries(springblend_solver_tests PRIVATE springblend_testing GTest::gtest_main)
 # TestHessian.cpp tests the solver's private units (Hessian assembly, CG, rigid motions).
 target_include_directories(springblend_solver_tests PRIVATE "${PROJECT_SOURCE_DIR}/solver/src")

@@ -21,15 +21,9 @@ namespace springblend
 
 struct EmbeddingOptions
 {
-  /// Each substep's solve; L-BFGS on the kept factor by default (the 16k bent bar's embedding:
-  /// 8.7 s by truncated Newton, 5.3 s so; the same tets inverted on the finger, the cactus and
-  /// the bars), truncated Newton where the linear algebra is multigrid (Embedding.cpp).
-  EquilibriumOptions Equilibrium = []
-  {
-    EquilibriumOptions options;
-    options.Method = EquilibriumMethod::FactoredQuasiNewton;
-    return options;
-  }();
+  /// Each substep's solve: truncated Newton (the stiff volume term's curvature is in every
+  /// Newton step; L-BFGS learns it only from its pairs and crawled: bench/README.md).
+  EquilibriumOptions Equilibrium;
   /// The surface reaches the target in this many steps along the straight line (1: at once,
   /// which was best on the finger and the cactus: the straight path of a bending surface folds
   /// its inner side and flips tets there in every small step).
@@ -38,6 +32,10 @@ struct EmbeddingOptions
   /// Rounds of untangling: where tets with an interior corner are left inverted, the volume
   /// term on them is made 10 times stiffer per round and the interior solved again.
   int UntanglingRounds = 3;
+  /// Iterations of one untangling round at most (the budget that bounds it, counted in
+  /// iterations, not seconds): a round that has not converged by then hands what it reached
+  /// to the next, stiffer one, and what is still inverted after the last is reported.
+  int UntanglingIterations = 30;
 };
 
 struct EmbeddingResult
@@ -53,10 +51,11 @@ struct EmbeddingResult
 
 /// `source` holds all network points of the source (#P by 3); `targetSurface` the target's
 /// NumberOfSurfacePoints surface points in the same order. Returns all #P points of the target.
-/// `callback` is called after every Newton iteration of every solve (a long build's progress);
-/// where it returns false the embedding stops and the result's Report says Aborted.
+/// `progress` is called after every iteration of every solve with the fraction of the
+/// embedding done and its phase ("embedding", "untangling 3 tets"); where it returns false the
+/// embedding stops and the result's Report says Aborted.
 EmbeddingResult EmbedInterior(const SpringNetwork& network, const Points& source,
   const Points& targetSurface, const EmbeddingOptions& options = {},
-  const IterationCallback& callback = {});
+  const ProgressCallback& progress = {});
 
 } // namespace springblend

@@ -156,10 +156,14 @@ struct EquilibriumReport
   /// The linear algebra used (Automatic resolved by the network's size).
   LinearSolver Linear = LinearSolver::Cholesky;
   double InitialEnergy = 0.0;
-  double Energy = 0.0;          ///< at the returned configuration
-  double Step = 0.0;            ///< the last step's largest point move / diagonal
-  double Residual = 0.0;        ///< the last gradient's largest entry / force scale
-  bool Aborted = false;         ///< the progress callback asked to stop
+  double Energy = 0.0;   ///< at the returned configuration
+  double Step = 0.0;     ///< the last step's largest point move / diagonal
+  double Residual = 0.0; ///< the last gradient's largest entry / force scale
+  bool Aborted = false;  ///< the progress callback asked to stop
+  /// L-BFGS stopped making progress (its gradient fell less than tenfold in 40 iterations, or
+  /// it needed a ninth factorization) and handed over to truncated Newton
+  /// (FactoredQuasiNewton) or stopped (QuasiNewton).
+  bool Stalled = false;
   SolveTimings Timings;         ///< where the time went
   std::vector<double> Energies; ///< after each iteration (RecordEnergies), first is initial
 };

@@ -45,12 +45,17 @@ struct BuildOptions
 struct BuildReport
 {
   bool Volumetric = false;
-  bool Fallback = false;             ///< tetrahedralized by winding number, not by TetGen's -p
-  bool Shell = false;                ///< a shell behind an open surface (ShellNetwork.h)
-  int ShellThinnedPoints = 0;        ///< surface points where the shell was made thinner
-  std::vector<int> InvertedTets;     ///< per shape (source first: always 0)
-  std::vector<std::string> Warnings; ///< things the user should hear about
-  double TetrahedralizeSeconds = 0.0;
+  bool Fallback = false; ///< tetrahedralized by winding number, not by TetGen's -p
+  /// TetGen's -p on the surface with its crossings pulled apart (SeparateSelfIntersections),
+  /// the interior then embedded in the surface as given.
+  bool Separated = false;
+  SeparationReport Separation;
+  bool Shell = false;                 ///< a shell behind an open surface (ShellNetwork.h)
+  int ShellThinnedPoints = 0;         ///< surface points where the shell was made thinner
+  std::vector<int> InvertedTets;      ///< per shape (source first: always 0)
+  std::vector<std::string> Warnings;  ///< things the user should hear about
+  double TetrahedralizeSeconds = 0.0; ///< TetGen or the fallback, the separation included ...
+  double WindingNumberSeconds = 0.0;  ///< ... of which the fallback's winding numbers
   double EmbedSeconds = 0.0;
 };
 
@@ -119,9 +124,6 @@ struct InBetween
   double Position = 0.5;
   Points Surface; ///< the surface points, in the source's order
 };
-
-/// Called with a fraction in [0, 1] of the current stage; return false to abort.
-using ProgressCallback = std::function<bool(double fraction)>;
 
 class SpringBlender
 {

@@ -5,6 +5,8 @@
 #include "springblend/Types.h"
 
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace springblend
 {
@@ -21,13 +23,17 @@ struct TetrahedralizeOptions
 class SelfIntersectionError : public Error
 {
 public:
-  explicit SelfIntersectionError(int faces)
+  explicit SelfIntersectionError(int faces, std::vector<std::pair<int, int>> pairs = {})
     : Error("the surface intersects itself (" + std::to_string(faces) +
         " triangles cross others): TetGen cannot fill it")
     , Faces(faces)
+    , Pairs(std::move(pairs))
   {
   }
   int Faces; ///< triangles that intersect others
+  /// The crossing pairs where the crossing test found them (empty where only TetGen's
+  /// detection did).
+  std::vector<std::pair<int, int>> Pairs;
 };
 
 struct TetMesh
@@ -44,9 +50,29 @@ struct TetMesh
 TetMesh Tetrahedralize(
   const Points& surface, const Triangles& triangles, const TetrahedralizeOptions& options = {});
 
+/// What SeparateSelfIntersections did.
+struct SeparationReport
+{
+  int Rounds = 0;           ///< pushes until no triangle crossed another
+  int MovedPoints = 0;      ///< surface points moved
+  double LargestMove = 0.0; ///< the largest move / the surface's bounding-box diagonal
+};
+
+/// A copy of `surface` whose crossings are pulled apart locally, for TetGen's constrained mode:
+/// the corners of the triangles that cross others (and, by half as much, their neighbours) are
+/// pushed inwards along their normals in growing steps, each followed by the crossing test
+/// again, until no triangle crosses another (a thumb pressed into a palm, an arm into a body:
+/// each part is pushed into itself). `crossing` are the pairs the first screen found. Throws
+/// SelfIntersectionError where the crossings remain after `maxRounds` pushes (deep overlaps,
+/// parts stuck into each other: the winding-number route is theirs).
+Points SeparateSelfIntersections(const Points& surface, const Triangles& triangles,
+  const std::vector<std::pair<int, int>>& crossing, SeparationReport* report = nullptr,
+  int maxRounds = 8);
+
 /// What TetrahedralizeByWindingNumber did where parts of the surface overlap.
 struct WindingNumberReport
 {
+  double WindingSeconds = 0.0; ///< the winding numbers (grid points, tet centroids, burial)
   int BuriedPoints = 0; ///< surface points inside another part, replaced in the tets by copies
   int CreaseTets = 0;   ///< tets left out because they joined two surface components
 };

@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 
+#include <functional>
 #include <stdexcept>
 #include <string>
 
@@ -16,6 +17,11 @@ using Points = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
 using Triangles = Eigen::Matrix<int, Eigen::Dynamic, 3, Eigen::RowMajor>;
 /// #T by 4 tetrahedron corner indices into a Points array.
 using Tetrahedra = Eigen::Matrix<int, Eigen::Dynamic, 4, Eigen::RowMajor>;
+
+/// Called with the fraction done (0..1) of the current stage and the phase under way, for a
+/// person to read ("tetrahedralizing", "embedding target 2 of 3", "untangling 5 tets in target
+/// 2", "solving the equilibrium"); return false to abort.
+using ProgressCallback = std::function<bool(double fraction, const std::string& phase)>;
 
 /// Thrown by the core on input it cannot work with; the message names the fault so that a
 /// caller (the VTK filter) can report it as is.
