@@ -94,6 +94,62 @@ TetMesh TetrahedralizeSource(const Points& source, const Triangles& triangles,
   }
 }
 
+/// TetrahedralizeSource on the points the network's triangles use (TetGen would merge
+/// coincident points, and a point no triangle uses is no part of the surface): the mesh comes
+/// back over all `source` points (those left out in no tet), then the interior.
+TetMesh TetrahedralizeUsedPoints(const Points& source, const SurfaceCleaning& cleaning,
+  const BuildOptions& options, const ProgressCallback& progress, BuildReport& report)
+{
+  if (!cleaning.Changes())
+  {
+    return TetrahedralizeSource(source, cleaning.NetworkTriangles, options, progress, report);
+  }
+  const Eigen::Index count = source.rows();
+  std::vector<int> compact(count, -1), input;
+  for (Eigen::Index p = 0; p < count; ++p)
+  {
+    if (cleaning.Representative[p] == p)
+    {
+      compact[p] = static_cast<int>(input.size());
+      input.push_back(static_cast<int>(p));
+    }
+  }
+  const Eigen::Index used = static_cast<Eigen::Index>(input.size());
+  Points surface(used, 3);
+  for (Eigen::Index c = 0; c < used; ++c)
+  {
+    surface.row(c) = source.row(input[c]);
+  }
+  Triangles triangles(cleaning.NetworkTriangles.rows(), 3);
+  for (Eigen::Index f = 0; f < triangles.rows(); ++f)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      triangles(f, c) = compact[cleaning.NetworkTriangles(f, c)];
+    }
+  }
+  const TetMesh mesh = TetrahedralizeSource(surface, triangles, options, progress, report);
+  const Eigen::Index interior = mesh.Coordinates.rows() - used;
+  TetMesh all;
+  all.Coordinates.resize(count + interior, 3);
+  all.Coordinates.topRows(count) = source;
+  for (Eigen::Index c = 0; c < used; ++c)
+  {
+    all.Coordinates.row(input[c]) = mesh.Coordinates.row(c); // the separated surface's, if so
+  }
+  all.Coordinates.bottomRows(interior) = mesh.Coordinates.bottomRows(interior);
+  all.Tets.resize(mesh.Tets.rows(), 4);
+  for (Eigen::Index t = 0; t < mesh.Tets.rows(); ++t)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      const int id = mesh.Tets(t, c);
+      all.Tets(t, c) = id < used ? input[id] : static_cast<int>(id - used + count);
+    }
+  }
+  return all;
+}
+
 } // namespace
 
 /// The interior points of every target (the source's network embedded), each shape's rest
@@ -137,7 +193,7 @@ void SpringBlender::Internals::EmbedTargets(const std::vector<Points>& shapes, c
   }
   if (volumetric)
   {
-    DropTetsTheSurfacesInvert(options.Stiffness, report);
+    DropTetsTheTargetsInvert(options.Stiffness, report);
   }
   const Eigen::VectorXd sourceVolumes = TetrahedronVolumes(source, Network.Tets);
   for (size_t k = 0; k < Shapes.size(); ++k)
@@ -155,24 +211,39 @@ void SpringBlender::Internals::EmbedTargets(const std::vector<Points>& shapes, c
   }
 }
 
-/// Tets spanned by surface points alone that a target's surface inverts: the held target
-/// surface decides them, and they span where the surface intersects itself (two fused parts
-/// that move apart) or folds. Kept, they would make every blend towards that target pass them
-/// through zero volume and drag the triangles around them along; the network is rebuilt
-/// without them (the surface edges stay springs).
-void SpringBlender::Internals::DropTetsTheSurfacesInvert(
+/// Tets a target inverts. Those spanned by surface points alone the held target surface
+/// decides: they span where the surface intersects itself (two fused parts that move apart) or
+/// folds. Those with an interior corner are what the untangling could not undo within its
+/// budget. Kept, either would make every blend towards that target pass them through zero
+/// volume (a volume term whose rest volume crosses zero: the blend's solve crawls) and drag
+/// the triangles around them along; the network is rebuilt without them (the surface edges
+/// stay springs), with a warning per target.
+void SpringBlender::Internals::DropTetsTheTargetsInvert(
   const StiffnessOptions& stiffness, BuildReport& report)
 {
   const Eigen::VectorXd sourceVolumes = TetrahedronVolumes(Shapes[0], Network.Tets);
   std::vector<bool> drop(Network.Tets.rows(), false);
+  long surfaceOnly = 0;
   for (size_t k = 1; k < Shapes.size(); ++k)
   {
     const std::vector<bool> inverted =
       InvertedTetrahedra(TetrahedronVolumes(Shapes[k], Network.Tets), sourceVolumes);
+    int tangled = 0;
     for (Eigen::Index t = 0; t < Network.Tets.rows(); ++t)
     {
-      drop[t] =
-        drop[t] || (inverted[t] && Network.Tets.row(t).maxCoeff() < Network.NumberOfSurfacePoints);
+      if (!inverted[t] || drop[t])
+      {
+        continue;
+      }
+      drop[t] = true;
+      const bool interior = Network.Tets.row(t).maxCoeff() >= Network.NumberOfSurfacePoints;
+      tangled += interior ? 1 : 0;
+      surfaceOnly += interior ? 0 : 1;
+    }
+    if (tangled > 0)
+    {
+      report.Warnings.push_back(std::to_string(tangled) + " tets stay inverted in " + ShapeName(k) +
+        " after untangling: left out of the network");
     }
   }
   const long dropped = std::count(drop.begin(), drop.end(), true);
@@ -190,9 +261,12 @@ void SpringBlender::Internals::DropTetsTheSurfacesInvert(
   }
   Network = BuildVolumetricNetwork(Network.NumberOfPoints, Network.NumberOfSurfacePoints, kept,
     Network.SurfaceTriangles, stiffness);
-  report.Warnings.push_back("dropped " + std::to_string(dropped) +
-    " tets spanned by surface points alone that a target's surface inverts (where the surface "
-    "intersects itself or folds)");
+  if (surfaceOnly > 0)
+  {
+    report.Warnings.push_back("dropped " + std::to_string(surfaceOnly) +
+      " tets spanned by surface points alone that a target's surface inverts (where the surface "
+      "intersects itself or folds)");
+  }
 }
 
 BuildReport SpringBlender::Build(const std::vector<Points>& shapes, const Triangles& triangles,
@@ -206,10 +280,18 @@ BuildReport SpringBlender::Build(const std::vector<Points>& shapes, const Triang
   impl.TetVolumes.clear();
   impl.ShellGeometry.reset();
   ValidateShapes(shapes, triangles);
+  impl.Cleaning = CleanSurface(shapes, triangles);
+  const Triangles& networkTriangles = impl.Cleaning.NetworkTriangles;
 
   BuildReport report;
+  if (impl.Cleaning.Changes())
+  {
+    report.Warnings.push_back(impl.Cleaning.Describe());
+  }
+  report.WeldedPoints = impl.Cleaning.WeldedPoints;
+  report.UnreferencedPoints = impl.Cleaning.UnreferencedPoints;
   const int surfaceCount = static_cast<int>(shapes[0].rows());
-  report.Volumetric = ChooseVolumetric(options.Mode, triangles, report);
+  report.Volumetric = ChooseVolumetric(options.Mode, networkTriangles, report);
   auto start = std::chrono::steady_clock::now();
   ReportProgress(progress, 0.0,
     report.Shell ? "building the shell"
@@ -217,8 +299,8 @@ BuildReport SpringBlender::Build(const std::vector<Points>& shapes, const Triang
   Points source;
   if (report.Shell)
   {
-    impl.ShellGeometry.reset(new Shell(BuildShell(shapes, triangles, options.Shell)));
-    impl.Network = BuildShellNetwork(*impl.ShellGeometry, triangles, options.Stiffness);
+    impl.ShellGeometry.reset(new Shell(BuildShell(shapes, networkTriangles, options.Shell)));
+    impl.Network = BuildShellNetwork(*impl.ShellGeometry, networkTriangles, options.Stiffness);
     report.ShellThinnedPoints = impl.ShellGeometry->ThinnedPoints;
     if (!impl.ShellGeometry->Warning.empty())
     {
@@ -228,9 +310,9 @@ BuildReport SpringBlender::Build(const std::vector<Points>& shapes, const Triang
   }
   else if (report.Volumetric)
   {
-    TetMesh mesh = TetrahedralizeSource(shapes[0], triangles, options, progress, report);
+    TetMesh mesh = TetrahedralizeUsedPoints(shapes[0], impl.Cleaning, options, progress, report);
     impl.Network = BuildVolumetricNetwork(static_cast<int>(mesh.Coordinates.rows()), surfaceCount,
-      mesh.Tets, triangles, options.Stiffness);
+      mesh.Tets, networkTriangles, options.Stiffness);
     source = std::move(mesh.Coordinates);
     if (report.Separated)
     {
@@ -251,14 +333,25 @@ BuildReport SpringBlender::Build(const std::vector<Points>& shapes, const Triang
       source = std::move(embedded.Coordinates);
       if (embedded.InvertedTets > 0)
       {
+        // A tet inverted in the source would have a negative rest volume: left out.
+        Tetrahedra kept(impl.Network.Tets.rows() - embedded.InvertedTets, 4);
+        for (Eigen::Index t = 0, next = 0; t < impl.Network.Tets.rows(); ++t)
+        {
+          if (!embedded.Inverted[t])
+          {
+            kept.row(next++) = impl.Network.Tets.row(t);
+          }
+        }
+        impl.Network = BuildVolumetricNetwork(
+          impl.Network.NumberOfPoints, surfaceCount, kept, networkTriangles, options.Stiffness);
         report.Warnings.push_back("embedding the separated surface's interior in the source left " +
-          std::to_string(embedded.InvertedTets) + " tets inverted");
+          std::to_string(embedded.InvertedTets) + " tets inverted: left out of the network");
       }
     }
   }
   else
   {
-    impl.Network = BuildSurfaceNetwork(surfaceCount, triangles, options.Stiffness);
+    impl.Network = BuildSurfaceNetwork(surfaceCount, networkTriangles, options.Stiffness);
     source = shapes[0];
   }
   report.TetrahedralizeSeconds = SecondsSince(start);

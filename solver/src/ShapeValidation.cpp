@@ -49,55 +49,6 @@ void ValidateCounts(const std::vector<Points>& shapes, const Triangles& triangle
   }
 }
 
-/// Every point must belong to a triangle: a stray point has no spring to place it.
-void ValidateNoStrayPoints(Eigen::Index count, const Triangles& triangles)
-{
-  std::vector<char> used(count, 0);
-  for (Eigen::Index f = 0; f < triangles.rows(); ++f)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      used[triangles(f, c)] = 1;
-    }
-  }
-  const long unused = std::count(used.begin(), used.end(), 0);
-  if (unused > 0)
-  {
-    const long first = std::find(used.begin(), used.end(), 0) - used.begin();
-    throw Error("the source has " + std::to_string(unused) +
-      " points that no polygon uses (the first is point " + std::to_string(first) + ")");
-  }
-}
-
-/// No two source points may coincide: a duplicated vertex splits the surface along a seam.
-void ValidateNoDuplicatePoints(const Points& source)
-{
-  std::vector<Eigen::Index> order(source.rows());
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(),
-    [&](Eigen::Index a, Eigen::Index b)
-    {
-      return std::lexicographical_compare(source.row(a).data(), source.row(a).data() + 3,
-        source.row(b).data(), source.row(b).data() + 3);
-    });
-  long duplicates = 0;
-  Eigen::Index firstA = -1, firstB = -1;
-  for (size_t i = 1; i < order.size(); ++i)
-  {
-    if (source.row(order[i]) == source.row(order[i - 1]) && duplicates++ == 0)
-    {
-      firstA = std::min(order[i], order[i - 1]);
-      firstB = std::max(order[i], order[i - 1]);
-    }
-  }
-  if (duplicates > 0)
-  {
-    throw Error("the source has " + std::to_string(duplicates) + " duplicate points (points " +
-      std::to_string(firstA) + " and " + std::to_string(firstB) +
-      " coincide): merge them, keeping the same merge in every shape");
-  }
-}
-
 void ValidateTriangleAreas(const std::vector<Points>& shapes, const Triangles& triangles)
 {
   const double diagonal = BoundingBoxDiagonal(shapes[0]);
@@ -106,6 +57,15 @@ void ValidateTriangleAreas(const std::vector<Points>& shapes, const Triangles& t
     const Eigen::VectorXd areas = TriangleAreas(shapes[k], triangles);
     for (Eigen::Index f = 0; f < areas.size(); ++f)
     {
+      const double tolerance = CoincidentPointTolerance * diagonal;
+      const auto coincide = [&](int a, int b) {
+        return (shapes[0].row(triangles(f, a)) - shapes[0].row(triangles(f, b))).norm() <=
+          tolerance;
+      };
+      if (coincide(0, 1) || coincide(1, 2) || coincide(0, 2))
+      {
+        continue; // collapsed by the weld (CleanSurface)
+      }
       if (!(areas[f] > 1e-14 * diagonal * diagonal))
       {
         std::ostringstream message;
@@ -126,9 +86,135 @@ std::string ShapeName(size_t shape)
 void ValidateShapes(const std::vector<Points>& shapes, const Triangles& triangles)
 {
   ValidateCounts(shapes, triangles);
-  ValidateNoStrayPoints(shapes[0].rows(), triangles);
-  ValidateNoDuplicatePoints(shapes[0]);
   ValidateTriangleAreas(shapes, triangles);
+}
+
+std::string SurfaceCleaning::Describe() const
+{
+  if (!Changes())
+  {
+    return std::string();
+  }
+  std::ostringstream message;
+  message << "for the network: ";
+  const char* separator = "";
+  if (WeldedPoints > 0)
+  {
+    message << "welded " << WeldedPoints << " coincident points to the points they coincide with";
+    separator = ", ";
+  }
+  if (DroppedTriangles > 0)
+  {
+    message << separator << "left out " << DroppedTriangles << " triangles the weld collapses";
+    separator = ", ";
+  }
+  if (UnreferencedPoints > 0)
+  {
+    message << separator << "left out " << UnreferencedPoints
+            << " points no triangle uses (they follow the linear blend)";
+  }
+  message << "; every point is in the outputs";
+  return message.str();
+}
+
+SurfaceCleaning CleanSurface(const std::vector<Points>& shapes, const Triangles& triangles)
+{
+  const Points& source = shapes[0];
+  const Eigen::Index count = source.rows();
+  SurfaceCleaning cleaning;
+  cleaning.Representative.resize(count);
+  std::iota(cleaning.Representative.begin(), cleaning.Representative.end(), 0);
+  // Coincident points: the source's points sorted along x, each compared with those after it
+  // within the tolerance along x.
+  const double tolerance = CoincidentPointTolerance * BoundingBoxDiagonal(source);
+  std::vector<Eigen::Index> order(count);
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(),
+    [&](Eigen::Index a, Eigen::Index b) { return source(a, 0) < source(b, 0); });
+  for (size_t i = 0; i < order.size(); ++i)
+  {
+    for (size_t j = i + 1;
+         j < order.size() && source(order[j], 0) - source(order[i], 0) <= tolerance; ++j)
+    {
+      const Eigen::Index a = std::min(order[i], order[j]), b = std::max(order[i], order[j]);
+      if ((source.row(a) - source.row(b)).norm() > tolerance)
+      {
+        continue;
+      }
+      for (size_t k = 1; k < shapes.size(); ++k)
+      {
+        const double apart = (shapes[k].row(a) - shapes[k].row(b)).norm();
+        if (apart > CoincidentPointTolerance * BoundingBoxDiagonal(shapes[k]))
+        {
+          std::ostringstream message;
+          message << "points " << a << " and " << b << " coincide in the source but are " << apart
+                  << " apart in " << ShapeName(k)
+                  << ": a seam that opens cannot be welded; give them the same place in every "
+                     "shape, or different places in the source";
+          throw Error(message.str());
+        }
+      }
+      int& rb = cleaning.Representative[b];
+      const int ra = cleaning.Representative[a];
+      rb = std::min(rb, ra);
+    }
+  }
+  // Representatives of representatives (a chain of three coincident points).
+  for (Eigen::Index p = 0; p < count; ++p)
+  {
+    int& r = cleaning.Representative[p];
+    while (cleaning.Representative[r] != r)
+    {
+      r = cleaning.Representative[r];
+    }
+  }
+  std::vector<char> used(count, 0);
+  std::vector<Eigen::Index> kept;
+  for (Eigen::Index f = 0; f < triangles.rows(); ++f)
+  {
+    const int a = cleaning.Representative[triangles(f, 0)];
+    const int b = cleaning.Representative[triangles(f, 1)];
+    const int c = cleaning.Representative[triangles(f, 2)];
+    if (a == b || b == c || a == c)
+    {
+      ++cleaning.DroppedTriangles;
+      continue;
+    }
+    kept.push_back(f);
+    used[a] = used[b] = used[c] = 1;
+  }
+  if (kept.empty())
+  {
+    throw Error("the source has no triangle with three distinct corners");
+  }
+  cleaning.NetworkTriangles.resize(static_cast<Eigen::Index>(kept.size()), 3);
+  for (size_t i = 0; i < kept.size(); ++i)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      cleaning.NetworkTriangles(static_cast<Eigen::Index>(i), c) =
+        cleaning.Representative[triangles(kept[i], c)];
+    }
+  }
+  for (Eigen::Index p = 0; p < count; ++p)
+  {
+    if (cleaning.Representative[p] != p)
+    {
+      ++cleaning.WeldedPoints;
+    }
+    else if (!used[p])
+    {
+      ++cleaning.UnreferencedPoints;
+    }
+  }
+  for (Eigen::Index p = 0; p < count; ++p)
+  {
+    if (!used[cleaning.Representative[p]])
+    {
+      cleaning.Representative[p] = -1;
+    }
+  }
+  return cleaning;
 }
 
 void ValidateWeights(const std::vector<double>& weights, size_t shapeCount)

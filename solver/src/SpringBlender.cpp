@@ -487,6 +487,8 @@ BlendResult SpringBlender::Blend(const std::vector<double>& weights,
                                  : std::string())
                    : " (self-contact is off)"));
   }
+  impl.PlaceLeftOutPoints(weights, result.Coordinates);
+  impl.PlaceLeftOutPoints(weights, result.FreeCoordinates);
   result.RestLengths = std::move(rest.RestLengths);
   result.ClampedRestLengths = rest.Clamped;
   result.Seconds = SecondsSince(start);

@@ -52,7 +52,34 @@ struct SpringBlender::Internals
   EmbeddingOptions Embedding; ///< how the targets were embedded, for the in-betweens
   SelfContactOptions SelfContact;
   std::unique_ptr<SelfContactBarrier> SelfBarrier; ///< made by the first blend that needs it
-  WarmStarts SelfSolved; ///< the shapes, then the blends solved with the self-contact barrier
+  WarmStarts SelfSolved;    ///< the shapes, then the blends solved with the self-contact barrier
+  SurfaceCleaning Cleaning; ///< the weld and the points left out of the network (Build)
+
+  /// Points the network leaves to others: a welded point takes the place of the point it was
+  /// welded to, a point no triangle uses the linear blend's.
+  void PlaceLeftOutPoints(const std::vector<double>& weights, Points& coordinates) const
+  {
+    if (!Cleaning.Changes() || coordinates.rows() == 0)
+    {
+      return;
+    }
+    for (size_t p = 0; p < Cleaning.Representative.size(); ++p)
+    {
+      const int r = Cleaning.Representative[p];
+      if (r < 0)
+      {
+        coordinates.row(p).setZero();
+        for (size_t k = 0; k < Shapes.size(); ++k)
+        {
+          coordinates.row(p) += weights[k] * Shapes[k].row(p);
+        }
+      }
+      else if (r != static_cast<int>(p))
+      {
+        coordinates.row(p) = coordinates.row(r);
+      }
+    }
+  }
 
   void MakeSolver()
   {
@@ -156,7 +183,7 @@ struct SpringBlender::Internals
 
   void EmbedTargets(const std::vector<Points>& shapes, const Points& source, bool volumetric,
     const BuildOptions& options, const ProgressCallback& progress, BuildReport& report);
-  void DropTetsTheSurfacesInvert(const StiffnessOptions& stiffness, BuildReport& report);
+  void DropTetsTheTargetsInvert(const StiffnessOptions& stiffness, BuildReport& report);
   int FirstBlendSubsteps(
     const std::vector<double>& weights, std::vector<double>& from, Points& coordinates) const;
   void SolveFreeBlend(const std::vector<double>& weights, const EquilibriumOptions& options,

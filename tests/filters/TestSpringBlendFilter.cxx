@@ -463,7 +463,7 @@ TEST(SpringBlendFilter, ASelfIntersectingSourceBlendsThroughTheFallbackWithAWarn
   EXPECT_EQ(Field(filter->GetMeshOutput(), "Converged"), 1.0);
 }
 
-TEST_F(BadInput, DuplicatePoints)
+TEST(SpringBlendFilter, CoincidentPointsAreWeldedAndEveryPointComesBack)
 {
   Surface bar = MakeBar(10, 12, 4.0, 0.5, 0.0);
   // A seam: point 3's copy appended and used by one triangle instead of point 3.
@@ -481,17 +481,64 @@ TEST_F(BadInput, DuplicatePoints)
       }
     }
   }
-  const Pair pair = { ToPolyData(bar), ToPolyData(bar) };
-  Expect(MakeFilter(pair, Messages), "the source has 1 duplicate points (points 3 and");
+  // The target bends the bar; the copy moves with its point, and a point no polygon uses is
+  // appended too.
+  Surface bent = MakeBar(10, 12, 4.0, 0.5, 1.0);
+  bent.Points.conservativeResize(bar.Points.rows(), 3);
+  bent.Points.row(bar.Points.rows() - 1) = bent.Points.row(3);
+  bent.Triangles = bar.Triangles;
+  const Eigen::Index stray = bar.Points.rows();
+  bar.Points.conservativeResize(stray + 1, 3);
+  bent.Points.conservativeResize(stray + 1, 3);
+  bar.Points.row(stray) << 9.0, 9.0, 9.0;
+  bent.Points.row(stray) << 9.0, 8.0, 9.0;
+  const Pair pair = { ToPolyData(bar), ToPolyData(bent) };
+  vtkNew<MessageObserver> messages;
+  auto filter = MakeFilter(pair, messages);
+  filter->SetNetworkModeToVolumetric();
+  filter->SetAlpha(0.5);
+  filter->Update();
+  ASSERT_TRUE(messages->Errors.empty()) << messages->AllErrors();
+  EXPECT_TRUE(messages->HasWarning("welded 1 coincident points"));
+  EXPECT_TRUE(messages->HasWarning("left out 1 points no triangle uses"));
+  EXPECT_EQ(Field(filter->GetMeshOutput(), "Converged"), 1.0);
+  vtkPolyData* surface = filter->GetSurfaceOutput();
+  ASSERT_EQ(surface->GetNumberOfPoints(), stray + 1);
+  EXPECT_EQ(surface->GetNumberOfPolys(), pair.Source->GetNumberOfPolys());
+  double copy[3], original[3], carried[3];
+  surface->GetPoint(stray - 1, copy);
+  surface->GetPoint(3, original);
+  surface->GetPoint(stray, carried);
+  EXPECT_EQ(copy[0], original[0]);
+  EXPECT_EQ(copy[1], original[1]);
+  EXPECT_EQ(copy[2], original[2]);
+  // The stray point follows the linear blend (rigidly aligned with the rest, so near it).
+  EXPECT_NEAR(carried[1], 8.5, 0.5);
+  // The inputs are unchanged.
+  EXPECT_EQ(pair.Source->GetNumberOfPoints(), stray + 1);
 }
 
-TEST_F(BadInput, StrayPoints)
+TEST_F(BadInput, ASeamThatOpensIsNotWelded)
 {
   Surface bar = MakeBar(10, 12, 4.0, 0.5, 0.0);
   bar.Points.conservativeResize(bar.Points.rows() + 1, 3);
-  bar.Points.row(bar.Points.rows() - 1) << 9.0, 9.0, 9.0;
-  const Pair pair = { ToPolyData(bar), ToPolyData(bar) };
-  Expect(MakeFilter(pair, Messages), "points that no polygon uses");
+  bar.Points.row(bar.Points.rows() - 1) = bar.Points.row(3);
+  for (Eigen::Index f = 0; f < bar.Triangles.rows(); ++f)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      if (bar.Triangles(f, c) == 3)
+      {
+        bar.Triangles(f, c) = static_cast<int>(bar.Points.rows() - 1);
+        f = bar.Triangles.rows() - 1;
+        break;
+      }
+    }
+  }
+  Surface apart = bar;
+  apart.Points.row(apart.Points.rows() - 1) += Eigen::RowVector3d(0.0, 0.0, 0.3);
+  const Pair pair = { ToPolyData(bar), ToPolyData(apart) };
+  Expect(MakeFilter(pair, Messages), "coincide in the source but are 0.3 apart in target 1");
 }
 
 TEST(SpringBlendFilter, ATargetThatIsTheSourceIsANoOp)

@@ -50,9 +50,11 @@ struct BuildReport
   /// the interior then embedded in the surface as given.
   bool Separated = false;
   SeparationReport Separation;
-  bool Shell = false;                 ///< a shell behind an open surface (ShellNetwork.h)
-  int ShellThinnedPoints = 0;         ///< surface points where the shell was made thinner
-  std::vector<int> InvertedTets;      ///< per shape (source first: always 0)
+  bool Shell = false;            ///< a shell behind an open surface (ShellNetwork.h)
+  int ShellThinnedPoints = 0;    ///< surface points where the shell was made thinner
+  int WeldedPoints = 0;          ///< coincident points welded for the network (they follow theirs)
+  int UnreferencedPoints = 0;    ///< points no triangle uses (they follow the linear blend)
+  std::vector<int> InvertedTets; ///< per shape (source first: always 0)
   std::vector<std::string> Warnings;  ///< things the user should hear about
   double TetrahedralizeSeconds = 0.0; ///< TetGen or the fallback, the separation included ...
   double WindingNumberSeconds = 0.0;  ///< ... of which the fallback's winding numbers
