@@ -6,11 +6,15 @@
 #include "vtkSpringBlendFilter.h"
 #include "vtkUnstructuredGrid.h"
 
+#include "springblend/Embedding.h"
 #include "springblend/Geometry.h"
+#include "springblend/SpringNetwork.h"
+#include "springblend/Tetrahedralize.h"
 
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <sstream>
 
 using namespace springblend_test;
 
@@ -76,4 +80,94 @@ TEST_F(RealData, CactusThreeShapesWithWeights)
             << Field(Filter->GetMeshOutput(), "VolumeError") << " (linear "
             << Field(Filter->GetMeshOutput(), "LinearVolumeError") << "), "
             << Field(Filter->GetMeshOutput(), "Iterations") << " iterations\n";
+}
+
+namespace
+{
+/// The `v` and `f` lines of an OBJ file (polygons as fans), for the solver's arrays.
+springblend_test::Surface ReadObjVertices(const std::string& path)
+{
+  std::ifstream file(path);
+  std::vector<Eigen::RowVector3d> points;
+  std::vector<Eigen::RowVector3i> triangles;
+  std::string line;
+  while (std::getline(file, line))
+  {
+    std::istringstream in(line);
+    std::string tag;
+    in >> tag;
+    if (tag == "v")
+    {
+      Eigen::RowVector3d p;
+      in >> p[0] >> p[1] >> p[2];
+      points.push_back(p);
+    }
+    else if (tag == "f")
+    {
+      std::vector<int> ids;
+      std::string corner;
+      while (in >> corner)
+      {
+        ids.push_back(std::stoi(corner.substr(0, corner.find('/'))) - 1);
+      }
+      for (size_t c = 1; c + 1 < ids.size(); ++c)
+      {
+        triangles.emplace_back(ids[0], ids[c], ids[c + 1]);
+      }
+    }
+  }
+  springblend_test::Surface surface;
+  surface.Points.resize(static_cast<Eigen::Index>(points.size()), 3);
+  for (size_t p = 0; p < points.size(); ++p)
+  {
+    surface.Points.row(static_cast<Eigen::Index>(p)) = points[p];
+  }
+  surface.Triangles.resize(static_cast<Eigen::Index>(triangles.size()), 3);
+  for (size_t f = 0; f < triangles.size(); ++f)
+  {
+    surface.Triangles.row(static_cast<Eigen::Index>(f)) = triangles[f];
+  }
+  return surface;
+}
+} // namespace
+
+TEST(RealDataCow, TheEmbeddingIsNewtonsAndAStalledLBfgsHandsOverToIt)
+{
+  // The animal of ../shared/data/cow: L-BFGS on the kept factor crawled against the stiff
+  // volume term for minutes; truncated Newton (the default) embeds it in a few iterations,
+  // and L-BFGS, where it is asked for, stalls and hands over.
+  const std::string folder = SPRINGBLEND_SHARED_DATA "/cow/";
+  if (!std::ifstream(folder + "cow.obj").good())
+  {
+    GTEST_SKIP() << "no " << folder;
+  }
+  const springblend_test::Surface source = ReadObjVertices(folder + "cow.obj");
+  const springblend_test::Surface target = ReadObjVertices(folder + "cow-3.obj");
+  ASSERT_EQ(source.Points.rows(), 11666);
+  ASSERT_EQ(target.Points.rows(), source.Points.rows());
+  const springblend::TetMesh mesh = springblend::Tetrahedralize(source.Points, source.Triangles);
+  const springblend::SpringNetwork network =
+    springblend::BuildVolumetricNetwork(static_cast<int>(mesh.Coordinates.rows()),
+      static_cast<int>(source.Points.rows()), mesh.Tets, source.Triangles, {});
+  springblend::EmbeddingOptions options;
+  options.Equilibrium.MaxIterations = 1000;
+  const springblend::EmbeddingResult newton =
+    springblend::EmbedInterior(network, mesh.Coordinates, target.Points, options);
+  std::cout << "truncated Newton: " << newton.TotalIterations << " iterations, "
+            << newton.InvertedTets << " inverted\n";
+  EXPECT_TRUE(newton.Report.Converged);
+  EXPECT_FALSE(newton.Report.Stalled);
+  EXPECT_LT(newton.TotalIterations, 30);
+  EXPECT_EQ(newton.InvertedTets, 0);
+  options.Equilibrium.Method = springblend::EquilibriumMethod::FactoredQuasiNewton;
+  const springblend::EmbeddingResult quasi =
+    springblend::EmbedInterior(network, mesh.Coordinates, target.Points, options);
+  std::cout << "L-BFGS on the kept factor: " << quasi.TotalIterations << " iterations, "
+            << quasi.Report.Factorizations << " factorizations, stalled " << quasi.Report.Stalled
+            << "\n";
+  EXPECT_TRUE(quasi.Report.Stalled);
+  EXPECT_TRUE(quasi.Report.Converged);
+  EXPECT_LT(quasi.TotalIterations, 200);
+  const double diagonal = springblend::BoundingBoxDiagonal(target.Points);
+  EXPECT_LT((quasi.Coordinates - newton.Coordinates).rowwise().norm().maxCoeff(), 1e-3 * diagonal);
 }

@@ -12,6 +12,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 using namespace springblend;
 
 namespace
@@ -426,4 +428,47 @@ TEST(SpringBlender, ANonManifoldSurfaceGetsASurfaceNetworkWithAWarning)
     EXPECT_NE(std::string(error.what()).find("1 non-manifold edges"), std::string::npos)
       << error.what();
   }
+}
+
+TEST(Embedding, AnInteriorTheTargetCannotHoldEndsWithinItsBudget)
+{
+  // A ball whose target turns a cap inside out (reflected through the plane z = 0.2, through
+  // the rest of the ball): no embedding of the interior is free of inverted tets. The
+  // untangling stops within its rounds and its iterations and says what is left.
+  const springblend_test::Surface ball = springblend_test::MakeSphere(2);
+  Points turned = ball.Points;
+  for (Eigen::Index p = 0; p < turned.rows(); ++p)
+  {
+    if (turned(p, 2) > 0.2)
+    {
+      turned(p, 2) = 0.2 - 1.5 * (turned(p, 2) - 0.2);
+    }
+  }
+  const TetMesh mesh = Tetrahedralize(ball.Points, ball.Triangles);
+  const SpringNetwork network = BuildVolumetricNetwork(static_cast<int>(mesh.Coordinates.rows()),
+    static_cast<int>(ball.Points.rows()), mesh.Tets, ball.Triangles, {});
+  EmbeddingOptions options;
+  options.Equilibrium.MaxIterations = 1000;
+  options.UntanglingIterations = 5;
+  const EmbeddingResult embedding = EmbedInterior(network, mesh.Coordinates, turned, options);
+  std::cout << embedding.InvertedTets << " of " << network.Tets.rows() << " tets inverted after "
+            << embedding.UntanglingRounds << " untangling rounds, " << embedding.TotalIterations
+            << " iterations\n";
+  EXPECT_GT(embedding.InvertedTets, 0);
+  EXPECT_LE(embedding.UntanglingRounds, options.UntanglingRounds);
+  // The main solve, then each round at most twice its iterations (a redo with the barrier).
+  EXPECT_LE(embedding.TotalIterations,
+    options.Equilibrium.MaxIterations +
+      2 * options.UntanglingRounds * options.UntanglingIterations);
+  // Built into a blender, the tets left inverted leave the network with a warning naming them.
+  SpringBlender blender;
+  BuildOptions build;
+  build.Embedding = options;
+  const BuildReport report = blender.Build({ ball.Points, turned }, ball.Triangles, build);
+  const bool named = std::any_of(report.Warnings.begin(), report.Warnings.end(),
+    [](const std::string& w) { return w.find("stay inverted in target 1") != std::string::npos; });
+  EXPECT_TRUE(named);
+  EXPECT_EQ(report.InvertedTets[1], 0);
+  const BlendResult result = blender.Blend(AlphaWeights(0.5));
+  EXPECT_TRUE(result.Coordinates.allFinite());
 }
