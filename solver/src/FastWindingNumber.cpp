@@ -7,7 +7,9 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
+#include <thread>
 
 namespace springblend
 {
@@ -16,6 +18,8 @@ namespace
 {
 
 constexpr double FourPi = 4.0 * M_PI;
+/// At() gives each thread at least this many queries.
+constexpr Eigen::Index ParallelQueries = 2000;
 
 /// The solid angle of triangle (a, b, c) seen from the origin (van Oosterom and Strackee).
 double SolidAngle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c)
@@ -188,9 +192,25 @@ double FastWindingNumber::operator()(const Eigen::Vector3d& q) const
 Eigen::VectorXd FastWindingNumber::At(const Points& points) const
 {
   Eigen::VectorXd values(points.rows());
-  for (Eigen::Index p = 0; p < points.rows(); ++p)
+  const auto range = [&](Eigen::Index begin, Eigen::Index end)
   {
-    values[p] = (*this)(points.row(p).transpose());
+    for (Eigen::Index p = begin; p < end; ++p)
+    {
+      values[p] = (*this)(points.row(p).transpose());
+    }
+  };
+  // The queries are independent: one contiguous share per core (the tree is read only).
+  const Eigen::Index threads = std::min<Eigen::Index>(
+    std::max(1u, std::thread::hardware_concurrency()), points.rows() / ParallelQueries + 1);
+  std::vector<std::thread> workers;
+  for (Eigen::Index t = 1; t < threads; ++t)
+  {
+    workers.emplace_back(range, t * points.rows() / threads, (t + 1) * points.rows() / threads);
+  }
+  range(0, points.rows() / threads);
+  for (std::thread& worker : workers)
+  {
+    worker.join();
   }
   return values;
 }

@@ -39,7 +39,7 @@ public:
   /// outside, one more for every further layer that encloses it.
   double operator()(const Eigen::Vector3d& point) const;
 
-  /// The winding number at every row of `points` (#Q by 3).
+  /// The winding number at every row of `points` (#Q by 3), on every core.
   Eigen::VectorXd At(const Points& points) const;
 
 private:

@@ -47,6 +47,11 @@ void SetPoints(
 /// touch (Tetrahedralize's screen, SeparateSelfIntersections).
 constexpr double SelfIntersectionTolerance = 1e-6;
 
+/// The fallback's winding numbers decide inside (> 0.5) and buried (> 1): an error of about
+/// 5e-3 (FastWindingNumber's accuracy 2) decides them as the exact sum does, at a third of
+/// the cost of accuracy 3.
+constexpr double WindingAccuracy = 2.0;
+
 /// tetrahedralize() with `switches`; the int TetGen throws becomes Error(`failure`).
 void RunTetGen(std::string switches, tetgenio& in, tetgenio& out, const std::string& failure)
 {
@@ -250,7 +255,7 @@ std::vector<Eigen::RowVector3d> GridInteriorPoints(
     spacing *= 1.25;
   }
   const NearPointQuery near(surface, 0.5 * spacing);
-  std::vector<Eigen::RowVector3d> interior;
+  std::vector<Eigen::RowVector3d> candidates;
   for (double x = lower.x() + 0.5 * spacing; x < upper.x(); x += spacing)
   {
     for (double y = lower.y() + 0.5 * spacing; y < upper.y(); y += spacing)
@@ -258,11 +263,25 @@ std::vector<Eigen::RowVector3d> GridInteriorPoints(
       for (double z = lower.z() + 0.5 * spacing; z < upper.z(); z += spacing)
       {
         const Eigen::RowVector3d p(x, y, z);
-        if (!near.Near(p) && winding(p.transpose()) > 0.5)
+        if (!near.Near(p))
         {
-          interior.push_back(p);
+          candidates.push_back(p);
         }
       }
+    }
+  }
+  Points queries(static_cast<Eigen::Index>(candidates.size()), 3);
+  for (size_t i = 0; i < candidates.size(); ++i)
+  {
+    queries.row(static_cast<Eigen::Index>(i)) = candidates[i];
+  }
+  const Eigen::VectorXd inside = winding.At(queries);
+  std::vector<Eigen::RowVector3d> interior;
+  for (size_t i = 0; i < candidates.size(); ++i)
+  {
+    if (inside[static_cast<Eigen::Index>(i)] > 0.5)
+    {
+      interior.push_back(candidates[i]);
     }
   }
   return interior;
@@ -391,11 +410,12 @@ std::vector<bool> BuriedPoints(const Points& surface, const Triangles& triangles
   }
   std::vector<bool> buried(surface.rows(), false);
   std::vector<bool> showing(surface.rows(), false); // per component: has points not buried
+  const Eigen::VectorXd layers = winding.At(surface);
   for (Eigen::Index p = 0; p < surface.rows(); ++p)
   {
     if (used[p])
     {
-      buried[p] = winding(surface.row(p).transpose()) > 1.0;
+      buried[p] = layers[p] > 1.0;
       showing[components[p]] = showing[components[p]] || !buried[p];
     }
   }
@@ -526,7 +546,7 @@ TetMesh TetrahedralizeByWindingNumber(
 {
   auto start = std::chrono::steady_clock::now();
   double windingSeconds = 0.0;
-  const FastWindingNumber winding(surface, triangles);
+  const FastWindingNumber winding(surface, triangles, WindingAccuracy);
   const std::vector<Eigen::RowVector3d> grid = GridInteriorPoints(surface, triangles, winding);
   windingSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   Points coordinates;
@@ -534,17 +554,21 @@ TetMesh TetrahedralizeByWindingNumber(
   Delaunay(surface, grid, coordinates, tets);
   start = std::chrono::steady_clock::now();
   // Keep the tets inside.
-  std::vector<std::array<int, 4>> kept;
-  for (const std::array<int, 4>& tet : tets)
+  Points centroids = Points::Zero(static_cast<Eigen::Index>(tets.size()), 3);
+  for (size_t t = 0; t < tets.size(); ++t)
   {
-    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-    for (int v : tet)
+    for (int v : tets[t])
     {
-      centroid += coordinates.row(v).transpose() / 4.0;
+      centroids.row(static_cast<Eigen::Index>(t)) += 0.25 * coordinates.row(v);
     }
-    if (winding(centroid) > 0.5)
+  }
+  const Eigen::VectorXd inside = winding.At(centroids);
+  std::vector<std::array<int, 4>> kept;
+  for (size_t t = 0; t < tets.size(); ++t)
+  {
+    if (inside[static_cast<Eigen::Index>(t)] > 0.5)
     {
-      kept.push_back(tet);
+      kept.push_back(tets[t]);
     }
   }
   if (kept.empty())

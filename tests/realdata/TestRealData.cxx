@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <fstream>
 #include <sstream>
 
@@ -170,4 +171,46 @@ TEST(RealDataCow, TheEmbeddingIsNewtonsAndAStalledLBfgsHandsOverToIt)
   EXPECT_LT(quasi.TotalIterations, 200);
   const double diagonal = springblend::BoundingBoxDiagonal(target.Points);
   EXPECT_LT((quasi.Coordinates - newton.Coordinates).rowwise().norm().maxCoeff(), 1e-3 * diagonal);
+}
+
+TEST(RealDataCentaur, TheFallbacksWindingNumbersFillTheInside)
+{
+  // The centaur of ../shared/data/centaur crosses itself (5 triangles): the global fallback's
+  // kept tets fill the volume the surface encloses, with every winding number by the tree.
+  const std::string path = SPRINGBLEND_SHARED_DATA "/centaur/centaur0.off";
+  std::ifstream file(path);
+  if (!file.good())
+  {
+    GTEST_SKIP() << "no " << path;
+  }
+  std::string header;
+  file >> header;
+  int points = 0, faces = 0, edges = 0;
+  file >> points >> faces >> edges;
+  springblend_test::Surface centaur;
+  centaur.Points.resize(points, 3);
+  for (int p = 0; p < points; ++p)
+  {
+    file >> centaur.Points(p, 0) >> centaur.Points(p, 1) >> centaur.Points(p, 2);
+  }
+  centaur.Triangles.resize(faces, 3);
+  for (int f = 0; f < faces; ++f)
+  {
+    int corners = 0;
+    file >> corners >> centaur.Triangles(f, 0) >> centaur.Triangles(f, 1) >>
+      centaur.Triangles(f, 2);
+    ASSERT_EQ(corners, 3);
+  }
+  springblend::WindingNumberReport report;
+  const auto start = std::chrono::steady_clock::now();
+  const springblend::TetMesh mesh =
+    springblend::TetrahedralizeByWindingNumber(centaur.Points, centaur.Triangles, &report);
+  const double seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double filled = springblend::TetrahedronVolumes(mesh.Coordinates, mesh.Tets).sum();
+  const double enclosed = springblend::SignedVolume(centaur.Points, centaur.Triangles);
+  std::cout << mesh.Tets.rows() << " tets in " << seconds << " s, of which winding numbers "
+            << report.WindingSeconds << " s; filled " << filled << " of " << enclosed << "\n";
+  EXPECT_GT(mesh.Tets.rows(), centaur.Points.rows());
+  EXPECT_NEAR(filled / enclosed, 1.0, 0.03);
 }
