@@ -256,17 +256,37 @@ TEST(SpringBlendFilter, ReportsProgress)
   const Pair bars = Bars();
   vtkNew<MessageObserver> messages;
   auto filter = MakeFilter(bars, messages);
-  std::vector<double> progress;
+  struct Seen
+  {
+    std::vector<double> Progress;
+    std::vector<std::string> Phases; // each new progress text
+  } seen;
+  std::vector<double>& progress = seen.Progress;
   vtkNew<vtkCallbackCommand> callback;
-  callback->SetClientData(&progress);
+  callback->SetClientData(&seen);
   callback->SetCallback(
     [](vtkObject* caller, unsigned long, void* client, void*)
     {
-      static_cast<std::vector<double>*>(client)->push_back(
-        static_cast<vtkAlgorithm*>(caller)->GetProgress());
+      auto* algorithm = static_cast<vtkAlgorithm*>(caller);
+      Seen& seen = *static_cast<Seen*>(client);
+      seen.Progress.push_back(algorithm->GetProgress());
+      const std::string text = algorithm->GetProgressText() ? algorithm->GetProgressText() : "";
+      if (seen.Phases.empty() || seen.Phases.back() != text)
+      {
+        seen.Phases.push_back(text);
+      }
     });
   filter->AddObserver(vtkCommand::ProgressEvent, callback);
   filter->Update();
+  // The progress text names each phase in turn.
+  const auto named = [&](const std::string& phase)
+  {
+    return std::any_of(seen.Phases.begin(), seen.Phases.end(),
+      [&](const std::string& text) { return text.find(phase) != std::string::npos; });
+  };
+  EXPECT_TRUE(named("tetrahedralizing"));
+  EXPECT_TRUE(named("embedding in target"));
+  EXPECT_TRUE(named("solving the equilibrium"));
   ASSERT_GE(progress.size(), 3u);
   EXPECT_EQ(progress.back(), 1.0);
   EXPECT_TRUE(std::is_sorted(progress.begin(), progress.end()));
