@@ -483,10 +483,13 @@ TEST(SpringBlendFilter, ASelfIntersectingSourceBlendsThroughTheFallbackWithAWarn
   EXPECT_EQ(Field(filter->GetMeshOutput(), "Converged"), 1.0);
 }
 
-TEST(SpringBlendFilter, CoincidentPointsAreWeldedAndEveryPointComesBack)
+namespace
+{
+/// The straight bar with a seam: point 3's copy appended and used by one triangle instead of
+/// point 3 (as a UV seam splits a vertex).
+Surface BarWithASeam()
 {
   Surface bar = MakeBar(10, 12, 4.0, 0.5, 0.0);
-  // A seam: point 3's copy appended and used by one triangle instead of point 3.
   bar.Points.conservativeResize(bar.Points.rows() + 1, 3);
   bar.Points.row(bar.Points.rows() - 1) = bar.Points.row(3);
   for (Eigen::Index f = 0; f < bar.Triangles.rows(); ++f)
@@ -501,6 +504,13 @@ TEST(SpringBlendFilter, CoincidentPointsAreWeldedAndEveryPointComesBack)
       }
     }
   }
+  return bar;
+}
+} // namespace
+
+TEST(SpringBlendFilter, CoincidentPointsAreWeldedAndEveryPointComesBack)
+{
+  Surface bar = BarWithASeam();
   // The target bends the bar; the copy moves with its point, and a point no polygon uses is
   // appended too.
   Surface bent = MakeBar(10, 12, 4.0, 0.5, 1.0);
@@ -540,21 +550,7 @@ TEST(SpringBlendFilter, CoincidentPointsAreWeldedAndEveryPointComesBack)
 
 TEST_F(BadInput, ASeamThatOpensIsNotWelded)
 {
-  Surface bar = MakeBar(10, 12, 4.0, 0.5, 0.0);
-  bar.Points.conservativeResize(bar.Points.rows() + 1, 3);
-  bar.Points.row(bar.Points.rows() - 1) = bar.Points.row(3);
-  for (Eigen::Index f = 0; f < bar.Triangles.rows(); ++f)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      if (bar.Triangles(f, c) == 3)
-      {
-        bar.Triangles(f, c) = static_cast<int>(bar.Points.rows() - 1);
-        f = bar.Triangles.rows() - 1;
-        break;
-      }
-    }
-  }
+  const Surface bar = BarWithASeam();
   Surface apart = bar;
   apart.Points.row(apart.Points.rows() - 1) += Eigen::RowVector3d(0.0, 0.0, 0.3);
   const Pair pair = { ToPolyData(bar), ToPolyData(apart) };
