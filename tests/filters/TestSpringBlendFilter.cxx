@@ -7,9 +7,12 @@
 #include "springblend/Geometry.h"
 
 #include "vtkCallbackCommand.h"
+#include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDoubleArray.h"
+#include "vtkIdList.h"
 #include "vtkInformation.h"
+#include "vtkMath.h"
 #include "vtkPointData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkUnstructuredGrid.h"
@@ -546,6 +549,72 @@ TEST(SpringBlendFilter, CoincidentPointsAreWeldedAndEveryPointComesBack)
   EXPECT_NEAR(carried[1], 8.5, 0.5);
   // The inputs are unchanged.
   EXPECT_EQ(pair.Source->GetNumberOfPoints(), stray + 1);
+}
+
+namespace
+{
+/// `shape` with point `split` copied to a new last point that every other polygon around
+/// `split` uses instead (a vertex split in two along a seam, as exporters do at UV seams).
+vtkSmartPointer<vtkPolyData> SplitVertex(vtkPolyData* shape, vtkIdType split)
+{
+  auto copy = vtkSmartPointer<vtkPolyData>::New();
+  copy->DeepCopy(shape);
+  const vtkIdType added = copy->GetPoints()->InsertNextPoint(shape->GetPoint(split));
+  vtkNew<vtkCellArray> polys;
+  vtkNew<vtkIdList> ids;
+  int around = 0;
+  for (vtkIdType c = 0; c < shape->GetNumberOfPolys(); ++c)
+  {
+    shape->GetPolys()->GetCellAtId(c, ids);
+    for (vtkIdType i = 0; i < ids->GetNumberOfIds(); ++i)
+    {
+      if (ids->GetId(i) == split && around++ % 2 == 1)
+      {
+        ids->SetId(i, added);
+      }
+    }
+    polys->InsertNextCell(ids);
+  }
+  copy->SetPolys(polys);
+  return copy;
+}
+} // namespace
+
+TEST(SpringBlendFilter, AFingerWithASplitVertexBlendsAsTheFingerDoes)
+{
+  const Pair fingers = Fingers();
+  const vtkIdType n = fingers.Source->GetNumberOfPoints();
+  const vtkIdType split = 100;
+  const Pair seamed = { SplitVertex(fingers.Source, split), SplitVertex(fingers.Target, split) };
+  vtkNew<MessageObserver> messages, seamMessages;
+  auto filter = MakeFilter(fingers, messages);
+  auto seamFilter = MakeFilter(seamed, seamMessages);
+  filter->Update();
+  seamFilter->Update();
+  ASSERT_TRUE(seamMessages->Errors.empty()) << seamMessages->AllErrors();
+  EXPECT_TRUE(seamMessages->HasWarning("welded 1 coincident points"));
+  EXPECT_EQ(Field(seamFilter->GetMeshOutput(), "Converged"), 1.0);
+  vtkPolyData* blend = filter->GetSurfaceOutput();
+  vtkPolyData* seamBlend = seamFilter->GetSurfaceOutput();
+  ASSERT_EQ(seamBlend->GetNumberOfPoints(), n + 1);
+  EXPECT_EQ(seamBlend->GetNumberOfPolys(), seamed.Source->GetNumberOfPolys());
+  // The same blend to the solver's tolerance (the same network but for the copy, which has no
+  // spring of its own, so another ordering of the unknowns; 1e-4 of the diagonal as for a
+  // sweep against a cold blend), and the copy where its point is.
+  const double diagonal = seamBlend->GetLength();
+  double largest = 0.0;
+  for (vtkIdType p = 0; p < n; ++p)
+  {
+    double a[3], b[3];
+    blend->GetPoint(p, a);
+    seamBlend->GetPoint(p, b);
+    largest = std::max(largest, std::sqrt(vtkMath::Distance2BetweenPoints(a, b)));
+  }
+  EXPECT_LT(largest, 1e-4 * diagonal);
+  double original[3], copy[3];
+  seamBlend->GetPoint(split, original);
+  seamBlend->GetPoint(n, copy);
+  EXPECT_EQ(vtkMath::Distance2BetweenPoints(original, copy), 0.0);
 }
 
 TEST_F(BadInput, ASeamThatOpensIsNotWelded)
