@@ -7,6 +7,7 @@
 #include "springblend/Blend.h"
 #include "springblend/Embedding.h"
 #include "springblend/Geometry.h"
+#include "springblend/SelfIntersection.h"
 #include "springblend/SpringBlender.h"
 #include "springblend/Tetrahedralize.h"
 
@@ -471,4 +472,43 @@ TEST(Embedding, AnInteriorTheTargetCannotHoldEndsWithinItsBudget)
   EXPECT_EQ(report.InvertedTets[1], 0);
   const BlendResult result = blender.Blend(AlphaWeights(0.5));
   EXPECT_TRUE(result.Coordinates.allFinite());
+}
+
+TEST(SpringBlender, PartsPressedSlightlyIntoEachOtherArePulledApartForTetGen)
+{
+  // Two balls whose surfaces overlap by about 5 % of a radius (a hand resting on a thigh): the
+  // crossing triangles are pulled apart locally, TetGen's constrained mode fills the surface,
+  // and the interior is embedded in the surface as given. Deep overlaps take the global route
+  // (ASelfIntersectingSurfaceBlendsThroughTheWindingNumberFallback).
+  const springblend_test::Surface a = springblend_test::MakeSphere(3);
+  const Eigen::Index n = a.Points.rows();
+  Points both(2 * n, 3);
+  both << a.Points, (a.Points.rowwise() + Eigen::RowVector3d(1.9, 0.03, 0.02));
+  Triangles triangles(2 * a.Triangles.rows(), 3);
+  triangles << a.Triangles, (a.Triangles.array() + static_cast<int>(n));
+  const std::vector<std::pair<int, int>> crossing = SelfIntersectingTrianglePairs(both, triangles);
+  ASSERT_FALSE(crossing.empty());
+  SeparationReport separation;
+  const Points apart = SeparateSelfIntersections(both, triangles, crossing, &separation);
+  EXPECT_EQ(CountSelfIntersections(apart, triangles), 0);
+  EXPECT_GT(separation.MovedPoints, 0);
+  EXPECT_LT(separation.LargestMove, 0.02);
+  // Only the crossing region moved.
+  const Eigen::VectorXd moved = (apart - both).rowwise().norm();
+  EXPECT_EQ((moved.array() > 0.0).count(), separation.MovedPoints);
+  EXPECT_LT(separation.MovedPoints, both.rows() / 10);
+
+  Points target = both;
+  target.bottomRows(n) = springblend_test::RigidlyMoved(both.bottomRows(n), 10.0 * M_PI / 180.0,
+    Eigen::Vector3d(0.0, 0.0, 1.0), Eigen::Vector3d::Zero());
+  SpringBlender blender;
+  const BuildReport build = blender.Build({ both, target }, triangles);
+  EXPECT_TRUE(build.Separated);
+  EXPECT_FALSE(build.Fallback);
+  ASSERT_FALSE(build.Warnings.empty());
+  EXPECT_NE(build.Warnings[0].find("pulled apart"), std::string::npos) << build.Warnings[0];
+  // The source's network points are the surface as given, not the separated one.
+  EXPECT_EQ((blender.ShapeCoordinates()[0].topRows(2 * n) - both).norm(), 0.0);
+  const BlendResult result = blender.Blend(AlphaWeights(0.5));
+  EXPECT_TRUE(result.Report.Converged);
 }
