@@ -94,6 +94,20 @@ TetMesh TetrahedralizeSource(const Points& source, const Triangles& triangles,
   }
 }
 
+/// The rows of `tets` whose `drop` flag is not set.
+Tetrahedra TetsWithout(const Tetrahedra& tets, const std::vector<bool>& drop)
+{
+  Tetrahedra kept(tets.rows() - std::count(drop.begin(), drop.end(), true), 4);
+  for (Eigen::Index t = 0, next = 0; t < tets.rows(); ++t)
+  {
+    if (!drop[t])
+    {
+      kept.row(next++) = tets.row(t);
+    }
+  }
+  return kept;
+}
+
 /// TetrahedralizeSource on the points the network's triangles use (TetGen would merge
 /// coincident points, and a point no triangle uses is no part of the surface): the mesh comes
 /// back over all `source` points (those left out in no tet), then the interior.
@@ -251,16 +265,8 @@ void SpringBlender::Internals::DropTetsTheTargetsInvert(
   {
     return;
   }
-  Tetrahedra kept(Network.Tets.rows() - dropped, 4);
-  for (Eigen::Index t = 0, next = 0; t < Network.Tets.rows(); ++t)
-  {
-    if (!drop[t])
-    {
-      kept.row(next++) = Network.Tets.row(t);
-    }
-  }
-  Network = BuildVolumetricNetwork(Network.NumberOfPoints, Network.NumberOfSurfacePoints, kept,
-    Network.SurfaceTriangles, stiffness);
+  Network = BuildVolumetricNetwork(Network.NumberOfPoints, Network.NumberOfSurfacePoints,
+    TetsWithout(Network.Tets, drop), Network.SurfaceTriangles, stiffness);
   if (surfaceOnly > 0)
   {
     report.Warnings.push_back("dropped " + std::to_string(surfaceOnly) +
@@ -334,16 +340,8 @@ BuildReport SpringBlender::Build(const std::vector<Points>& shapes, const Triang
       if (embedded.InvertedTets > 0)
       {
         // A tet inverted in the source would have a negative rest volume: left out.
-        Tetrahedra kept(impl.Network.Tets.rows() - embedded.InvertedTets, 4);
-        for (Eigen::Index t = 0, next = 0; t < impl.Network.Tets.rows(); ++t)
-        {
-          if (!embedded.Inverted[t])
-          {
-            kept.row(next++) = impl.Network.Tets.row(t);
-          }
-        }
-        impl.Network = BuildVolumetricNetwork(
-          impl.Network.NumberOfPoints, surfaceCount, kept, networkTriangles, options.Stiffness);
+        impl.Network = BuildVolumetricNetwork(impl.Network.NumberOfPoints, surfaceCount,
+          TetsWithout(impl.Network.Tets, embedded.Inverted), networkTriangles, options.Stiffness);
         report.Warnings.push_back("embedding the separated surface's interior in the source left " +
           std::to_string(embedded.InvertedTets) + " tets inverted: left out of the network");
       }

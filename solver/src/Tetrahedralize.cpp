@@ -3,6 +3,7 @@
 
 #include "springblend/Geometry.h"
 #include "springblend/SelfIntersection.h"
+#include "springblend/ShellNetwork.h"
 
 #include "FastWindingNumber.h"
 
@@ -435,32 +436,19 @@ Points SeparateSelfIntersections(const Points& surface, const Triangles& triangl
   const double tolerance = SelfIntersectionTolerance * diagonal;
   // Outward area-weighted normals at the points, the points' neighbours, the mean edge.
   const double outward = SignedVolume(surface, triangles) < 0.0 ? -1.0 : 1.0;
-  Points normals = Points::Zero(surface.rows(), 3);
+  const Points normals = outward * SmoothedVertexNormals(surface, triangles, 0);
   std::vector<std::vector<int>> neighbours(surface.rows());
   double edge = 0.0;
   for (Eigen::Index f = 0; f < triangles.rows(); ++f)
   {
-    const Eigen::RowVector3d a = surface.row(triangles(f, 0));
-    const Eigen::RowVector3d b = surface.row(triangles(f, 1));
-    const Eigen::RowVector3d c = surface.row(triangles(f, 2));
-    const Eigen::RowVector3d n = outward * (b - a).cross(c - a);
     for (int k = 0; k < 3; ++k)
     {
-      normals.row(triangles(f, k)) += n;
       neighbours[triangles(f, k)].push_back(triangles(f, (k + 1) % 3));
       neighbours[triangles(f, k)].push_back(triangles(f, (k + 2) % 3));
     }
-    edge += (b - a).norm();
+    edge += (surface.row(triangles(f, 1)) - surface.row(triangles(f, 0))).norm();
   }
   edge /= std::max<Eigen::Index>(triangles.rows(), 1);
-  for (Eigen::Index p = 0; p < surface.rows(); ++p)
-  {
-    const double length = normals.row(p).norm();
-    if (length > 0.0)
-    {
-      normals.row(p) /= length;
-    }
-  }
   Points separated = surface;
   std::vector<std::pair<int, int>> pairs = crossing;
   std::vector<char> moved(surface.rows(), 0);
