@@ -64,7 +64,7 @@ void ContactContinuation::Resume(
 void ContactContinuation::Press(EquilibriumSolver& solver, const SpringNetwork& network,
   const std::vector<double>& weights, bool resumed, const Eigen::VectorXd& restLengths,
   const std::vector<const EnergyTerm*>& others, const ContactOptions& contact,
-  const EquilibriumOptions& options, BlendResult& result)
+  const EquilibriumOptions& options, const IterationCallback& callback, BlendResult& result)
 {
   const int surfaceCount = network.NumberOfSurfacePoints;
   const double diagonal = BoundingBoxDiagonal(result.Coordinates.topRows(surfaceCount));
@@ -112,12 +112,16 @@ void ContactContinuation::Press(EquilibriumSolver& solver, const SpringNetwork& 
     }
     std::vector<const EnergyTerm*> terms = { &penalty };
     terms.insert(terms.end(), others.begin(), others.end());
-    result.Report = solver.Solve(restLengths, result.Coordinates, pressOptions, {}, terms);
+    result.Report = solver.Solve(restLengths, result.Coordinates, pressOptions, callback, terms);
     result.TotalIterations += result.Report.Iterations;
     result.TotalFactorizations += result.Report.Factorizations;
     result.TotalTimings += result.Report.Timings;
     result.ContactDepth = penalty.Penetrations(result.Coordinates);
     ++result.ContactRounds;
+    if (result.Report.Aborted)
+    {
+      break;
+    }
   }
   result.ContactStiffness = penalty.Stiffness;
   result.ContactForce = result.ContactDepth.unaryExpr([&](double d) { return penalty.Force(d); });

@@ -32,12 +32,13 @@ public:
   /// one) against the obstacles: the penalty stiffness starts soft and grows tenfold per
   /// round until no surface point is deeper than the tolerance. Fills the contact fields of
   /// `result` and keeps the pressed equilibrium for the next blend. `others` are the
-  /// other terms of the blend (volume term, self-contact). Throws Error when the obstacles contain
-  /// every surface point.
+  /// other terms of the blend (volume term, self-contact); `callback` sees every round's
+  /// iterations (its false stops the round, and the pressing). Throws Error when the obstacles
+  /// contain every surface point.
   void Press(EquilibriumSolver& solver, const SpringNetwork& network,
     const std::vector<double>& weights, bool resumed, const Eigen::VectorXd& restLengths,
     const std::vector<const EnergyTerm*>& others, const ContactOptions& contact,
-    const EquilibriumOptions& options, BlendResult& result);
+    const EquilibriumOptions& options, const IterationCallback& callback, BlendResult& result);
 
 private:
   /// Start from the last pressed equilibrium; a point a moved obstacle now reaches deeper

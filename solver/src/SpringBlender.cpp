@@ -84,7 +84,7 @@ int SpringBlender::Internals::FirstBlendSubsteps(
 
 /// The equilibrium without obstacles at `weights`, in substeps from the warm start.
 void SpringBlender::Internals::SolveFreeBlend(const std::vector<double>& weights,
-  const EquilibriumOptions& options, const ProgressCallback& progress, BlendedRestLengths& rest,
+  const EquilibriumOptions& options, const BlendProgress& progress, BlendedRestLengths& rest,
   BlendResult& result)
 {
   std::vector<double> from;
@@ -97,15 +97,8 @@ void SpringBlender::Internals::SolveFreeBlend(const std::vector<double>& weights
     {
       w[k] = step == substeps ? weights[k] : (1.0 - t) * from[k] + t * weights[k];
     }
-    IterationCallback callback;
-    if (progress)
-    {
-      callback = [&](int iteration, double)
-      {
-        return progress(
-          (step - 1 + std::min(1.0, iteration / 20.0)) / substeps, "solving the equilibrium");
-      };
-    }
+    const IterationCallback callback =
+      progress.Solve(0, step - 1, substeps, "solving the equilibrium");
     result.Report = SolveAt(w, result.Coordinates, rest, options, callback);
     result.TotalIterations += result.Report.Iterations;
     result.TotalFactorizations += result.Report.Factorizations;
@@ -128,7 +121,8 @@ constexpr double BarrierKrylovTolerance = 0.1;
 /// where it has no crossing of its own (only where the shapes themselves cross), from the
 /// nearest such blend (or shape) in substeps otherwise.
 bool SpringBlender::Internals::ResolveSelfContact(const std::vector<double>& weights,
-  const EquilibriumOptions& options, BlendedRestLengths& rest, BlendResult& result)
+  const EquilibriumOptions& options, const BlendProgress& progress, BlendedRestLengths& rest,
+  BlendResult& result)
 {
   const SelfContactBarrier* barrier = SelfContactTerm();
   // The crossings counted on a second thread while this one finds the pairs in reach: two
@@ -179,7 +173,8 @@ bool SpringBlender::Internals::ResolveSelfContact(const std::vector<double>& wei
     {
       w[k] = step == substeps ? weights[k] : (1.0 - t) * from[k] + t * weights[k];
     }
-    result.Report = SolveAt(w, coordinates, rest, barrierOptions, {}, barrier);
+    result.Report = SolveAt(w, coordinates, rest, barrierOptions,
+      progress.Solve(1, step - 1, substeps, "resolving self-contact"), barrier);
     result.TotalIterations += result.Report.Iterations;
     result.TotalFactorizations += result.Report.Factorizations;
     result.TotalTimings += result.Report.Timings;
@@ -420,6 +415,9 @@ BlendResult SpringBlender::Blend(const std::vector<double>& weights,
   BlendResult result;
   BlendedRestLengths rest;
   const bool pressing = contact && !contact->Obstacles.empty();
+  // The phases: the free solve, self-contact (where it is on) and pressing (with obstacles).
+  const SelfContactBarrier* selfContact = impl.SelfContactTerm();
+  const BlendProgress blendProgress(progress, 1 + (selfContact ? 1 : 0) + (pressing ? 1 : 0));
   // Pressing against obstacles near the last pressed equilibrium (a dragged obstacle) starts
   // from that one: the free blend is not needed first.
   const bool resumeContact = pressing &&
@@ -433,14 +431,13 @@ BlendResult SpringBlender::Blend(const std::vector<double>& weights,
   }
   else
   {
-    impl.SolveFreeBlend(weights, options, progress, rest, result);
+    impl.SolveFreeBlend(weights, options, blendProgress, rest, result);
   }
-  const SelfContactBarrier* selfContact = impl.SelfContactTerm();
   // Where self-contact leaves the free blend as it is, its check already gave the figures.
   bool checked = false;
   if (selfContact && !resumeContact && !result.Report.Aborted)
   {
-    checked = !impl.ResolveSelfContact(weights, options, rest, result);
+    checked = !impl.ResolveSelfContact(weights, options, blendProgress, rest, result);
   }
   result.LinearCoordinates = impl.LinearCoordinates(weights);
   if (pressing && !result.Report.Aborted)
@@ -456,7 +453,7 @@ BlendResult SpringBlender::Blend(const std::vector<double>& weights,
       others.push_back(selfContact);
     }
     impl.Pressed.Press(*impl.Solver, impl.Network, weights, resumeContact, rest.RestLengths, others,
-      *contact, options, result);
+      *contact, options, blendProgress.Solve(selfContact ? 2 : 1, 0, 1, "pressing against the obstacles"), result);
     checked = checked && result.ContactRounds == 0;
   }
   if (checked)

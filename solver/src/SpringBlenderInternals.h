@@ -5,6 +5,7 @@
 
 #include "springblend/SpringBlender.h"
 
+#include "BlendProgress.h"
 #include "ContactContinuation.h"
 #include "RigWeights.h"
 #include "ShapeValidation.h"
@@ -152,7 +153,7 @@ struct SpringBlender::Internals
   /// Returns whether it changed the coordinates (else the result's self-contact figures are
   /// filled).
   bool ResolveSelfContact(const std::vector<double>& weights, const EquilibriumOptions& options,
-    BlendedRestLengths& rest, BlendResult& result);
+    const BlendProgress& progress, BlendedRestLengths& rest, BlendResult& result);
 
   Points LinearCoordinates(const std::vector<double>& weights) const
   {
@@ -187,7 +188,7 @@ struct SpringBlender::Internals
   int FirstBlendSubsteps(
     const std::vector<double>& weights, std::vector<double>& from, Points& coordinates) const;
   void SolveFreeBlend(const std::vector<double>& weights, const EquilibriumOptions& options,
-    const ProgressCallback& progress, BlendedRestLengths& rest, BlendResult& result);
+    const BlendProgress& progress, BlendedRestLengths& rest, BlendResult& result);
 
   /// The volume term at `weights` (null without one): V*_t blended like the rest lengths, and
   /// kept positive the same way where the weights extrapolate.

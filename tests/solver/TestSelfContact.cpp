@@ -468,6 +468,50 @@ TEST(SelfContact, ABarBentIntoARingDoesNotPassThroughItself)
   }
 }
 
+TEST(SelfContact, TheSelfContactSolveReportsItsPhaseAndStopsWhenAsked)
+{
+  const RingPair bars;
+  SpringBlender blender;
+  blender.Build({ bars.Straight.Points, bars.Bent.Points }, bars.Straight.Triangles);
+  std::vector<std::pair<double, std::string>> seen;
+  const BlendResult whole = blender.Blend(AlphaWeights(1.6), {}, [&](double f, const std::string& p)
+    {
+      seen.emplace_back(f, p);
+      return true;
+    });
+  ASSERT_GT(whole.SelfContactSolves, 0);
+  ASSERT_FALSE(seen.empty());
+  EXPECT_EQ(seen.front().second, "solving the equilibrium");
+  EXPECT_EQ(seen.back().second, "resolving self-contact");
+  for (size_t i = 0; i < seen.size(); ++i)
+  {
+    EXPECT_GE(seen[i].first, 0.0);
+    EXPECT_LE(seen[i].first, 1.0);
+    if (seen[i].second == "solving the equilibrium")
+    {
+      EXPECT_LE(seen[i].first, 0.5); // the first of two phases
+    }
+    else
+    {
+      EXPECT_GE(seen[i].first, 0.5);
+    }
+  }
+
+  // A stop asked in the self-contact solve ends it at once: one iteration, reported aborted.
+  blender.ClearWarmStarts();
+  int selfContactCalls = 0;
+  const BlendResult stopped =
+    blender.Blend(AlphaWeights(1.6), {}, [&](double, const std::string& phase)
+      {
+        selfContactCalls += phase == "resolving self-contact" ? 1 : 0;
+        return phase != "resolving self-contact";
+      });
+  EXPECT_TRUE(stopped.Report.Aborted);
+  EXPECT_FALSE(stopped.Report.Converged);
+  EXPECT_EQ(selfContactCalls, 1);
+  EXPECT_EQ(stopped.SelfContactSolves, 1);
+}
+
 TEST(SelfContact, TheLineSearchNeverLetsTheRingPassThroughBetweenIterates)
 {
   const RingPair bars;

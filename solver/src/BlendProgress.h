@@ -1,0 +1,52 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// SpringBlend solver: a blend's progress, phase by phase (the free solve, self-contact,
+// pressing against obstacles), for SpringBlender::Blend's ProgressCallback.
+#pragma once
+
+#include "springblend/EquilibriumSolver.h"
+#include "springblend/Types.h"
+
+#include <algorithm>
+#include <string>
+
+namespace springblend
+{
+
+/// The phases of a blend share [0, 1] equally, in order; within a phase its solves share its
+/// part equally, and a solve's iterations move it towards its end (it reaches it at
+/// `IterationsPerSolve`, then waits there). Each callback returns false where the user asked
+/// to stop, which ends the solve (EquilibriumReport::Aborted).
+class BlendProgress
+{
+public:
+  BlendProgress(const ProgressCallback& progress, int phases)
+    : Progress(progress)
+    , Phases(std::max(phases, 1))
+  {
+  }
+
+  /// For solve `solve` (0-based) of `solves` in phase `phase` (0-based), named `name`; empty
+  /// without a progress callback.
+  IterationCallback Solve(int phase, int solve, int solves, const std::string& name) const
+  {
+    if (!this->Progress)
+    {
+      return {};
+    }
+    const double begin = (phase + static_cast<double>(solve) / solves) / this->Phases;
+    const double share = 1.0 / (static_cast<double>(solves) * this->Phases);
+    const ProgressCallback& progress = this->Progress;
+    return [=, &progress](int iteration, double)
+    {
+      return progress(begin + share * std::min(1.0, iteration / IterationsPerSolve), name);
+    };
+  }
+
+  static constexpr double IterationsPerSolve = 20.0;
+
+private:
+  const ProgressCallback& Progress;
+  int Phases;
+};
+
+} // namespace springblend
