@@ -6,6 +6,7 @@ set(springblend_python_files
   __main__.py
   analysis.py
   cli.py
+  runs.py
   meshio.py
   messages.py
   animate.py

@@ -15,7 +15,7 @@ import time
 
 from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
 
-from . import cli, meshio, rig
+from . import meshio, rig, runs
 from .messages import SpringBlendError, install
 
 
@@ -105,7 +105,7 @@ def _solve_frames(blend, frames, indices, output, ext, template, progress, messa
     writer = vtkXMLPolyDataWriter()
     writer.SetDataModeToBinary()  # VTK 9.2 cannot read back appended data with field data
     rows, label = [], {"text": ""}
-    restart_clock = cli._watch(blend, progress, lambda: label["text"])
+    restart_clock = runs.watch(blend, progress, lambda: label["text"])
     for count, index in enumerate(indices):
         frame, channel = frames[index]
         weights = [1.0 - sum(channel)] + list(channel)
@@ -122,20 +122,20 @@ def _solve_frames(blend, frames, indices, output, ext, template, progress, messa
         writer.Write()
         meshio.write_surface(output(f"surface_{name}{ext}"), surface, template=template)
         messages.check()
-        for row in cli._report_rows(index, None, weights, blend.GetMeshOutput()):
+        for row in runs.report_rows(index, None, weights, blend.GetMeshOutput()):
             rows.append(dict(row, frame=f"{frame:g}"))
         mesh = blend.GetMeshOutput()
-        progress.show(f"{label['text']}  weights {cli._weights_text(weights)}  "
-                      f"{int(cli._field(mesh, 'Iterations')):3d} it  "
-                      f"{1000 * cli._field(mesh, 'SolveSeconds'):7.1f} ms", result=True)
+        progress.show(f"{label['text']}  weights {runs.weights_text(weights)}  "
+                      f"{int(runs.field(mesh, 'Iterations')):3d} it  "
+                      f"{1000 * runs.field(mesh, 'SolveSeconds'):7.1f} ms", result=True)
     return rows
 
 
 def _write_index(out_dir, frames, rows, target_count):
     entries = [(frame, f"blend_{_frame_name(frame)}.vtp") for frame, _ in frames]
-    cli._write_pvd(os.path.join(out_dir, "blend.pvd"), entries)
-    columns = ["frame"] + cli.REPORT_COLUMNS[:3] + [f"weight_{k}" for k in
-                                                    range(target_count + 1)] + cli.REPORT_COLUMNS[3:]
+    runs.write_pvd(os.path.join(out_dir, "blend.pvd"), entries)
+    columns = ["frame"] + runs.REPORT_COLUMNS[:3] + [f"weight_{k}" for k in
+                                                    range(target_count + 1)] + runs.REPORT_COLUMNS[3:]
     with open(os.path.join(out_dir, "report.csv"), "w", newline="", encoding="utf-8") as f:
         w = csv.DictWriter(f, fieldnames=columns)
         w.writeheader()
@@ -146,7 +146,7 @@ def run_animate(args, progress=None):
     comm = _communicator()
     rank, size = (comm.Get_rank(), comm.Get_size()) if comm else (0, 1)
     messages = install()
-    progress = progress or (cli.Progress() if rank == 0 else cli.Progress(open(os.devnull, "w")))
+    progress = progress or (runs.Progress() if rank == 0 else runs.Progress(open(os.devnull, "w")))
     messages.on_warning = lambda line: progress.say(f"springblend: warning: {line}")
     if os.path.exists(args.output) and not os.path.isdir(args.output):
         raise SpringBlendError(f"{args.output}: exists and is not a folder (-o names the output "
@@ -155,9 +155,9 @@ def run_animate(args, progress=None):
     if not os.path.isfile(args.channels):
         raise SpringBlendError(f"{args.channels}: no such file")
     frames = read_channels(args.channels, len(args.targets))
-    source, targets, obstacles = cli.read_inputs(args.source, args.targets, args.obstacle or [],
+    source, targets, obstacles = runs.read_inputs(args.source, args.targets, args.obstacle or [],
                                                  messages, args)
-    blend = cli.make_filter(source, targets, args, obstacles)
+    blend = runs.make_filter(source, targets, args, obstacles)
     ext = os.path.splitext(args.source)[1]
     template = args.source if ext.lower() == ".obj" else None
     existed, written = os.path.isdir(args.output), []

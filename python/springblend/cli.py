@@ -17,31 +17,23 @@ output folder is made; a bad option is refused by the argument parser (exit stat
 """
 import argparse
 import csv
+import functools
 import math
 import os
-import shutil
 import sys
 import time
 
-from vtkmodules.vtkCommonCore import vtkCommand, vtkIdList
 from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridWriter
 
 from . import meshio, rig
 from .messages import SpringBlendError, install
-
-REPORT_COLUMNS = ["step", "alpha", "weights", "method", "converged", "iterations", "seconds",
-                  "volume_error", "area_error", "tri_area_mean", "tri_area_max", "inverted_tets",
-                  "max_penetration", "contact_points", "self_intersections"]
+from .runs import (REPORT_COLUMNS, OutputFolder, Progress, field, make_filter, read_inputs,
+                   report_rows, watch, weights_text, write_pvd)
 
 # The options that take a value: a value that looks like a negative number ("-0.2,0.7,0.5")
 # is that value, not an option.
 _VALUE_OPTIONS = ("--weights", "--alpha", "--steps", "--tolerance", "--max-iterations",
                   "--bending-stiffness", "--shell-thickness", "--anchors", "--obstacle", "--inbetween", "--channels")
-
-
-def _field(data, name, default=float("nan")):
-    array = data.GetFieldData().GetArray(name)
-    return array.GetValue(0) if array is not None else default
 
 
 # ---------------------------------------------------------------------------------------------
@@ -58,11 +50,13 @@ def _number(text):
 
 
 def _number_in(low, high, low_open=False):
+    bounds = (f">= {low:g}" if high >= 1e299 else  # VTK_DOUBLE_MAX: no upper bound
+              f"in ({low:g}, {high:g}]" if low_open else f"in [{low:g}, {high:g}]")
+
     def parse(text):
         value = _number(text)
         if value < low or value > high or (low_open and value == low):
-            bounds = f"({low:g}, {high:g}]" if low_open else f"[{low:g}, {high:g}]"
-            raise argparse.ArgumentTypeError(f"expected a number in {bounds}, got '{text}'")
+            raise argparse.ArgumentTypeError(f"expected a number {bounds}, got '{text}'")
         return value
     return parse
 
@@ -107,210 +101,6 @@ def _join_negative_values(argv):
     return out
 
 
-def parse_anchors(text):
-    """Point ids from "3,17,42" or from a file of ids separated by spaces, commas or lines."""
-    if text is None:
-        return []
-    if os.path.isfile(text):
-        with open(text, encoding="utf-8") as stream:
-            text = stream.read()
-    try:
-        return [int(t) for t in text.replace(",", " ").split()]
-    except ValueError:
-        raise SpringBlendError(f"--anchors: expected point ids or a file of them, got '{text[:40]}'")
-
-
-# ---------------------------------------------------------------------------------------------
-# The terminal: one progress line, redrawn, with warnings and the results above it.
-
-class Progress:
-    """The progress line on stderr. On a terminal it is redrawn in place and erased when the
-    run is refused; in a log, a step's line appears only once the step has taken `interval`
-    seconds, then at most once per interval (a quick refusal prints its error line alone)."""
-
-    def __init__(self, stream=None, interval=2.0):
-        self.stream = stream or sys.stderr
-        self.tty = self.stream.isatty()
-        self.interval = interval
-        self.text, self.width = "", 0
-        self.started = self.drawn_at = time.perf_counter()
-
-    def restart(self):
-        """A new step: its clock starts now."""
-        self.started = time.perf_counter()
-
-    def show(self, text, force=False, result=False):
-        """Show `text` as the progress line: a phase change (`force`) at once on a terminal,
-        a step's `result` at once everywhere, anything else at most once per interval."""
-        now = time.perf_counter()
-        if not result:
-            waited = now - self.drawn_at >= self.interval
-            if self.tty and not (force or waited):
-                return
-            if not self.tty and (now - self.started < self.interval or not waited):
-                return
-        self.text, self.drawn_at = text, now
-        if self.tty:
-            self.stream.write("\r" + text.ljust(self.width))
-            self.width = len(text)
-        else:
-            self.stream.write(text + "\n")
-        self.stream.flush()
-
-    def say(self, line):
-        """A line of its own above the progress line (a warning)."""
-        if self.tty and self.width:
-            self.stream.write("\r" + " " * self.width + "\r")
-        self.stream.write(line + "\n")
-        if self.tty and self.width:
-            self.stream.write(self.text)
-        self.stream.flush()
-
-    def finish(self, line=None, erase=False):
-        """The progress line stays (or is erased); `line` below it."""
-        if self.tty and self.width:
-            self.stream.write("\r" + " " * self.width + "\r" if erase else "\n")
-        self.width = 0
-        if line:
-            self.stream.write(line + "\n")
-        self.stream.flush()
-
-
-def _watch(blend, progress, label):
-    """Show the filter's phase while it works: building the network, then solving."""
-    phase_shown = {"phase": None}
-
-    def on_progress(obj, event):
-        fraction = obj.GetProgress()
-        building = fraction < 0.5
-        # The filter names the phase under way (tetrahedralizing, embedding target 2 of 3,
-        # untangling 5 tets in target 2, ...); the line shows it within the network build.
-        detail = obj.GetProgressText() if building else None
-        phase = "building the spring network" if building else "solving the equilibrium"
-        if detail:
-            phase = f"{phase}: {detail}"
-        changed = phase != phase_shown["phase"]
-        phase_shown["phase"] = phase
-        done = fraction / 0.5 if building else (fraction - 0.5) / 0.5
-        progress.show(f"{label()}  {phase} {100 * min(done, 1.0):3.0f} %  "
-                      f"{time.perf_counter() - progress.started:6.1f} s", force=changed)
-
-    blend.AddObserver(vtkCommand.ProgressEvent, on_progress)
-
-    def restart():
-        progress.restart()
-        phase_shown["phase"] = None
-
-    return restart
-
-
-# ---------------------------------------------------------------------------------------------
-# The output folder: made only once the inputs are accepted, removed again on failure.
-
-class OutputFolder:
-    def __init__(self, path):
-        if os.path.exists(path) and not os.path.isdir(path):
-            raise SpringBlendError(f"{path}: exists and is not a folder (-o names the output folder)")
-        self.path, self.created, self.written = path, False, []
-
-    def make(self):
-        if not os.path.isdir(self.path):
-            os.makedirs(self.path)
-            self.created = True
-
-    def file(self, name):
-        path = os.path.join(self.path, name)
-        self.written.append(path)
-        return path
-
-    def discard(self):
-        """What this run made: the folder it created, or the files it wrote into one there."""
-        if self.created:
-            shutil.rmtree(self.path, ignore_errors=True)
-        else:
-            for path in self.written:
-                if os.path.isfile(path):
-                    os.remove(path)
-
-
-# ---------------------------------------------------------------------------------------------
-# blend
-
-def make_filter(source, targets, options, obstacles=()):
-    """A vtkSpringBlendFilter set up from the command-line options."""
-    from .SpringBlendFilters import vtkSpringBlendFilter
-    blend = vtkSpringBlendFilter()
-    blend.SetSourceData(source)
-    for target in targets:
-        blend.AddTargetData(target)
-    blend.SetTolerance(options.tolerance)
-    blend.SetMaxIterations(options.max_iterations)
-    blend.SetBendingStiffness(options.bending_stiffness)
-    blend.SetShellThickness(getattr(options, "shell_thickness", 0.01))
-    blend.SetSelfCollision(getattr(options, "self_collision", True))
-    blend.SetSelfContactDistance(getattr(options, "self_contact_distance", 0.002))
-    for obstacle in obstacles:
-        blend.AddObstacleData(obstacle)
-    anchors = parse_anchors(getattr(options, "anchors", None))
-    if anchors:
-        ids = vtkIdList()
-        for a in anchors:
-            ids.InsertNextId(a)
-        blend.SetAnchorPointIds(ids)
-    rig.apply_rig(blend, options, len(targets))
-    return blend
-
-
-def read_inputs(source_path, target_paths, obstacle_paths, messages, options=None):
-    """The shapes and obstacles, every path checked first; messages name them by their files.
-    The targets keep the --weight-map array of `options`."""
-    for path in [source_path, *target_paths, *obstacle_paths]:
-        meshio.check_readable(path)
-    messages.name_inputs(source_path, target_paths, obstacle_paths)
-    return (meshio.read_surface(source_path), rig.read_targets(target_paths, options),
-            [meshio.read_surface(p) for p in obstacle_paths])
-
-
-def _weights_text(weights):
-    return ", ".join(f"{w:g}" for w in weights)
-
-
-def _report_rows(step, alpha, weights, mesh):
-    common = dict(step=step, alpha="" if alpha is None else f"{alpha:.6g}",
-                  weights=" ".join(f"{w:.6g}" for w in weights),
-                  **{f"weight_{k}": f"{w:.6g}" for k, w in enumerate(weights)})
-    inverted = _field(mesh, "InvertedTets", None)
-    linear_inverted = _field(mesh, "LinearInvertedTets", None)
-    spring = dict(common, method="spring", converged=int(_field(mesh, "Converged")),
-                  iterations=int(_field(mesh, "Iterations")),
-                  seconds=f"{_field(mesh, 'SolveSeconds'):.4f}",
-                  volume_error=f"{_field(mesh, 'VolumeError'):.6e}",
-                  area_error=f"{_field(mesh, 'AreaError'):.6e}",
-                  tri_area_mean=f"{_field(mesh, 'TriangleAreaDistortionMean'):.6e}",
-                  tri_area_max=f"{_field(mesh, 'TriangleAreaDistortionMax'):.6e}",
-                  inverted_tets="" if inverted is None else int(inverted),
-                  max_penetration=f"{_field(mesh, 'MaxPenetration'):.3e}",
-                  contact_points=int(_field(mesh, "ContactPoints", 0)),
-                  self_intersections=int(_field(mesh, "SelfIntersections", 0)))
-    linear = dict(common, method="linear", converged=1, iterations=0, seconds="0",
-                  volume_error=f"{_field(mesh, 'LinearVolumeError'):.6e}",
-                  area_error=f"{_field(mesh, 'LinearAreaError'):.6e}",
-                  tri_area_mean=f"{_field(mesh, 'LinearTriangleAreaDistortionMean'):.6e}",
-                  tri_area_max=f"{_field(mesh, 'LinearTriangleAreaDistortionMax'):.6e}",
-                  inverted_tets="" if linear_inverted is None else int(linear_inverted),
-                  max_penetration="", contact_points="", self_intersections="")
-    return [spring, linear]
-
-
-def _write_pvd(path, entries):
-    with open(path, "w", encoding="utf-8") as stream:
-        stream.write('<?xml version="1.0"?>\n<VTKFile type="Collection" version="0.1">\n'
-                     "  <Collection>\n")
-        for time_value, name in entries:
-            stream.write(f'    <DataSet timestep="{time_value:.6g}" part="0" file="{name}"/>\n')
-        stream.write("  </Collection>\n</VTKFile>\n")
-
-
 def run_blend(source_path, target_paths, out_dir, alphas, options, weights=None, progress=None):
     """Blend SOURCE into the TARGETs at each alpha (or once with `weights`); returns the rows.
 
@@ -335,12 +125,12 @@ def run_blend(source_path, target_paths, out_dir, alphas, options, weights=None,
     writer.SetDataModeToBinary()
     rows, entries, start = [], [], time.perf_counter()
     step_label = {"text": ""}
-    restart_clock = _watch(blend, progress, lambda: step_label["text"])
+    restart_clock = watch(blend, progress, lambda: step_label["text"])
     try:
         for step, alpha in enumerate(alphas):
             step_weights = weights if weights is not None else [1.0 - alpha, alpha]
             what = (f"alpha {alpha:6.3f}" if weights is None
-                    else f"weights {_weights_text(step_weights)}")
+                    else f"weights {weights_text(step_weights)}")
             step_label["text"] = f"[{step + 1:3d}/{len(alphas)}] {what}"
             restart_clock()
             if weights is None:
@@ -357,17 +147,17 @@ def run_blend(source_path, target_paths, out_dir, alphas, options, weights=None,
             meshio.write_surface(output.file(f"surface_{step:03d}{ext}"), blend.GetSurfaceOutput(),
                                  template=template)
             messages.check()
-            rows += _report_rows(step, alpha, step_weights, mesh)
+            rows += report_rows(step, alpha, step_weights, mesh)
             progress.show(
-                f"{step_label['text']}  {int(_field(mesh, 'Iterations')):3d} it  "
-                f"{1000 * _field(mesh, 'SolveSeconds'):7.1f} ms  volume error: spring "
-                f"{100 * _field(mesh, 'VolumeError'):+7.3f} %  linear "
-                f"{100 * _field(mesh, 'LinearVolumeError'):+7.3f} %", result=True)
+                f"{step_label['text']}  {int(field(mesh, 'Iterations')):3d} it  "
+                f"{1000 * field(mesh, 'SolveSeconds'):7.1f} ms  volume error: spring "
+                f"{100 * field(mesh, 'VolumeError'):+7.3f} %  linear "
+                f"{100 * field(mesh, 'LinearVolumeError'):+7.3f} %", result=True)
         progress.finish(f"{blend.GetNumberOfNetworkPoints()} points "
                         f"({source.GetNumberOfPoints()} on the surface), {blend.GetNumberOfTets()} "
                         f"tets, {blend.GetNumberOfSprings()} springs; {len(alphas)} steps in "
                         f"{time.perf_counter() - start:.2f} s")
-        _write_pvd(output.file("blend.pvd"), entries)
+        write_pvd(output.file("blend.pvd"), entries)
         columns = REPORT_COLUMNS[:3] + [f"weight_{k}" for k in range(len(targets) + 1)] \
             + REPORT_COLUMNS[3:]
         with open(output.file("report.csv"), "w", newline="", encoding="utf-8") as f:
@@ -416,7 +206,7 @@ def run_analyze(args, progress=None):
                                              messages, args)
     blend = make_filter(source, targets, args, obstacles)
     alphas = [args.alpha] if args.alpha is not None else [i / args.steps for i in range(args.steps + 1)]
-    restart_clock = _watch(blend, progress, lambda: f"[  1/{len(alphas)}] alpha {alphas[0]:6.3f}")
+    restart_clock = watch(blend, progress, lambda: f"[  1/{len(alphas)}] alpha {alphas[0]:6.3f}")
     try:
         restart_clock()
         blend.SetAlpha(alphas[0])
@@ -464,31 +254,56 @@ def _add_alpha_options(parser, weights):
                                 "1; negative weights extrapolate); needed with several targets")
 
 
+@functools.lru_cache(maxsize=None)
+def _fresh_filter():
+    from .SpringBlendFilters import vtkSpringBlendFilter
+    return vtkSpringBlendFilter()
+
+
+def _filter_default(name):
+    """The filter's own default of property `name`: the options have none of their own (an
+    option not given leaves the filter's default), so CLI, filter and panel agree."""
+    return getattr(_fresh_filter(), "Get" + name)()
+
+
+def _filter_number(name, integer=False):
+    """A parser of values in the filter's own range of property `name`."""
+    fresh = _fresh_filter()
+    low, high = getattr(fresh, f"Get{name}MinValue")(), getattr(fresh, f"Get{name}MaxValue")()
+    return _integer_in(int(low), int(high)) if integer else _number_in(low, high)
+
+
 def _add_contact_options(parser):
     parser.add_argument("--obstacle", action="append", metavar="FILE",
                         help="a closed obstacle surface the blend presses against (repeatable)")
     parser.add_argument("--anchors", metavar="IDS|FILE",
                         help="point ids that follow the linear blend: '3,17,42' or a file of ids "
                              "(default with obstacles: the points that move least)")
-    parser.add_argument("--self-collision", action=argparse.BooleanOptionalAction, default=True,
-                        help="keep the blended surface from passing through itself (default on; "
+    on = "on" if _filter_default("SelfCollision") else "off"
+    parser.add_argument("--self-collision", action=argparse.BooleanOptionalAction,
+                        help=f"keep the blended surface from passing through itself (default {on}; "
                              "it changes no blend that does not touch itself)")
-    parser.add_argument("--self-contact-distance", type=_number_in(1e-5, 0.1), default=0.002,
+    parser.add_argument("--self-contact-distance", type=_filter_number("SelfContactDistance"),
                         help="parts of the surface closer than this fraction of the diagonal "
-                             "push each other apart, in [1e-5, 0.1] (default 0.002)")
+                             "push each other apart "
+                             f"(default {_filter_default('SelfContactDistance'):g})")
 
 
 def _add_solver_options(parser):
-    parser.add_argument("--tolerance", type=_number_in(0.0, 0.1, low_open=True), default=1e-6,
-                        help="convergence tolerance relative to the diagonal, in (0, 0.1] "
-                             "(default 1e-6)")
-    parser.add_argument("--max-iterations", type=_integer_in(1, 100000), default=1000,
-                        help="Newton iterations at most per solve, in [1, 100000] (default 1000)")
-    parser.add_argument("--bending-stiffness", type=_number_in(0.0, 1e12), default=0.1,
-                        help="bending spring stiffness, structure springs have 1 (default 0.1)")
-    parser.add_argument("--shell-thickness", type=_number_in(1e-4, 0.5), default=0.01,
+    parser.add_argument("--tolerance", type=_filter_number("Tolerance"),
+                        help="convergence tolerance relative to the diagonal "
+                             f"(default {_filter_default('Tolerance'):g})")
+    parser.add_argument("--max-iterations", type=_filter_number("MaxIterations", integer=True),
+                        help="iterations at most per solve "
+                             f"(default {_filter_default('MaxIterations')})")
+    parser.add_argument("--bending-stiffness", type=_filter_number("BendingStiffness"),
+                        help="bending spring stiffness, structure springs have "
+                             f"{_filter_default('StructureStiffness'):g} "
+                             f"(default {_filter_default('BendingStiffness'):g})")
+    parser.add_argument("--shell-thickness", type=_filter_number("ShellThickness"),
                         help="thickness of the shell of tets behind an open source (a face), "
-                             "as a fraction of its diagonal, in [1e-4, 0.5] (default 0.01)")
+                             "as a fraction of its diagonal "
+                             f"(default {_filter_default('ShellThickness'):g})")
 
 
 SHAPE_HELP = "surface (" + ", ".join(meshio.SURFACE_EXTENSIONS) + ")"

@@ -66,12 +66,12 @@ def test_a_refusal_into_an_existing_folder_leaves_it_as_it_was(ball_pair, env, t
 
 
 @pytest.mark.parametrize("option, message", [
-    (["--tolerance", "0"], "argument --tolerance: expected a number in (0, 0.1], got '0'"),
+    (["--tolerance", "0"], "argument --tolerance: expected a number in [1e-12, 0.1], got '0'"),
     (["--tolerance", "abc"], "argument --tolerance: expected a number, got 'abc'"),
     (["--max-iterations", "0"], "argument --max-iterations: expected an integer in [1, 100000]"),
     (["--steps", "0"], "argument --steps: expected an integer in [1, 100000], got '0'"),
     (["--alpha", "nan"], "argument --alpha: expected a finite number, got 'nan'"),
-    (["--bending-stiffness", "-1"], "argument --bending-stiffness: expected a number in [0,"),
+    (["--bending-stiffness", "-1"], "argument --bending-stiffness: expected a number >= 0"),
     (["--weights", "0.5,x"], "argument --weights: expected numbers separated by commas"),
     (["--weights", "0.2,0.3,0.5"], "--weights: 3 weights for 2 shapes"),
 ])
