@@ -233,8 +233,8 @@ public:
   /// How a free blend finds its equilibrium (all stop at the same convergence test; contact
   /// solves always use Newton): FACTORED_QUASI_NEWTON (default) L-BFGS whose initial Hessian is
   /// the kept sparse Cholesky factor of the projected Hessian, refactored when it gets slow
-  /// (one triangular solve per iteration, no Hessian assembly between factorizations; 2-3x
-  /// faster per step than Newton on sweeps, bench/README.md); NEWTON truncated Newton (CG on
+  /// (one triangular solve per iteration, no Hessian assembly between factorizations; faster
+  /// per step than Newton on sweeps, bench/README.md); NEWTON truncated Newton (CG on
   /// the exact Hessian with the kept factor as preconditioner: the validation path);
   /// LAPLACIAN_QUASI_NEWTON L-BFGS with the spring Laplacian, factored once per network
   /// (more, cheaper iterations; half the memory). docs/method.md, section 5.
@@ -350,10 +350,10 @@ public:
   ///@}
 
   ///@{
-  /// Newton iterations at most per solve, default 1000, in [1, 100000] (a free blend takes
-  /// about 10 from a warm start; a shape pressed hard against an obstacle converges linearly
-  /// and took up to about 500 on the finger). A solve that does not converge outputs its best
-  /// iterate with `Converged` = 0 and a warning.
+  /// Newton iterations at most per solve, default 1000, in [1, 100000] (a free blend from a
+  /// warm start takes few; a shape pressed hard against an obstacle converges linearly and can
+  /// take hundreds: bench/README.md). A solve that does not converge outputs its best iterate
+  /// with `Converged` = 0 and a warning.
   vtkSetClampMacro(MaxIterations, int, 1, 100000);
   vtkGetMacro(MaxIterations, int);
   ///@}

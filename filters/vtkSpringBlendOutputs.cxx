@@ -50,7 +50,8 @@ vtkSmartPointer<vtkPoints> ToPoints(const springblend::Points& coordinates)
 }
 
 /// Cells of one size, a row of point ids each, in one connectivity array (not cell by cell:
-/// inserting the face's 66,805 tets and their springs one by one took 45-50 ms of every update).
+/// inserting the ICT face's tets and springs one by one was a noticeable part of every update;
+/// bench/README.md).
 template <class Rows>
 vtkSmartPointer<vtkCellArray> FixedSizeCells(const Rows& rows)
 {

@@ -13,10 +13,10 @@ namespace springblend
 /// the kept factor is a chain of small triangular and matrix-vector products bound by memory
 /// bandwidth: a second thread does not make it faster, and OpenBLAS's idle threads wait by
 /// spinning in sched_yield between the calls, so on a busy machine (a parallel test run, a
-/// build beside ParaView) two threads made the solves 2 to 4 times slower (cactus sweep: 145 ms
-/// of triangular solves per step with one thread, 597 ms with two). The factorizations keep
-/// the process's setting (their dense supernode updates do gain from threads), except where
-/// the single-precision factorization runs two halves of its tree on two threads of its own.
+/// build beside ParaView) two threads made the solves several times slower (bench/README.md).
+/// The factorizations keep the process's setting (their dense supernode updates do gain from
+/// threads), except where the single-precision factorization runs two halves of its tree on
+/// two threads of its own.
 class SingleBlasThread
 {
 public:

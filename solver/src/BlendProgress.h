@@ -37,9 +37,7 @@ public:
     const double share = 1.0 / (static_cast<double>(solves) * this->Phases);
     const ProgressCallback& progress = this->Progress;
     return [=, &progress](int iteration, double)
-    {
-      return progress(begin + share * std::min(1.0, iteration / IterationsPerSolve), name);
-    };
+    { return progress(begin + share * std::min(1.0, iteration / IterationsPerSolve), name); };
   }
 
   static constexpr double IterationsPerSolve = 20.0;

@@ -181,7 +181,7 @@ EmbeddingResult EmbedInterior(const SpringNetwork& network, const Points& source
     }
     // No global redo with the inversion barrier where this solve inverts tets: the
     // untangling below fixes them locally, from here. On the 64k bent bar the redo from the
-    // start crawled (line-search steps of 1e-3 against the barrier: 805 s in all).
+    // start crawled (line-search steps of 1e-3 against the barrier; bench/README.md).
     EquilibriumOptions unguarded = options.Equilibrium;
     unguarded.PreventInversion = false;
     result.Report = solver.Solve(restLengths, result.Coordinates, unguarded,
@@ -222,8 +222,8 @@ EmbeddingResult EmbedInterior(const SpringNetwork& network, const Points& source
     local.SetInversionBarrier({ source });
     // Truncated Newton whatever the blends use, as for the self-contact barrier: the stiffened
     // tets and the barrier make a stiff problem whose Hessian L-BFGS only learns from its pairs
-    // (the 64k bent bar's first round, 3 tets: L-BFGS on the kept factor was still in its line
-    // searches after 17 minutes; truncated Newton takes 4 iterations and 1.6 s).
+    // (the 64k bent bar's first round, 3 tets: L-BFGS on the kept factor crawled in its line
+    // searches where truncated Newton takes a few iterations; bench/README.md).
     EquilibriumOptions untangling = options.Equilibrium;
     untangling.Method = EquilibriumMethod::TruncatedNewton;
     untangling.MaxIterations = std::min(untangling.MaxIterations, options.UntanglingIterations);

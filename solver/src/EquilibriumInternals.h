@@ -173,7 +173,7 @@ struct EquilibriumSolver::Internals
   /// H^-1 b with the fresh factor of the Hessian assembled last: a Newton step. A
   /// single-precision factor's solve is refined once (x += H^-1 (b - H x)), since its error,
   /// small against the step, is not small against a stiff penalty's force (a pressing contact:
-  /// the finger pressed by a blocking sphere took 56 s instead of 8.5).
+  /// unrefined, the finger pressed by a blocking sphere converged far slower; bench/README.md).
   Eigen::VectorXd NewtonSolve(const Eigen::VectorXd& b)
   {
     Eigen::VectorXd x = SolveWithFactor(b);

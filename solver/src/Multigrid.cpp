@@ -22,18 +22,17 @@ constexpr int MostLevels = 10;
 constexpr int Modes = 6;
 /// The strength of coupling (Aggregate) below which the coarse levels' aggregation ignores a
 /// coupling; on the finest level every spring couples. Without it the second level of a 16k
-/// bent bar (5,148 unknowns, 500 entries per row) made 3 aggregates, and the V-cycle did
-/// little (51 L-BFGS iterations per step); with 0.08 (Vanek's value) 726, 32 iterations.
+/// bent bar (5,148 unknowns, 500 entries per row) made a handful of aggregates, and the
+/// V-cycle did little; 0.08 (Vanek's value) coarsens it well (bench/README.md).
 constexpr double CoarseStrengthThreshold = 0.08;
 /// Only the finest level's prolongator is smoothed; the coarser ones are the tentative ones
 /// (plain aggregation). Smoothed there too, the third level of the 64k bent bar (3,108
-/// unknowns) was 90 % dense and its Galerkin products most of a setup: 56 s per step of the
-/// 6-step sweep (3.2 setups per step at 7 s each) against 34 s (3.6 s each), with the same
-/// iterations.
+/// unknowns) was 90 % dense and its Galerkin products most of a setup, with the same
+/// iterations, a slower step (bench/README.md).
 /// Setup rebuilds the whole hierarchy every this many calls; between, only the finest level
-/// takes the new matrix. Measured on the bent bar's 6-step sweep (4k / 16k surface points):
-/// rebuilding every time 1044 / 7466 ms per step (the Galerkin products dominate), never
-/// 848 ms at 4k with twice the iterations, every 4th 455 / 4829 ms.
+/// takes the new matrix. On the bent bar's 6-step sweep rebuilding every time was slowest (the
+/// Galerkin products dominate), never rebuilding took twice the iterations, every 4th was
+/// fastest (bench/README.md).
 constexpr int RebuildEvery = 4;
 
 struct Level

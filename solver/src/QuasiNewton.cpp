@@ -19,8 +19,9 @@ namespace
 constexpr double StaleFactorStep = 0.125;
 constexpr int StaleFactorCuts = 2;
 /// ... and after RefactorQuasiNewtonIterations with one factor, refactor unless the gradient
-/// is within this many times its tolerance (ICT face sweep: 2 of 6 factorizations saved, the
-/// first one at 2e-7 a step before it converged; finger and cactus sweeps unchanged).
+/// is within this many times its tolerance: that close, a few more iterations cost less than a
+/// factorization (it saved some on the ICT face's sweep, none on the finger's or the cactus's;
+/// bench/README.md).
 constexpr double FinishWithFactorResidual = 100.0;
 /// A solve whose gradient has not fallen tenfold in StallWindow iterations has stalled (L-BFGS
 /// crawling against a term its pairs do not learn, as a stiff volume term): it stops, and

@@ -452,8 +452,8 @@ void SelfContactBarrier::ForEachCandidate(const Points& points, Visit&& visit, b
   std::lock_guard<std::mutex> guard(Cache->Lock);
   if (!keep && !NearCache(points))
   {
-    // A one-off query (the check of a free blend): a search at dhat costs a third of one at
-    // the kept pairs' 2 dhat.
+    // A one-off query (the check of a free blend): a search at dhat costs much less than one at
+    // the kept pairs' 2 dhat (bench/README.md).
     ForEachCandidateByTree(points, Dhat, visit);
     return;
   }

@@ -89,7 +89,7 @@ bool SingleSupernodalFactor::Analyze(const cholmod_factor& symbolic, const Matri
 namespace
 {
 /// A factor with fewer entries than this is factored and solved on one thread (starting a
-/// second costs more: the finger's 0.6 million entries factored in 22 ms on one, 30 on two).
+/// second costs more than it gains on a small factor such as the finger's; bench/README.md).
 constexpr long ParallelEntries = 1L << 20;
 /// The split goes down the tree until the two halves differ by at most this fraction (at
 /// most MaxSplitDescents supernodes down) ...

@@ -9,11 +9,11 @@
 // class takes CHOLMOD's ordering and supernodes and does the numeric part itself,
 // right-looking: each supernode's diagonal block by LAPACK's spotrf, the rows below it by
 // strsm, its whole update by one ssyrk, scattered into the supernodes of its rows. One BLAS call
-// per supernode where CHOLMOD's left-looking code makes one per pair of supernodes: on the ICT
-// face's shell (67k unknowns, 19 million entries in L) 0.30-0.41 s against CHOLMOD's
-// 1.0-1.4 s. A factor of a million entries or more is factored and solved on two threads,
-// two halves of its tree (whole subtrees) each on its own, then the supernodes above them:
-// 0.22-0.25 s there, and 20 against 32-36 ms per solve.
+// per supernode where CHOLMOD's left-looking code makes one per pair of supernodes: several
+// times faster on the ICT face's shell (67k unknowns, 19 million entries in L). A factor of a
+// million entries or more is factored and solved on two threads, two halves of its tree (whole
+// subtrees) each on its own, then the supernodes above them, which makes both faster again
+// (bench/README.md).
 #pragma once
 
 #include <cholmod.h>

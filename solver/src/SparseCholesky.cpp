@@ -29,7 +29,7 @@ public:
   /// The symbolic analysis with a fill-reducing ordering that keeps the matrix's blocks of
   /// `blockSize` unknowns together (a point's three coordinates): CHOLMOD's orderings (AMD,
   /// and METIS where AMD fills much) on the block graph, blockSize^2 times smaller than the
-  /// matrix's (ICT face's shell: 0.66 -> 0.44 s, the same fill).
+  /// matrix's (faster on the ICT face's shell, with the same fill; bench/README.md).
   void AnalyzeByBlocks(const SparseCholesky::Matrix& lower, int blockSize)
   {
     const int n = static_cast<int>(lower.rows());

@@ -22,8 +22,8 @@ public:
   /// The lower triangle of a symmetric matrix, column major.
   using Matrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
   /// What the numeric factorizations and solves keep. Single: with CHOLMOD, a
-  /// single-precision supernodal factor on CHOLMOD's analysis (SingleSupernodal.h; 3x faster
-  /// to factor and half the memory traffic to solve with, relative error about 1e-6), for the
+  /// single-precision supernodal factor on CHOLMOD's analysis (SingleSupernodal.h; faster to
+  /// factor and half the memory traffic to solve with, relative error about 1e-6), for the
   /// uses that need an approximate inverse only; where a pivot is not positive in single
   /// precision, CHOLMOD's double factorization decides and is kept. Without CHOLMOD both are
   /// Eigen's double SimplicialLLT.

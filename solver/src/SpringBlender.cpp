@@ -31,7 +31,7 @@ int SpringBlender::Internals::FirstBlendSubsteps(
   {
     // Two, not one: halfway between a solved blend and a shape (the jaw at 5/6 between 2/3
     // and the open jaw), the shape's offset is the linear blend's, and the blend's can be
-    // far closer (jawOpen at 5/6 in a sweep: 34 -> 27 iterations, 3 -> 1 factorizations).
+    // far closer (jawOpen at 5/6 in a sweep: fewer iterations and factorizations; bench/README.md).
     double lowest = std::numeric_limits<double>::infinity();
     const auto consider = [&](const Points& start, const std::vector<double>& weightsOfStart)
     {
@@ -49,9 +49,9 @@ int SpringBlender::Internals::FirstBlendSubsteps(
       consider(linear + (near->Coordinates - LinearCoordinates(near->Weights)), near->Weights);
     }
     // Between two (the jaw at 5/6 between 2/3 and the open jaw), their offsets interpolated
-    // start closer than either (jawOpen at 5/6 in a sweep: 21 -> 6 iterations); with a third
+    // start closer than either (jawOpen at 5/6 in a sweep: far fewer iterations); with a third
     // on their line, quadratically (the jaw at 2/3 between 1/2 and the open jaw, 1/3 beside:
-    // 15 -> 8).
+    // fewer too; bench/README.md).
     const SolvedBlend* a = nullptr;
     const SolvedBlend* b = nullptr;
     double s = 0.0;
@@ -126,7 +126,7 @@ bool SpringBlender::Internals::ResolveSelfContact(const std::vector<double>& wei
 {
   const SelfContactBarrier* barrier = SelfContactTerm();
   // The crossings counted on a second thread while this one finds the pairs in reach: two
-  // searches of their own, each about half of the check (ICT face: 2 x 25-45 ms an update).
+  // searches of their own, each about half of the check (ICT face: bench/README.md).
   std::future<std::vector<std::pair<int, int>>> counted = std::async(std::launch::async,
     [&] { return SelfIntersectingTrianglePairs(result.Coordinates, Network.SurfaceTriangles); });
   const std::vector<SelfContactPair> active = barrier->ActivePairs(result.Coordinates);
@@ -161,9 +161,8 @@ bool SpringBlender::Internals::ResolveSelfContact(const std::vector<double>& wei
   barrierOptions.Method = EquilibriumMethod::TruncatedNewton;
   // The pairs' blocks are outside the kept factor, so each costs conjugate gradients an
   // iteration or two; to 1e-2 of the gradient they often ran to their limit, which also
-  // refactors. To 1e-1 the Newton iterations are the same or fewer and cheaper: ICT face
-  // mouthSmile_L cold at 0.5, 9.1-9.7 -> 5.0-5.4 s (one lip pair; the same energy to 1e-12);
-  // finger at 1.3, 2.4-3.1 -> 1.5-1.8 s (41 pairs); at 1.6 unchanged; 0 intersections.
+  // refactors. To 1e-1 the Newton iterations are the same or fewer and cheaper, the results
+  // the same (the ICT face and the finger, cold: bench/README.md).
   barrierOptions.KrylovTolerance = std::max(options.KrylovTolerance, BarrierKrylovTolerance);
   for (int step = 1; step <= substeps; ++step)
   {
@@ -453,7 +452,8 @@ BlendResult SpringBlender::Blend(const std::vector<double>& weights,
       others.push_back(selfContact);
     }
     impl.Pressed.Press(*impl.Solver, impl.Network, weights, resumeContact, rest.RestLengths, others,
-      *contact, options, blendProgress.Solve(selfContact ? 2 : 1, 0, 1, "pressing against the obstacles"), result);
+      *contact, options,
+      blendProgress.Solve(selfContact ? 2 : 1, 0, 1, "pressing against the obstacles"), result);
     checked = checked && result.ContactRounds == 0;
   }
   if (checked)

@@ -49,8 +49,8 @@ void SetPoints(
 constexpr double SelfIntersectionTolerance = 1e-6;
 
 /// The fallback's winding numbers decide inside (> 0.5) and buried (> 1): an error of about
-/// 5e-3 (FastWindingNumber's accuracy 2) decides them as the exact sum does, at a third of
-/// the cost of accuracy 3.
+/// 5e-3 (FastWindingNumber's accuracy 2) decides them as the exact sum does, at a fraction of
+/// the cost of accuracy 3 (bench/README.md).
 constexpr double WindingAccuracy = 2.0;
 
 /// tetrahedralize() with `switches`; the int TetGen throws becomes Error(`failure`).
@@ -102,11 +102,11 @@ TetMesh Tetrahedralize(
   // TetGen 1.5 reports failure by throwing an int, but only after freeing its mesh, which its
   // destructor then frees again: any failure inside tetrahedralize() crashes the process. So a
   // self-intersecting surface is refused before the constrained mode can crash on it. The
-  // screen (a box tree, 0.2 s at 33k triangles, 1.2 s at 131k) decides the clear cases: crossings
-  // are refused, and a surface with no pair closer than 1e-6 of its diagonal where it is not joined
-  // is clean. Only a surface with near contacts (touching, folded, degenerate triangles) goes
-  // to TetGen's detection mode (-d), which never fails but is slow: 9.9 s at 33k triangles,
-  // more than the tetrahedralization itself (5.6 s).
+  // screen (a fast box tree) decides the clear cases: crossings are refused, and a surface with
+  // no pair closer than 1e-6 of its diagonal where it is not joined is clean. Only a surface
+  // with near contacts (touching, folded, degenerate triangles) goes to TetGen's detection mode
+  // (-d), which never fails but is slow: it takes longer than the tetrahedralization itself
+  // (bench/README.md).
   const double tolerance = SelfIntersectionTolerance * BoundingBoxDiagonal(surface);
   const SelfIntersectionScreen screen = ScreenSelfIntersections(surface, triangles, tolerance);
   if (!screen.Crossing.empty())

@@ -88,3 +88,10 @@ def test_no_function_is_over_120_lines():
                                                           "function_lengths.py"), "--limit", "60",
                              os.path.join(SOURCE_DIR, "solver")], capture_output=True, text=True)
     assert strict.returncode == 1 and "lines" in strict.stdout
+
+
+def test_no_comment_in_the_solver_or_the_filters_carries_a_timing():
+    result = subprocess.run([sys.executable, os.path.join(SOURCE_DIR, "tests", "house",
+                                                          "comment_timings.py"), SOURCE_DIR],
+                            capture_output=True, text=True)
+    assert result.returncode == 0, result.stdout

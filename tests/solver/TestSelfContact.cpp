@@ -474,7 +474,8 @@ TEST(SelfContact, TheSelfContactSolveReportsItsPhaseAndStopsWhenAsked)
   SpringBlender blender;
   blender.Build({ bars.Straight.Points, bars.Bent.Points }, bars.Straight.Triangles);
   std::vector<std::pair<double, std::string>> seen;
-  const BlendResult whole = blender.Blend(AlphaWeights(1.6), {}, [&](double f, const std::string& p)
+  const BlendResult whole = blender.Blend(AlphaWeights(1.6), {},
+    [&](double f, const std::string& p)
     {
       seen.emplace_back(f, p);
       return true;
@@ -500,12 +501,12 @@ TEST(SelfContact, TheSelfContactSolveReportsItsPhaseAndStopsWhenAsked)
   // A stop asked in the self-contact solve ends it at once: one iteration, reported aborted.
   blender.ClearWarmStarts();
   int selfContactCalls = 0;
-  const BlendResult stopped =
-    blender.Blend(AlphaWeights(1.6), {}, [&](double, const std::string& phase)
-      {
-        selfContactCalls += phase == "resolving self-contact" ? 1 : 0;
-        return phase != "resolving self-contact";
-      });
+  const BlendResult stopped = blender.Blend(AlphaWeights(1.6), {},
+    [&](double, const std::string& phase)
+    {
+      selfContactCalls += phase == "resolving self-contact" ? 1 : 0;
+      return phase != "resolving self-contact";
+    });
   EXPECT_TRUE(stopped.Report.Aborted);
   EXPECT_FALSE(stopped.Report.Converged);
   EXPECT_EQ(selfContactCalls, 1);

@@ -7,8 +7,8 @@
 // of the surface displacement; the line search lets no valid tet invert. The harmonic map
 // alone inverts tets under large rotations (a tet next to the surface flips when its surface
 // corners sweep past its interior corner); the springs alone undo some of that, the volume
-// term, which pulls a flipped tet back through zero volume, most of the rest (finger: 12
-// harmonic, 4 springs only, 1 with the term; cactus: 7, 4, 0).
+// term, which pulls a flipped tet back through zero volume, most of the rest (inverted tets
+// on the finger and the cactus: bench/README.md).
 #pragma once
 
 #include "springblend/EquilibriumSolver.h"

@@ -82,9 +82,9 @@ struct EquilibriumOptions
   int RefactorQuasiNewtonIterations = 12;
   /// FactoredQuasiNewton: a solve that starts with its gradient above 100 x GradientTolerance
   /// factors at its start point instead of going on with a factor kept from an earlier solve
-  /// (made for other rest lengths: the 12 iterations with it made little progress). Finger's
-  /// 12-step sweep 16.3 -> 5.6 iterations per step, cactus's 36 steps 10.0 -> 5.1, each
-  /// about one factorization a step; ICT face sweeps 20-30 % fewer iterations.
+  /// (made for other rest lengths: the 12 iterations with it made little progress). It cuts
+  /// the iterations per step of the finger's and the cactus's sweeps by half or more, at about
+  /// one factorization a step, and saves iterations on the ICT face's (bench/README.md).
   bool RefactorAtStart = true;
   /// Converged when the largest point step is below Tolerance x bounding-box diagonal ...
   double Tolerance = 1e-6;
@@ -196,7 +196,8 @@ public:
   /// The symbolic analysis (fill-reducing ordering, supernodes) of the factor that solves with
   /// `options` keep, which the first such solve makes otherwise; nothing for multigrid. It
   /// depends only on the network and the fixed points: a network build makes it, so that the
-  /// first blend only factors (ICT face: 0.3 s of a 1.2 s first step of a sweep).
+  /// first blend only factors (on the ICT face a good part of a sweep's first step;
+  /// bench/README.md).
   void Prepare(const EquilibriumOptions& options = {});
 
   /// The inversion barrier (PreventInversion) over `shapes` (all network points of each shape,

@@ -74,8 +74,8 @@ struct ContactOptions
   double Smoothing = 0.25;
   /// The Hessian of the pressing solves' factorizations. The exact one where it is definite:
   /// pressed shapes compress springs, where the projected Hessian is far off (dragging a
-  /// sphere into the finger: 137 ms and 6.8 Newton iterations per frame with the exact one,
-  /// 2.3 s and 173 iterations with the projected one).
+  /// sphere into the finger, the exact one converges in far fewer iterations and far less
+  /// time; bench/README.md).
   HessianMode Hessian = HessianMode::ExactWhereDefinite;
 };
 
