@@ -1,39 +1,41 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # The VTK-free numerical core. Static and position independent: it is linked into the VTK
 # module's shared library (and so into the Python package and the plugin) and into the tests.
+# solver/src in wings, lowest first: each may use the ones before it, never one after it
+# (solver/src/README.md; tests/house/solver_wings.py checks the includes).
 add_library(springblend_solver STATIC
-  src/Blend.cpp
-  src/BoundingVolumeHierarchy.cpp
-  src/ConjugateGradient.cpp
-  src/Contact.cpp
-  src/ContactContinuation.cpp
-  src/Embedding.cpp
-  src/FastWindingNumber.cpp
-  src/EquilibriumSolver.cpp
-  src/Geometry.cpp
-  src/HessianAssembly.cpp
-  src/InversionBarrier.cpp
-  src/HessianInverse.cpp
-  src/LineSearch.cpp
-  src/Multigrid.cpp
-  src/NetworkBuild.cpp
-  src/NewtonIterations.cpp
-  src/QuasiNewton.cpp
-  src/RigWeights.cpp
-  src/RigidMotion.cpp
-  src/SelfContact.cpp
-  src/SelfIntersection.cpp
-  src/ShapeValidation.cpp
-  src/SparseCholesky.cpp
-  src/SpringBlender.cpp
-  src/SpringEnergy.cpp
-  src/SpringLaplacian.cpp
-  src/ShellNetwork.cpp
-  src/SpringNetwork.cpp
-  src/Tetrahedralize.cpp
-  src/TetrahedronDerivatives.cpp
-  src/VolumeTerm.cpp
-  src/WarmStarts.cpp)
+  src/geometry/BoundingVolumeHierarchy.cpp
+  src/geometry/FastWindingNumber.cpp
+  src/geometry/Geometry.cpp
+  src/geometry/RigidMotion.cpp
+  src/geometry/SelfIntersection.cpp
+  src/energy/Contact.cpp
+  src/energy/InversionBarrier.cpp
+  src/energy/SelfContact.cpp
+  src/energy/SpringEnergy.cpp
+  src/energy/SpringNetwork.cpp
+  src/energy/TetrahedronDerivatives.cpp
+  src/energy/VolumeTerm.cpp
+  src/linalg/ConjugateGradient.cpp
+  src/linalg/HessianAssembly.cpp
+  src/linalg/Multigrid.cpp
+  src/linalg/SparseCholesky.cpp
+  src/linalg/SpringLaplacian.cpp
+  src/equilibrium/EquilibriumSolver.cpp
+  src/equilibrium/HessianInverse.cpp
+  src/equilibrium/LineSearch.cpp
+  src/equilibrium/NewtonIterations.cpp
+  src/equilibrium/QuasiNewton.cpp
+  src/network/Embedding.cpp
+  src/network/ShapeValidation.cpp
+  src/network/ShellNetwork.cpp
+  src/network/Tetrahedralize.cpp
+  src/blend/Blend.cpp
+  src/blend/ContactContinuation.cpp
+  src/blend/NetworkBuild.cpp
+  src/blend/RigWeights.cpp
+  src/blend/SpringBlender.cpp
+  src/blend/WarmStarts.cpp)
 add_library(SpringBlend::Solver ALIAS springblend_solver)
 # Exported as SpringBlend::Solver, in the export set that vtk_module_build installs.
 set_target_properties(springblend_solver PROPERTIES
@@ -42,6 +44,14 @@ set_target_properties(springblend_solver PROPERTIES
 target_include_directories(springblend_solver PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>"
   "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
+# The private headers, named by their wing ("energy/InversionBarrier.h"), for the solver itself
+# and for the tests of its units (SpringBlend::SolverInternals: in the build tree only, never
+# installed).
+add_library(springblend_solver_internals INTERFACE)
+add_library(SpringBlend::SolverInternals ALIAS springblend_solver_internals)
+target_include_directories(springblend_solver_internals INTERFACE
+  "${CMAKE_CURRENT_SOURCE_DIR}/src")
+target_include_directories(springblend_solver PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src")
 target_link_libraries(springblend_solver
   PUBLIC Eigen3::Eigen
   PRIVATE TetGen::TetGen ${CMAKE_DL_LIBS} # dlsym: OpenBLAS's thread count (SparseCholesky.cpp)
@@ -52,7 +62,7 @@ if (SPRINGBLEND_CHOLMOD_ENABLED)
   target_compile_definitions(springblend_solver PRIVATE SPRINGBLEND_HAVE_CHOLMOD)
   target_link_libraries(springblend_solver PRIVATE CHOLMOD::CHOLMOD)
   # The single-precision factor on CHOLMOD's analysis (LAPACK's spotrf, BLAS's strsm/ssyrk).
-  target_sources(springblend_solver PRIVATE src/SingleSupernodal.cpp)
+  target_sources(springblend_solver PRIVATE src/linalg/SingleSupernodal.cpp)
 endif ()
 target_compile_options(springblend_solver PRIVATE -Wall -Wextra)
 

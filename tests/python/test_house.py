@@ -95,3 +95,26 @@ def test_no_comment_in_the_solver_or_the_filters_carries_a_timing():
                                                           "comment_timings.py"), SOURCE_DIR],
                             capture_output=True, text=True)
     assert result.returncode == 0, result.stdout
+
+
+def test_the_solver_wings_include_only_the_wings_below_them(tmp_path):
+    result = subprocess.run([sys.executable, os.path.join(SOURCE_DIR, "tests", "house",
+                                                          "solver_wings.py"), SOURCE_DIR],
+                            capture_output=True, text=True)
+    assert result.returncode == 0, result.stdout
+    # A geometry file that reaches up into the blend wing is refused.
+    for wing in ["geometry", "energy", "linalg", "equilibrium", "network", "blend"]:
+        (tmp_path / "solver" / "src" / wing).mkdir(parents=True)
+    (tmp_path / "solver" / "include" / "springblend").mkdir(parents=True)
+    (tmp_path / "solver" / "src" / "blend" / "WarmStarts.h").write_text("")
+    (tmp_path / "solver" / "src" / "geometry" / "Geometry.cpp").write_text(
+        '#include "blend/WarmStarts.h"\n')
+    result = subprocess.run([sys.executable, os.path.join(SOURCE_DIR, "tests", "house",
+                                                          "solver_wings.py"), str(tmp_path)],
+                            capture_output=True, text=True)
+    assert result.returncode == 1 and "geometry -> blend" in result.stdout
+
+
+def test_the_readme_reads_in_ten_minutes():
+    lines = open(os.path.join(SOURCE_DIR, "README.md"), encoding="utf-8").read().count("\n")
+    assert lines <= 320, f"README.md has {lines} lines: usage goes there, the rest to docs/"

@@ -5,11 +5,11 @@
 #include "TestShapes.h"
 
 // The solver's private units (solver/src) are tested directly.
-#include "ConjugateGradient.h"
-#include "HessianAssembly.h"
-#include "InversionBarrier.h"
-#include "RigidMotion.h"
-#include "TetrahedronDerivatives.h"
+#include "energy/InversionBarrier.h"
+#include "energy/TetrahedronDerivatives.h"
+#include "geometry/RigidMotion.h"
+#include "linalg/ConjugateGradient.h"
+#include "linalg/HessianAssembly.h"
 
 #include "springblend/Contact.h"
 #include "springblend/Geometry.h"

@@ -5,10 +5,10 @@
 #include "TestShapes.h"
 
 // The solver's private units (solver/src) are tested directly.
-#include "ConjugateGradient.h"
-#include "HessianAssembly.h"
-#include "Multigrid.h"
-#include "SparseCholesky.h"
+#include "linalg/ConjugateGradient.h"
+#include "linalg/HessianAssembly.h"
+#include "linalg/Multigrid.h"
+#include "linalg/SparseCholesky.h"
 
 #include "springblend/EquilibriumSolver.h"
 #include "springblend/Geometry.h"

@@ -5,7 +5,7 @@
 // intersection-free while blends that do not touch themselves are unchanged.
 #include "TestShapes.h"
 
-#include "HessianAssembly.h"
+#include "linalg/HessianAssembly.h"
 #include "springblend/Blend.h"
 #include "springblend/EquilibriumSolver.h"
 #include "springblend/Geometry.h"

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The warm starts' bracket: the two solved blends (or shapes) nearest to each other with the
 // weights between them, whose offsets the start of a blend between them interpolates.
-#include "WarmStarts.h"
+#include "blend/WarmStarts.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The fast (hierarchical) winding number against the exact sum of solid angles.
-#include "FastWindingNumber.h"
 #include "TestShapes.h"
+#include "geometry/FastWindingNumber.h"
 
 #include "springblend/Tetrahedralize.h"
 

@@ -13,6 +13,11 @@
 namespace springblend
 {
 
+/// Generalized winding number of the closed (or not) triangle surface at `point`: 1 inside,
+/// 0 outside, fractional near holes and self-intersections.
+double WindingNumber(
+  const Points& surface, const Triangles& triangles, const Eigen::Vector3d& point);
+
 /// Axis-aligned bounding-box diagonal of the points.
 double BoundingBoxDiagonal(const Points& points);
 

@@ -2,6 +2,7 @@
 // SpringBlend solver: the TetGen adapter that fills a closed surface with tetrahedra.
 #pragma once
 
+#include "springblend/Geometry.h"
 #include "springblend/Types.h"
 
 #include <string>
@@ -88,10 +89,5 @@ struct WindingNumberReport
 /// surface edge as a structure spring).
 TetMesh TetrahedralizeByWindingNumber(
   const Points& surface, const Triangles& triangles, WindingNumberReport* report = nullptr);
-
-/// Generalized winding number of the closed (or not) triangle surface at `point`: 1 inside,
-/// 0 outside, fractional near holes and self-intersections.
-double WindingNumber(
-  const Points& surface, const Triangles& triangles, const Eigen::Vector3d& point);
 
 } // namespace springblend

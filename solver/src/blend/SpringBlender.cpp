@@ -1,0 +1,495 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// SpringBlend solver: the blend (see SpringBlender.h); the network build is NetworkBuild.cpp.
+// Validation, warm starts and the contact continuation are units of their own.
+#include "blend/SpringBlenderInternals.h"
+
+#include <future>
+#include <limits>
+
+namespace springblend
+{
+
+/// The start of a blend: the nearest solved blend, reached in substeps of at most
+/// MaxWarmStartGap from its weights `from`; or, far from every solved blend, the linear blend
+/// of the shapes when its spring energy is lower (surfaces that mostly stretch, like faces; a
+/// rotating volume collapses under the linear blend and starts from the nearest solved blend).
+/// Within the gap, of the two nearest solved blends and their offsets from their linear blends
+/// carried onto this one (where parts move far between nearby weights, lips that part, that
+/// starts much closer), and, between two solved blends at most two gaps apart, their offsets
+/// interpolated: the start of least spring energy.
+int SpringBlender::Internals::FirstBlendSubsteps(
+  const std::vector<double>& weights, std::vector<double>& from, Points& coordinates) const
+{
+  const SolvedBlend& nearest = Solved.Nearest(weights);
+  from = nearest.Weights;
+  coordinates = nearest.Coordinates;
+  const int substeps = std::max(
+    1, static_cast<int>(std::ceil(WeightDistance(from, weights) / MaxWarmStartGap - 1e-9)));
+  const Eigen::VectorXd target = Rig.RestLengths(RestLengths, weights).RestLengths;
+  Points linear = LinearCoordinates(weights);
+  if (substeps == 1)
+  {
+    // Two, not one: halfway between a solved blend and a shape (the jaw at 5/6 between 2/3
+    // and the open jaw), the shape's offset is the linear blend's, and the blend's can be
+    // far closer (jawOpen at 5/6 in a sweep: fewer iterations and factorizations; bench/README.md).
+    double lowest = std::numeric_limits<double>::infinity();
+    const auto consider = [&](const Points& start, const std::vector<double>& weightsOfStart)
+    {
+      const double energy = SpringEnergy(Network, target, start);
+      if (energy < lowest)
+      {
+        lowest = energy;
+        from = weightsOfStart;
+        coordinates = start;
+      }
+    };
+    for (const SolvedBlend* near : Solved.Within(weights, MaxWarmStartGap + 1e-9, 2))
+    {
+      consider(near->Coordinates, near->Weights);
+      consider(linear + (near->Coordinates - LinearCoordinates(near->Weights)), near->Weights);
+    }
+    // Between two (the jaw at 5/6 between 2/3 and the open jaw), their offsets interpolated
+    // start closer than either (jawOpen at 5/6 in a sweep: far fewer iterations); with a third
+    // on their line, quadratically (the jaw at 2/3 between 1/2 and the open jaw, 1/3 beside:
+    // fewer too; bench/README.md).
+    const SolvedBlend* a = nullptr;
+    const SolvedBlend* b = nullptr;
+    double s = 0.0;
+    const double span = 2.0 * MaxWarmStartGap + 1e-9;
+    if (Solved.Bracket(weights, span, a, b, s))
+    {
+      const Points offsetA = a->Coordinates - LinearCoordinates(a->Weights);
+      const Points offsetB = b->Coordinates - LinearCoordinates(b->Weights);
+      consider(linear + (1.0 - s) * offsetA + s * offsetB, weights);
+      double t = 0.0;
+      if (const SolvedBlend* c = Solved.NextOnLine(*a, *b, span, t))
+      {
+        // Through the three, at parameters 0 (a), 1 (b) and t (c).
+        const std::array<double, 3> l = QuadraticWeights(s, 0.0, 1.0, t);
+        consider(linear + l[0] * offsetA + l[1] * offsetB +
+            l[2] * (c->Coordinates - LinearCoordinates(c->Weights)),
+          weights);
+      }
+    }
+    return 1;
+  }
+  if (SpringEnergy(Network, target, linear) < SpringEnergy(Network, target, coordinates))
+  {
+    coordinates = std::move(linear);
+    from = weights;
+    return 1;
+  }
+  return substeps;
+}
+
+/// The equilibrium without obstacles at `weights`, in substeps from the warm start.
+void SpringBlender::Internals::SolveFreeBlend(const std::vector<double>& weights,
+  const EquilibriumOptions& options, const BlendProgress& progress, BlendedRestLengths& rest,
+  BlendResult& result)
+{
+  std::vector<double> from;
+  const int substeps = FirstBlendSubsteps(weights, from, result.Coordinates);
+  for (int step = 1; step <= substeps; ++step)
+  {
+    std::vector<double> w(weights.size());
+    const double t = static_cast<double>(step) / substeps;
+    for (size_t k = 0; k < w.size(); ++k)
+    {
+      w[k] = step == substeps ? weights[k] : (1.0 - t) * from[k] + t * weights[k];
+    }
+    const IterationCallback callback =
+      progress.Solve(0, step - 1, substeps, "solving the equilibrium");
+    result.Report = SolveAt(w, result.Coordinates, rest, options, callback);
+    result.TotalIterations += result.Report.Iterations;
+    result.TotalFactorizations += result.Report.Factorizations;
+    result.TotalTimings += result.Report.Timings;
+    if (result.Report.Aborted)
+    {
+      break;
+    }
+  }
+}
+
+namespace
+{
+/// The conjugate gradients' relative residual in the self-contact (barrier) solves.
+constexpr double BarrierKrylovTolerance = 0.1;
+}
+
+/// Self-contact after the free solve (docs/method.md, section 7): nothing to do where the free
+/// equilibrium comes nowhere near itself; else the barrier solve, from the free equilibrium
+/// where it has no crossing of its own (only where the shapes themselves cross), from the
+/// nearest such blend (or shape) in substeps otherwise.
+bool SpringBlender::Internals::ResolveSelfContact(const std::vector<double>& weights,
+  const EquilibriumOptions& options, const BlendProgress& progress, BlendedRestLengths& rest,
+  BlendResult& result)
+{
+  const SelfContactBarrier* barrier = SelfContactTerm();
+  // The crossings counted on a second thread while this one finds the pairs in reach: two
+  // searches of their own, each about half of the check (ICT face: bench/README.md).
+  std::future<std::vector<std::pair<int, int>>> counted = std::async(std::launch::async,
+    [&] { return SelfIntersectingTrianglePairs(result.Coordinates, Network.SurfaceTriangles); });
+  const std::vector<SelfContactPair> active = barrier->ActivePairs(result.Coordinates);
+  double smallest = barrier->Distance();
+  for (const SelfContactPair& pair : active)
+  {
+    smallest = std::min(smallest, pair.Distance);
+  }
+  const std::vector<std::pair<int, int>> crossing = counted.get();
+  result.FreeSelfIntersections = static_cast<int>(crossing.size());
+  result.FreeOwnSelfIntersections = barrier->CountOwnIntersections(crossing);
+  if (active.empty() && result.FreeOwnSelfIntersections == 0)
+  {
+    SelfSolved.Add(weights, result.Coordinates); // touches nothing: also a self-contact blend
+    result.SelfContact.assign(result.Coordinates.rows(), 0);
+    return false;
+  }
+  std::vector<double> from = weights;
+  Points coordinates = result.Coordinates;
+  if (result.FreeOwnSelfIntersections > 0 || !(smallest > 0.0))
+  {
+    const SolvedBlend& nearest = SelfSolved.Nearest(weights);
+    from = nearest.Weights;
+    coordinates = nearest.Coordinates;
+  }
+  const int substeps = std::max(
+    1, static_cast<int>(std::ceil(WeightDistance(from, weights) / MaxWarmStartGap - 1e-9)));
+  // Newton's steps see the barrier's curvature (its Hessian), L-BFGS only what its pairs
+  // learnt, and the barrier is stiff near contact: the self-contact solves are Newton's, as the
+  // pressing ones are.
+  EquilibriumOptions barrierOptions = options;
+  barrierOptions.Method = EquilibriumMethod::TruncatedNewton;
+  // The pairs' blocks are outside the kept factor, so each costs conjugate gradients an
+  // iteration or two; to 1e-2 of the gradient they often ran to their limit, which also
+  // refactors. To 1e-1 the Newton iterations are the same or fewer and cheaper, the results
+  // the same (the ICT face and the finger, cold: bench/README.md).
+  barrierOptions.KrylovTolerance = std::max(options.KrylovTolerance, BarrierKrylovTolerance);
+  for (int step = 1; step <= substeps; ++step)
+  {
+    std::vector<double> w(weights.size());
+    const double t = static_cast<double>(step) / substeps;
+    for (size_t k = 0; k < w.size(); ++k)
+    {
+      w[k] = step == substeps ? weights[k] : (1.0 - t) * from[k] + t * weights[k];
+    }
+    result.Report = SolveAt(w, coordinates, rest, barrierOptions,
+      progress.Solve(1, step - 1, substeps, "resolving self-contact"), barrier);
+    result.TotalIterations += result.Report.Iterations;
+    result.TotalFactorizations += result.Report.Factorizations;
+    result.TotalTimings += result.Report.Timings;
+    ++result.SelfContactSolves;
+    if (result.Report.Aborted)
+    {
+      break;
+    }
+  }
+  result.Coordinates = std::move(coordinates);
+  return true;
+}
+
+SpringBlender::SpringBlender()
+  : Impl(new Internals)
+{
+}
+
+SpringBlender::~SpringBlender() = default;
+
+bool SpringBlender::IsBuilt() const
+{
+  return this->Impl->Solver != nullptr;
+}
+
+const SpringNetwork& SpringBlender::Network() const
+{
+  return this->Impl->Network;
+}
+
+const std::vector<Points>& SpringBlender::ShapeCoordinates() const
+{
+  return this->Impl->Shapes;
+}
+
+const std::vector<Eigen::VectorXd>& SpringBlender::ShapeRestLengths() const
+{
+  return this->Impl->RestLengths;
+}
+
+const std::vector<Eigen::VectorXd>& SpringBlender::ShapeTetVolumes() const
+{
+  return this->Impl->TetVolumes;
+}
+
+void SpringBlender::SetVolumeStiffness(double stiffness)
+{
+  if (!(stiffness >= 0.0) || !std::isfinite(stiffness))
+  {
+    throw Error(
+      "the volume stiffness must be a finite number >= 0, got " + std::to_string(stiffness));
+  }
+  if (stiffness != this->Impl->VolumeStiffness)
+  {
+    this->Impl->VolumeStiffness = stiffness;
+    this->Impl->SeedWarmStarts();
+  }
+}
+
+void SpringBlender::SetSelfContact(const SelfContactOptions& options)
+{
+  if (!(options.Distance > 0.0) || !std::isfinite(options.Distance))
+  {
+    throw Error("the self-contact distance must be a finite fraction of the diagonal > 0, got " +
+      std::to_string(options.Distance));
+  }
+  if (!(options.Stiffness > 0.0) || !std::isfinite(options.Stiffness))
+  {
+    throw Error("the self-contact stiffness must be a finite number > 0, got " +
+      std::to_string(options.Stiffness));
+  }
+  if (options.ExcludedRings < 1)
+  {
+    throw Error("the self-contact exclusion needs at least one ring, got " +
+      std::to_string(options.ExcludedRings));
+  }
+  if (!(options.ExcludedDistance >= 0.0) || !std::isfinite(options.ExcludedDistance))
+  {
+    throw Error("the self-contact excluded distance must be a finite number >= 0, got " +
+      std::to_string(options.ExcludedDistance));
+  }
+  SelfContactOptions& current = this->Impl->SelfContact;
+  if (options.Enabled != current.Enabled || options.Distance != current.Distance ||
+    options.Stiffness != current.Stiffness || options.ExcludedRings != current.ExcludedRings ||
+    options.ExcludedDistance != current.ExcludedDistance)
+  {
+    current = options;
+    this->Impl->SelfBarrier.reset();
+    this->Impl->SeedSelfContactStarts();
+    this->Impl->Pressed.Forget();
+  }
+}
+
+const SelfContactOptions& SpringBlender::SelfContact() const
+{
+  return this->Impl->SelfContact;
+}
+
+double SpringBlender::VolumeStiffness() const
+{
+  return this->Impl->VolumeStiffness;
+}
+
+void SpringBlender::ClearWarmStarts()
+{
+  this->Impl->SeedWarmStarts();
+}
+
+void SpringBlender::SetAnchors(const std::vector<int>& pointIds)
+{
+  Internals& impl = *this->Impl;
+  if (!impl.Solver)
+  {
+    throw Error("the blend network has not been built");
+  }
+  std::vector<int> ids = pointIds;
+  std::sort(ids.begin(), ids.end());
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  for (int id : ids)
+  {
+    if (id < 0 || id >= impl.Network.NumberOfPoints)
+    {
+      throw Error("anchor point id " + std::to_string(id) + " is not a point of the network (" +
+        std::to_string(impl.Network.NumberOfPoints) + " points)");
+    }
+  }
+  if (ids == impl.Anchors)
+  {
+    return;
+  }
+  impl.Anchors = ids;
+  impl.MakeSolver();
+  impl.SeedWarmStarts();
+}
+
+const std::vector<int>& SpringBlender::Anchors() const
+{
+  return this->Impl->Anchors;
+}
+
+void SpringBlender::SetWeightMaps(const std::vector<Eigen::VectorXd>& perTargetSurfaceScale)
+{
+  Internals& impl = *this->Impl;
+  if (!impl.Solver)
+  {
+    throw Error("the blend network has not been built");
+  }
+  if (impl.Rig.SetWeightMaps(impl.Network, impl.Shapes[0], perTargetSurfaceScale))
+  {
+    impl.SeedWarmStarts();
+  }
+}
+
+const std::vector<Eigen::VectorXd>& SpringBlender::WeightMaps() const
+{
+  return this->Impl->Rig.WeightMaps();
+}
+
+std::vector<int> SpringBlender::SetInBetweens(int target, const std::vector<InBetween>& inBetweens)
+{
+  Internals& impl = *this->Impl;
+  if (!impl.Solver)
+  {
+    throw Error("the blend network has not been built");
+  }
+  std::vector<EmbeddedInBetween> embedded;
+  std::vector<int> inverted;
+  for (const InBetween& shape : inBetweens)
+  {
+    inverted.push_back(0);
+    if (impl.ShellGeometry && shape.Surface.rows() == impl.Network.NumberOfSurfacePoints)
+    {
+      // A shell network carries its shell into an in-between as into a target.
+      EmbeddedInBetween carried;
+      carried.Position = shape.Position;
+      carried.Coordinates =
+        CarryShell(*impl.ShellGeometry, shape.Surface, impl.Network.SurfaceTriangles);
+      carried.RestLengths = impl.Network.Lengths(carried.Coordinates);
+      carried.TetVolumes = TetrahedronVolumes(carried.Coordinates, impl.Network.Tets);
+      embedded.push_back(std::move(carried));
+      continue;
+    }
+    embedded.push_back(EmbedInBetween(impl.Network, impl.Shapes[0], shape.Position, shape.Surface,
+      impl.Embedding, inverted.back()));
+  }
+  impl.Rig.SetInBetweens(target, std::move(embedded));
+  impl.MakeSolver();        // the inversion barrier guards the in-betweens too
+  impl.SelfBarrier.reset(); // and the self-contact barrier is zero at them
+  impl.SeedWarmStarts();
+  return inverted;
+}
+
+std::vector<int> SpringBlender::LeastMovingPoints(double fraction) const
+{
+  const Internals& impl = *this->Impl;
+  const int surfaceCount = impl.Network.NumberOfSurfacePoints;
+  std::vector<std::pair<double, int>> movement;
+  for (int p = 0; p < surfaceCount; ++p)
+  {
+    double largest = 0.0;
+    for (const Points& shape : impl.Shapes)
+    {
+      largest = std::max(largest, (shape.row(p) - impl.Shapes[0].row(p)).norm());
+    }
+    movement.emplace_back(largest, p);
+  }
+  const size_t count = std::min<size_t>(
+    movement.size(), std::max<size_t>(4, static_cast<size_t>(std::ceil(fraction * surfaceCount))));
+  std::partial_sort(movement.begin(), movement.begin() + static_cast<long>(count), movement.end());
+  std::vector<int> ids;
+  for (size_t i = 0; i < count; ++i)
+  {
+    ids.push_back(movement[i].second);
+  }
+  std::sort(ids.begin(), ids.end());
+  return ids;
+}
+
+BlendResult SpringBlender::Blend(const std::vector<double>& weights,
+  const EquilibriumOptions& options, const ProgressCallback& progress,
+  const ContactOptions* contact)
+{
+  Internals& impl = *this->Impl;
+  if (!impl.Solver)
+  {
+    throw Error("the blend network has not been built");
+  }
+  ValidateWeights(weights, impl.Shapes.size());
+
+  const auto start = std::chrono::steady_clock::now();
+  if (!impl.Network.IsVolumetric())
+  {
+    // A surface network has several equilibria: which one a warm start finds depends on the
+    // history, so every blend is solved cold (from the shapes, with a fresh factorization).
+    impl.MakeSolver();
+    impl.SeedWarmStarts();
+  }
+  BlendResult result;
+  BlendedRestLengths rest;
+  const bool pressing = contact && !contact->Obstacles.empty();
+  // The phases: the free solve, self-contact (where it is on) and pressing (with obstacles).
+  const SelfContactBarrier* selfContact = impl.SelfContactTerm();
+  const BlendProgress blendProgress(progress, 1 + (selfContact ? 1 : 0) + (pressing ? 1 : 0));
+  // Pressing against obstacles near the last pressed equilibrium (a dragged obstacle) starts
+  // from that one: the free blend is not needed first.
+  const bool resumeContact = pressing &&
+    impl.Pressed.CanResume(weights, *contact, impl.Solved, impl.Network.NumberOfSurfacePoints);
+  if (resumeContact)
+  {
+    std::vector<double> from; // the nearest free blend: FreeCoordinates
+    impl.FirstBlendSubsteps(weights, from, result.Coordinates);
+    rest = impl.Rig.RestLengths(impl.RestLengths, weights);
+    result.Report.Converged = true;
+  }
+  else
+  {
+    impl.SolveFreeBlend(weights, options, blendProgress, rest, result);
+  }
+  // Where self-contact leaves the free blend as it is, its check already gave the figures.
+  bool checked = false;
+  if (selfContact && !resumeContact && !result.Report.Aborted)
+  {
+    checked = !impl.ResolveSelfContact(weights, options, blendProgress, rest, result);
+  }
+  result.LinearCoordinates = impl.LinearCoordinates(weights);
+  if (pressing && !result.Report.Aborted)
+  {
+    const std::unique_ptr<VolumeTerm> volume = impl.MakeVolumeTerm(weights);
+    std::vector<const EnergyTerm*> others;
+    if (volume)
+    {
+      others.push_back(volume.get());
+    }
+    if (selfContact)
+    {
+      others.push_back(selfContact);
+    }
+    impl.Pressed.Press(*impl.Solver, impl.Network, weights, resumeContact, rest.RestLengths, others,
+      *contact, options,
+      blendProgress.Solve(selfContact ? 2 : 1, 0, 1, "pressing against the obstacles"), result);
+    checked = checked && result.ContactRounds == 0;
+  }
+  if (checked)
+  {
+    result.SelfIntersections = result.FreeSelfIntersections;
+    result.OwnSelfIntersections = result.FreeOwnSelfIntersections;
+  }
+  else
+  {
+    const std::vector<SelfContactPair> active =
+      selfContact ? selfContact->ActivePairs(result.Coordinates) : std::vector<SelfContactPair>();
+    result.SelfContact =
+      SelfContactBarrier::HeldPoints(active, static_cast<int>(result.Coordinates.rows()));
+    result.SelfContactPairs = static_cast<int>(active.size());
+    const std::vector<std::pair<int, int>> crossing =
+      SelfIntersectingTrianglePairs(result.Coordinates, impl.Network.SurfaceTriangles);
+    result.SelfIntersections = static_cast<int>(crossing.size());
+    result.OwnSelfIntersections =
+      selfContact ? selfContact->CountOwnIntersections(crossing) : result.SelfIntersections;
+  }
+  if (result.SelfIntersections > 0)
+  {
+    const int shared = result.SelfIntersections - result.OwnSelfIntersections;
+    result.Warnings.push_back("the blended surface intersects itself: " +
+      std::to_string(result.SelfIntersections) + " triangle pairs" +
+      (selfContact ? (shared > 0 ? ", " + std::to_string(shared) +
+                           " of them where the shapes themselves intersect"
+                                 : std::string())
+                   : " (self-contact is off)"));
+  }
+  impl.PlaceLeftOutPoints(weights, result.Coordinates);
+  impl.PlaceLeftOutPoints(weights, result.FreeCoordinates);
+  result.RestLengths = std::move(rest.RestLengths);
+  result.ClampedRestLengths = rest.Clamped;
+  result.Seconds = SecondsSince(start);
+  return result;
+}
+
+} // namespace springblend

@@ -1,0 +1,249 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// SpringBlend solver: the inside of SpringBlender, shared by its units: the network build
+// (NetworkBuild.cpp) and the blend (SpringBlender.cpp).
+#pragma once
+
+#include "springblend/SpringBlender.h"
+
+#include "blend/BlendProgress.h"
+#include "blend/ContactContinuation.h"
+#include "blend/RigWeights.h"
+#include "blend/WarmStarts.h"
+#include "geometry/Timing.h"
+#include "network/ShapeValidation.h"
+
+#include "springblend/Blend.h"
+#include "springblend/Embedding.h"
+#include "springblend/Geometry.h"
+#include "springblend/SelfIntersection.h"
+#include "springblend/SpringEnergy.h"
+#include "springblend/VolumeTerm.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+namespace springblend
+{
+
+/// Calls `progress`; throws Aborted when it asks to stop.
+inline void ReportProgress(
+  const ProgressCallback& progress, double fraction, const std::string& phase)
+{
+  if (progress && !progress(fraction, phase))
+  {
+    throw Aborted();
+  }
+}
+
+struct SpringBlender::Internals
+{
+  SpringNetwork Network;
+  std::vector<Points> Shapes;
+  std::vector<Eigen::VectorXd> RestLengths;
+  std::vector<Eigen::VectorXd> TetVolumes;
+  double VolumeStiffness = SpringBlender::DefaultVolumeStiffness;
+  std::unique_ptr<EquilibriumSolver> Solver;
+  WarmStarts Solved; ///< the shapes themselves first, then solved blends
+  ContactContinuation Pressed;
+  std::vector<int> Anchors;
+  std::unique_ptr<Shell> ShellGeometry; ///< the shell of an open source, carried into every target
+  RigWeights Rig;             ///< weight maps and in-betweens (SetWeightMaps, SetInBetweens)
+  EmbeddingOptions Embedding; ///< how the targets were embedded, for the in-betweens
+  SelfContactOptions SelfContact;
+  std::unique_ptr<SelfContactBarrier> SelfBarrier; ///< made by the first blend that needs it
+  WarmStarts SelfSolved;    ///< the shapes, then the blends solved with the self-contact barrier
+  SurfaceCleaning Cleaning; ///< the weld and the points left out of the network (Build)
+
+  /// Points the network leaves to others: a welded point takes the place of the point it was
+  /// welded to, a point no triangle uses the linear blend's.
+  void PlaceLeftOutPoints(const std::vector<double>& weights, Points& coordinates) const
+  {
+    if (!Cleaning.Changes() || coordinates.rows() == 0)
+    {
+      return;
+    }
+    for (size_t p = 0; p < Cleaning.Representative.size(); ++p)
+    {
+      const int r = Cleaning.Representative[p];
+      if (r < 0)
+      {
+        coordinates.row(p).setZero();
+        for (size_t k = 0; k < Shapes.size(); ++k)
+        {
+          coordinates.row(p) += weights[k] * Shapes[k].row(p);
+        }
+      }
+      else if (r != static_cast<int>(p))
+      {
+        coordinates.row(p) = coordinates.row(r);
+      }
+    }
+  }
+
+  void MakeSolver()
+  {
+    std::vector<bool> fixed;
+    if (!Anchors.empty())
+    {
+      fixed.assign(Network.NumberOfPoints, false);
+      for (int id : Anchors)
+      {
+        fixed[id] = true;
+      }
+    }
+    Solver.reset(new EquilibriumSolver(Network, fixed));
+    if (Network.IsVolumetric())
+    {
+      std::vector<Points> guarded = Shapes;
+      for (Points& shape : Rig.InBetweenCoordinates())
+      {
+        guarded.push_back(std::move(shape));
+      }
+      Solver->SetInversionBarrier(guarded);
+      // A surface network's blends each make a solver of their own (SpringBlender::Blend).
+      Solver->Prepare();
+    }
+  }
+
+  void SeedWarmStarts()
+  {
+    Solved.Seed(Shapes);
+    SeedSelfContactStarts();
+    Pressed.Forget();
+  }
+
+  /// The self-contact solves start from the shapes (where they cross themselves the barrier
+  /// lets a blend cross too: each shape is free of crossings of its own).
+  void SeedSelfContactStarts() { SelfSolved.Seed(Shapes); }
+
+  /// The result's crossings of its own (SelfContactBarrier::CountOwnIntersections).
+  int OwnSelfIntersections(const SelfContactBarrier& barrier, const Points& coordinates) const
+  {
+    return barrier.CountOwnIntersections(
+      SelfIntersectingTrianglePairs(coordinates, Network.SurfaceTriangles));
+  }
+
+  /// The self-contact barrier of the network's surface (null with self-contact off): its
+  /// distance relative to the source surface's diagonal, its stiffness relative to the force
+  /// of a fully compressed average spring of the source.
+  const SelfContactBarrier* SelfContactTerm()
+  {
+    if (!SelfContact.Enabled || Network.SurfaceTriangles.rows() == 0)
+    {
+      return nullptr;
+    }
+    if (!SelfBarrier)
+    {
+      const int surface = Network.NumberOfSurfacePoints;
+      const double dhat = SelfContact.Distance * BoundingBoxDiagonal(Shapes[0].topRows(surface));
+      const double force = Network.Stiffness.maxCoeff() * RestLengths[0].mean();
+      std::vector<Points> shapes = Shapes; // the barrier is zero at each of them
+      for (Points& shape : Rig.InBetweenCoordinates())
+      {
+        shapes.push_back(std::move(shape));
+      }
+      SelfBarrier.reset(new SelfContactBarrier(Network.SurfaceTriangles, shapes, dhat,
+        SelfContact.Stiffness * force / dhat, SelfContact.ExcludedRings,
+        SelfContact.ExcludedDistance * dhat));
+    }
+    return SelfBarrier.get();
+  }
+  /// Returns whether it changed the coordinates (else the result's self-contact figures are
+  /// filled).
+  bool ResolveSelfContact(const std::vector<double>& weights, const EquilibriumOptions& options,
+    const BlendProgress& progress, BlendedRestLengths& rest, BlendResult& result);
+
+  Points LinearCoordinates(const std::vector<double>& weights) const
+  {
+    if (!Rig.IsPlain())
+    {
+      return Rig.Linear(Shapes, weights);
+    }
+    std::vector<const Points*> shapes;
+    for (const Points& shape : Shapes)
+    {
+      shapes.push_back(&shape);
+    }
+    return LinearBlend(shapes, weights);
+  }
+
+  void HoldAnchors(const std::vector<double>& weights, Points& coordinates) const
+  {
+    if (Anchors.empty())
+    {
+      return;
+    }
+    const Points linear = LinearCoordinates(weights);
+    for (int id : Anchors)
+    {
+      coordinates.row(id) = linear.row(id);
+    }
+  }
+
+  void EmbedTargets(const std::vector<Points>& shapes, const Points& source, bool volumetric,
+    const BuildOptions& options, const ProgressCallback& progress, BuildReport& report);
+  void DropTetsTheTargetsInvert(const StiffnessOptions& stiffness, BuildReport& report);
+  int FirstBlendSubsteps(
+    const std::vector<double>& weights, std::vector<double>& from, Points& coordinates) const;
+  void SolveFreeBlend(const std::vector<double>& weights, const EquilibriumOptions& options,
+    const BlendProgress& progress, BlendedRestLengths& rest, BlendResult& result);
+
+  /// The volume term at `weights` (null without one): V*_t blended like the rest lengths, and
+  /// kept positive the same way where the weights extrapolate.
+  std::unique_ptr<VolumeTerm> MakeVolumeTerm(const std::vector<double>& weights) const
+  {
+    if (VolumeStiffness <= 0.0 || !Network.IsVolumetric())
+    {
+      return nullptr;
+    }
+    return std::unique_ptr<VolumeTerm>(new VolumeTerm(
+      Network.Tets, Rig.RestVolumes(TetVolumes, weights), Shapes[0], VolumeStiffness));
+  }
+
+  /// One equilibrium solve at `weights` from `coordinates`, aligned to the linear blend and
+  /// kept as a warm start.
+  EquilibriumReport SolveAt(const std::vector<double>& weights, Points& coordinates,
+    BlendedRestLengths& rest, const EquilibriumOptions& options, const IterationCallback& callback,
+    const SelfContactBarrier* selfContact = nullptr)
+  {
+    rest = Rig.RestLengths(RestLengths, weights);
+    if (!selfContact)
+    {
+      // (A prediction may pass the surface through itself: the self-contact solves start
+      // where they are.)
+      Solved.Predict(Network, weights, rest.RestLengths, coordinates);
+    }
+    HoldAnchors(weights, coordinates);
+    const std::unique_ptr<VolumeTerm> volume = MakeVolumeTerm(weights);
+    std::vector<const EnergyTerm*> terms;
+    if (volume)
+    {
+      terms.push_back(volume.get());
+    }
+    if (selfContact)
+    {
+      terms.push_back(selfContact);
+    }
+    EquilibriumReport report =
+      Solver->Solve(rest.RestLengths, coordinates, options, callback, terms);
+    if (Anchors.empty())
+    {
+      // The energy is blind to rigid motion: align to the linear blend so it never drifts.
+      const Points linear = LinearCoordinates(weights);
+      FitRigidTransform(coordinates, linear, Network.NumberOfSurfacePoints).Apply(coordinates);
+    }
+    if (!selfContact)
+    {
+      Solved.Add(weights, coordinates);
+    }
+    else if (OwnSelfIntersections(*selfContact, coordinates) == 0)
+    {
+      SelfSolved.Add(weights, coordinates);
+    }
+    return report;
+  }
+};
+
+} // namespace springblend

@@ -1,0 +1,253 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// SpringBlend solver: warm starts and the secant / quadratic predictor.
+#include "blend/WarmStarts.h"
+
+#include "springblend/Geometry.h"
+#include "springblend/SpringEnergy.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace springblend
+{
+
+namespace
+{
+
+constexpr size_t MaxSolvedBlends = 64;
+
+/// The line w = last + t (last - before) through two solved blends' weights.
+struct WeightLine
+{
+  const std::vector<double>& Last;
+  const std::vector<double>& Before;
+
+  double SquaredLength() const
+  {
+    double dd = 0.0;
+    for (size_t k = 0; k < Last.size(); ++k)
+    {
+      dd += (Last[k] - Before[k]) * (Last[k] - Before[k]);
+    }
+    return dd;
+  }
+
+  /// The parameter t of `w` along the line, and in `offLine` how far `w` is off it.
+  double Along(const std::vector<double>& w, double& offLine) const
+  {
+    double t = 0.0;
+    for (size_t k = 0; k < w.size(); ++k)
+    {
+      t += (Last[k] - Before[k]) * (w[k] - Last[k]);
+    }
+    t /= SquaredLength();
+    offLine = 0.0;
+    for (size_t k = 0; k < w.size(); ++k)
+    {
+      offLine = std::max(offLine, std::abs(w[k] - Last[k] - t * (Last[k] - Before[k])));
+    }
+    return t;
+  }
+};
+
+/// `earlier` rigidly aligned to `last`: both are aligned to their own linear blends, and an
+/// extrapolation through them would otherwise stretch a rotation.
+Points AlignedTo(const Points& earlier, const Points& last)
+{
+  Points aligned = earlier;
+  FitRigidTransform(aligned, last, aligned.rows()).Apply(aligned);
+  return aligned;
+}
+
+} // namespace
+
+double WeightDistance(const std::vector<double>& a, const std::vector<double>& b)
+{
+  double largest = 0.0;
+  for (size_t k = 0; k < a.size(); ++k)
+  {
+    largest = std::max(largest, std::abs(a[k] - b[k]));
+  }
+  return largest;
+}
+
+std::array<double, 3> QuadraticWeights(double s, double t0, double t1, double t2)
+{
+  return { (s - t1) * (s - t2) / ((t0 - t1) * (t0 - t2)),
+    (s - t0) * (s - t2) / ((t1 - t0) * (t1 - t2)), (s - t0) * (s - t1) / ((t2 - t0) * (t2 - t1)) };
+}
+
+double SegmentParameter(
+  const std::vector<double>& a, const std::vector<double>& b, const std::vector<double>& w)
+{
+  const WeightLine line{ b, a }; // t = 0 at b, -1 at a
+  if (!(line.SquaredLength() > 0.0))
+  {
+    return -1.0;
+  }
+  double offLine = 0.0;
+  const double s = 1.0 + line.Along(w, offLine);
+  return offLine <= 1e-9 && s > 0.0 && s < 1.0 ? s : -1.0;
+}
+
+void WarmStarts::Seed(const std::vector<Points>& shapes, const std::vector<bool>& usable)
+{
+  Solved.clear();
+  for (size_t k = 0; k < shapes.size(); ++k)
+  {
+    if (usable.empty() || usable[k])
+    {
+      std::vector<double> unit(shapes.size(), 0.0);
+      unit[k] = 1.0;
+      Solved.push_back({ unit, shapes[k] });
+    }
+  }
+  ShapeCount = Solved.size();
+}
+
+const SolvedBlend& WarmStarts::Nearest(const std::vector<double>& weights) const
+{
+  return *std::min_element(Solved.begin(), Solved.end(),
+    [&](const SolvedBlend& a, const SolvedBlend& b)
+    { return WeightDistance(a.Weights, weights) < WeightDistance(b.Weights, weights); });
+}
+
+std::vector<const SolvedBlend*> WarmStarts::Within(
+  const std::vector<double>& weights, double distance, size_t count) const
+{
+  std::vector<std::pair<double, const SolvedBlend*>> near;
+  for (const SolvedBlend& blend : Solved)
+  {
+    const double d = WeightDistance(blend.Weights, weights);
+    if (d <= distance)
+    {
+      near.push_back({ d, &blend });
+    }
+  }
+  // Stable: of blends equally near, the one kept first (a shape before a solved blend).
+  std::stable_sort(
+    near.begin(), near.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<const SolvedBlend*> nearest;
+  for (size_t k = 0; k < near.size() && k < count; ++k)
+  {
+    nearest.push_back(near[k].second);
+  }
+  return nearest;
+}
+
+bool WarmStarts::Bracket(const std::vector<double>& weights, double span, const SolvedBlend*& a,
+  const SolvedBlend*& b, double& s) const
+{
+  double tightest = span;
+  bool found = false;
+  for (size_t i = 0; i < Solved.size(); ++i)
+  {
+    for (size_t j = i + 1; j < Solved.size(); ++j)
+    {
+      const double d = WeightDistance(Solved[i].Weights, Solved[j].Weights);
+      if (d > tightest)
+      {
+        continue;
+      }
+      const double t = SegmentParameter(Solved[i].Weights, Solved[j].Weights, weights);
+      if (t > 0.0 && (!found || d < tightest))
+      {
+        found = true;
+        tightest = d;
+        a = &Solved[i];
+        b = &Solved[j];
+        s = t;
+      }
+    }
+  }
+  return found;
+}
+
+const SolvedBlend* WarmStarts::NextOnLine(
+  const SolvedBlend& a, const SolvedBlend& b, double span, double& t) const
+{
+  const WeightLine line{ b.Weights, a.Weights }; // 0 at b, -1 at a
+  const double length = WeightDistance(a.Weights, b.Weights);
+  const SolvedBlend* next = nullptr;
+  double nearest = span;
+  for (const SolvedBlend& c : Solved)
+  {
+    double offLine = 0.0;
+    const double along = 1.0 + line.Along(c.Weights, offLine);
+    const double beyond = along < 0.0 ? -along * length : (along - 1.0) * length;
+    if (offLine <= 1e-9 && (along < -1e-9 || along > 1.0 + 1e-9) && beyond <= nearest)
+    {
+      nearest = beyond;
+      next = &c;
+      t = along;
+    }
+  }
+  return next;
+}
+
+void WarmStarts::Add(const std::vector<double>& weights, const Points& coordinates)
+{
+  if (Solved.size() >= ShapeCount + MaxSolvedBlends)
+  {
+    Solved.erase(Solved.begin() + static_cast<long>(ShapeCount));
+  }
+  Solved.push_back({ weights, coordinates });
+}
+
+std::vector<Points> WarmStarts::Extrapolations(const std::vector<double>& weights) const
+{
+  const SolvedBlend& last = Solved.back();
+  const SolvedBlend& before = Solved[Solved.size() - 2];
+  const WeightLine line{ last.Weights, before.Weights };
+  double offLine = 0.0;
+  const double s = line.SquaredLength() > 0.0 ? line.Along(weights, offLine) : 0.0;
+  if (!(s > 0.0 && s <= 2.0) || offLine > 1e-9)
+  {
+    return {};
+  }
+  const Points previous = AlignedTo(before.Coordinates, last.Coordinates);
+  std::vector<Points> candidates;
+  candidates.push_back(last.Coordinates + s * (last.Coordinates - previous));
+  // With a third solved blend on the same line: quadratic extrapolation (Lagrange through the
+  // three, at parameters t0, -1, 0 in units of the last step).
+  if (Solved.size() >= ShapeCount + 3)
+  {
+    const SolvedBlend& first = Solved[Solved.size() - 3];
+    double off = 0.0;
+    const double t0 = line.Along(first.Weights, off);
+    if (off <= 1e-9 && t0 < -1.0 - 1e-9 && t0 >= -4.0)
+    {
+      const Points earliest = AlignedTo(first.Coordinates, last.Coordinates);
+      const std::array<double, 3> l = QuadraticWeights(s, t0, -1.0, 0.0);
+      candidates.push_back(l[0] * earliest + l[1] * previous + l[2] * last.Coordinates);
+    }
+  }
+  return candidates;
+}
+
+void WarmStarts::Predict(const SpringNetwork& network, const std::vector<double>& weights,
+  const Eigen::VectorXd& restLengths, Points& start) const
+{
+  if (Solved.size() < ShapeCount + 2)
+  {
+    return; // fewer than two solved blends
+  }
+  const SolvedBlend& last = Solved.back();
+  if (WeightDistance(last.Weights, weights) > 0.0 &&
+    !(last.Coordinates.rows() == start.rows() && (last.Coordinates - start).isZero(0.0)))
+  {
+    return; // the warm start is not the last solved blend
+  }
+  double best = SpringEnergy(network, restLengths, start);
+  for (Points& candidate : Extrapolations(weights))
+  {
+    const double energy = SpringEnergy(network, restLengths, candidate);
+    if (energy < best)
+    {
+      best = energy;
+      start = std::move(candidate);
+    }
+  }
+}
+
+} // namespace springblend

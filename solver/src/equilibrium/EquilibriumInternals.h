@@ -1,0 +1,291 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// SpringBlend solver: the inside of EquilibriumSolver, shared by its units: the per-solve
+// state, the kept factorization and assembly, and the two minimizers (truncated Newton in
+// NewtonIterations.cpp, L-BFGS in QuasiNewton.cpp).
+#pragma once
+
+#include "equilibrium/HessianInverse.h"
+#include "geometry/RigidMotion.h"
+#include "geometry/Timing.h"
+#include "linalg/HessianAssembly.h"
+#include "linalg/SpringLaplacian.h"
+
+#include "springblend/EquilibriumSolver.h"
+#include "springblend/Geometry.h"
+#include "springblend/SpringEnergy.h"
+
+#include <algorithm>
+#include <functional>
+#include <memory>
+#include <vector>
+
+namespace springblend
+{
+
+namespace equilibrium
+{
+
+/// What one Solve carries from iteration to iteration.
+struct SolveState
+{
+  const Eigen::VectorXd& RestLengths;
+  const EquilibriumOptions& Options;
+  std::vector<const EnergyTerm*> Terms; ///< beside the springs
+  double Shift = 0.0;                   ///< the diagonal regularization
+  std::vector<double> CurvatureScales;  ///< of the terms (FactorCurvatureScalesOf)
+  EquilibriumReport& Report;
+  bool Refactor = false;    ///< the next step needs a new factorization
+  bool ExactFailed = false; ///< once indefinite here, the exact Hessian waits for the end
+};
+
+/// Whether a tet flagged in `valid` is inverted (zero or negative volume) at `points`.
+inline bool InvertsAny(const std::vector<bool>& valid, const Points& points, const Tetrahedra& tets)
+{
+  const Eigen::VectorXd volumes = TetrahedronVolumes(points, tets);
+  for (Eigen::Index t = 0; t < volumes.size(); ++t)
+  {
+    if (valid[t] && !(volumes[t] > 0.0))
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+/// `later`, a solve that went on after (or redid) `earlier`, reports both: the earlier one's
+/// start energy and the counts and timings of the two together.
+inline void AddEarlierSolve(EquilibriumReport& later, const EquilibriumReport& earlier)
+{
+  later.InitialEnergy = earlier.InitialEnergy;
+  later.Iterations += earlier.Iterations;
+  later.Factorizations += earlier.Factorizations;
+  later.ProjectedFallbacks += earlier.ProjectedFallbacks;
+  later.KrylovSteps += earlier.KrylovSteps;
+  later.KrylovIterations += earlier.KrylovIterations;
+  later.Timings += earlier.Timings;
+  later.Stalled = later.Stalled || earlier.Stalled;
+}
+
+/// The CurvatureScale of the `terms` that a kept factor must have been made with: all but
+/// the local ones (EnergyTerm::IsLocal), which a factor without them still preconditions.
+inline std::vector<double> FactorCurvatureScalesOf(const std::vector<const EnergyTerm*>& terms)
+{
+  std::vector<double> scales;
+  for (const EnergyTerm* term : terms)
+  {
+    if (!term->IsLocal())
+    {
+      scales.push_back(term->CurvatureScale());
+    }
+  }
+  return scales;
+}
+
+/// The largest point move of a 3#free step.
+inline double LargestMove(const Eigen::VectorXd& step)
+{
+  double largest = 0.0;
+  for (Eigen::Index p = 0; p < step.size() / 3; ++p)
+  {
+    largest = std::max(largest, step.segment<3>(3 * p).norm());
+  }
+  return largest;
+}
+
+} // namespace equilibrium
+
+struct EquilibriumSolver::Internals
+{
+  const SpringNetwork& Network;
+  DegreesOfFreedom Dofs;
+  HessianAssembly Assembly;
+  /// The kept inverse of the projected Hessian, of the kind InverseKind (made by the first
+  /// solve that needs one, again when a solve asks for another kind).
+  std::unique_ptr<HessianInverse> Inverse;
+  LinearSolver InverseKind = LinearSolver::Cholesky;
+  std::vector<double> FactorCurvatureScales; ///< the kept factor's terms' CurvatureScale
+  std::vector<bool> GuardedTets;             ///< the inversion barrier's tets ...
+  Eigen::VectorXd BarrierSizes;              ///< ... their sizes (empty: no barrier) ...
+  Eigen::VectorXd BarrierReaches;            ///< ... and reaches
+  double TriangularSeconds = 0.0;            ///< time in SolveWithFactor, this solve
+  int TriangularSolves = 0;
+
+  Internals(const SpringNetwork& network, const std::vector<bool>& fixed)
+    : Network(network)
+    , Dofs(network.NumberOfPoints, fixed)
+    , Assembly(network, Dofs)
+  {
+  }
+
+  /// The kind `options` ask for, Automatic resolved by the size of this network.
+  LinearSolver KindFor(const EquilibriumOptions& options) const
+  {
+    if (options.Linear != LinearSolver::Automatic)
+    {
+      return options.Linear;
+    }
+    return 3 * Dofs.FreePoints >= options.MultigridUnknowns ? LinearSolver::Multigrid
+                                                            : LinearSolver::Cholesky;
+  }
+
+  /// The kept inverse of `kind` (a new, empty one where the kept one is of another kind).
+  HessianInverse& InverseOf(LinearSolver kind)
+  {
+    if (!Inverse || InverseKind != kind)
+    {
+      Inverse = HessianInverse::Create(kind, Assembly.Lower());
+      InverseKind = kind;
+    }
+    return *Inverse;
+  }
+
+  /// Whether a solve with the kept inverse is the Newton step of the Hessian assembled last:
+  /// an exact factor of it, with no blocks off the factor's pattern (self-contact pairs make
+  /// the factor a preconditioner only: their coupling is not in it).
+  bool SolveIsNewtonStep() const
+  {
+    return Inverse && Inverse->IsExact() && Assembly.OffPattern().empty();
+  }
+
+  /// Whether a kept inverse of `kind` was made with the terms of `state`.
+  bool HasInverseFor(const equilibrium::SolveState& state) const
+  {
+    return Inverse && InverseKind == KindFor(state.Options) && Inverse->HasFactor() &&
+      FactorCurvatureScales == state.CurvatureScales;
+  }
+
+  /// A new inverse of the Hessian assembled last (at `points`); false where it failed.
+  bool FactorizeAssembled(equilibrium::SolveState& state, const Points& points);
+
+  Eigen::VectorXd SolveWithLaplacian(const Eigen::VectorXd& b)
+  {
+    ScopedTimer timer(TriangularSeconds);
+    ++TriangularSolves;
+    return Laplacian->Solve(b);
+  }
+
+  Eigen::VectorXd SolveWithFactor(const Eigen::VectorXd& b)
+  {
+    ScopedTimer timer(TriangularSeconds);
+    ++TriangularSolves;
+    return Inverse->Solve(b);
+  }
+
+  /// H^-1 b with the fresh factor of the Hessian assembled last: a Newton step. A
+  /// single-precision factor's solve is refined once (x += H^-1 (b - H x)), since its error,
+  /// small against the step, is not small against a stiff penalty's force (a pressing contact:
+  /// unrefined, the finger pressed by a blocking sphere converged far slower; bench/README.md).
+  Eigen::VectorXd NewtonSolve(const Eigen::VectorXd& b)
+  {
+    Eigen::VectorXd x = SolveWithFactor(b);
+    if (Inverse->IsSinglePrecision())
+    {
+      x += SolveWithFactor(Eigen::VectorXd(b - Assembly.Multiply(x)));
+    }
+    return x;
+  }
+
+  /// The total energy (springs and the other terms) at `x`; its gradient into `g` when given.
+  double Energy(equilibrium::SolveState& state, const Points& x, Eigen::VectorXd* g) const
+  {
+    ScopedTimer timer(state.Report.Timings.Energy);
+    double e = SpringEnergy(Network, state.RestLengths, x, g);
+    for (const EnergyTerm* term : state.Terms)
+    {
+      e += term->Energy(x, g);
+    }
+    return e;
+  }
+
+  /// The largest fraction of `step` (3#free) from `points` that the terms allow a line search
+  /// (EnergyTerm::StepBound: self-contact keeps the surface from passing through itself).
+  double StepBound(
+    equilibrium::SolveState& state, const Points& points, const Eigen::VectorXd& step) const
+  {
+    double bound = 1.0;
+    Points to;
+    for (const EnergyTerm* term : state.Terms)
+    {
+      if (to.rows() == 0)
+      {
+        to = points;
+        Dofs.AddStep(to, points, step, 1.0);
+      }
+      ScopedTimer timer(state.Report.Timings.Energy);
+      bound = std::min(bound, term->StepBound(points, to));
+    }
+    return bound;
+  }
+
+  void Assemble(equilibrium::SolveState& state, const Points& points, bool project)
+  {
+    ScopedTimer timer(state.Report.Timings.Assembly);
+    Assembly.Assemble(state.RestLengths, points, project, state.Shift, state.Terms);
+  }
+
+  EquilibriumReport Minimize(const Eigen::VectorXd& restLengths, Points& points,
+    const EquilibriumOptions& options, const IterationCallback& callback,
+    const std::vector<const EnergyTerm*>& terms);
+  /// Minimize without the report's Linear.
+  EquilibriumReport MinimizeWith(const Eigen::VectorXd& restLengths, Points& points,
+    const EquilibriumOptions& options, const IterationCallback& callback,
+    const std::vector<const EnergyTerm*>& terms);
+  EquilibriumReport MinimizeTruncatedNewton(const Eigen::VectorXd& restLengths, Points& points,
+    const EquilibriumOptions& options, const IterationCallback& callback,
+    const std::vector<const EnergyTerm*>& terms);
+  EquilibriumReport MinimizeQuasiNewton(const Eigen::VectorXd& restLengths, Points& points,
+    const EquilibriumOptions& options, const IterationCallback& callback,
+    const std::vector<const EnergyTerm*>& terms);
+  /// The start of a solve at `points`: the triangular-solve counters reset, the energy and
+  /// `gradient` there (the energy recorded in the report), and the scales of the convergence
+  /// test (the points' diagonal, the force of the stiffest spring at the mean rest length).
+  struct SolveScales
+  {
+    double Diagonal = 1.0;
+    double Force = 1.0;
+  };
+  SolveScales BeginSolve(equilibrium::SolveState& state, const Points& points,
+    Eigen::VectorXd& gradient, double& energy);
+  std::unique_ptr<SpringLaplacian> Laplacian; ///< made by the first quasi-Newton solve
+  std::function<Eigen::VectorXd(const Eigen::VectorXd&)> InitialInverseHessian(
+    const EquilibriumOptions& options, bool factored, EquilibriumReport& report);
+  /// A factorization of the projected Hessian at `points` kept (false where it failed).
+  bool FactorProjected(equilibrium::SolveState& state, const Points& points);
+  Eigen::VectorXd KrylovStep(
+    equilibrium::SolveState& state, const Points& points, const Eigen::VectorXd& g);
+  Eigen::VectorXd FactorizedStep(
+    equilibrium::SolveState& state, const Points& points, const Eigen::VectorXd& g);
+  double ExtendStep(equilibrium::SolveState& state, Points& points, const Eigen::VectorXd& step,
+    double slope, double& energy, Eigen::VectorXd& gradient);
+
+  /// The Newton direction at `points` for the free gradient `g`: a truncated Newton step
+  /// with the kept factor when it is fresh enough (`krylov` true), else one with a new
+  /// factorization; without rigid motions when nothing holds the shape. Empty when nothing
+  /// sound came out.
+  Eigen::VectorXd Direction(
+    equilibrium::SolveState& state, const Points& points, const Eigen::VectorXd& g, bool& krylov)
+  {
+    Eigen::VectorXd step;
+    krylov = false;
+    if (!state.Refactor && state.Options.MaxKrylovIterations > 0)
+    {
+      step = KrylovStep(state, points, g);
+      krylov = step.size() > 0;
+      state.Report.KrylovSteps += krylov ? 1 : 0;
+      state.Refactor = state.Refactor || !krylov;
+    }
+    if (step.size() == 0)
+    {
+      step = FactorizedStep(state, points, g);
+    }
+    const bool rigidlyInvariant = std::all_of(state.Terms.begin(), state.Terms.end(),
+      [](const EnergyTerm* term) { return term->IsRigidlyInvariant(); });
+    if (step.size() > 0 && rigidlyInvariant && Dofs.AllFree())
+    {
+      RemoveRigidMotion(points, step); // an obstacle is not blind to rigid motion
+    }
+    return step;
+  }
+};
+
+} // namespace springblend

@@ -1,0 +1,59 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// SpringBlend solver: the bounding-box tree, built by median splits along the longest axis.
+#include "geometry/BoundingVolumeHierarchy.h"
+
+#include <algorithm>
+#include <numeric>
+
+namespace springblend
+{
+
+namespace
+{
+constexpr int LeafSize = 4;
+}
+
+BoundingVolumeHierarchy::BoundingVolumeHierarchy(std::vector<Box> boxes)
+  : Boxes(std::move(boxes))
+{
+  Primitives.resize(Boxes.size());
+  std::iota(Primitives.begin(), Primitives.end(), 0);
+  if (!Boxes.empty())
+  {
+    Tree.reserve(2 * Boxes.size() / LeafSize + 2);
+    Build(0, static_cast<int>(Boxes.size()));
+  }
+}
+
+int BoundingVolumeHierarchy::Build(int begin, int end)
+{
+  const int index = static_cast<int>(Tree.size());
+  Tree.emplace_back();
+  Box bounds, centers;
+  for (int i = begin; i < end; ++i)
+  {
+    bounds.Grow(Boxes[Primitives[i]]);
+    centers.Grow(0.5 * (Boxes[Primitives[i]].Min + Boxes[Primitives[i]].Max));
+  }
+  Tree[index].Bounds = bounds;
+  Tree[index].Begin = begin;
+  Tree[index].End = end;
+  if (end - begin <= LeafSize)
+  {
+    return index;
+  }
+  int axis = 0;
+  (centers.Max - centers.Min).maxCoeff(&axis);
+  const int middle = (begin + end) / 2;
+  std::nth_element(Primitives.begin() + begin, Primitives.begin() + middle,
+    Primitives.begin() + end,
+    [&](int a, int b)
+    { return Boxes[a].Min[axis] + Boxes[a].Max[axis] < Boxes[b].Min[axis] + Boxes[b].Max[axis]; });
+  const int left = Build(begin, middle);
+  const int right = Build(middle, end);
+  Tree[index].Left = left;
+  Tree[index].Right = right;
+  return index;
+}
+
+} // namespace springblend

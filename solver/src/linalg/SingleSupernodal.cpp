@@ -1,0 +1,511 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// SpringBlend solver: the single-precision supernodal Cholesky factor (SingleSupernodal.h).
+#include "linalg/SingleSupernodal.h"
+
+#include "linalg/BlasThreads.h"
+
+#include <algorithm>
+#include <numeric>
+#include <thread>
+
+extern "C"
+{
+  // LAPACK and BLAS (Debian's liblapack.so.3 and libblas.so.3: OpenBLAS where installed).
+  void spotrf_(const char* uplo, const int* n, float* a, const int* lda, int* info);
+  void strsm_(const char* side, const char* uplo, const char* transa, const char* diag,
+    const int* m, const int* n, const float* alpha, const float* a, const int* lda, float* b,
+    const int* ldb);
+  void ssyrk_(const char* uplo, const char* trans, const int* n, const int* k, const float* alpha,
+    const float* a, const int* lda, const float* beta, float* c, const int* ldc);
+}
+
+namespace springblend
+{
+
+bool SingleSupernodalFactor::Analyze(const cholmod_factor& symbolic, const Matrix& lower)
+{
+  this->Positions.clear();
+  this->Clear();
+  if (!symbolic.is_super || symbolic.itype != CHOLMOD_INT ||
+    static_cast<Eigen::Index>(symbolic.n) != lower.rows() || !lower.isCompressed())
+  {
+    return false;
+  }
+  const int n = static_cast<int>(symbolic.n);
+  const int count = static_cast<int>(symbolic.nsuper);
+  const int* perm = static_cast<const int*>(symbolic.Perm);
+  const int* super = static_cast<const int*>(symbolic.super);
+  const int* pi = static_cast<const int*>(symbolic.pi);
+  const int* px = static_cast<const int*>(symbolic.px);
+  const int* rows = static_cast<const int*>(symbolic.s);
+  this->Perm.assign(perm, perm + n);
+  this->Super.assign(super, super + count + 1);
+  this->RowStart.assign(pi, pi + count + 1);
+  this->ValueStart.assign(px, px + count + 1);
+  this->Rows.assign(rows, rows + pi[count]);
+  this->Owner.resize(static_cast<size_t>(n));
+  this->LargestRows = 0;
+  this->LargestUpdate = 0;
+  for (int s = 0; s < count; ++s)
+  {
+    std::fill(this->Owner.begin() + super[s], this->Owner.begin() + super[s + 1], s);
+    const int height = pi[s + 1] - pi[s];
+    const long below = height - (super[s + 1] - super[s]);
+    this->LargestRows = std::max(this->LargestRows, height);
+    this->LargestUpdate = std::max(this->LargestUpdate, below * below);
+  }
+  std::vector<int> inverse(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i)
+  {
+    inverse[perm[i]] = i;
+  }
+  // Entry (r, c) of the matrix is entry (i, j) of P A P^T, i >= j: in column j's supernode, at
+  // i's place among its rows.
+  std::vector<int> positions(static_cast<size_t>(lower.nonZeros()));
+  const int* outer = lower.outerIndexPtr();
+  const int* inner = lower.innerIndexPtr();
+  for (int c = 0; c < n; ++c)
+  {
+    for (int e = outer[c]; e < outer[c + 1]; ++e)
+    {
+      const int i = std::max(inverse[inner[e]], inverse[c]);
+      const int j = std::min(inverse[inner[e]], inverse[c]);
+      const int s = this->Owner[j];
+      const int* first = rows + pi[s];
+      const int* last = rows + pi[s + 1];
+      const int* at = std::lower_bound(first, last, i);
+      if (at == last || *at != i)
+      {
+        return false;
+      }
+      positions[e] = px[s] + static_cast<int>((j - super[s]) * (last - first) + (at - first));
+    }
+  }
+  this->Positions = std::move(positions);
+  this->SplitTree();
+  return true;
+}
+
+namespace
+{
+/// A factor with fewer entries than this is factored and solved on one thread (starting a
+/// second costs more than it gains on a small factor such as the finger's; bench/README.md).
+constexpr long ParallelEntries = 1L << 20;
+/// The split goes down the tree until the two halves differ by at most this fraction (at
+/// most MaxSplitDescents supernodes down) ...
+constexpr double SplitImbalance = 0.05;
+constexpr int MaxSplitDescents = 256;
+/// ... and is used where the top and the larger half hold at most this fraction of the
+/// entries.
+constexpr double LargestSplitCost = 0.85;
+}
+
+void SingleSupernodalFactor::SplitTree()
+{
+  this->Halves[0].clear();
+  this->Halves[1].clear();
+  this->Top.clear();
+  const int count = static_cast<int>(this->Super.size()) - 1;
+  if (this->ValueStart.back() < ParallelEntries || std::thread::hardware_concurrency() < 2)
+  {
+    return;
+  }
+  std::vector<int> parent(count, -1), firstDescendant(count);
+  std::vector<long> work(count);
+  std::vector<std::vector<int>> children(count);
+  std::iota(firstDescendant.begin(), firstDescendant.end(), 0);
+  for (int s = 0; s < count; ++s)
+  {
+    work[s] += this->ValueStart[s + 1] - this->ValueStart[s];
+    const Supernode node = this->Node(s);
+    if (node.Below > 0)
+    {
+      parent[s] = this->Owner[node.BelowRows[0]];
+      if (parent[s] <= s)
+      {
+        return; // not postordered
+      }
+      work[parent[s]] += work[s];
+      firstDescendant[parent[s]] = std::min(firstDescendant[parent[s]], firstDescendant[s]);
+      children[parent[s]].push_back(s);
+    }
+  }
+  std::vector<int> subtrees, top, descended;
+  for (int s = 0; s < count; ++s)
+  {
+    if (parent[s] < 0)
+    {
+      subtrees.push_back(s);
+    }
+  }
+  long all = 0;
+  for (int r : subtrees)
+  {
+    all += work[r];
+  }
+  // Down the tree from the roots: the largest subtree's root goes to the top and its children
+  // to the list, for as long as the list cannot be dealt into two even halves; of the splits
+  // met, the one whose top plus larger half holds the fewest entries (the time on two
+  // threads) is taken.
+  long topWork = 0, bestCost = all;
+  std::vector<int> bin[2];
+  for (int descent = 0; descent < MaxSplitDescents && !subtrees.empty(); ++descent)
+  {
+    // Largest first, each to the lighter half.
+    std::sort(subtrees.begin(), subtrees.end(), [&](int a, int b) { return work[a] > work[b]; });
+    long load[2] = { 0, 0 };
+    std::vector<int> dealt[2];
+    for (int r : subtrees)
+    {
+      const int b = load[0] <= load[1] ? 0 : 1;
+      dealt[b].push_back(r);
+      load[b] += work[r];
+    }
+    const long larger = std::max(load[0], load[1]);
+    if (!dealt[1].empty() && topWork + larger < bestCost)
+    {
+      bestCost = topWork + larger;
+      bin[0] = dealt[0];
+      bin[1] = dealt[1];
+      top = descended;
+    }
+    if (larger - std::min(load[0], load[1]) <= SplitImbalance * larger)
+    {
+      break;
+    }
+    const int r = subtrees.front();
+    topWork += this->ValueStart[r + 1] - this->ValueStart[r];
+    descended.push_back(r);
+    subtrees.erase(subtrees.begin());
+    subtrees.insert(subtrees.end(), children[r].begin(), children[r].end());
+  }
+  if (bestCost > LargestSplitCost * all)
+  {
+    return; // no split worth a thread (nor one with two halves: bestCost is then all)
+  }
+  for (int b = 0; b < 2; ++b)
+  {
+    std::sort(bin[b].begin(), bin[b].end());
+    for (int r : bin[b])
+    {
+      for (int d = firstDescendant[r]; d < r; ++d)
+      {
+        if (parent[d] < firstDescendant[r] || parent[d] > r)
+        {
+          this->Halves[0].clear();
+          this->Halves[1].clear();
+          return; // a subtree that is not a range of supernodes: not postordered
+        }
+      }
+      this->Halves[b].push_back({ firstDescendant[r], r });
+    }
+  }
+  std::sort(top.begin(), top.end());
+  this->Top = std::move(top);
+  this->TopOffset.assign(static_cast<size_t>(count), -1);
+  this->TopEntries = 0;
+  for (int t : this->Top)
+  {
+    this->TopOffset[t] = this->TopEntries;
+    this->TopEntries += this->ValueStart[t + 1] - this->ValueStart[t];
+  }
+}
+
+void SingleSupernodalFactor::Forward(int first, int last, float* y, float* work) const
+{
+  using Block = Eigen::Map<const Eigen::MatrixXf>;
+  for (int s = first; s <= last; ++s)
+  {
+    const Supernode node = this->Node(s);
+    const Block block(this->Values.data() + node.Offset, node.Columns + node.Below, node.Columns);
+    Eigen::Map<Eigen::VectorXf> ys(y + node.First, node.Columns);
+    block.topRows(node.Columns).triangularView<Eigen::Lower>().solveInPlace(ys);
+    if (node.Below > 0)
+    {
+      Eigen::Map<Eigen::VectorXf> w(work, node.Below);
+      w.noalias() = block.bottomRows(node.Below) * ys;
+      for (int r = 0; r < node.Below; ++r)
+      {
+        y[node.BelowRows[r]] -= work[r];
+      }
+    }
+  }
+}
+
+void SingleSupernodalFactor::Backward(int first, int last, float* y, float* work) const
+{
+  using Block = Eigen::Map<const Eigen::MatrixXf>;
+  for (int s = last; s >= first; --s)
+  {
+    const Supernode node = this->Node(s);
+    const Block block(this->Values.data() + node.Offset, node.Columns + node.Below, node.Columns);
+    Eigen::Map<Eigen::VectorXf> ys(y + node.First, node.Columns);
+    if (node.Below > 0)
+    {
+      for (int r = 0; r < node.Below; ++r)
+      {
+        work[r] = y[node.BelowRows[r]];
+      }
+      ys.noalias() -= block.bottomRows(node.Below).transpose() *
+        Eigen::Map<const Eigen::VectorXf>(work, node.Below);
+    }
+    block.topRows(node.Columns).triangularView<Eigen::Lower>().transpose().solveInPlace(ys);
+  }
+}
+
+SingleSupernodalFactor::Supernode SingleSupernodalFactor::Node(int s) const
+{
+  const int first = this->Super[s], columns = this->Super[s + 1] - first;
+  const int rows = this->RowStart[s + 1] - this->RowStart[s];
+  return { first, columns, rows - columns, this->ValueStart[s],
+    this->Rows.data() + this->RowStart[s] + columns };
+}
+
+bool SingleSupernodalFactor::Factorize(const Matrix& lower)
+{
+  if (!this->IsAnalyzed() || lower.nonZeros() != static_cast<Eigen::Index>(this->Positions.size()))
+  {
+    return false;
+  }
+  this->Values.assign(static_cast<size_t>(this->ValueStart.back()), 0.0f);
+  const double* entries = lower.valuePtr();
+  for (size_t e = 0; e < this->Positions.size(); ++e)
+  {
+    this->Values[this->Positions[e]] += static_cast<float>(entries[e]);
+  }
+  if (this->Halves[0].empty())
+  {
+    std::vector<float> update(static_cast<size_t>(this->LargestUpdate));
+    std::vector<int> relative(static_cast<size_t>(this->LargestRows));
+    for (int s = 0; s < static_cast<int>(this->Super.size()) - 1; ++s)
+    {
+      if (!this->FactorNode(s, update.data(), relative, nullptr)) // children before parents
+      {
+        this->Clear();
+        return false;
+      }
+    }
+    return true;
+  }
+  // The two halves on two threads, each BLAS call on its caller's thread; the second half's
+  // updates of the top go to a copy of the top's supernodes, added after. Then the top, with
+  // the process's BLAS threads.
+  bool factored[2] = { true, true };
+  {
+    const SingleBlasThread oneThread;
+    std::vector<float> top(static_cast<size_t>(this->TopEntries), 0.0f);
+    std::thread worker([&] { factored[1] = this->FactorHalf(1, top.data()); });
+    factored[0] = this->FactorHalf(0, nullptr);
+    worker.join();
+    for (int s : this->Top)
+    {
+      const long size = this->ValueStart[s + 1] - this->ValueStart[s];
+      float* values = this->Values.data() + this->ValueStart[s];
+      const float* added = top.data() + this->TopOffset[s];
+      for (long e = 0; e < size; ++e)
+      {
+        values[e] += added[e];
+      }
+    }
+  }
+  if (!factored[0] || !factored[1])
+  {
+    this->Clear();
+    return false;
+  }
+  std::vector<float> update(static_cast<size_t>(this->LargestUpdate));
+  std::vector<int> relative(static_cast<size_t>(this->LargestRows));
+  for (int s : this->Top)
+  {
+    if (!this->FactorNode(s, update.data(), relative, nullptr))
+    {
+      this->Clear();
+      return false;
+    }
+  }
+  return true;
+}
+
+bool SingleSupernodalFactor::FactorHalf(int half, float* top)
+{
+  long largest = 0;
+  for (const auto& [first, last] : this->Halves[half])
+  {
+    for (int s = first; s <= last; ++s)
+    {
+      const long below = this->Node(s).Below;
+      largest = std::max(largest, below * below);
+    }
+  }
+  std::vector<float> update(static_cast<size_t>(largest));
+  std::vector<int> relative(static_cast<size_t>(this->LargestRows));
+  for (const auto& [first, last] : this->Halves[half])
+  {
+    for (int s = first; s <= last; ++s)
+    {
+      if (!this->FactorNode(s, update.data(), relative, top))
+      {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+bool SingleSupernodalFactor::FactorNode(
+  int s, float* update, std::vector<int>& relative, float* top)
+{
+  const float one = 1.0f, zero = 0.0f;
+  const Supernode node = this->Node(s);
+  int columns = node.Columns, below = node.Below, height = columns + below, info = 0;
+  float* block = this->Values.data() + node.Offset;
+  spotrf_("L", &columns, block, &height, &info);
+  if (info != 0)
+  {
+    return false;
+  }
+  if (below > 0)
+  {
+    strsm_("R", "L", "T", "N", &below, &columns, &one, block, &height, block + columns, &height);
+    ssyrk_("L", "N", &below, &columns, &one, block + columns, &height, &zero, update, &below);
+    this->Scatter(node, update, relative, top);
+  }
+  return true;
+}
+
+void SingleSupernodalFactor::Scatter(
+  const Supernode& node, const float* update, std::vector<int>& relative, float* top)
+{
+  const int* rows = node.BelowRows;
+  for (int c = 0; c < node.Below;)
+  {
+    // Update columns c .. next - 1 belong to supernode t, whose rows hold every row of this
+    // supernode from c on (the rows of a column's structure below it are its parent's).
+    const int t = this->Owner[rows[c]];
+    int next = c;
+    while (next < node.Below && rows[next] < this->Super[t + 1])
+    {
+      ++next;
+    }
+    const int* targetRows = this->Rows.data() + this->RowStart[t];
+    const int* targetEnd = this->Rows.data() + this->RowStart[t + 1];
+    const long height = targetEnd - targetRows;
+    // Both row lists are sorted and most rows follow each other in the target too: a walk.
+    const int* at = targetRows;
+    for (int i = c; i < node.Below; ++i)
+    {
+      while (*at < rows[i])
+      {
+        ++at;
+      }
+      relative[i] = static_cast<int>(at - targetRows);
+    }
+    // From the first row on whose target rows follow each other without a gap to the last,
+    // the update's column is subtracted as one contiguous run (vectorized).
+    int contiguous = node.Below - 1;
+    while (contiguous > c && relative[contiguous - 1] == relative[contiguous] - 1)
+    {
+      --contiguous;
+    }
+    float* target = top && this->TopOffset[t] >= 0 ? top + this->TopOffset[t]
+                                                   : this->Values.data() + this->ValueStart[t];
+    for (int k = c; k < next; ++k)
+    {
+      float* column = target + (rows[k] - this->Super[t]) * height;
+      const float* u = update + static_cast<long>(k) * node.Below;
+      const int split = std::max(k, contiguous);
+      for (int i = k; i < split; ++i)
+      {
+        column[relative[i]] -= u[i];
+      }
+      float* run = column + relative[split];
+      for (int i = split; i < node.Below; ++i)
+      {
+        run[i - split] -= u[i];
+      }
+    }
+    c = next;
+  }
+}
+
+void SingleSupernodalFactor::Clear()
+{
+  this->Values.clear();
+  this->Values.shrink_to_fit();
+}
+
+Eigen::VectorXd SingleSupernodalFactor::Solve(const Eigen::VectorXd& b) const
+{
+  const int n = static_cast<int>(this->Perm.size());
+  const int count = static_cast<int>(this->Super.size()) - 1;
+  Eigen::VectorXf y(n);
+  for (int i = 0; i < n; ++i)
+  {
+    y[i] = static_cast<float>(b[this->Perm[i]]);
+  }
+  std::vector<float> work(static_cast<size_t>(this->LargestRows));
+  if (this->Top.empty() && this->Halves[0].empty())
+  {
+    this->Forward(0, count - 1, y.data(), work.data());
+    this->Backward(0, count - 1, y.data(), work.data());
+  }
+  else
+  {
+    // The halves' subtrees on two threads. Forward, each writes its own columns and those of
+    // the top (its subtrees' ancestors): each on its own copy, the top's changes added after.
+    std::vector<float> otherWork(work.size());
+    Eigen::VectorXf other = y;
+    const Eigen::VectorXf start = y;
+    auto half = [this](int b, float* x, float* w, bool forward)
+    {
+      for (const auto& [first, last] : this->Halves[b])
+      {
+        if (forward)
+        {
+          this->Forward(first, last, x, w);
+        }
+        else
+        {
+          this->Backward(first, last, x, w);
+        }
+      }
+    };
+    {
+      std::thread worker([&] { half(1, other.data(), otherWork.data(), true); });
+      half(0, y.data(), work.data(), true);
+      worker.join();
+    }
+    for (const auto& [first, last] : this->Halves[1])
+    {
+      const int from = this->Super[first], to = this->Super[last + 1];
+      y.segment(from, to - from) = other.segment(from, to - from);
+    }
+    for (int s : this->Top)
+    {
+      const int from = this->Super[s], to = this->Super[s + 1];
+      y.segment(from, to - from) += other.segment(from, to - from) - start.segment(from, to - from);
+    }
+    for (int s : this->Top)
+    {
+      this->Forward(s, s, y.data(), work.data());
+    }
+    // Backward: the top first, then each half reads the top and writes only its own columns.
+    for (auto s = this->Top.rbegin(); s != this->Top.rend(); ++s)
+    {
+      this->Backward(*s, *s, y.data(), work.data());
+    }
+    {
+      std::thread worker([&] { half(1, y.data(), otherWork.data(), false); });
+      half(0, y.data(), work.data(), false);
+      worker.join();
+    }
+  }
+  Eigen::VectorXd result(n);
+  for (int i = 0; i < n; ++i)
+  {
+    result[this->Perm[i]] = y[i];
+  }
+  return result;
+}
+
+} // namespace springblend

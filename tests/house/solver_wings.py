@@ -1,0 +1,61 @@
+# SPDX-License-Identifier: BSD-3-Clause
+"""The solver's wings use only the wings below them.
+
+    solver_wings.py [ROOT]
+
+solver/src holds one folder per wing, lowest first in WINGS; a private header is included by
+its wing ("energy/InversionBarrier.h"), a public one as "springblend/X.h" and belongs to the
+wing of its X.cpp (or to PUBLIC_HEADER_WINGS where it has none). Every include in solver/src and
+solver/include must go to the same wing or a lower one: prints `file:line: wing -> wing (header)`
+for each that does not (and for a header in no wing) and exits 1 where there is one."""
+import os
+import re
+import sys
+
+WINGS = ["geometry", "energy", "linalg", "equilibrium", "network", "blend"]
+# Public headers without a source file of their own.
+PUBLIC_HEADER_WINGS = {"Types.h": "geometry", "EnergyTerm.h": "energy"}
+INCLUDE = re.compile(r'^\s*#\s*include\s+"([\w/]+\.h)"', re.M)
+
+
+def wing_of_public_headers(src):
+    wings = dict(PUBLIC_HEADER_WINGS)
+    for wing in WINGS:
+        for name in os.listdir(os.path.join(src, wing)):
+            if name.endswith(".cpp"):
+                wings.setdefault(name[:-4] + ".h", wing)
+    return wings
+
+
+def main(argv):
+    root = argv[1] if len(argv) > 1 else os.path.dirname(os.path.dirname(os.path.dirname(
+        os.path.abspath(__file__))))
+    src = os.path.join(root, "solver", "src")
+    include = os.path.join(root, "solver", "include", "springblend")
+    public = wing_of_public_headers(src)
+    files = [(os.path.join(src, wing, name), wing) for wing in WINGS
+             for name in sorted(os.listdir(os.path.join(src, wing)))]
+    files += [(os.path.join(include, name), public.get(name)) for name in sorted(os.listdir(include))]
+    strays = [name for name in os.listdir(src) if os.path.isfile(os.path.join(src, name))]
+    faults = [f"{os.path.join(src, name)}: in no wing" for name in strays if name != "README.md"]
+    for path, wing in files:
+        if wing is None:
+            faults.append(f"{path}: a public header in no wing (no .cpp of its name)")
+            continue
+        text = open(path, encoding="utf-8").read()
+        for match in INCLUDE.finditer(text):
+            header = match.group(1)
+            folder, _, name = header.rpartition("/")
+            target = public.get(name) if folder == "springblend" else folder
+            line = text.count("\n", 0, match.start()) + 1
+            if target not in WINGS:
+                faults.append(f"{path}:{line}: {header} is in no wing")
+            elif WINGS.index(target) > WINGS.index(wing):
+                faults.append(f"{path}:{line}: {wing} -> {target} ({header})")
+    for fault in faults:
+        print(fault)
+    return 1 if faults else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
