@@ -50,7 +50,8 @@ enum class EquilibriumMethod : int
 };
 
 /// The linear algebra under the Newton and L-BFGS iterations (the kept inverse of the
-/// projected Hessian): one class each behind HessianInverse (solver/src/equilibrium/HessianInverse.h).
+/// projected Hessian): one class each behind HessianInverse
+/// (solver/src/equilibrium/HessianInverse.h).
 enum class LinearSolver : int
 {
   /// A sparse Cholesky factor (CHOLMOD supernodal): exact, its cost grows like n^2 for a 3D
