@@ -85,11 +85,47 @@ void WarnAbout(vtkSpringBlendFilter* self, const springblend::BlendResult& blend
 
 } // namespace
 
+// The filter's enums name the solver's values: a change on either side fails here.
+#define SPRINGBLEND_SAME_VALUE(filterValue, solverValue)                                           \
+  static_assert(static_cast<int>(vtkSpringBlendFilter::filterValue) ==                             \
+      static_cast<int>(springblend::solverValue),                                                  \
+    #filterValue " must equal " #solverValue)
+SPRINGBLEND_SAME_VALUE(NETWORK_AUTO, NetworkMode::Auto);
+SPRINGBLEND_SAME_VALUE(NETWORK_VOLUMETRIC, NetworkMode::Volumetric);
+SPRINGBLEND_SAME_VALUE(NETWORK_SURFACE, NetworkMode::Surface);
+SPRINGBLEND_SAME_VALUE(NETWORK_SHELL, NetworkMode::Shell);
+SPRINGBLEND_SAME_VALUE(NEWTON, EquilibriumMethod::TruncatedNewton);
+SPRINGBLEND_SAME_VALUE(LAPLACIAN_QUASI_NEWTON, EquilibriumMethod::QuasiNewton);
+SPRINGBLEND_SAME_VALUE(FACTORED_QUASI_NEWTON, EquilibriumMethod::FactoredQuasiNewton);
+SPRINGBLEND_SAME_VALUE(CHOLESKY, LinearSolver::Cholesky);
+SPRINGBLEND_SAME_VALUE(MULTIGRID, LinearSolver::Multigrid);
+SPRINGBLEND_SAME_VALUE(AUTOMATIC, LinearSolver::Automatic);
+#undef SPRINGBLEND_SAME_VALUE
+
 vtkSpringBlendFilter::vtkSpringBlendFilter()
   : Impl(new Internals)
 {
   this->SetNumberOfInputPorts(5);
   this->SetNumberOfOutputPorts(3);
+  // Every default is the solver's own (one source): the panel's and the command line's are
+  // checked against these.
+  const springblend::BuildOptions build;
+  const springblend::EquilibriumOptions solve;
+  this->StructureStiffness = build.Stiffness.Structure;
+  this->BendingStiffness = build.Stiffness.Bending;
+  this->NetworkMode = static_cast<int>(build.Mode);
+  this->TetGenRadiusEdgeRatio = build.Tetrahedralization.RadiusEdgeRatio;
+  this->MaxTetVolume = build.Tetrahedralization.MaxVolumeFraction;
+  this->ShellThickness = build.Shell.Thickness;
+  this->Tolerance = solve.Tolerance;
+  this->MaxIterations = solve.MaxIterations;
+  this->UseExactHessian = solve.Hessian == springblend::HessianMode::ExactWhereDefinite;
+  this->EquilibriumMethod = static_cast<int>(solve.Method);
+  this->LinearSolver = static_cast<int>(solve.Linear);
+  this->VolumeStiffness = springblend::SpringBlender::DefaultVolumeStiffness;
+  this->SelfCollision = springblend::SelfContactOptions().Enabled;
+  this->SelfContactDistance = springblend::SelfContactOptions().Distance;
+  this->ContactTolerance = springblend::ContactOptions().Tolerance;
 }
 
 vtkSpringBlendFilter::~vtkSpringBlendFilter()

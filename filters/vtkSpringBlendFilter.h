@@ -26,27 +26,17 @@
  * - input 4 (vtkTable, optional): animation channels (see SetChannelsConnection): a `frame`
  *   column and one weight column per target; the filter then plays one row per time step.
  * - output 0 (vtkUnstructuredGrid): the equilibrium tet mesh (triangles for a surface network).
- *   Points 0..n-1 are the source's points in input order, interior points follow. Cell data
- *   `VolumeError` (V_tet / V*_tet - 1, V* the weighted reference volume) and `Inverted`; point
- *   data `Strain` (largest |strain| of the springs at the point), `Displacement` (position
- *   minus the linear blend's), `Contact` (1 where an obstacle holds the point),
- *   `ContactForce` (the obstacle's push on the point) and `SelfContact` (1 where another part
- *   of the surface holds the point).
+ *   Points 0..n-1 are the source's points in input order, interior points follow; cell data
+ *   per tet (its volume error, inverted or not), point data per point (strain, displacement
+ *   from the linear blend, contact and self-contact).
  * - output 1 (vtkUnstructuredGrid): the springs as VTK_LINE cells over the same points, with
- *   cell data `Strain`, `RestLength`, `Length`, `SpringType` (0 structure, 1 bending) and
- *   `Stiffness`.
+ *   their strain, rest length, length, type and stiffness.
  * - output 2 (vtkPolyData): the blended surface with exactly the source's cells.
  *
- * Outputs 0 and 2 carry field data `Alpha`, `Weights`, `Converged`, `Iterations`,
- * `Factorizations`, `Residual`, `Energy`, `VolumeError`, `AreaError`,
- * `TriangleAreaDistortionMean`, `TriangleAreaDistortionMax`, `MaxPenetration`,
- * `ContactPoints`, `SolveSeconds`, `SolveTimings` (where the solve's time went),
- * `InvertedTets`, `ClampedRestLengths`, `SelfIntersections` (triangle pairs of the blended
- * surface that intersect; a warning when not 0), `OwnSelfIntersections` (those of them not
- * where the shapes themselves intersect), `SelfContactPairs`, and the linear blend's
- * `LinearVolumeError`,
- * `LinearAreaError`, `LinearTriangleAreaDistortionMean` and `LinearTriangleAreaDistortionMax`
- * for comparison. docs/method.md (section 8) defines every array and value.
+ * Outputs 0 and 2 carry field data on the update: convergence, iterations, the path the solve
+ * took (`SolvePath`), timings, the global metrics of the spring blend and of the linear blend,
+ * inverted tets, contact and self-intersections. docs/method.md, section 8, is the one list
+ * of every array and value (a test checks it against what the filter writes).
  *
  * Contact: obstacles push and never pull. The contact is a one-sided, twice differentiable
  * penalty e(d) on the depth d = max(0, -phi) of every surface point inside an obstacle (phi
@@ -409,25 +399,26 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   double Alpha = 0.5;
-  double StructureStiffness = 1.0;
-  double BendingStiffness = 0.1;
-  int NetworkMode = NETWORK_AUTO;
-  double TetGenRadiusEdgeRatio = 1.414;
-  double MaxTetVolume = 0.0;
-  double ShellThickness = 0.01;
-  double Tolerance = 1e-6;
-  int MaxIterations = 1000;
-  bool UseExactHessian = false;
-  double VolumeStiffness = 1.0;
-  int EquilibriumMethod = FACTORED_QUASI_NEWTON;
-  int LinearSolver = AUTOMATIC;
-  bool SelfCollision = true;
-  double SelfContactDistance = 0.002;
+  // The solver's defaults, set by the constructor (one source for every default).
+  double StructureStiffness;
+  double BendingStiffness;
+  int NetworkMode;
+  double TetGenRadiusEdgeRatio;
+  double MaxTetVolume;
+  double ShellThickness;
+  double Tolerance;
+  int MaxIterations;
+  bool UseExactHessian;
+  double VolumeStiffness;
+  int EquilibriumMethod;
+  int LinearSolver;
+  bool SelfCollision;
+  double SelfContactDistance;
   bool UseTimeAsAlpha = false;
   int NumberOfTimeSteps = 11;
   int NetworkBuildCount = 0;
   vtkImplicitFunction* ObstacleFunction = nullptr;
-  double ContactTolerance = 1e-3;
+  double ContactTolerance;
   char* WeightMapArrayName = nullptr;
   std::vector<int> InBetweenTargets;      ///< per connection of input 3
   std::vector<double> InBetweenPositions; ///< per connection of input 3

@@ -15,6 +15,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
+#include "vtkStringArray.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 
@@ -259,6 +260,11 @@ vtkSmartPointer<vtkFieldData> MakeFieldData(const BlendOutputs& blend)
   AddFieldValue(fieldData, "Factorizations", result.TotalFactorizations);
   // 0 Cholesky, 1 multigrid (vtkSpringBlendFilter::LinearSolvers): what Automatic chose.
   AddFieldValue(fieldData, "LinearSolver", static_cast<double>(result.Report.Linear));
+  // The path the final solve took, in words (minimizers, linear algebra, and why).
+  vtkNew<vtkStringArray> path;
+  path->SetName("SolvePath");
+  path->InsertNextValue(result.Report.Path);
+  fieldData->AddArray(path);
   AddFieldValue(fieldData, "Residual", result.Report.Residual);
   AddFieldValue(fieldData, "Energy", result.Report.Energy);
   AddDistortion(fieldData, "",

@@ -5,6 +5,7 @@
 #include "vtkSpringBlendFilter.h"
 
 #include "springblend/Geometry.h"
+#include "springblend/SpringBlender.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
@@ -15,6 +16,7 @@
 #include "vtkMath.h"
 #include "vtkPointData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkStringArray.h"
 #include "vtkUnstructuredGrid.h"
 
 #include <gtest/gtest.h>
@@ -22,6 +24,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <string>
 
 using namespace springblend_test;
 
@@ -194,6 +197,59 @@ TEST(SpringBlendFilter, MultigridGivesTheCholeskyBlend)
     EXPECT_EQ(Field(b, "InvertedTets"), 0.0);
   }
   EXPECT_TRUE(messages->Errors.empty()) << messages->AllErrors();
+}
+
+namespace
+{
+std::string Text(vtkDataSet* data, const char* name)
+{
+  vtkStringArray* array =
+    vtkStringArray::SafeDownCast(data->GetFieldData()->GetAbstractArray(name));
+  return array && array->GetNumberOfValues() == 1 ? array->GetValue(0) : std::string("(none)");
+}
+}
+
+TEST(SpringBlendFilter, TheSolvePathSaysWhichMinimizerAndWhichLinearAlgebraAndWhy)
+{
+  const Pair fingers = Fingers();
+  vtkNew<MessageObserver> messages;
+  auto filter = MakeFilter(fingers, messages);
+  filter->Update();
+  EXPECT_EQ(Text(filter->GetMeshOutput(), "SolvePath"),
+    "factored L-BFGS; Cholesky (automatic: " +
+      std::to_string(3 * filter->GetMeshOutput()->GetNumberOfPoints()) + " unknowns)");
+  EXPECT_EQ(
+    Text(filter->GetSurfaceOutput(), "SolvePath"), Text(filter->GetMeshOutput(), "SolvePath"));
+  filter->SetEquilibriumMethodToNewton();
+  filter->SetLinearSolverToMultigrid();
+  filter->Update();
+  EXPECT_EQ(Text(filter->GetMeshOutput(), "SolvePath"), "truncated Newton; multigrid (asked for)");
+  EXPECT_TRUE(messages->Errors.empty()) << messages->AllErrors();
+}
+
+TEST(SpringBlendFilter, EveryDefaultIsTheSolvers)
+{
+  vtkNew<vtkSpringBlendFilter> filter;
+  const springblend::BuildOptions build;
+  const springblend::EquilibriumOptions solve;
+  EXPECT_EQ(filter->GetStructureStiffness(), build.Stiffness.Structure);
+  EXPECT_EQ(filter->GetBendingStiffness(), build.Stiffness.Bending);
+  EXPECT_EQ(filter->GetNetworkMode(), static_cast<int>(build.Mode));
+  EXPECT_EQ(filter->GetTetGenRadiusEdgeRatio(), build.Tetrahedralization.RadiusEdgeRatio);
+  EXPECT_EQ(filter->GetMaxTetVolume(), build.Tetrahedralization.MaxVolumeFraction);
+  EXPECT_EQ(filter->GetShellThickness(), build.Shell.Thickness);
+  EXPECT_EQ(filter->GetTolerance(), solve.Tolerance);
+  EXPECT_EQ(filter->GetMaxIterations(), solve.MaxIterations);
+  EXPECT_EQ(filter->GetEquilibriumMethod(), static_cast<int>(solve.Method));
+  EXPECT_EQ(filter->GetLinearSolver(), static_cast<int>(solve.Linear));
+  EXPECT_EQ(
+    filter->GetUseExactHessian(), solve.Hessian == springblend::HessianMode::ExactWhereDefinite);
+  EXPECT_EQ(filter->GetVolumeStiffness(), springblend::SpringBlender::DefaultVolumeStiffness);
+  EXPECT_EQ(filter->GetSelfCollision(), springblend::SelfContactOptions().Enabled);
+  EXPECT_EQ(filter->GetSelfContactDistance(), springblend::SelfContactOptions().Distance);
+  EXPECT_EQ(filter->GetContactTolerance(), springblend::ContactOptions().Tolerance);
+  // The embedding's solves are truncated Newton's whatever the blend's method.
+  EXPECT_EQ(build.Embedding.Equilibrium.Method, springblend::EquilibriumMethod::TruncatedNewton);
 }
 
 TEST(SpringBlendFilter, ChangingAlphaReusesTheNetworkAndChangingAnInputRebuildsIt)

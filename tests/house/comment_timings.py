@@ -85,17 +85,12 @@ def comment_lines(text):
                 state = "char"
             i += 1
             continue
-        if state == "line":
-            out[line] = out.get(line, "") + c
-            i += 1
-            continue
-        if state == "block":
-            if text.startswith("*/", i):
-                state = "code"
-                i += 2
-                continue
-            out[line] = out.get(line, "") + c
-            i += 1
+        if state in ("line", "block"):
+            closing = state == "block" and text.startswith("*/", i)
+            if not closing:
+                out[line] = out.get(line, "") + c
+            state = "code" if closing else state
+            i += 2 if closing else 1
             continue
         if state in ("string", "char"):
             if c == "\\":

@@ -119,12 +119,20 @@ TEST(Equilibrium, MaxIterationsReturnsTheBestIterateUnconverged)
   Points x = Perturbed(ball.Rest, 0.3, 5);
   EquilibriumSolver solver(ball.Network);
   EquilibriumOptions options;
+  options.Method = EquilibriumMethod::TruncatedNewton;
   options.MaxIterations = 1;
   options.Hessian = HessianMode::Projected;
   const EquilibriumReport report = solver.Solve(ball.Network.Lengths(ball.Rest), x, options);
   EXPECT_FALSE(report.Converged);
   EXPECT_EQ(report.Iterations, 1);
   EXPECT_LT(report.Energy, report.InitialEnergy);
+}
+
+EquilibriumOptions Newton()
+{
+  EquilibriumOptions options;
+  options.Method = EquilibriumMethod::TruncatedNewton;
+  return options;
 }
 
 /// A warm-started sweep squashing the ball to `squash` of its height in `steps` solves.
@@ -158,8 +166,8 @@ Sweep SquashBall(const Fixture& ball, double squash, int steps, const Equilibriu
 TEST(Equilibrium, ReusedFactorizationsReachThePlainNewtonEquilibriumWithFewerFactorizations)
 {
   const Fixture ball = MakeBall();
-  EquilibriumOptions plain, reused;
-  plain.ReuseFactorization = false;
+  EquilibriumOptions plain = Newton(), reused = Newton();
+  plain.Tuning.ReuseFactorization = false;
   const Sweep a = SquashBall(ball, 0.7, 5, plain);
   const Sweep b = SquashBall(ball, 0.7, 5, reused);
   EXPECT_LT(b.Factorizations, a.Factorizations);
@@ -170,8 +178,8 @@ TEST(Equilibrium, ReusedFactorizationsReachThePlainNewtonEquilibriumWithFewerFac
 TEST(Equilibrium, TruncatedNewtonOnTheExactHessianNeedsFewerIterationsThanOnTheProjectedOne)
 {
   const Fixture ball = MakeBall();
-  EquilibriumOptions projected, exact;
-  projected.KrylovExactHessian = false;
+  EquilibriumOptions projected = Newton(), exact = Newton();
+  projected.Tuning.KrylovExactHessian = false;
   const Sweep a = SquashBall(ball, 0.6, 8, projected);
   const Sweep b = SquashBall(ball, 0.6, 8, exact);
   EXPECT_LT(b.Iterations, a.Iterations);
@@ -315,7 +323,7 @@ TEST(Equilibrium, FactoredQuasiNewtonRefactorsWhenSlowAndReusesTheFactorOtherwis
   EquilibriumSolver solver(ball.Network);
   EquilibriumOptions options;
   options.Method = EquilibriumMethod::FactoredQuasiNewton;
-  options.RefactorQuasiNewtonIterations = 3;
+  options.Tuning.RefactorQuasiNewtonIterations = 3;
   const Eigen::VectorXd rest = ball.Network.Lengths(Perturbed(ball.Rest, 0.05, 41));
   Points points = Perturbed(ball.Rest, 0.2, 42);
   const EquilibriumReport large = solver.Solve(rest, points, options);
@@ -332,7 +340,7 @@ TEST(Equilibrium, FactoredQuasiNewtonRefactorsWhenSlowAndReusesTheFactorOtherwis
   // factors once at its start point.
   Points again = points;
   EquilibriumOptions keep = options;
-  keep.RefactorAtStart = false;
+  keep.Tuning.RefactorAtStart = false;
   const EquilibriumReport kept = solver.Solve(rest * (1.0 + 1e-4), again, keep);
   ASSERT_TRUE(kept.Converged);
   EXPECT_EQ(kept.Factorizations, 0) << "RefactorAtStart off still factored";

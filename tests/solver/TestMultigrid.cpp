@@ -154,7 +154,7 @@ TEST(Multigrid, AutomaticPicksMultigridFromMultigridUnknownsOn)
   const int unknowns = 3 * ball.Network.NumberOfPoints;
   for (const int threshold : { unknowns + 1, unknowns })
   {
-    options.MultigridUnknowns = threshold;
+    options.Tuning.MultigridUnknowns = threshold;
     Points x = ball.Rest;
     EquilibriumSolver solver(ball.Network);
     const EquilibriumReport report = solver.Solve(rest, x, options);

@@ -23,7 +23,14 @@ struct EmbeddingOptions
 {
   /// Each substep's solve: truncated Newton (the stiff volume term's curvature is in every
   /// Newton step; L-BFGS learns it only from its pairs and crawled: bench/README.md).
-  EquilibriumOptions Equilibrium;
+  EquilibriumOptions Equilibrium = TruncatedNewtonOptions();
+
+  static EquilibriumOptions TruncatedNewtonOptions()
+  {
+    EquilibriumOptions options;
+    options.Method = EquilibriumMethod::TruncatedNewton;
+    return options;
+  }
   /// The surface reaches the target in this many steps along the straight line (1: at once,
   /// which was best on the finger and the cactus: the straight path of a bending surface folds
   /// its inner side and flips tets there in every small step).

@@ -20,6 +20,7 @@
 
 #include <functional>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace springblend
@@ -65,57 +66,52 @@ enum class LinearSolver : int
   Automatic = 2,
 };
 
-struct EquilibriumOptions
+/// The solver's internal tuning: a user sets none of these; tests of the variants and the
+/// blender's own solves do. Each is named with the reason for its value (figures:
+/// bench/README.md).
+struct EquilibriumTuning
 {
-  /// The kept inverse of the projected Hessian ...
-  LinearSolver Linear = LinearSolver::Automatic;
-  /// ... Automatic: multigrid from this many free unknowns (3 per point) on. On the bent bar's
-  /// 6-step sweep the two break even at 16k surface points (99k unknowns); bench/README.md.
+  /// LinearSolver::Automatic: multigrid from this many free unknowns (3 per point) on, where
+  /// it overtakes the sparse Cholesky factor on sweeps.
   int MultigridUnknowns = 200000;
-  /// How the equilibrium is found; both stop at the same convergence test.
-  EquilibriumMethod Method = EquilibriumMethod::TruncatedNewton;
-  /// QuasiNewton: the (s, y) pairs L-BFGS keeps.
-  int QuasiNewtonPairs = 10;
   /// FactoredQuasiNewton: a solve that has taken this many iterations since its last
-  /// factorization refactors at its current point and starts its memory again (8: more
-  /// factorizations; 15, 20: more iterations; both slower on the finger and cactus sweeps;
-  /// 24, 40 and a rule on the time spent since the factor: no faster on a face's sweep).
+  /// factorization refactors at its current point and starts its memory again (fewer: more
+  /// factorizations; more: more iterations; both slower on the finger and cactus sweeps).
   int RefactorQuasiNewtonIterations = 12;
   /// FactoredQuasiNewton: a solve that starts with its gradient above 100 x GradientTolerance
   /// factors at its start point instead of going on with a factor kept from an earlier solve
-  /// (made for other rest lengths: the 12 iterations with it made little progress). It cuts
-  /// the iterations per step of the finger's and the cactus's sweeps by half or more, at about
-  /// one factorization a step, and saves iterations on the ICT face's (bench/README.md).
+  /// (made for other rest lengths, it makes little progress there).
   bool RefactorAtStart = true;
+  /// Reuse the last factorization (from this solve or an earlier one) as the preconditioner
+  /// of conjugate gradients on the current Hessian (a truncated Newton step) and refactor only
+  /// when that gets slow. Off: plain Newton, one factorization per iteration (validation).
+  bool ReuseFactorization = true;
+  /// The conjugate gradients' relative residual in a truncated Newton step ...
+  double KrylovTolerance = 1e-2;
+  /// ... on the exact Hessian (stopping at a direction of negative curvature; CG on the
+  /// projected Hessian when the first direction already has one), or on the projected one.
+  bool KrylovExactHessian = true;
+};
+
+/// How a solve runs and when it has converged.
+struct EquilibriumOptions
+{
+  /// How the equilibrium is found; all stop at the same convergence test.
+  EquilibriumMethod Method = EquilibriumMethod::FactoredQuasiNewton;
+  /// The kept inverse of the projected Hessian.
+  LinearSolver Linear = LinearSolver::Automatic;
   /// Converged when the largest point step is below Tolerance x bounding-box diagonal ...
   double Tolerance = 1e-6;
   /// ... and the largest gradient entry is below GradientTolerance x (largest stiffness x mean
   /// rest length), the scale of the spring forces.
   double GradientTolerance = 1e-6;
-  /// Newton (or quasi-Newton) iterations at most.
-  int MaxIterations = 100;
+  /// Iterations at most per solve (a solve that hands over from L-BFGS to truncated Newton
+  /// may take as many again).
+  int MaxIterations = 1000;
   /// Which Hessian the Newton steps use. Projected by default: with the kept factorizations
   /// it was faster on the finger and cactus sweeps (the exact Hessian is indefinite away from
   /// the equilibrium and costs a failed factorization each time it is tried).
   HessianMode Hessian = HessianMode::Projected;
-  /// After the exact Hessian was found indefinite in a solve, it is tried again only once the
-  /// residual (as in GradientTolerance) is below this: near the equilibrium it is definite.
-  double ExactHessianResidual = 1e-3;
-  /// Diagonal shift relative to the mean stiffness (keeps the rigid modes well posed).
-  double Regularization = 1e-9;
-  /// Reuse the last factorization (from this solve or an earlier one) as the preconditioner
-  /// of conjugate gradients on the current Hessian (a truncated Newton step) and refactor only
-  /// when that gets slow. Off: plain Newton, one factorization per iteration (for validation).
-  bool ReuseFactorization = true;
-  /// The conjugate gradients: at most this many iterations, to a relative residual of
-  /// KrylovTolerance (0 iterations: a new factorization for every step) ...
-  int MaxKrylovIterations = 25;
-  double KrylovTolerance = 1e-2;
-  /// ... on the exact Hessian (stopping at a direction of negative curvature; CG on the
-  /// projected Hessian when the first direction already has one), or on the projected one.
-  bool KrylovExactHessian = true;
-  /// A step that needed more iterations than this is taken, then the Hessian is refactored.
-  int RefactorKrylovIterations = 12;
   /// With SetInversionBarrier: the equilibrium inverts none of the guarded tets that are valid
   /// at the start of the solve. Where the solve without it inverted one, it is redone from the
   /// start with a clamped log barrier (InversionBarrier.h) on them, which is zero unless a tet
@@ -124,6 +120,7 @@ struct EquilibriumOptions
   bool PreventInversion = true;
   /// Keep the energy after every iteration in the report.
   bool RecordEnergies = false;
+  EquilibriumTuning Tuning;
 };
 
 /// Where the time of solves went, seconds (wall clock).
@@ -165,6 +162,10 @@ struct EquilibriumReport
   /// it needed a ninth factorization) and handed over to truncated Newton
   /// (FactoredQuasiNewton) or stopped (QuasiNewton).
   bool Stalled = false;
+  /// The path the solve took, in words: the minimizers in order and why one handed over, the
+  /// linear algebra and why, the inversion barrier's redo ("factored L-BFGS, stalled ->
+  /// truncated Newton; Cholesky (automatic: 8,448 unknowns)").
+  std::string Path;
   SolveTimings Timings;         ///< where the time went
   std::vector<double> Energies; ///< after each iteration (RecordEnergies), first is initial
 };

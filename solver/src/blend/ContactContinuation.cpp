@@ -113,6 +113,7 @@ void ContactContinuation::Press(EquilibriumSolver& solver, const SpringNetwork& 
     std::vector<const EnergyTerm*> terms = { &penalty };
     terms.insert(terms.end(), others.begin(), others.end());
     result.Report = solver.Solve(restLengths, result.Coordinates, pressOptions, callback, terms);
+    result.Report.Path = "pressing by " + result.Report.Path;
     result.TotalIterations += result.Report.Iterations;
     result.TotalFactorizations += result.Report.Factorizations;
     result.TotalTimings += result.Report.Timings;

@@ -163,7 +163,8 @@ bool SpringBlender::Internals::ResolveSelfContact(const std::vector<double>& wei
   // iteration or two; to 1e-2 of the gradient they often ran to their limit, which also
   // refactors. To 1e-1 the Newton iterations are the same or fewer and cheaper, the results
   // the same (the ICT face and the finger, cold: bench/README.md).
-  barrierOptions.KrylovTolerance = std::max(options.KrylovTolerance, BarrierKrylovTolerance);
+  barrierOptions.Tuning.KrylovTolerance =
+    std::max(options.Tuning.KrylovTolerance, BarrierKrylovTolerance);
   for (int step = 1; step <= substeps; ++step)
   {
     std::vector<double> w(weights.size());
@@ -174,6 +175,7 @@ bool SpringBlender::Internals::ResolveSelfContact(const std::vector<double>& wei
     }
     result.Report = SolveAt(w, coordinates, rest, barrierOptions,
       progress.Solve(1, step - 1, substeps, "resolving self-contact"), barrier);
+    result.Report.Path = "self-contact by " + result.Report.Path;
     result.TotalIterations += result.Report.Iterations;
     result.TotalFactorizations += result.Report.Factorizations;
     result.TotalTimings += result.Report.Timings;

@@ -25,6 +25,18 @@ namespace springblend
 namespace equilibrium
 {
 
+/// Diagonal shift relative to the mean stiffness: keeps the rigid modes well posed and changes
+/// no equilibrium (the gradient has no rigid component).
+constexpr double Regularization = 1e-9;
+/// After the exact Hessian was found indefinite in a solve, it is tried again only once the
+/// residual (as in GradientTolerance) is below this: near the equilibrium it is definite.
+constexpr double ExactHessianResidual = 1e-3;
+/// A truncated Newton step's conjugate gradients: at most this many iterations ...
+constexpr int MaxKrylovIterations = 25;
+/// ... and a step that needed more than this is taken, then the Hessian is refactored (the
+/// kept factor no longer preconditions well).
+constexpr int RefactorKrylovIterations = 12;
+
 /// What one Solve carries from iteration to iteration.
 struct SolveState
 {
@@ -124,8 +136,8 @@ struct EquilibriumSolver::Internals
     {
       return options.Linear;
     }
-    return 3 * Dofs.FreePoints >= options.MultigridUnknowns ? LinearSolver::Multigrid
-                                                            : LinearSolver::Cholesky;
+    return 3 * Dofs.FreePoints >= options.Tuning.MultigridUnknowns ? LinearSolver::Multigrid
+                                                                   : LinearSolver::Cholesky;
   }
 
   /// The kept inverse of `kind` (a new, empty one where the kept one is of another kind).
@@ -248,7 +260,7 @@ struct EquilibriumSolver::Internals
     Eigen::VectorXd& gradient, double& energy);
   std::unique_ptr<SpringLaplacian> Laplacian; ///< made by the first quasi-Newton solve
   std::function<Eigen::VectorXd(const Eigen::VectorXd&)> InitialInverseHessian(
-    const EquilibriumOptions& options, bool factored, EquilibriumReport& report);
+    bool factored, EquilibriumReport& report);
   /// A factorization of the projected Hessian at `points` kept (false where it failed).
   bool FactorProjected(equilibrium::SolveState& state, const Points& points);
   Eigen::VectorXd KrylovStep(
@@ -267,7 +279,7 @@ struct EquilibriumSolver::Internals
   {
     Eigen::VectorXd step;
     krylov = false;
-    if (!state.Refactor && state.Options.MaxKrylovIterations > 0)
+    if (!state.Refactor && equilibrium::MaxKrylovIterations > 0)
     {
       step = KrylovStep(state, points, g);
       krylov = step.size() > 0;

@@ -89,6 +89,7 @@ EquilibriumReport EquilibriumSolver::Solve(const Eigen::VectorXd& restLengths, P
   EquilibriumReport again = impl.Minimize(restLengths, points, options, callback, withBarrier);
   AddEarlierSolve(again, report);
   again.BarrierSolves = 1;
+  again.Path = report.Path + "; inverted a tet: redone with the inversion barrier by " + again.Path;
   return again;
 }
 

@@ -41,11 +41,11 @@ Eigen::VectorXd EquilibriumSolver::Internals::KrylovStep(
   // cheaper than a triangular solve.
   const int scale = Inverse->IsExact() ? 1 : MultigridKrylovScale;
   Eigen::VectorXd step;
-  for (const bool project : { !options.KrylovExactHessian, true })
+  for (const bool project : { !options.Tuning.KrylovExactHessian, true })
   {
     this->Assemble(state, points, project);
     const KrylovResult cg = PreconditionedConjugateGradient(multiply, precondition, g,
-      scale * options.MaxKrylovIterations, options.KrylovTolerance, step);
+      scale * equilibrium::MaxKrylovIterations, options.Tuning.KrylovTolerance, step);
     state.Report.KrylovIterations += cg.Iterations;
     if (cg.Status == KrylovStatus::NegativeCurvature && step.size() == 0 && !project)
     {
@@ -60,7 +60,7 @@ Eigen::VectorXd EquilibriumSolver::Internals::KrylovStep(
     {
       step.resize(0);
     }
-    else if (cg.Iterations > scale * options.RefactorKrylovIterations)
+    else if (cg.Iterations > scale * equilibrium::RefactorKrylovIterations)
     {
       state.Refactor = true; // this step is fine, but the factorization has grown stale
     }
@@ -119,7 +119,7 @@ Eigen::VectorXd EquilibriumSolver::Internals::FactorizedStep(
 {
   EquilibriumReport& report = state.Report;
   bool exact = state.Options.Hessian == HessianMode::ExactWhereDefinite &&
-    !(state.ExactFailed && report.Residual > state.Options.ExactHessianResidual);
+    !(state.ExactFailed && report.Residual > equilibrium::ExactHessianResidual);
   Eigen::VectorXd step;
   for (int attempt = 0; attempt < 2; ++attempt)
   {
@@ -147,7 +147,7 @@ Eigen::VectorXd EquilibriumSolver::Internals::FactorizedStep(
   {
     ++report.ProjectedFallbacks;
   }
-  state.Refactor = !state.Options.ReuseFactorization || !Inverse->HasFactor();
+  state.Refactor = !state.Options.Tuning.ReuseFactorization || !Inverse->HasFactor();
   return step;
 }
 
@@ -183,6 +183,23 @@ EquilibriumReport EquilibriumSolver::Internals::Minimize(const Eigen::VectorXd& 
   EquilibriumReport report = MinimizeWith(restLengths, points, options, callback, terms);
   report.Linear =
     options.Method == EquilibriumMethod::QuasiNewton ? LinearSolver::Cholesky : KindFor(options);
+  const std::string unknowns = std::to_string(3 * Dofs.FreePoints) + " unknowns";
+  if (options.Method == EquilibriumMethod::QuasiNewton)
+  {
+    report.Path += "; the spring Laplacian's Cholesky factor";
+  }
+  else if (options.Linear != LinearSolver::Automatic)
+  {
+    report.Path += report.Linear == LinearSolver::Multigrid ? "; multigrid (asked for)"
+                                                            : "; Cholesky (asked for)";
+  }
+  else
+  {
+    report.Path += report.Linear == LinearSolver::Multigrid
+      ? "; multigrid (automatic: " + unknowns + ", at least " +
+        std::to_string(options.Tuning.MultigridUnknowns) + ")"
+      : "; Cholesky (automatic: " + unknowns + ")";
+  }
   return report;
 }
 
@@ -192,20 +209,31 @@ EquilibriumReport EquilibriumSolver::Internals::MinimizeWith(const Eigen::Vector
 {
   if (options.Method == EquilibriumMethod::QuasiNewton)
   {
-    return MinimizeQuasiNewton(restLengths, points, options, callback, terms);
+    EquilibriumReport report = MinimizeQuasiNewton(restLengths, points, options, callback, terms);
+    report.Path = report.Stalled ? "L-BFGS, stalled" : "L-BFGS";
+    return report;
   }
   if (options.Method == EquilibriumMethod::TruncatedNewton)
   {
-    return MinimizeTruncatedNewton(restLengths, points, options, callback, terms);
+    EquilibriumReport report =
+      MinimizeTruncatedNewton(restLengths, points, options, callback, terms);
+    report.Path = "truncated Newton";
+    return report;
   }
   // FactoredQuasiNewton; where it stops short (its line search stuck, a factorization failed,
   // the iterations ran out), truncated Newton goes on from where it got.
   EquilibriumReport first = MinimizeQuasiNewton(restLengths, points, options, callback, terms);
+  first.Path = "factored L-BFGS";
   if (first.Converged || first.Aborted)
   {
     return first;
   }
   EquilibriumReport report = MinimizeTruncatedNewton(restLengths, points, options, callback, terms);
+  report.Path = "factored L-BFGS, " +
+    std::string(first.Stalled                       ? "stalled"
+        : first.Iterations >= options.MaxIterations ? "out of iterations"
+                                                    : "stopped short") +
+    " -> truncated Newton";
   equilibrium::AddEarlierSolve(report, first);
   if (options.RecordEnergies && !report.Energies.empty())
   {
@@ -241,7 +269,8 @@ EquilibriumReport EquilibriumSolver::Internals::MinimizeTruncatedNewton(
   Internals& impl = *this;
   const SpringNetwork& network = impl.Network;
   EquilibriumReport report;
-  SolveState state{ restLengths, options, terms, options.Regularization * network.Stiffness.mean(),
+  SolveState state{ restLengths, options, terms,
+    equilibrium::Regularization * network.Stiffness.mean(),
     equilibrium::FactorCurvatureScalesOf(terms), report, {} };
   Eigen::VectorXd gradient;
   double energy = 0.0;
@@ -260,7 +289,7 @@ EquilibriumReport EquilibriumSolver::Internals::MinimizeTruncatedNewton(
   // gradients on the current Hessian: a Newton step for a few triangular solves. It is reused
   // across solves only with the same terms (their CurvatureScale): a contact penalty changes
   // the energy itself, not just the rest lengths.
-  state.Refactor = !(options.ReuseFactorization && impl.HasInverseFor(state));
+  state.Refactor = !(options.Tuning.ReuseFactorization && impl.HasInverseFor(state));
   for (int iteration = 0; iteration < options.MaxIterations; ++iteration)
   {
     const Eigen::VectorXd g = impl.Dofs.Restrict(gradient);

@@ -31,6 +31,9 @@ constexpr double StallDecrease = 0.1;
 /// ... and so has one that needs a factorization after this many (a factor that stops
 /// modelling the energy after a step or two: a blend passing tets through zero volume).
 constexpr int StallFactorizations = 8;
+/// The (s, y) pairs L-BFGS keeps: the usual choice (Nocedal and Wright); more cost memory and
+/// time per iteration and gained nothing on the sweeps.
+constexpr int QuasiNewtonPairs = 10;
 
 /// When FactoredQuasiNewton makes a new factor: where it has none fit for the solve (none kept,
 /// or one made for other rest lengths and points: RefactorAtStart), after
@@ -50,14 +53,14 @@ public:
   {
     ++this->Since;
     const double close = FinishWithFactorResidual * this->Options.GradientTolerance;
-    if (iteration == 0 && this->Options.RefactorAtStart && residual >= close)
+    if (iteration == 0 && this->Options.Tuning.RefactorAtStart && residual >= close)
     {
       this->Need = true;
     }
     const bool nearlyConverged =
-      residual < close && this->Since <= 2 * this->Options.RefactorQuasiNewtonIterations;
+      residual < close && this->Since <= 2 * this->Options.Tuning.RefactorQuasiNewtonIterations;
     return this->Need ||
-      (this->Since > this->Options.RefactorQuasiNewtonIterations && !nearlyConverged);
+      (this->Since > this->Options.Tuning.RefactorQuasiNewtonIterations && !nearlyConverged);
   }
 
   void Refactored()
@@ -152,14 +155,13 @@ bool EquilibriumSolver::Internals::FactorProjected(
 /// L-BFGS's initial inverse Hessian: the kept factor (FactoredQuasiNewton) or the spring
 /// Laplacian's, made once per network.
 std::function<Eigen::VectorXd(const Eigen::VectorXd&)>
-EquilibriumSolver::Internals::InitialInverseHessian(
-  const EquilibriumOptions& options, bool factored, EquilibriumReport& report)
+EquilibriumSolver::Internals::InitialInverseHessian(bool factored, EquilibriumReport& report)
 {
   if (!factored && !Laplacian)
   {
     ScopedTimer timer(report.Timings.Factorization);
     Laplacian.reset(
-      new SpringLaplacian(Network, Dofs, options.Regularization * Network.Stiffness.mean()));
+      new SpringLaplacian(Network, Dofs, equilibrium::Regularization * Network.Stiffness.mean()));
     ++report.Factorizations;
   }
   return [this, factored](const Eigen::VectorXd& r)
@@ -176,14 +178,14 @@ EquilibriumReport EquilibriumSolver::Internals::MinimizeQuasiNewton(
   EquilibriumReport report;
   const bool factored = options.Method == EquilibriumMethod::FactoredQuasiNewton;
   equilibrium::SolveState state{ restLengths, options, terms,
-    factored ? options.Regularization * Network.Stiffness.mean() : 0.0,
+    factored ? equilibrium::Regularization * Network.Stiffness.mean() : 0.0,
     equilibrium::FactorCurvatureScalesOf(terms), report, {} };
   // The kept factor, where it was made with the same terms; else one at the first iteration
   // that needs a step (a solve that starts at its equilibrium factors nothing).
-  FactorSchedule schedule(options, !(options.ReuseFactorization && HasInverseFor(state)));
+  FactorSchedule schedule(options, !(options.Tuning.ReuseFactorization && HasInverseFor(state)));
   StallWatch stall;
-  const auto initial = InitialInverseHessian(options, factored, report);
-  LimitedMemoryBfgs bfgs(options.QuasiNewtonPairs, initial);
+  const auto initial = InitialInverseHessian(factored, report);
+  LimitedMemoryBfgs bfgs(QuasiNewtonPairs, initial);
   const bool rigidlyInvariant = Dofs.AllFree() &&
     std::all_of(terms.begin(), terms.end(),
       [](const EnergyTerm* term) { return term->IsRigidlyInvariant(); });
