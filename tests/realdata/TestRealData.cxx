@@ -8,6 +8,7 @@
 
 #include "springblend/Embedding.h"
 #include "springblend/Geometry.h"
+#include "springblend/SpringBlender.h"
 #include "springblend/SpringNetwork.h"
 #include "springblend/Tetrahedralize.h"
 
@@ -173,33 +174,45 @@ TEST(RealDataCow, TheEmbeddingIsNewtonsAndAStalledLBfgsHandsOverToIt)
   EXPECT_LT((quasi.Coordinates - newton.Coordinates).rowwise().norm().maxCoeff(), 1e-3 * diagonal);
 }
 
+namespace
+{
+/// A triangle OFF file's points and triangles (empty where the file is missing).
+springblend_test::Surface ReadOff(const std::string& path)
+{
+  springblend_test::Surface surface;
+  std::ifstream file(path);
+  std::string header;
+  int points = 0, faces = 0, edges = 0;
+  if (!(file >> header >> points >> faces >> edges))
+  {
+    return surface;
+  }
+  surface.Points.resize(points, 3);
+  for (int p = 0; p < points; ++p)
+  {
+    file >> surface.Points(p, 0) >> surface.Points(p, 1) >> surface.Points(p, 2);
+  }
+  surface.Triangles.resize(faces, 3);
+  for (int f = 0; f < faces; ++f)
+  {
+    int corners = 0;
+    file >> corners >> surface.Triangles(f, 0) >> surface.Triangles(f, 1) >>
+      surface.Triangles(f, 2);
+    EXPECT_EQ(corners, 3);
+  }
+  return surface;
+}
+} // namespace
+
 TEST(RealDataCentaur, TheFallbacksWindingNumbersFillTheInside)
 {
   // The centaur of ../shared/data/centaur crosses itself (5 triangles): the global fallback's
   // kept tets fill the volume the surface encloses, with every winding number by the tree.
-  const std::string path = SPRINGBLEND_SHARED_DATA "/centaur/centaur0.off";
-  std::ifstream file(path);
-  if (!file.good())
+  const springblend_test::Surface centaur =
+    ReadOff(SPRINGBLEND_SHARED_DATA "/centaur/centaur0.off");
+  if (centaur.Points.rows() == 0)
   {
-    GTEST_SKIP() << "no " << path;
-  }
-  std::string header;
-  file >> header;
-  int points = 0, faces = 0, edges = 0;
-  file >> points >> faces >> edges;
-  springblend_test::Surface centaur;
-  centaur.Points.resize(points, 3);
-  for (int p = 0; p < points; ++p)
-  {
-    file >> centaur.Points(p, 0) >> centaur.Points(p, 1) >> centaur.Points(p, 2);
-  }
-  centaur.Triangles.resize(faces, 3);
-  for (int f = 0; f < faces; ++f)
-  {
-    int corners = 0;
-    file >> corners >> centaur.Triangles(f, 0) >> centaur.Triangles(f, 1) >>
-      centaur.Triangles(f, 2);
-    ASSERT_EQ(corners, 3);
+    GTEST_SKIP() << "no centaur in " SPRINGBLEND_SHARED_DATA;
   }
   springblend::WindingNumberReport report;
   const auto start = std::chrono::steady_clock::now();
@@ -213,4 +226,47 @@ TEST(RealDataCentaur, TheFallbacksWindingNumbersFillTheInside)
             << report.WindingSeconds << " s; filled " << filled << " of " << enclosed << "\n";
   EXPECT_GT(mesh.Tets.rows(), centaur.Points.rows());
   EXPECT_NEAR(filled / enclosed, 1.0, 0.03);
+}
+
+TEST(RealDataCentaur, TheFirstBlendsRedoWithTheInversionBarrierEnds)
+{
+  // The centaur's free blend at 0.5 inverts tets that are nearly flat in the target (folds the
+  // untangling left at a relative volume of 1e-5); the redo with the inversion barrier crept
+  // along walls that thin for minutes. With the barrier's smallest reach it ends, converged,
+  // no tet inverted, the triangles less distorted than the linear blend's.
+  const springblend_test::Surface source = ReadOff(SPRINGBLEND_SHARED_DATA "/centaur/centaur0.off");
+  const springblend_test::Surface target = ReadOff(SPRINGBLEND_SHARED_DATA "/centaur/centaur1.off");
+  if (source.Points.rows() == 0 || target.Points.rows() == 0)
+  {
+    GTEST_SKIP() << "no centaur in " SPRINGBLEND_SHARED_DATA;
+  }
+  springblend::SpringBlender blender;
+  springblend::BuildOptions options;
+  blender.Build({ source.Points, target.Points }, source.Triangles, options);
+  springblend::SelfContactOptions off;
+  off.Enabled = false;
+  blender.SetSelfContact(off);
+  const auto start = std::chrono::steady_clock::now();
+  const springblend::BlendResult blend = blender.Blend({ 0.5, 0.5 });
+  const double seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::cout << blend.TotalIterations << " iterations in " << seconds << " s: " << blend.Report.Path
+            << "\n";
+  EXPECT_TRUE(blend.Report.Converged);
+  EXPECT_NE(blend.Report.Path.find("inversion barrier"), std::string::npos);
+  EXPECT_LT(blend.TotalIterations, 600);
+  const springblend::SpringNetwork& network = blender.Network();
+  EXPECT_EQ(springblend::CountInvertedTetrahedra(
+              springblend::TetrahedronVolumes(blend.Coordinates, network.Tets),
+              blender.ShapeTetVolumes()[0]),
+    0);
+  const int n = static_cast<int>(source.Points.rows());
+  const std::vector<const springblend::Points*> shapes = { &source.Points, &target.Points };
+  const springblend::DistortionMetrics spring = springblend::ComputeDistortion(
+    blend.Coordinates.topRows(n), source.Triangles, shapes, { 0.5, 0.5 });
+  const springblend::DistortionMetrics linear = springblend::ComputeDistortion(
+    blend.LinearCoordinates.topRows(n), source.Triangles, shapes, { 0.5, 0.5 });
+  std::cout << "mean triangle area distortion: spring " << spring.TriangleAreaDistortionMean
+            << ", linear " << linear.TriangleAreaDistortionMean << "\n";
+  EXPECT_LT(spring.TriangleAreaDistortionMean, linear.TriangleAreaDistortionMean);
 }

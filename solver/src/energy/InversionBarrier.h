@@ -4,12 +4,13 @@
 // For a guarded tet of size U (RegularTetrahedronVolumes) and relative volume s = V / U, the
 // energy is k U^(2/3) phi(s) with IPC's clamped log barrier phi(s) = -(s - h)^2 log(s / h) for
 // s < h and 0 beyond (Li et al. 2020), with a reach h per tet below its relative volume in
-// every shape: zero, with its first two derivatives, for every tet that is not nearly flat,
-// so it changes no equilibrium where no tet comes close to inverting (and never the shapes
-// themselves); infinite at s = 0, so a line search that never increases the energy never lets
-// a guarded tet pass through zero volume; convex in s, and its Hessian (the s curvature along
-// grad V grad V^T, plus phi' times the second derivative of the volume) tells Newton's steps
-// where the wall is, so they slide along it instead of stalling against it.
+// every shape (but not below MinimumReach): zero, with its first two derivatives, for every
+// tet that is not nearly flat, so it changes no equilibrium where no tet comes close to
+// inverting (and the shapes only where a tet is flatter than MinimumReach in one); infinite at s =
+// 0, so a line search that never increases the energy never lets a guarded tet pass through zero
+// volume; convex in s, and its Hessian (the s curvature along grad V grad V^T, plus phi' times the
+// second derivative of the volume) tells Newton's steps where the wall is, so they slide along it
+// instead of stalling against it.
 #pragma once
 
 #include "springblend/EnergyTerm.h"
@@ -32,6 +33,11 @@ public:
   bool IsRigidlyInvariant() const override { return true; }
   /// The largest reach h: a tet feels the barrier only within 5 % of its size to zero volume.
   static constexpr double MaximumReach = 0.05;
+  /// The smallest reach: a tet nearly flat in a shape (a target's fold) would otherwise get a
+  /// wall as thin as its volume there, which Newton's steps creep along (the centaur's redo
+  /// did not end; bench/README.md); such a tet feels the barrier at that shape too, in the
+  /// redo only.
+  static constexpr double MinimumReach = 0.025;
   double CurvatureScale() const override { return this->Stiffness; }
 
 private:

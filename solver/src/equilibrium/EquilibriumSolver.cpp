@@ -35,8 +35,8 @@ void EquilibriumSolver::SetInversionBarrier(const std::vector<Points>& shapes)
     for (Eigen::Index t = 0; t < tets.rows(); ++t)
     {
       impl.GuardedTets[t] = impl.GuardedTets[t] && volumes[t] > 0.0;
-      impl.BarrierReaches[t] =
-        std::min(impl.BarrierReaches[t], 0.5 * volumes[t] / impl.BarrierSizes[t]);
+      impl.BarrierReaches[t] = std::max(InversionBarrier::MinimumReach,
+        std::min(impl.BarrierReaches[t], 0.5 * volumes[t] / impl.BarrierSizes[t]));
     }
   }
 }
@@ -89,7 +89,9 @@ EquilibriumReport EquilibriumSolver::Solve(const Eigen::VectorXd& restLengths, P
   EquilibriumReport again = impl.Minimize(restLengths, points, options, callback, withBarrier);
   AddEarlierSolve(again, report);
   again.BarrierSolves = 1;
-  again.Path = report.Path + "; inverted a tet: redone with the inversion barrier by " + again.Path;
+  // (The linear algebra is the first solve's: said once.)
+  again.Path = report.Path + "; inverted a tet: redone with the inversion barrier by " +
+    again.Path.substr(0, again.Path.find(';'));
   return again;
 }
 
