@@ -486,7 +486,7 @@ TEST(SelfContact, TheSelfContactSolveReportsItsPhaseAndStopsWhenAsked)
   EXPECT_EQ(seen.back().second, "resolving self-contact");
   for (size_t i = 0; i < seen.size(); ++i)
   {
-    EXPECT_GE(seen[i].first, 0.0);
+    EXPECT_GE(seen[i].first, i > 0 ? seen[i - 1].first : 0.0) << "backwards at call " << i;
     EXPECT_LE(seen[i].first, 1.0);
     if (seen[i].second == "solving the equilibrium")
     {

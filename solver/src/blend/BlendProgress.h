@@ -14,8 +14,8 @@ namespace springblend
 
 /// The phases of a blend share [0, 1] equally, in order; within a phase its solves share its
 /// part equally, and a solve's iterations move it towards its end (it reaches it at
-/// `IterationsPerSolve`, then waits there). Each callback returns false where the user asked
-/// to stop, which ends the solve (EquilibriumReport::Aborted).
+/// `IterationsPerSolve`, then waits there), never backwards. Each callback returns false where
+/// the user asked to stop, which ends the solve (EquilibriumReport::Aborted).
 class BlendProgress
 {
 public:
