@@ -8,6 +8,7 @@ vtk_module_add_module(SpringBlend::Filters
     vtkSpringBlendOFFReader
     vtkSpringBlendOFFWriter
     vtkSpringBlendOutputWindow
+    vtkSpringBlendSurfaceReader
   PRIVATE_CLASSES
     vtkSpringBlendChannels
     vtkSpringBlendConversion

@@ -11,9 +11,8 @@
 #include "vtkIdList.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
-#include "vtkPLYReader.h"
 #include "vtkPoints.h"
-#include "vtkSpringBlendOBJReader.h"
+#include "vtkSpringBlendSurfaceReader.h"
 #include "vtkTable.h"
 #include "vtkVariant.h"
 
@@ -71,15 +70,9 @@ vtkSmartPointer<vtkPolyData> Read(const std::string& path)
 }
 } // namespace
 
-vtkSmartPointer<vtkPolyData> ReadPly(const std::string& path)
-{
-  return Read<vtkPLYReader>(path);
-}
-
 vtkSmartPointer<vtkPolyData> ReadSurface(const std::string& path)
 {
-  const bool obj = path.size() >= 4 && path.substr(path.size() - 4) == ".obj";
-  return obj ? Read<vtkSpringBlendOBJReader>(path) : ReadPly(path);
+  return Read<vtkSpringBlendSurfaceReader>(path);
 }
 
 vtkIdType FirstDifferentPolygon(vtkPolyData* a, vtkPolyData* b)

@@ -21,12 +21,14 @@ vtkSmartPointer<vtkPolyData> ToPolyData(const Surface& surface);
 /// The points of a vtkPolyData as the solver's #P by 3 array.
 springblend::Points ToPoints(vtkPolyData* data);
 
-/// A PLY file read by vtkPLYReader (its vertex list kept in file order).
-vtkSmartPointer<vtkPolyData> ReadPly(const std::string& path);
-
-/// A surface file by its extension: OBJ by vtkSpringBlendOBJReader (the vertex list as in the
-/// file, which VTK's OBJ reader does not keep), anything else as PLY.
+/// A surface file read by vtkSpringBlendSurfaceReader, the product's one reader by extension
+/// (the vertex list kept in file order); empty where it is refused.
 vtkSmartPointer<vtkPolyData> ReadSurface(const std::string& path);
+/// The same, named for the PLY files most tests read.
+inline vtkSmartPointer<vtkPolyData> ReadPly(const std::string& path)
+{
+  return ReadSurface(path);
+}
 
 /// The first polygon of `a` that is not the same point-id list in `b`, or -1 where all of
 /// them are (and there are as many).

@@ -1,44 +1,17 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// springblend-viewer's shape files: picks the reader by the file's extension.
+// springblend-viewer's shape files, read by vtkSpringBlendSurfaceReader (the reader by the
+// file's extension) with the viewer's own one-line errors.
 #include "SurfaceReading.h"
 
-#include "vtkSpringBlendOBJReader.h"
-#include "vtkSpringBlendOFFReader.h"
+#include "vtkSpringBlendSurfaceReader.h"
 
 #include "vtkNew.h"
-#include "vtkPLYReader.h"
-#include "vtkPolyDataReader.h"
-#include "vtkXMLPolyDataReader.h"
 
-#include <algorithm>
-#include <cctype>
 #include <iostream>
 #include <sys/stat.h>
 
 namespace springblend_viewer
 {
-namespace
-{
-
-template <class Reader>
-vtkSmartPointer<vtkPolyData> ReadWith(const std::string& path)
-{
-  vtkNew<Reader> reader;
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  return reader->GetOutput();
-}
-
-std::string LowerCaseExtension(const std::string& path)
-{
-  const size_t dot = path.find_last_of('.');
-  std::string ext = dot == std::string::npos ? std::string() : path.substr(dot + 1);
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext;
-}
-
-} // namespace
 
 vtkSmartPointer<vtkPolyData> ReadSurface(const std::string& path)
 {
@@ -54,41 +27,16 @@ vtkSmartPointer<vtkPolyData> ReadSurface(const std::string& path)
     std::cerr << error << path << ": is a folder, not a surface file\n";
     return nullptr;
   }
-  const std::string ext = LowerCaseExtension(path);
-  vtkSmartPointer<vtkPolyData> surface;
-  if (ext == "ply")
+  const std::string refusal = vtkSpringBlendSurfaceReader::GetRefusal(path);
+  if (!refusal.empty())
   {
-    surface = ReadWith<vtkPLYReader>(path);
-  }
-  else if (ext == "obj")
-  {
-    surface = ReadWith<vtkSpringBlendOBJReader>(path);
-  }
-  else if (ext == "off")
-  {
-    surface = ReadWith<vtkSpringBlendOFFReader>(path);
-  }
-  else if (ext == "vtp")
-  {
-    surface = ReadWith<vtkXMLPolyDataReader>(path);
-  }
-  else if (ext == "vtk")
-  {
-    surface = ReadWith<vtkPolyDataReader>(path);
-  }
-  else if (ext == "stl")
-  {
-    std::cerr << error << path
-              << ": STL files cannot carry a vertex correspondence (every triangle has its own "
-                 "three corners); use PLY, OBJ, OFF, VTP or legacy VTK\n";
+    std::cerr << error << refusal << "\n";
     return nullptr;
   }
-  else
-  {
-    std::cerr << error << path
-              << ": not a surface format the viewer reads (.ply, .obj, .off, .vtp or .vtk)\n";
-    return nullptr;
-  }
+  vtkNew<vtkSpringBlendSurfaceReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkSmartPointer<vtkPolyData> surface = reader->GetOutput();
   if (!surface || surface->GetNumberOfPoints() == 0)
   {
     // A reader's own error (printed above, naming the line) says why.

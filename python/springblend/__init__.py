@@ -25,7 +25,8 @@ from .SpringBlendFilters import (  # noqa: F401
     vtkSpringBlendFilter,
     vtkSpringBlendOBJReader,
     vtkSpringBlendOBJWriter,
+    vtkSpringBlendSurfaceReader,
 )
 
 __all__ = ["vtkBlendDistortionFilter", "vtkSpringBlendFilter", "vtkSpringBlendOBJReader",
-           "vtkSpringBlendOBJWriter"]
+           "vtkSpringBlendOBJWriter", "vtkSpringBlendSurfaceReader"]

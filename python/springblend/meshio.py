@@ -14,22 +14,16 @@ Extensions are matched in any case (`.PLY` is PLY).
 import os
 
 from vtkmodules.vtkCommonDataModel import vtkPolyData
-from vtkmodules.vtkIOLegacy import vtkPolyDataReader, vtkPolyDataWriter
-from vtkmodules.vtkIOPLY import vtkPLYReader, vtkPLYWriter
-from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLPolyDataWriter
+from vtkmodules.vtkIOLegacy import vtkPolyDataWriter
+from vtkmodules.vtkIOPLY import vtkPLYWriter
+from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
 
 from . import messages
+from .SpringBlendFilters import vtkSpringBlendSurfaceReader
 
-SURFACE_EXTENSIONS = (".ply", ".obj", ".off", ".vtp", ".vtk")
-FORMATS = "PLY, OBJ, OFF, VTP or legacy VTK"
-
-# Formats a user may try, and why they cannot be blended.
-_REFUSED = {
-    ".stl": "STL files cannot carry a vertex correspondence (every triangle has its own three "
-            "corners); use " + FORMATS,
-    ".vtu": "a .vtu file is a volume grid (what `springblend blend` writes); give the surface, "
-            "in " + FORMATS,
-}
+# The one map from extension to reader is vtkSpringBlendSurfaceReader's (C++): its extensions
+# and its refusals (STL, a .vtu grid, anything else) are the ones here.
+SURFACE_EXTENSIONS = tuple(vtkSpringBlendSurfaceReader.GetSupportedExtensions().split(", "))
 
 
 class MeshIOError(messages.SpringBlendError):
@@ -37,13 +31,10 @@ class MeshIOError(messages.SpringBlendError):
 
 
 def _extension(path):
-    ext = os.path.splitext(path)[1].lower()
-    if ext in _REFUSED:
-        raise MeshIOError(f"{path}: {_REFUSED[ext]}")
-    if ext not in SURFACE_EXTENSIONS:
-        raise MeshIOError(f"{path}: not a surface format SpringBlend reads "
-                          f"('{ext or 'no extension'}'; it reads {', '.join(SURFACE_EXTENSIONS)})")
-    return ext
+    refusal = vtkSpringBlendSurfaceReader.GetRefusal(path)
+    if refusal:
+        raise MeshIOError(refusal)
+    return os.path.splitext(path)[1].lower()
 
 
 def _run(algorithm, path):
@@ -57,12 +48,6 @@ def _run(algorithm, path):
             raise MeshIOError(text if path in text else f"{path}: {text}") from None
     if hasattr(algorithm, "Write") and ok != 1:
         raise MeshIOError(f"{path}: could not be written")
-
-
-def _readers():
-    from .SpringBlendFilters import vtkSpringBlendOBJReader, vtkSpringBlendOFFReader
-    return {".ply": vtkPLYReader, ".obj": vtkSpringBlendOBJReader, ".off": vtkSpringBlendOFFReader,
-            ".vtp": vtkXMLPolyDataReader, ".vtk": vtkPolyDataReader}
 
 
 def _writers():
@@ -139,9 +124,7 @@ def read_surface(path, point_arrays=()):
     (.ply, .obj, .off, .vtp, .vtk in any case). The PLY vertex properties named in
     `point_arrays` are kept as point-data arrays (VTP and VTK keep all point data anyway)."""
     check_readable(path)
-    reader = _readers()[_extension(path)]()
-    if isinstance(reader, vtkPLYReader) and hasattr(reader, "DuplicatePointsForFaceTextureOff"):
-        reader.DuplicatePointsForFaceTextureOff()  # one point per vertex, not per corner
+    reader = vtkSpringBlendSurfaceReader()
     reader.SetFileName(path)
     _run(reader, path)
     output = reader.GetOutput()

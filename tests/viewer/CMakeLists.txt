@@ -28,7 +28,7 @@ add_test(NAME viewer_folder_refused
   COMMAND ${check_error} 1 "springblend-viewer: error: ${finger}: is a folder, not a surface file"
           $<TARGET_FILE:springblend-viewer> "${finger}/finger0.ply" "${finger}")
 add_test(NAME viewer_unknown_format_refused
-  COMMAND ${check_error} 1 "springblend-viewer: error: ${finger}/README.md: not a surface format the viewer reads (.ply, .obj, .off, .vtp or .vtk)"
+  COMMAND ${check_error} 1 "springblend-viewer: error: ${finger}/README.md: not a surface format SpringBlend reads ('.md'"
           $<TARGET_FILE:springblend-viewer> "${finger}/finger0.ply" "${finger}/README.md")
 set_tests_properties(viewer_bad_number viewer_missing_value viewer_unknown_option
   viewer_stl_refused viewer_folder_refused viewer_unknown_format_refused PROPERTIES
