@@ -310,6 +310,30 @@ TEST(SpringBlendFilter, TimeStepsDriveAlpha)
     filter->GetMeshOutput()->GetInformation()->Get(vtkDataObject::DATA_TIME_STEP()), 0.75);
 }
 
+TEST(SpringBlendFilter, ProgressNeverGoesBackWhereASolveIsRedone)
+{
+  // The finger folded beyond its target: its second substep's solve is taken up again (the
+  // iterations count from 0 again), and self-contact follows; the progress only moves on.
+  const Pair fingers = Fingers();
+  vtkNew<MessageObserver> messages;
+  auto filter = MakeFilter(fingers, messages);
+  filter->SetAlpha(1.3);
+  std::vector<double> progress;
+  vtkNew<vtkCallbackCommand> callback;
+  callback->SetClientData(&progress);
+  callback->SetCallback(
+    [](vtkObject* caller, unsigned long, void* client, void*)
+    {
+      static_cast<std::vector<double>*>(client)->push_back(
+        static_cast<vtkAlgorithm*>(caller)->GetProgress());
+    });
+  filter->AddObserver(vtkCommand::ProgressEvent, callback);
+  filter->Update();
+  ASSERT_GE(progress.size(), 10u);
+  EXPECT_TRUE(std::is_sorted(progress.begin(), progress.end()));
+  EXPECT_GT(Field(filter->GetMeshOutput(), "Iterations"), 20.0); // more than one solve's share
+}
+
 TEST(SpringBlendFilter, ReportsProgress)
 {
   const Pair bars = Bars();

@@ -7,6 +7,7 @@
 #include "springblend/Types.h"
 
 #include <algorithm>
+#include <memory>
 #include <string>
 
 namespace springblend
@@ -36,8 +37,15 @@ public:
     const double begin = (phase + static_cast<double>(solve) / solves) / this->Phases;
     const double share = 1.0 / (static_cast<double>(solves) * this->Phases);
     const ProgressCallback& progress = this->Progress;
+    // Never backwards: a solve that hands over (L-BFGS to truncated Newton) or is redone with
+    // the inversion barrier counts its iterations from 0 again.
+    auto furthest = std::make_shared<double>(begin);
     return [=, &progress](int iteration, double)
-    { return progress(begin + share * std::min(1.0, iteration / IterationsPerSolve), name); };
+    {
+      *furthest =
+        std::max(*furthest, begin + share * std::min(1.0, iteration / IterationsPerSolve));
+      return progress(*furthest, name);
+    };
   }
 
   static constexpr double IterationsPerSolve = 20.0;
