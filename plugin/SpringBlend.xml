@@ -459,7 +459,8 @@
         <Documentation>
           The linear algebra under Newton and L-BFGS on the kept factor.
           Automatic (default): multigrid from 200,000 free unknowns (about 67k
-          network points) on, Cholesky below. Cholesky: a sparse Cholesky
+          network points) on where the Cholesky factor would fill much (a solid),
+          Cholesky below and for a thin shell. Cholesky: a sparse Cholesky
           factor, exact, whose cost grows like n^2 and memory like n^(4/3).
           Multigrid: smoothed-aggregation algebraic multigrid, whose cost and
           memory grow like the network. The result is the same to the

@@ -152,6 +152,7 @@ TEST(Multigrid, AutomaticPicksMultigridFromMultigridUnknownsOn)
   options.Method = EquilibriumMethod::FactoredQuasiNewton;
   ASSERT_EQ(options.Linear, LinearSolver::Automatic);
   const int unknowns = 3 * ball.Network.NumberOfPoints;
+  options.Tuning.MultigridFill = 0.0; // the unknowns alone decide
   for (const int threshold : { unknowns + 1, unknowns })
   {
     options.Tuning.MultigridUnknowns = threshold;
@@ -161,6 +162,19 @@ TEST(Multigrid, AutomaticPicksMultigridFromMultigridUnknownsOn)
     EXPECT_TRUE(report.Converged);
     EXPECT_EQ(
       report.Linear, threshold > unknowns ? LinearSolver::Cholesky : LinearSolver::Multigrid);
+  }
+  // From MultigridUnknowns on, a factor that fills little stays Cholesky's, and one that fills
+  // much goes to multigrid; the path says which and why.
+  options.Tuning.MultigridUnknowns = unknowns;
+  for (const double fill : { 1e9, 1.0 })
+  {
+    options.Tuning.MultigridFill = fill;
+    Points x = ball.Rest;
+    EquilibriumSolver solver(ball.Network);
+    const EquilibriumReport report = solver.Solve(rest, x, options);
+    EXPECT_TRUE(report.Converged);
+    EXPECT_EQ(report.Linear, fill > 1.0 ? LinearSolver::Cholesky : LinearSolver::Multigrid);
+    EXPECT_NE(report.Path.find("the factor's fill"), std::string::npos) << report.Path;
   }
 }
 

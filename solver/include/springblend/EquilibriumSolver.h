@@ -61,8 +61,9 @@ enum class LinearSolver : int
   /// Smoothed-aggregation algebraic multigrid (one V-cycle): approximate, its cost and memory
   /// grow like the network.
   Multigrid = 1,
-  /// Multigrid where the free unknowns are at least EquilibriumOptions::MultigridUnknowns,
-  /// Cholesky below.
+  /// Multigrid where the free unknowns are at least EquilibriumTuning::MultigridUnknowns and
+  /// the Cholesky factor would fill at least EquilibriumTuning::MultigridFill entries per
+  /// unknown (a solid), Cholesky otherwise (a thin shell's factor fills little).
   Automatic = 2,
 };
 
@@ -72,8 +73,12 @@ enum class LinearSolver : int
 struct EquilibriumTuning
 {
   /// LinearSolver::Automatic: multigrid from this many free unknowns (3 per point) on, where
-  /// it overtakes the sparse Cholesky factor on sweeps.
+  /// it overtakes the sparse Cholesky factor on sweeps of a solid ...
   int MultigridUnknowns = 200000;
+  /// ... where the Cholesky factor would fill at least this many entries per unknown (a
+  /// solid's factor fills fast, a thin shell's little: a face's shell stays Cholesky's,
+  /// three times faster there than multigrid; 0: the unknowns alone decide).
+  double MultigridFill = 600.0;
   /// FactoredQuasiNewton: a solve that has taken this many iterations since its last
   /// factorization refactors at its current point and starts its memory again (fewer: more
   /// factorizations; more: more iterations; both slower on the finger and cactus sweeps).

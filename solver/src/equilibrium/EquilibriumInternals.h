@@ -136,9 +136,28 @@ struct EquilibriumSolver::Internals
     {
       return options.Linear;
     }
-    return 3 * Dofs.FreePoints >= options.Tuning.MultigridUnknowns ? LinearSolver::Multigrid
-                                                                   : LinearSolver::Cholesky;
+    if (3 * Dofs.FreePoints < options.Tuning.MultigridUnknowns)
+    {
+      return LinearSolver::Cholesky;
+    }
+    return options.Tuning.MultigridFill > 0.0 && Fill > 0.0 && Fill < options.Tuning.MultigridFill
+      ? LinearSolver::Cholesky
+      : LinearSolver::Multigrid;
   }
+
+  /// Automatic above MultigridUnknowns: the Cholesky factor's fill per unknown, from its
+  /// analysis (made once per solver; the analyzed factor is kept where it is chosen).
+  void MeasureFill(const EquilibriumOptions& options)
+  {
+    if (Fill > 0.0 || options.Linear != LinearSolver::Automatic ||
+      3 * Dofs.FreePoints < options.Tuning.MultigridUnknowns || options.Tuning.MultigridFill <= 0.0)
+    {
+      return;
+    }
+    Fill =
+      std::max(InverseOf(LinearSolver::Cholesky).FactorEntries(), 1.0) / (3.0 * Dofs.FreePoints);
+  }
+  double Fill = 0.0; ///< MeasureFill's: the Cholesky factor's entries per free unknown
 
   /// The kept inverse of `kind` (a new, empty one where the kept one is of another kind).
   HessianInverse& InverseOf(LinearSolver kind)

@@ -53,6 +53,7 @@ LinearSolver EquilibriumSolver::LinearSolverFor(const EquilibriumOptions& option
 
 void EquilibriumSolver::Prepare(const EquilibriumOptions& options)
 {
+  this->Impl->MeasureFill(options);
   this->Impl->InverseOf(this->Impl->KindFor(options));
 }
 

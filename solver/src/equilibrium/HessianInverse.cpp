@@ -15,6 +15,7 @@ class CholeskyInverse final : public HessianInverse
 public:
   /// Ordered by points (three unknowns each).
   explicit CholeskyInverse(const Matrix& pattern) { this->Factor.AnalyzePattern(pattern, 3); }
+  double FactorEntries() const override { return this->Factor.FactorEntries(); }
   bool Factorize(const Matrix& lower, const Eigen::MatrixX3d&) override
   {
     return this->Factor.Factorize(lower);

@@ -42,6 +42,8 @@ public:
   /// Whether the kept factor is exact to single precision only (Solve's relative error about
   /// 1e-6 x the condition number's share).
   virtual bool IsSinglePrecision() const { return false; }
+  /// The entries of a factor (its analysis' prediction), 0 where there is none.
+  virtual double FactorEntries() const { return 0.0; }
   /// What it is, for reports ("CHOLMOD supernodal", "aggregation multigrid").
   virtual const char* Name() const = 0;
 

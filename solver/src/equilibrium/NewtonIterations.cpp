@@ -180,6 +180,7 @@ EquilibriumReport EquilibriumSolver::Internals::Minimize(const Eigen::VectorXd& 
   Points& points, const EquilibriumOptions& options, const IterationCallback& callback,
   const std::vector<const EnergyTerm*>& terms)
 {
+  MeasureFill(options);
   EquilibriumReport report = MinimizeWith(restLengths, points, options, callback, terms);
   report.Linear =
     options.Method == EquilibriumMethod::QuasiNewton ? LinearSolver::Cholesky : KindFor(options);
@@ -192,6 +193,15 @@ EquilibriumReport EquilibriumSolver::Internals::Minimize(const Eigen::VectorXd& 
   {
     report.Path += report.Linear == LinearSolver::Multigrid ? "; multigrid (asked for)"
                                                             : "; Cholesky (asked for)";
+  }
+  else if (Fill > 0.0)
+  {
+    // Above MultigridUnknowns the factor's fill decided.
+    const std::string fill =
+      "the factor's fill " + std::to_string(static_cast<int>(Fill)) + " per unknown";
+    report.Path += report.Linear == LinearSolver::Multigrid
+      ? "; multigrid (automatic: " + unknowns + ", " + fill + ")"
+      : "; Cholesky (automatic: " + unknowns + ", but " + fill + ")";
   }
   else
   {

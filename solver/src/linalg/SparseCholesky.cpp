@@ -113,6 +113,17 @@ SparseCholesky::SparseCholesky(Precision precision)
 
 SparseCholesky::~SparseCholesky() = default;
 
+double SparseCholesky::FactorEntries() const
+{
+#ifdef SPRINGBLEND_HAVE_CHOLMOD
+  const cholmod_factor* symbolic = this->Impl->Factorization.Factor();
+  return symbolic ? static_cast<double>(symbolic->is_super ? symbolic->xsize : symbolic->nzmax)
+                  : 0.0;
+#else
+  return 0.0;
+#endif
+}
+
 void SparseCholesky::AnalyzePattern(const Matrix& lower, int blockSize)
 {
   this->Impl->HasFactor = false;

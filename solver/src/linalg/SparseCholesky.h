@@ -55,6 +55,8 @@ public:
   Eigen::VectorXd Solve(const Eigen::VectorXd& b) const;
   /// X = A^-1 B for several right-hand sides at once (one pass over a double factor for all).
   Eigen::MatrixXd Solve(const Eigen::MatrixXd& b) const;
+  /// The entries of the factor the analysis predicts (0 without CHOLMOD: unknown).
+  double FactorEntries() const;
   /// Which implementation this build uses ("CHOLMOD supernodal", "Eigen SimplicialLLT").
   static const char* BackendName();
 
