@@ -38,37 +38,36 @@ std::string LowerCaseExtension(const std::string& path)
   return ext;
 }
 
+template <class Reader>
+vtkSmartPointer<Reader> ReaderOf(const std::string& path)
+{
+  auto reader = vtkSmartPointer<Reader>::New();
+  reader->SetFileName(path.c_str());
+  return reader;
+}
+
 /// The reader of extension `ext` (one read here).
 vtkSmartPointer<vtkAlgorithm> MakeReader(const std::string& ext, const std::string& path)
 {
   if (ext == ".ply")
   {
-    auto reader = vtkSmartPointer<vtkPLYReader>::New();
+    auto reader = ReaderOf<vtkPLYReader>(path);
     reader->SetDuplicatePointsForFaceTexture(false); // one point per vertex, not per corner
-    reader->SetFileName(path.c_str());
     return reader;
   }
   if (ext == ".obj")
   {
-    auto reader = vtkSmartPointer<vtkSpringBlendOBJReader>::New();
-    reader->SetFileName(path.c_str());
-    return reader;
+    return ReaderOf<vtkSpringBlendOBJReader>(path);
   }
   if (ext == ".off")
   {
-    auto reader = vtkSmartPointer<vtkSpringBlendOFFReader>::New();
-    reader->SetFileName(path.c_str());
-    return reader;
+    return ReaderOf<vtkSpringBlendOFFReader>(path);
   }
   if (ext == ".vtp")
   {
-    auto reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
-    reader->SetFileName(path.c_str());
-    return reader;
+    return ReaderOf<vtkXMLPolyDataReader>(path);
   }
-  auto reader = vtkSmartPointer<vtkPolyDataReader>::New();
-  reader->SetFileName(path.c_str());
-  return reader;
+  return ReaderOf<vtkPolyDataReader>(path);
 }
 } // namespace
 
