@@ -149,15 +149,17 @@ struct EquilibriumSolver::Internals
   /// analysis (made once per solver; the analyzed factor is kept where it is chosen).
   void MeasureFill(const EquilibriumOptions& options)
   {
-    if (Fill > 0.0 || options.Linear != LinearSolver::Automatic ||
+    if (Fill != 0.0 || options.Linear != LinearSolver::Automatic ||
       3 * Dofs.FreePoints < options.Tuning.MultigridUnknowns || options.Tuning.MultigridFill <= 0.0)
     {
       return;
     }
-    Fill =
-      std::max(InverseOf(LinearSolver::Cholesky).FactorEntries(), 1.0) / (3.0 * Dofs.FreePoints);
+    // (-1: measured, but the factor cannot say (no CHOLMOD): the unknowns alone decide.)
+    const double entries = InverseOf(LinearSolver::Cholesky).FactorEntries();
+    Fill = entries > 0.0 ? entries / (3.0 * Dofs.FreePoints) : -1.0;
   }
-  double Fill = 0.0; ///< MeasureFill's: the Cholesky factor's entries per free unknown
+  double Fill = 0.0; ///< MeasureFill's: the Cholesky factor's entries per free unknown (0: not
+                     ///< measured yet)
 
   /// The kept inverse of `kind` (a new, empty one where the kept one is of another kind).
   HessianInverse& InverseOf(LinearSolver kind)
