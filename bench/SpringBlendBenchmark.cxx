@@ -13,10 +13,12 @@
 
 #include "vtkSpringBlendFilter.h"
 
+#include "vtkAbstractArray.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkNew.h"
 #include "vtkUnstructuredGrid.h"
+#include "vtkVariant.h"
 
 #include <sys/resource.h>
 
@@ -55,6 +57,7 @@ struct Sweep
   vtkIdType Points = 0, Springs = 0;
   int EmbeddingInverted = 0; ///< field EmbeddingInvertedTets (the network's, every target)
   int MostInverted = 0;      ///< the largest InvertedTets of any step's result
+  std::string FirstPath;     ///< field SolvePath of the first update
 };
 
 /// The filter's VolumeStiffness for every sweep; negative: the filter's default.
@@ -104,6 +107,8 @@ Sweep RunSweep(vtkPolyData* source, vtkPolyData* target, int steps, const std::s
       sweep.Build = seconds - Field(mesh, "SolveSeconds");
       sweep.Tetrahedralize = Field(mesh, "TetrahedralizeSeconds");
       sweep.Embed = Field(mesh, "EmbedSeconds");
+      vtkAbstractArray* path = mesh->GetFieldData()->GetAbstractArray("SolvePath");
+      sweep.FirstPath = path ? path->GetVariantValue(0).ToString() : std::string();
     }
     else
     {
@@ -136,6 +141,7 @@ Sweep RunSweep(vtkPolyData* source, vtkPolyData* target, int steps, const std::s
 void PrintTimings(const Sweep& sweep, const char* what)
 {
   const double* t = sweep.Timings;
+  std::printf("  first update's path: %s\n", sweep.FirstPath.c_str());
   std::printf("  %s: solver %.1f ms = assembly %.1f + factorization %.1f + triangular solves "
               "%.1f (%.1f solves) + energy %.1f + other %.1f\n",
     what, 1000 * sweep.Solve, 1000 * t[0], 1000 * t[1], 1000 * t[2], t[4], 1000 * t[3],

@@ -75,10 +75,10 @@ struct EquilibriumTuning
   /// LinearSolver::Automatic: multigrid from this many free unknowns (3 per point) on, where
   /// it overtakes the sparse Cholesky factor on sweeps of a solid ...
   int MultigridUnknowns = 200000;
-  /// ... where the Cholesky factor would fill at least this many entries per unknown (a
-  /// solid's factor fills fast, a thin shell's little: a face's shell stays Cholesky's,
-  /// three times faster there than multigrid; 0: the unknowns alone decide).
-  double MultigridFill = 600.0;
+  /// ... where the Cholesky factor would fill at least this many entries per unknown (a large
+  /// solid's factor fills fast; a thin shell's, and a solid's interior alone, fill less, and
+  /// Cholesky stays much faster there; bench/README.md. 0: the unknowns alone decide).
+  double MultigridFill = 1000.0;
   /// FactoredQuasiNewton: a solve that has taken this many iterations since its last
   /// factorization refactors at its current point and starts its memory again (fewer: more
   /// factorizations; more: more iterations; both slower on the finger and cactus sweeps).
