@@ -17,6 +17,8 @@
 #include <algorithm>
 #include <functional>
 #include <memory>
+#include <string>
+#include <utility>
 #include <vector>
 
 namespace springblend
@@ -129,20 +131,33 @@ struct EquilibriumSolver::Internals
   {
   }
 
-  /// The kind `options` ask for, Automatic resolved by the size of this network.
-  LinearSolver KindFor(const EquilibriumOptions& options) const
+  /// The kind `options` ask for, Automatic resolved by the size of this network (and, from
+  /// MultigridUnknowns on, by the factor's fill), with the reason in words for the report.
+  std::pair<LinearSolver, std::string> KindAndReason(const EquilibriumOptions& options) const
   {
     if (options.Linear != LinearSolver::Automatic)
     {
-      return options.Linear;
+      return { options.Linear, "asked for" };
     }
+    const std::string unknowns = "automatic: " + std::to_string(3 * Dofs.FreePoints) + " unknowns";
     if (3 * Dofs.FreePoints < options.Tuning.MultigridUnknowns)
     {
-      return LinearSolver::Cholesky;
+      return { LinearSolver::Cholesky, unknowns };
     }
-    return options.Tuning.MultigridFill > 0.0 && Fill > 0.0 && Fill < options.Tuning.MultigridFill
-      ? LinearSolver::Cholesky
-      : LinearSolver::Multigrid;
+    if (options.Tuning.MultigridFill <= 0.0 || Fill <= 0.0)
+    {
+      return { LinearSolver::Multigrid,
+        unknowns + ", at least " + std::to_string(options.Tuning.MultigridUnknowns) };
+    }
+    const std::string fill =
+      "the factor's fill " + std::to_string(static_cast<int>(Fill)) + " per unknown";
+    return Fill < options.Tuning.MultigridFill
+      ? std::make_pair(LinearSolver::Cholesky, unknowns + ", but " + fill)
+      : std::make_pair(LinearSolver::Multigrid, unknowns + ", " + fill);
+  }
+  LinearSolver KindFor(const EquilibriumOptions& options) const
+  {
+    return KindAndReason(options).first;
   }
 
   /// Automatic above MultigridUnknowns: the Cholesky factor's fill per unknown, from its

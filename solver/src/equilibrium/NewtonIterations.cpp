@@ -182,34 +182,16 @@ EquilibriumReport EquilibriumSolver::Internals::Minimize(const Eigen::VectorXd& 
 {
   MeasureFill(options);
   EquilibriumReport report = MinimizeWith(restLengths, points, options, callback, terms);
-  report.Linear =
-    options.Method == EquilibriumMethod::QuasiNewton ? LinearSolver::Cholesky : KindFor(options);
-  const std::string unknowns = std::to_string(3 * Dofs.FreePoints) + " unknowns";
   if (options.Method == EquilibriumMethod::QuasiNewton)
   {
+    report.Linear = LinearSolver::Cholesky;
     report.Path += "; the spring Laplacian's Cholesky factor";
+    return report;
   }
-  else if (options.Linear != LinearSolver::Automatic)
-  {
-    report.Path += report.Linear == LinearSolver::Multigrid ? "; multigrid (asked for)"
-                                                            : "; Cholesky (asked for)";
-  }
-  else if (Fill > 0.0)
-  {
-    // Above MultigridUnknowns the factor's fill decided.
-    const std::string fill =
-      "the factor's fill " + std::to_string(static_cast<int>(Fill)) + " per unknown";
-    report.Path += report.Linear == LinearSolver::Multigrid
-      ? "; multigrid (automatic: " + unknowns + ", " + fill + ")"
-      : "; Cholesky (automatic: " + unknowns + ", but " + fill + ")";
-  }
-  else
-  {
-    report.Path += report.Linear == LinearSolver::Multigrid
-      ? "; multigrid (automatic: " + unknowns + ", at least " +
-        std::to_string(options.Tuning.MultigridUnknowns) + ")"
-      : "; Cholesky (automatic: " + unknowns + ")";
-  }
+  const auto [kind, reason] = KindAndReason(options);
+  report.Linear = kind;
+  report.Path +=
+    (kind == LinearSolver::Multigrid ? "; multigrid (" : "; Cholesky (") + reason + ")";
   return report;
 }
 
