@@ -17,7 +17,9 @@
 #include "vtkVariant.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <vector>
 
 namespace springblend_test
 {
@@ -53,6 +55,38 @@ springblend::Points ToPoints(vtkPolyData* data)
     points.row(i) << p[0], p[1], p[2];
   }
   return points;
+}
+
+springblend::Triangles Triangulate(vtkPolyData* data)
+{
+  std::vector<std::array<int, 3>> triangles;
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < data->GetPolys()->GetNumberOfCells(); ++c)
+  {
+    data->GetPolys()->GetCellAtId(c, ids);
+    for (vtkIdType i = 1; i + 1 < ids->GetNumberOfIds(); ++i)
+    {
+      triangles.push_back({ static_cast<int>(ids->GetId(0)), static_cast<int>(ids->GetId(i)),
+        static_cast<int>(ids->GetId(i + 1)) });
+    }
+  }
+  springblend::Triangles result(triangles.size(), 3);
+  for (size_t t = 0; t < triangles.size(); ++t)
+  {
+    result.row(t) << triangles[t][0], triangles[t][1], triangles[t][2];
+  }
+  return result;
+}
+
+Surface ToSurface(vtkPolyData* data)
+{
+  Surface surface;
+  if (data && data->GetNumberOfPoints() > 0)
+  {
+    surface.Points = ToPoints(data);
+    surface.Triangles = Triangulate(data);
+  }
+  return surface;
 }
 
 namespace

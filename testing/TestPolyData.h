@@ -20,6 +20,10 @@ vtkSmartPointer<vtkPolyData> ToPolyData(const Surface& surface);
 
 /// The points of a vtkPolyData as the solver's #P by 3 array.
 springblend::Points ToPoints(vtkPolyData* data);
+/// The polygons of a vtkPolyData split as fans, as the solver's #F by 3 array.
+springblend::Triangles Triangulate(vtkPolyData* data);
+/// Both: the solver's surface (empty for an empty or missing input).
+Surface ToSurface(vtkPolyData* data);
 
 /// A surface file read by vtkSpringBlendSurfaceReader, the product's one reader by extension
 /// (the vertex list kept in file order); empty where it is refused.

@@ -16,7 +16,6 @@
 
 #include <chrono>
 #include <fstream>
-#include <sstream>
 
 using namespace springblend_test;
 
@@ -84,55 +83,6 @@ TEST_F(RealData, CactusThreeShapesWithWeights)
             << Field(Filter->GetMeshOutput(), "Iterations") << " iterations\n";
 }
 
-namespace
-{
-/// The `v` and `f` lines of an OBJ file (polygons as fans), for the solver's arrays.
-springblend_test::Surface ReadObjVertices(const std::string& path)
-{
-  std::ifstream file(path);
-  std::vector<Eigen::RowVector3d> points;
-  std::vector<Eigen::RowVector3i> triangles;
-  std::string line;
-  while (std::getline(file, line))
-  {
-    std::istringstream in(line);
-    std::string tag;
-    in >> tag;
-    if (tag == "v")
-    {
-      Eigen::RowVector3d p;
-      in >> p[0] >> p[1] >> p[2];
-      points.push_back(p);
-    }
-    else if (tag == "f")
-    {
-      std::vector<int> ids;
-      std::string corner;
-      while (in >> corner)
-      {
-        ids.push_back(std::stoi(corner.substr(0, corner.find('/'))) - 1);
-      }
-      for (size_t c = 1; c + 1 < ids.size(); ++c)
-      {
-        triangles.emplace_back(ids[0], ids[c], ids[c + 1]);
-      }
-    }
-  }
-  springblend_test::Surface surface;
-  surface.Points.resize(static_cast<Eigen::Index>(points.size()), 3);
-  for (size_t p = 0; p < points.size(); ++p)
-  {
-    surface.Points.row(static_cast<Eigen::Index>(p)) = points[p];
-  }
-  surface.Triangles.resize(static_cast<Eigen::Index>(triangles.size()), 3);
-  for (size_t f = 0; f < triangles.size(); ++f)
-  {
-    surface.Triangles.row(static_cast<Eigen::Index>(f)) = triangles[f];
-  }
-  return surface;
-}
-} // namespace
-
 TEST(RealDataCow, TheEmbeddingIsNewtonsAndAStalledLBfgsHandsOverToIt)
 {
   // The animal of ../shared/data/cow: L-BFGS on the kept factor crawled against the stiff
@@ -143,8 +93,8 @@ TEST(RealDataCow, TheEmbeddingIsNewtonsAndAStalledLBfgsHandsOverToIt)
   {
     GTEST_SKIP() << "no " << folder;
   }
-  const springblend_test::Surface source = ReadObjVertices(folder + "cow.obj");
-  const springblend_test::Surface target = ReadObjVertices(folder + "cow-3.obj");
+  const springblend_test::Surface source = ToSurface(ReadSurface(folder + "cow.obj"));
+  const springblend_test::Surface target = ToSurface(ReadSurface(folder + "cow-3.obj"));
   ASSERT_EQ(source.Points.rows(), 11666);
   ASSERT_EQ(target.Points.rows(), source.Points.rows());
   const springblend::TetMesh mesh = springblend::Tetrahedralize(source.Points, source.Triangles);
@@ -174,46 +124,16 @@ TEST(RealDataCow, TheEmbeddingIsNewtonsAndAStalledLBfgsHandsOverToIt)
   EXPECT_LT((quasi.Coordinates - newton.Coordinates).rowwise().norm().maxCoeff(), 1e-3 * diagonal);
 }
 
-namespace
-{
-/// A triangle OFF file's points and triangles (empty where the file is missing).
-springblend_test::Surface ReadOff(const std::string& path)
-{
-  springblend_test::Surface surface;
-  std::ifstream file(path);
-  std::string header;
-  int points = 0, faces = 0, edges = 0;
-  if (!(file >> header >> points >> faces >> edges))
-  {
-    return surface;
-  }
-  surface.Points.resize(points, 3);
-  for (int p = 0; p < points; ++p)
-  {
-    file >> surface.Points(p, 0) >> surface.Points(p, 1) >> surface.Points(p, 2);
-  }
-  surface.Triangles.resize(faces, 3);
-  for (int f = 0; f < faces; ++f)
-  {
-    int corners = 0;
-    file >> corners >> surface.Triangles(f, 0) >> surface.Triangles(f, 1) >>
-      surface.Triangles(f, 2);
-    EXPECT_EQ(corners, 3);
-  }
-  return surface;
-}
-} // namespace
-
 TEST(RealDataCentaur, TheFallbacksWindingNumbersFillTheInside)
 {
   // The centaur of ../shared/data/centaur crosses itself (5 triangles): the global fallback's
   // kept tets fill the volume the surface encloses, with every winding number by the tree.
-  const springblend_test::Surface centaur =
-    ReadOff(SPRINGBLEND_SHARED_DATA "/centaur/centaur0.off");
-  if (centaur.Points.rows() == 0)
+  const std::string folder = SPRINGBLEND_SHARED_DATA "/centaur/";
+  if (!std::ifstream(folder + "centaur0.off").good())
   {
-    GTEST_SKIP() << "no centaur in " SPRINGBLEND_SHARED_DATA;
+    GTEST_SKIP() << "no " << folder;
   }
+  const springblend_test::Surface centaur = ToSurface(ReadSurface(folder + "centaur0.off"));
   springblend::WindingNumberReport report;
   const auto start = std::chrono::steady_clock::now();
   const springblend::TetMesh mesh =
@@ -234,12 +154,15 @@ TEST(RealDataCentaur, TheFirstBlendsRedoWithTheInversionBarrierEnds)
   // untangling left at a relative volume of 1e-5); the redo with the inversion barrier crept
   // along walls that thin for minutes. With the barrier's smallest reach it ends, converged,
   // no tet inverted, the triangles less distorted than the linear blend's.
-  const springblend_test::Surface source = ReadOff(SPRINGBLEND_SHARED_DATA "/centaur/centaur0.off");
-  const springblend_test::Surface target = ReadOff(SPRINGBLEND_SHARED_DATA "/centaur/centaur1.off");
-  if (source.Points.rows() == 0 || target.Points.rows() == 0)
+  const std::string folder = SPRINGBLEND_SHARED_DATA "/centaur/";
+  if (!std::ifstream(folder + "centaur0.off").good())
   {
-    GTEST_SKIP() << "no centaur in " SPRINGBLEND_SHARED_DATA;
+    GTEST_SKIP() << "no " << folder;
   }
+  const springblend_test::Surface source = ToSurface(ReadSurface(folder + "centaur0.off"));
+  const springblend_test::Surface target = ToSurface(ReadSurface(folder + "centaur1.off"));
+  ASSERT_EQ(source.Points.rows(), 15768);
+  ASSERT_EQ(target.Points.rows(), source.Points.rows());
   springblend::SpringBlender blender;
   springblend::BuildOptions options;
   blender.Build({ source.Points, target.Points }, source.Triangles, options);

@@ -9,7 +9,6 @@
 
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
-#include "vtkIdList.h"
 #include "vtkPointData.h"
 #include "vtkSphere.h"
 #include "vtkSpringBlendFilter.h"
@@ -29,28 +28,6 @@ using namespace springblend_test;
 namespace
 {
 const std::string Data = SPRINGBLEND_SHARED_DATA "/";
-
-/// The polygons of `surface` split as fans.
-springblend::Triangles Triangulate(vtkPolyData* surface)
-{
-  std::vector<std::array<int, 3>> triangles;
-  vtkNew<vtkIdList> ids;
-  for (vtkIdType c = 0; c < surface->GetPolys()->GetNumberOfCells(); ++c)
-  {
-    surface->GetPolys()->GetCellAtId(c, ids);
-    for (vtkIdType i = 1; i + 1 < ids->GetNumberOfIds(); ++i)
-    {
-      triangles.push_back({ static_cast<int>(ids->GetId(0)), static_cast<int>(ids->GetId(i)),
-        static_cast<int>(ids->GetId(i + 1)) });
-    }
-  }
-  springblend::Triangles result(triangles.size(), 3);
-  for (size_t t = 0; t < triangles.size(); ++t)
-  {
-    result.row(t) << triangles[t][0], triangles[t][1], triangles[t][2];
-  }
-  return result;
-}
 
 int CountIntersections(vtkPolyData* surface)
 {
