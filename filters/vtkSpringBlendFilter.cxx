@@ -111,6 +111,7 @@ vtkSpringBlendFilter::vtkSpringBlendFilter()
   // checked against these.
   const springblend::BuildOptions build;
   const springblend::EquilibriumOptions solve;
+  const springblend::SelfContactOptions selfContact;
   this->StructureStiffness = build.Stiffness.Structure;
   this->BendingStiffness = build.Stiffness.Bending;
   this->NetworkMode = static_cast<int>(build.Mode);
@@ -123,8 +124,8 @@ vtkSpringBlendFilter::vtkSpringBlendFilter()
   this->EquilibriumMethod = static_cast<int>(solve.Method);
   this->LinearSolver = static_cast<int>(solve.Linear);
   this->VolumeStiffness = springblend::SpringBlender::DefaultVolumeStiffness;
-  this->SelfCollision = springblend::SelfContactOptions().Enabled;
-  this->SelfContactDistance = springblend::SelfContactOptions().Distance;
+  this->SelfCollision = selfContact.Enabled;
+  this->SelfContactDistance = selfContact.Distance;
   this->ContactTolerance = springblend::ContactOptions().Tolerance;
 }
 

@@ -6,11 +6,11 @@
 // s < h and 0 beyond (Li et al. 2020), with a reach h per tet below its relative volume in
 // every shape (but not below MinimumReach): zero, with its first two derivatives, for every
 // tet that is not nearly flat, so it changes no equilibrium where no tet comes close to
-// inverting (and the shapes only where a tet is flatter than MinimumReach in one); infinite at s =
-// 0, so a line search that never increases the energy never lets a guarded tet pass through zero
-// volume; convex in s, and its Hessian (the s curvature along grad V grad V^T, plus phi' times the
-// second derivative of the volume) tells Newton's steps where the wall is, so they slide along it
-// instead of stalling against it.
+// inverting (and the shapes only where a tet is flatter than MinimumReach in one); infinite
+// at s = 0, so a line search that never increases the energy never lets a guarded tet pass
+// through zero volume; convex in s, and its Hessian (the s curvature along grad V grad V^T,
+// plus phi' times the second derivative of the volume) tells Newton's steps where the wall
+// is, so they slide along it instead of stalling against it.
 #pragma once
 
 #include "springblend/EnergyTerm.h"
