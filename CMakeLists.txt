@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: BSD-3-Clause
-# SpringBlend: one configure builds the VTK-free solver, the VTK module SpringBlend::Filters
-# with its Python package `springblend`, the ParaView plugin, the viewer and the tests. The
+# SpringBlend: one configure builds the VTK-free solver, the VTK modules SpringBlend::Filters
+# and SpringBlend::IO with their Python package `springblend`, the ParaView plugin, the viewer and the tests. The
 # plugin, the viewer and the Python package are each skipped, with a message, where their
 # dependency is missing; the solver and the module install a CMake package (SpringBlendConfig).
 cmake_minimum_required(VERSION 3.16)
@@ -93,7 +93,10 @@ set(CMAKE_INSTALL_RPATH "$ORIGIN" "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}" "$ORIGIN/
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(Threads REQUIRED)
+# The solver's parallel parts (the factor's subtrees, the winding numbers, the multigrid's
+# products) run on OpenMP's threads: GCC's libgomp, which CHOLMOD already brings into the
+# process.
+find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(TetGen REQUIRED)
 # CHOLMOD's supernodal Cholesky is the fast path; without it the solver factors with Eigen's
 # SimplicialLLT (solver/CMakeLists.txt defines SPRINGBLEND_HAVE_CHOLMOD when it is used).
@@ -119,10 +122,12 @@ endif ()
 # Layer 1: the numerical core, no VTK.
 add_subdirectory(solver)
 
-# Layer 2: the VTK module and its Python wrapping.
+# Layer 2: the VTK modules and their Python wrapping: SpringBlend::Filters (the filters, on the
+# solver) and SpringBlend::IO (surface files and the message window, beside them).
 vtk_module_scan(
   MODULE_FILES     "${CMAKE_CURRENT_SOURCE_DIR}/filters/vtk.module"
-  REQUEST_MODULES  SpringBlend::Filters
+                   "${CMAKE_CURRENT_SOURCE_DIR}/io/vtk.module"
+  REQUEST_MODULES  SpringBlend::Filters SpringBlend::IO
   PROVIDES_MODULES springblend_modules
   ENABLE_TESTS     OFF)
 vtk_module_build(
@@ -132,7 +137,8 @@ vtk_module_build(
   HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/springblend"
   VERSION             "${PROJECT_VERSION}")
 
-# The CMake package: find_package(SpringBlend) gives SpringBlend::Filters and SpringBlend::Solver.
+# The CMake package: find_package(SpringBlend) gives SpringBlend::Filters, SpringBlend::IO and
+# SpringBlend::Solver.
 include(cmake/SpringBlendPackage.cmake)
 
 # The Python package wraps the module with VTK's Python wrapping, run by Python 3.

@@ -6,12 +6,17 @@ include(CMakePackageConfigHelpers)
 set(springblend_cmake_destination "${CMAKE_INSTALL_LIBDIR}/cmake/SpringBlend")
 set(springblend_package_dir "${CMAKE_BINARY_DIR}/CMakeFiles/SpringBlendPackage")
 
-# The VTK modules the exported SpringBlend::Filters links (vtk.module's DEPENDS and
-# PRIVATE_DEPENDS), for the config's find_dependency(VTK).
-get_target_property(springblend_vtk_depends SpringBlend::Filters INTERFACE_vtk_module_depends)
-get_target_property(springblend_vtk_private_depends SpringBlend::Filters
-  INTERFACE_vtk_module_private_depends)
-set(SPRINGBLEND_VTK_COMPONENTS ${springblend_vtk_depends} ${springblend_vtk_private_depends})
+# The VTK modules the exported SpringBlend::Filters and SpringBlend::IO link (their vtk.module's
+# DEPENDS and PRIVATE_DEPENDS), for the config's find_dependency(VTK).
+set(SPRINGBLEND_VTK_COMPONENTS)
+foreach (springblend_module IN ITEMS SpringBlend::Filters SpringBlend::IO)
+  get_target_property(springblend_vtk_depends ${springblend_module}
+    INTERFACE_vtk_module_depends)
+  get_target_property(springblend_vtk_private_depends ${springblend_module}
+    INTERFACE_vtk_module_private_depends)
+  list(APPEND SPRINGBLEND_VTK_COMPONENTS
+    ${springblend_vtk_depends} ${springblend_vtk_private_depends})
+endforeach ()
 list(FILTER SPRINGBLEND_VTK_COMPONENTS INCLUDE REGEX "^VTK::")
 list(TRANSFORM SPRINGBLEND_VTK_COMPONENTS REPLACE "^VTK::" "")
 list(REMOVE_DUPLICATES SPRINGBLEND_VTK_COMPONENTS)

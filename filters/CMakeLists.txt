@@ -3,12 +3,6 @@ vtk_module_add_module(SpringBlend::Filters
   CLASSES
     vtkSpringBlendFilter
     vtkBlendDistortionFilter
-    vtkSpringBlendOBJReader
-    vtkSpringBlendOBJWriter
-    vtkSpringBlendOFFReader
-    vtkSpringBlendOFFWriter
-    vtkSpringBlendOutputWindow
-    vtkSpringBlendSurfaceReader
   PRIVATE_CLASSES
     vtkSpringBlendChannels
     vtkSpringBlendConversion

@@ -17,24 +17,6 @@
 namespace springblend_vtk
 {
 
-FILE* OpenSurfaceFile(vtkAlgorithm* writer, vtkDataObject* data, const std::string& fileName,
-  const char* format, vtkPolyData*& surface)
-{
-  surface = vtkPolyData::SafeDownCast(data);
-  if (!surface)
-  {
-    vtkErrorWithObjectMacro(writer, << "no surface to write");
-    return nullptr;
-  }
-  FILE* file = std::fopen(fileName.c_str(), "w");
-  if (!file)
-  {
-    vtkErrorWithObjectMacro(
-      writer, << "cannot write the " << format << " file '" << fileName << "'");
-  }
-  return file;
-}
-
 vtkSmartPointer<vtkDoubleArray> ToArray(const char* name, const Eigen::VectorXd& values)
 {
   vtkNew<vtkDoubleArray> array;

@@ -19,12 +19,6 @@ class vtkPolyData;
 namespace springblend_vtk
 {
 
-/// For a writer: `data` as the surface to write (`surface`, null after an error on `writer` when
-/// it is none) and `fileName` opened for writing (null after an error naming the `format`
-/// file when it cannot be opened).
-FILE* OpenSurfaceFile(vtkAlgorithm* writer, vtkDataObject* data, const std::string& fileName,
-  const char* format, vtkPolyData*& surface);
-
 /// A one-component array named `name` with the values of `values`.
 vtkSmartPointer<vtkDoubleArray> ToArray(const char* name, const Eigen::VectorXd& values);
 

@@ -1,11 +1,11 @@
 # SPDX-License-Identifier: BSD-3-Clause
-# The ParaView plugin: server-manager XML over the SpringBlend::Filters module that the top level
-# already builds (ParaView's ComplexPluginArchitecture pattern). Listing the module under MODULES,
-# without MODULE_FILES, makes paraview_add_plugin wrap that same library for ParaView's
-# client-server layer instead of building a second copy of it.
+# The ParaView plugin: server-manager XML over the SpringBlend::Filters and SpringBlend::IO
+# modules that the top level already builds (ParaView's ComplexPluginArchitecture pattern).
+# Listing the modules under MODULES, without MODULE_FILES, makes paraview_add_plugin wrap those
+# same libraries for ParaView's client-server layer instead of building second copies of them.
 paraview_add_plugin(SpringBlend
   VERSION             "0.1"
-  MODULES             SpringBlend::Filters
+  MODULES             SpringBlend::Filters SpringBlend::IO
   SERVER_MANAGER_XML  SpringBlend.xml)
 
 # ParaView puts the plugin in <library output dir>/paraview-plugins/SpringBlend/. In the build

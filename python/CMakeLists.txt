@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # The pure-Python part of the `springblend` package, next to the wrapped module
-# (springblend/SpringBlendFilters*.so) in the build tree and under the install prefix.
+# (springblend/SpringBlendFilters*.so, springblend/SpringBlendIO*.so) in the build tree and under the install prefix.
 set(springblend_python_files
   __init__.py
   __main__.py

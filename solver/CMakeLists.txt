@@ -54,8 +54,8 @@ target_include_directories(springblend_solver_internals INTERFACE
 target_include_directories(springblend_solver PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src")
 target_link_libraries(springblend_solver
   PUBLIC Eigen3::Eigen
-  PRIVATE TetGen::TetGen ${CMAKE_DL_LIBS} # dlsym: OpenBLAS's thread count (SparseCholesky.cpp)
-  Threads::Threads) # the multigrid's Galerkin products on two threads (Multigrid.cpp)
+  PRIVATE TetGen::TetGen ${CMAKE_DL_LIBS} # dlsym: OpenBLAS's thread count (BlasThreads.h)
+  OpenMP::OpenMP_CXX) # every parallel part: one mechanism, sized by the machine's cores
 # CHOLMOD where the top level found it and SPRINGBLEND_USE_CHOLMOD is on; else Eigen's
 # SimplicialLLT.
 if (SPRINGBLEND_CHOLMOD_ENABLED)

@@ -11,7 +11,7 @@ add_executable(springblend-viewer
   ViewerOptions.cxx
   ViewerScene.cxx)
 target_link_libraries(springblend-viewer PRIVATE
-  SpringBlend::Filters glfw Eigen3::Eigen
+  SpringBlend::Filters SpringBlend::IO glfw Eigen3::Eigen
   VTK::CommonCore VTK::FiltersSources VTK::IOImage VTK::IOLegacy VTK::IOPLY VTK::IOXML
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::RenderingAnnotation)
 vtk_module_autoinit(TARGETS springblend-viewer

@@ -23,6 +23,8 @@ import vtkmodules.vtkIOCore  # noqa: F401
 from .SpringBlendFilters import (  # noqa: F401
     vtkBlendDistortionFilter,
     vtkSpringBlendFilter,
+)
+from .SpringBlendIO import (  # noqa: F401
     vtkSpringBlendOBJReader,
     vtkSpringBlendOBJWriter,
     vtkSpringBlendSurfaceReader,

@@ -19,7 +19,7 @@ from vtkmodules.vtkIOPLY import vtkPLYWriter
 from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
 
 from . import messages
-from .SpringBlendFilters import vtkSpringBlendSurfaceReader
+from .SpringBlendIO import vtkSpringBlendSurfaceReader
 
 # The one map from extension to reader is vtkSpringBlendSurfaceReader's (C++): its extensions
 # and its refusals (STL, a .vtu grid, anything else) are the ones here.
@@ -51,7 +51,7 @@ def _run(algorithm, path):
 
 
 def _writers():
-    from .SpringBlendFilters import vtkSpringBlendOBJWriter, vtkSpringBlendOFFWriter
+    from .SpringBlendIO import vtkSpringBlendOBJWriter, vtkSpringBlendOFFWriter
     return {".ply": vtkPLYWriter, ".obj": vtkSpringBlendOBJWriter, ".off": vtkSpringBlendOFFWriter,
             ".vtp": vtkXMLPolyDataWriter, ".vtk": vtkPolyDataWriter}
 

@@ -77,7 +77,7 @@ _installed = None
 
 
 def _new_messages():
-    from .SpringBlendFilters import vtkSpringBlendOutputWindow
+    from .SpringBlendIO import vtkSpringBlendOutputWindow
     window = vtkSpringBlendOutputWindow()
     window.SetProgramName(PROGRAM)
     window.PrintErrorsOff()  # the caller raises them, and the tool prints one line

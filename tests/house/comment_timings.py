@@ -1,10 +1,10 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: BSD-3-Clause
-"""Check that no comment in solver/ or filters/ carries a measurement (issue 32).
+"""Check that no comment in solver/, filters/ or io/ carries a measurement (issue 32).
 
 Benchmark figures in code comments (timings, speed-ups, before -> after numbers) go stale;
 they belong in bench/README.md, and the comment keeps only the reason. This script scans the
-comments (//, ///, /* */) of the *.h, *.cpp and *.cxx files under solver/ and filters/ and
+comments (//, ///, /* */) of the *.h, *.cpp and *.cxx files under solver/, filters/, io/ and
 prints file:line for every comment line that looks like a measurement:
 
 - a number with a unit of time: 0.3 s, 45-50 ms, 17 minutes, 2 min, 1.5 hours;
@@ -20,7 +20,7 @@ import os
 import re
 import sys
 
-DIRECTORIES = ("solver", "filters")
+DIRECTORIES = ("solver", "filters", "io")
 EXTENSIONS = (".h", ".hpp", ".hxx", ".cpp", ".cxx")
 
 # A number: 12, 0.25, 1,044, 1e-3 (not part of a word or an identifier such as x0 or cactus15).

@@ -198,7 +198,7 @@ def test_analyze_takes_one_alpha(ball_pair, env, tmp_path):
 
 
 def test_the_output_window_names_inputs_by_their_files():
-    from springblend.SpringBlendFilters import vtkSpringBlendOutputWindow
+    from springblend.SpringBlendIO import vtkSpringBlendOutputWindow
     window = vtkSpringBlendOutputWindow()
     window.AddInputName("the source", "a.ply")
     window.AddInputName("target 1", "b.off")

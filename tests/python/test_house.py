@@ -80,7 +80,7 @@ def run_checker(script, *folders):
 
 
 def test_no_function_is_over_120_lines():
-    result = run_checker("function_lengths.py", "solver", "filters", "plugin", "viewer", "testing",
+    result = run_checker("function_lengths.py", "solver", "filters", "io", "plugin", "viewer", "testing",
                          "bench")
     assert result.returncode == 0, result.stdout
     # The checker finds long functions (a limit of 60 lines is broken somewhere).

@@ -14,7 +14,8 @@ add_executable(springblend_solver_tests
   TestWindingNumber.cpp)
 target_link_libraries(springblend_solver_tests PRIVATE springblend_testing GTest::gtest_main)
 # TestHessian.cpp tests the solver's private units (Hessian assembly, CG, rigid motions).
-target_link_libraries(springblend_solver_tests PRIVATE SpringBlend::SolverInternals)
+target_link_libraries(springblend_solver_tests PRIVATE SpringBlend::SolverInternals
+  OpenMP::OpenMP_CXX) # the factor on 1 to 4 threads (TestMultigrid.cpp)
 target_compile_definitions(springblend_solver_tests PRIVATE
   SPRINGBLEND_TEST_DATA="${SPRINGBLEND_TEST_DATA}")
 gtest_discover_tests(springblend_solver_tests PROPERTIES LABELS "solver")

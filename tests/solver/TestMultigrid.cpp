@@ -17,6 +17,7 @@
 #include <gtest/gtest.h>
 
 #include <iostream>
+#include <omp.h>
 #include <string>
 
 using namespace springblend;
@@ -227,11 +228,12 @@ TEST(SparseCholesky, FactorsInBothPrecisionsLikeADenseFactorAndFailsOnIndefinite
   }
 }
 
-TEST(SparseCholesky, ALargeFactorSolvedOnTwoThreadsGivesTheOneThreadAnswer)
+TEST(SparseCholesky, ALargeFactorSolvedOnAnyNumberOfThreadsGivesTheOneThreadAnswer)
 {
   // A 3D grid's vector Laplacian (20^3 points, 3 unknowns each, as a Hessian has, plus a
   // shift), ordered by points: its factor holds millions of entries, so the single-precision
-  // solve runs the tree's two halves on two threads where the machine has them. Against the
+  // factor splits its tree among OpenMP's threads, one part each. On 1 to 4 threads (more
+  // than this machine may have: the answer must not depend on it), against the
   // double-precision factor, and refined once against the matrix.
   const int m = 20, points = m * m * m, n = 3 * points;
   std::vector<Eigen::Triplet<double>> entries;
@@ -279,14 +281,33 @@ TEST(SparseCholesky, ALargeFactorSolvedOnTwoThreadsGivesTheOneThreadAnswer)
   reference.AnalyzePattern(lower, 3);
   ASSERT_TRUE(reference.Factorize(lower));
   const Eigen::VectorXd exact = reference.Solve(b);
-  SparseCholesky single(SparseCholesky::Precision::Single);
-  single.AnalyzePattern(lower, 3);
-  ASSERT_TRUE(single.Factorize(lower));
-  const Eigen::VectorXd x = single.Solve(b);
-  EXPECT_LT((x - exact).norm(), 1e-4 * exact.norm());
-  const Eigen::VectorXd refined = x + single.Solve(Eigen::VectorXd(b - full * x));
-  EXPECT_LT((refined - exact).norm(), 1e-8 * exact.norm());
-  EXPECT_EQ(single.Solve(b), x); // the same answer every time (a fixed split)
+  const int machine = omp_get_max_threads();
+  Eigen::VectorXd serial;
+  for (int threads = 1; threads <= 4; ++threads)
+  {
+    SCOPED_TRACE(std::to_string(threads) + " threads");
+    omp_set_num_threads(threads);
+    SparseCholesky single(SparseCholesky::Precision::Single);
+    single.AnalyzePattern(lower, 3);
+    ASSERT_TRUE(single.Factorize(lower));
+    if (std::string(SparseCholesky::BackendName()) == "CHOLMOD supernodal")
+    {
+      EXPECT_GE(single.Threads(), std::min(threads, 2)); // a split where there are threads
+      EXPECT_LE(single.Threads(), threads);
+    }
+    std::cout << threads << " OpenMP threads: the factor on " << single.Threads() << "\n";
+    const Eigen::VectorXd x = single.Solve(b);
+    EXPECT_LT((x - exact).norm(), 1e-4 * exact.norm());
+    const Eigen::VectorXd refined = x + single.Solve(Eigen::VectorXd(b - full * x));
+    EXPECT_LT((refined - exact).norm(), 1e-8 * exact.norm());
+    EXPECT_EQ(single.Solve(b), x); // the same answer every time (a fixed split)
+    if (threads == 1)
+    {
+      serial = x;
+    }
+    EXPECT_LT((x - serial).norm(), 1e-6 * serial.norm()); // rounding only
+  }
+  omp_set_num_threads(machine);
 }
 
 TEST(SparseCholesky, AMatrixSingularInSinglePrecisionGetsTheDoubleFactor)

@@ -3,7 +3,6 @@
 // Validation, warm starts and the contact continuation are units of their own.
 #include "blend/SpringBlenderInternals.h"
 
-#include <future>
 #include <limits>
 
 namespace springblend
@@ -125,17 +124,22 @@ bool SpringBlender::Internals::ResolveSelfContact(const std::vector<double>& wei
   BlendResult& result)
 {
   const SelfContactBarrier* barrier = SelfContactTerm();
-  // The crossings counted on a second thread while this one finds the pairs in reach: two
+  // The crossings counted on one OpenMP thread while another finds the pairs in reach: two
   // searches of their own, each about half of the check (ICT face: bench/README.md).
-  std::future<std::vector<std::pair<int, int>>> counted = std::async(std::launch::async,
-    [&] { return SelfIntersectingTrianglePairs(result.Coordinates, Network.SurfaceTriangles); });
-  const std::vector<SelfContactPair> active = barrier->ActivePairs(result.Coordinates);
+  std::vector<std::pair<int, int>> crossing;
+  std::vector<SelfContactPair> active;
+#pragma omp parallel sections num_threads(2)
+  {
+#pragma omp section
+    crossing = SelfIntersectingTrianglePairs(result.Coordinates, Network.SurfaceTriangles);
+#pragma omp section
+    active = barrier->ActivePairs(result.Coordinates);
+  }
   double smallest = barrier->Distance();
   for (const SelfContactPair& pair : active)
   {
     smallest = std::min(smallest, pair.Distance);
   }
-  const std::vector<std::pair<int, int>> crossing = counted.get();
   result.FreeSelfIntersections = static_cast<int>(crossing.size());
   result.FreeOwnSelfIntersections = barrier->CountOwnIntersections(crossing);
   if (active.empty() && result.FreeOwnSelfIntersections == 0)

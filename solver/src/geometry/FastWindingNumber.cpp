@@ -9,7 +9,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <thread>
+
+#include <omp.h>
 
 namespace springblend
 {
@@ -199,18 +200,14 @@ Eigen::VectorXd FastWindingNumber::At(const Points& points) const
       values[p] = (*this)(points.row(p).transpose());
     }
   };
-  // The queries are independent: one contiguous share per core (the tree is read only).
-  const Eigen::Index threads = std::min<Eigen::Index>(
-    std::max(1u, std::thread::hardware_concurrency()), points.rows() / ParallelQueries + 1);
-  std::vector<std::thread> workers;
-  for (Eigen::Index t = 1; t < threads; ++t)
+  // The queries are independent: one contiguous share per OpenMP thread (the tree is read
+  // only).
+  const int threads = static_cast<int>(
+    std::min<Eigen::Index>(omp_get_max_threads(), points.rows() / ParallelQueries + 1));
+#pragma omp parallel for num_threads(threads) schedule(static, 1)
+  for (int t = 0; t < threads; ++t)
   {
-    workers.emplace_back(range, t * points.rows() / threads, (t + 1) * points.rows() / threads);
-  }
-  range(0, points.rows() / threads);
-  for (std::thread& worker : workers)
-  {
-    worker.join();
+    range(t * points.rows() / threads, (t + 1) * points.rows() / threads);
   }
   return values;
 }

@@ -15,8 +15,8 @@ namespace springblend
 /// spinning in sched_yield between the calls, so on a busy machine (a parallel test run, a
 /// build beside ParaView) two threads made the solves several times slower (bench/README.md).
 /// The factorizations keep the process's setting (their dense supernode updates do gain from
-/// threads), except where the single-precision factorization runs two halves of its tree on
-/// two threads of its own.
+/// threads), except where the single-precision factorization runs parts of its tree on
+/// OpenMP's threads.
 class SingleBlasThread
 {
 public:

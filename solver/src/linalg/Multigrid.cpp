@@ -6,8 +6,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <thread>
 #include <vector>
+
+#include <omp.h>
 
 namespace springblend
 {
@@ -43,33 +44,48 @@ struct Level
   RowMatrix R;                     ///< P^T
 };
 
-/// a b, the rows of `a` shared between two threads on a machine with more than one core
-/// (Eigen's sparse products are serial; the Galerkin products are most of a setup).
+/// Rows of `a` per thread below which a Galerkin product stays on fewer threads.
+constexpr Eigen::Index ParallelRows = 2500;
+
+/// a b, the rows of `a` shared among OpenMP's threads, one contiguous block each (Eigen's
+/// sparse products are serial; the Galerkin products are most of a setup).
 RowMatrix Product(const RowMatrix& a, const RowMatrix& b)
 {
   const Eigen::Index rows = a.rows();
-  if (rows < 5000 || std::thread::hardware_concurrency() < 2)
+  const int threads =
+    static_cast<int>(std::min<Eigen::Index>(omp_get_max_threads(), rows / ParallelRows));
+  if (threads < 2)
   {
     return a * b;
   }
-  const Eigen::Index half = rows / 2;
-  RowMatrix top, bottom;
-  std::thread worker([&] { top = a.topRows(half) * b; });
-  bottom = a.bottomRows(rows - half) * b;
-  worker.join();
-  RowMatrix result(rows, b.cols());
-  const Eigen::Index upper = top.nonZeros();
-  result.resizeNonZeros(upper + bottom.nonZeros());
-  std::copy(top.valuePtr(), top.valuePtr() + upper, result.valuePtr());
-  std::copy(bottom.valuePtr(), bottom.valuePtr() + bottom.nonZeros(), result.valuePtr() + upper);
-  std::copy(top.innerIndexPtr(), top.innerIndexPtr() + upper, result.innerIndexPtr());
-  std::copy(bottom.innerIndexPtr(), bottom.innerIndexPtr() + bottom.nonZeros(),
-    result.innerIndexPtr() + upper);
-  int* outer = result.outerIndexPtr();
-  std::copy(top.outerIndexPtr(), top.outerIndexPtr() + half + 1, outer);
-  for (Eigen::Index r = 1; r <= rows - half; ++r)
+  std::vector<RowMatrix> blocks(static_cast<size_t>(threads));
+#pragma omp parallel for num_threads(threads) schedule(static, 1)
+  for (int t = 0; t < threads; ++t)
   {
-    outer[half + r] = static_cast<int>(upper) + bottom.outerIndexPtr()[r];
+    const Eigen::Index first = t * rows / threads, next = (t + 1) * rows / threads;
+    blocks[t] = a.middleRows(first, next - first) * b;
+  }
+  Eigen::Index entries = 0;
+  for (const RowMatrix& block : blocks)
+  {
+    entries += block.nonZeros();
+  }
+  RowMatrix result(rows, b.cols());
+  result.resizeNonZeros(entries);
+  int* outer = result.outerIndexPtr();
+  outer[0] = 0;
+  Eigen::Index row = 0, entry = 0;
+  for (const RowMatrix& block : blocks)
+  {
+    std::copy(block.valuePtr(), block.valuePtr() + block.nonZeros(), result.valuePtr() + entry);
+    std::copy(block.innerIndexPtr(), block.innerIndexPtr() + block.nonZeros(),
+      result.innerIndexPtr() + entry);
+    for (Eigen::Index r = 1; r <= block.rows(); ++r)
+    {
+      outer[row + r] = static_cast<int>(entry) + block.outerIndexPtr()[r];
+    }
+    row += block.rows();
+    entry += block.nonZeros();
   }
   return result;
 }

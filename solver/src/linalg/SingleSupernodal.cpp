@@ -6,7 +6,8 @@
 
 #include <algorithm>
 #include <numeric>
-#include <thread>
+
+#include <omp.h>
 
 extern "C"
 {
@@ -91,22 +92,23 @@ namespace
 /// A factor with fewer entries than this is factored and solved on one thread (starting a
 /// second costs more than it gains on a small factor such as the finger's; bench/README.md).
 constexpr long ParallelEntries = 1L << 20;
-/// The split goes down the tree until the two halves differ by at most this fraction (at
-/// most MaxSplitDescents supernodes down) ...
+/// The split goes down the tree until the parts differ by at most this fraction (at most
+/// SplitDescentsPerThread supernodes down per thread) ...
 constexpr double SplitImbalance = 0.05;
-constexpr int MaxSplitDescents = 256;
-/// ... and is used where the top and the larger half hold at most this fraction of the
+constexpr int SplitDescentsPerThread = 128;
+/// ... and is used where the top and the largest part hold at most this fraction of the
 /// entries.
 constexpr double LargestSplitCost = 0.85;
 }
 
 void SingleSupernodalFactor::SplitTree()
 {
-  this->Halves[0].clear();
-  this->Halves[1].clear();
+  this->Parts.clear();
   this->Top.clear();
   const int count = static_cast<int>(this->Super.size()) - 1;
-  if (this->ValueStart.back() < ParallelEntries || std::thread::hardware_concurrency() < 2)
+  // One part per OpenMP thread (the machine's cores, or OMP_NUM_THREADS).
+  const int threads = omp_get_max_threads();
+  if (this->ValueStart.back() < ParallelEntries || threads < 2)
   {
     return;
   }
@@ -144,32 +146,31 @@ void SingleSupernodalFactor::SplitTree()
     all += work[r];
   }
   // Down the tree from the roots: the largest subtree's root goes to the top and its children
-  // to the list, for as long as the list cannot be dealt into two even halves; of the splits
-  // met, the one whose top plus larger half holds the fewest entries (the time on two
-  // threads) is taken.
+  // to the list, for as long as the list cannot be dealt into even parts, one per thread; of
+  // the splits met, the one whose top plus largest part holds the fewest entries (the time on
+  // the threads) is taken.
   long topWork = 0, bestCost = all;
-  std::vector<int> bin[2];
-  for (int descent = 0; descent < MaxSplitDescents && !subtrees.empty(); ++descent)
+  std::vector<std::vector<int>> bins;
+  for (int descent = 0; descent < SplitDescentsPerThread * threads && !subtrees.empty(); ++descent)
   {
-    // Largest first, each to the lighter half.
+    // Largest first, each to the lightest part.
     std::sort(subtrees.begin(), subtrees.end(), [&](int a, int b) { return work[a] > work[b]; });
-    long load[2] = { 0, 0 };
-    std::vector<int> dealt[2];
+    std::vector<long> load(static_cast<size_t>(threads), 0);
+    std::vector<std::vector<int>> dealt(static_cast<size_t>(threads));
     for (int r : subtrees)
     {
-      const int b = load[0] <= load[1] ? 0 : 1;
+      const size_t b = std::min_element(load.begin(), load.end()) - load.begin();
       dealt[b].push_back(r);
       load[b] += work[r];
     }
-    const long larger = std::max(load[0], load[1]);
-    if (!dealt[1].empty() && topWork + larger < bestCost)
+    const long largest = *std::max_element(load.begin(), load.end());
+    if (!dealt[1].empty() && topWork + largest < bestCost)
     {
-      bestCost = topWork + larger;
-      bin[0] = dealt[0];
-      bin[1] = dealt[1];
+      bestCost = topWork + largest;
+      bins = dealt;
       top = descended;
     }
-    if (larger - std::min(load[0], load[1]) <= SplitImbalance * larger)
+    if (largest - *std::min_element(load.begin(), load.end()) <= SplitImbalance * largest)
     {
       break;
     }
@@ -181,23 +182,27 @@ void SingleSupernodalFactor::SplitTree()
   }
   if (bestCost > LargestSplitCost * all)
   {
-    return; // no split worth a thread (nor one with two halves: bestCost is then all)
+    return; // no split worth a thread (nor one with two parts: bestCost is then all)
   }
-  for (int b = 0; b < 2; ++b)
+  for (std::vector<int>& bin : bins)
   {
-    std::sort(bin[b].begin(), bin[b].end());
-    for (int r : bin[b])
+    if (bin.empty())
+    {
+      continue; // fewer subtrees than threads
+    }
+    std::sort(bin.begin(), bin.end());
+    std::vector<std::pair<int, int>>& part = this->Parts.emplace_back();
+    for (int r : bin)
     {
       for (int d = firstDescendant[r]; d < r; ++d)
       {
         if (parent[d] < firstDescendant[r] || parent[d] > r)
         {
-          this->Halves[0].clear();
-          this->Halves[1].clear();
+          this->Parts.clear();
           return; // a subtree that is not a range of supernodes: not postordered
         }
       }
-      this->Halves[b].push_back({ firstDescendant[r], r });
+      part.push_back({ firstDescendant[r], r });
     }
   }
   std::sort(top.begin(), top.end());
@@ -273,7 +278,7 @@ bool SingleSupernodalFactor::Factorize(const Matrix& lower)
   {
     this->Values[this->Positions[e]] += static_cast<float>(entries[e]);
   }
-  if (this->Halves[0].empty())
+  if (this->Parts.empty())
   {
     std::vector<float> update(static_cast<size_t>(this->LargestUpdate));
     std::vector<int> relative(static_cast<size_t>(this->LargestRows));
@@ -287,28 +292,35 @@ bool SingleSupernodalFactor::Factorize(const Matrix& lower)
     }
     return true;
   }
-  // The two halves on two threads, each BLAS call on its caller's thread; the second half's
-  // updates of the top go to a copy of the top's supernodes, added after. Then the top, with
+  // The parts on OpenMP's threads, each BLAS call on its caller's thread; each part but the
+  // first updates a copy of the top's supernodes of its own, added after. Then the top, with
   // the process's BLAS threads.
-  bool factored[2] = { true, true };
+  const int parts = static_cast<int>(this->Parts.size());
+  std::vector<char> factored(static_cast<size_t>(parts), 1);
   {
     const SingleBlasThread oneThread;
-    std::vector<float> top(static_cast<size_t>(this->TopEntries), 0.0f);
-    std::thread worker([&] { factored[1] = this->FactorHalf(1, top.data()); });
-    factored[0] = this->FactorHalf(0, nullptr);
-    worker.join();
-    for (int s : this->Top)
+    std::vector<std::vector<float>> tops(static_cast<size_t>(parts - 1),
+      std::vector<float>(static_cast<size_t>(this->TopEntries), 0.0f));
+#pragma omp parallel for num_threads(parts) schedule(static, 1)
+    for (int p = 0; p < parts; ++p)
     {
-      const long size = this->ValueStart[s + 1] - this->ValueStart[s];
-      float* values = this->Values.data() + this->ValueStart[s];
-      const float* added = top.data() + this->TopOffset[s];
-      for (long e = 0; e < size; ++e)
+      factored[p] = this->FactorPart(p, p == 0 ? nullptr : tops[p - 1].data());
+    }
+    for (const std::vector<float>& top : tops)
+    {
+      for (int s : this->Top)
       {
-        values[e] += added[e];
+        const long size = this->ValueStart[s + 1] - this->ValueStart[s];
+        float* values = this->Values.data() + this->ValueStart[s];
+        const float* added = top.data() + this->TopOffset[s];
+        for (long e = 0; e < size; ++e)
+        {
+          values[e] += added[e];
+        }
       }
     }
   }
-  if (!factored[0] || !factored[1])
+  if (std::find(factored.begin(), factored.end(), 0) != factored.end())
   {
     this->Clear();
     return false;
@@ -326,10 +338,10 @@ bool SingleSupernodalFactor::Factorize(const Matrix& lower)
   return true;
 }
 
-bool SingleSupernodalFactor::FactorHalf(int half, float* top)
+bool SingleSupernodalFactor::FactorPart(int part, float* top)
 {
   long largest = 0;
-  for (const auto& [first, last] : this->Halves[half])
+  for (const auto& [first, last] : this->Parts[part])
   {
     for (int s = first; s <= last; ++s)
     {
@@ -339,7 +351,7 @@ bool SingleSupernodalFactor::FactorHalf(int half, float* top)
   }
   std::vector<float> update(static_cast<size_t>(largest));
   std::vector<int> relative(static_cast<size_t>(this->LargestRows));
-  for (const auto& [first, last] : this->Halves[half])
+  for (const auto& [first, last] : this->Parts[part])
   {
     for (int s = first; s <= last; ++s)
     {
@@ -444,21 +456,24 @@ Eigen::VectorXd SingleSupernodalFactor::Solve(const Eigen::VectorXd& b) const
     y[i] = static_cast<float>(b[this->Perm[i]]);
   }
   std::vector<float> work(static_cast<size_t>(this->LargestRows));
-  if (this->Top.empty() && this->Halves[0].empty())
+  if (this->Parts.empty())
   {
     this->Forward(0, count - 1, y.data(), work.data());
     this->Backward(0, count - 1, y.data(), work.data());
   }
   else
   {
-    // The halves' subtrees on two threads. Forward, each writes its own columns and those of
-    // the top (its subtrees' ancestors): each on its own copy, the top's changes added after.
-    std::vector<float> otherWork(work.size());
-    Eigen::VectorXf other = y;
+    // The parts' subtrees on OpenMP's threads. Forward, each writes its own columns and those
+    // of the top (its subtrees' ancestors): each part but the first on its own copy, the top's
+    // changes added after.
+    const int parts = static_cast<int>(this->Parts.size());
+    std::vector<std::vector<float>> works(
+      static_cast<size_t>(parts - 1), std::vector<float>(work.size()));
+    std::vector<Eigen::VectorXf> copies(static_cast<size_t>(parts - 1), y);
     const Eigen::VectorXf start = y;
-    auto half = [this](int b, float* x, float* w, bool forward)
+    auto solvePart = [this](int p, float* x, float* w, bool forward)
     {
-      for (const auto& [first, last] : this->Halves[b])
+      for (const auto& [first, last] : this->Parts[p])
       {
         if (forward)
         {
@@ -470,34 +485,40 @@ Eigen::VectorXd SingleSupernodalFactor::Solve(const Eigen::VectorXd& b) const
         }
       }
     };
+#pragma omp parallel for num_threads(parts) schedule(static, 1)
+    for (int p = 0; p < parts; ++p)
     {
-      std::thread worker([&] { half(1, other.data(), otherWork.data(), true); });
-      half(0, y.data(), work.data(), true);
-      worker.join();
+      solvePart(p, p == 0 ? y.data() : copies[p - 1].data(),
+        p == 0 ? work.data() : works[p - 1].data(), true);
     }
-    for (const auto& [first, last] : this->Halves[1])
+    for (int p = 1; p < parts; ++p)
     {
-      const int from = this->Super[first], to = this->Super[last + 1];
-      y.segment(from, to - from) = other.segment(from, to - from);
-    }
-    for (int s : this->Top)
-    {
-      const int from = this->Super[s], to = this->Super[s + 1];
-      y.segment(from, to - from) += other.segment(from, to - from) - start.segment(from, to - from);
+      const Eigen::VectorXf& copy = copies[p - 1];
+      for (const auto& [first, last] : this->Parts[p])
+      {
+        const int from = this->Super[first], to = this->Super[last + 1];
+        y.segment(from, to - from) = copy.segment(from, to - from);
+      }
+      for (int s : this->Top)
+      {
+        const int from = this->Super[s], to = this->Super[s + 1];
+        y.segment(from, to - from) +=
+          copy.segment(from, to - from) - start.segment(from, to - from);
+      }
     }
     for (int s : this->Top)
     {
       this->Forward(s, s, y.data(), work.data());
     }
-    // Backward: the top first, then each half reads the top and writes only its own columns.
+    // Backward: the top first, then each part reads the top and writes only its own columns.
     for (auto s = this->Top.rbegin(); s != this->Top.rend(); ++s)
     {
       this->Backward(*s, *s, y.data(), work.data());
     }
+#pragma omp parallel for num_threads(parts) schedule(static, 1)
+    for (int p = 0; p < parts; ++p)
     {
-      std::thread worker([&] { half(1, y.data(), otherWork.data(), false); });
-      half(0, y.data(), work.data(), false);
-      worker.join();
+      solvePart(p, y.data(), p == 0 ? work.data() : works[p - 1].data(), false);
     }
   }
   Eigen::VectorXd result(n);

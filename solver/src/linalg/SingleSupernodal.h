@@ -11,9 +11,9 @@
 // strsm, its whole update by one ssyrk, scattered into the supernodes of its rows. One BLAS call
 // per supernode where CHOLMOD's left-looking code makes one per pair of supernodes: several
 // times faster on the ICT face's shell (67k unknowns, 19 million entries in L). A factor of a
-// million entries or more is factored and solved on two threads, two halves of its tree (whole
-// subtrees) each on its own, then the supernodes above them, which makes both faster again
-// (bench/README.md).
+// million entries or more is factored and solved on OpenMP's threads (the machine's cores, or
+// OMP_NUM_THREADS), one part of its tree (whole subtrees) per thread, then the supernodes
+// above them, which makes both faster again (bench/README.md).
 #pragma once
 
 #include <cholmod.h>
@@ -38,6 +38,9 @@ public:
   /// False where the symbolic factor is not supernodal or does not hold `lower`'s pattern.
   bool Analyze(const cholmod_factor& symbolic, const Matrix& lower);
   bool IsAnalyzed() const { return !this->Positions.empty(); }
+  /// The threads its factorization and solves run on: one per part of the tree's split (1:
+  /// no split).
+  int Threads() const { return this->Parts.empty() ? 1 : static_cast<int>(this->Parts.size()); }
   /// The numeric factorization of `lower` (the analyzed pattern). False where a pivot is not
   /// positive in single precision; the factor is then gone.
   bool Factorize(const Matrix& lower);
@@ -58,8 +61,8 @@ private:
     const int* BelowRows;
   };
   Supernode Node(int s) const;
-  /// Splits the supernodal tree for two threads (Halves, Top); left empty where the factor is
-  /// too small to gain from it.
+  /// Splits the supernodal tree into one part per OpenMP thread (Parts, Top); left empty
+  /// where the factor is too small to gain from it.
   void SplitTree();
   /// The triangular solves L z = y, L^T w = z in place over the supernodes `first` .. `last`
   /// (both directions ascending in index order as given; the caller orders them).
@@ -72,8 +75,8 @@ private:
   /// Supernode s's factorization and the scatter of its update (`update` holds it); false
   /// where a pivot is not positive.
   bool FactorNode(int s, float* update, std::vector<int>& relative, float* top);
-  /// The supernodes of half `half`, children before parents; updates of the top into `top`.
-  bool FactorHalf(int half, float* top);
+  /// The supernodes of part `part`, children before parents; updates of the top into `top`.
+  bool FactorPart(int part, float* top);
 
   std::vector<int> Perm;       ///< factor row i is the matrix's row Perm[i]
   std::vector<int> Super;      ///< first column of each supernode, then n
@@ -85,10 +88,11 @@ private:
   long LargestUpdate = 0;      ///< entries of the largest supernode update
   int LargestRows = 0;         ///< rows of the tallest supernode
   std::vector<float> Values;
-  /// Two sets of whole subtrees (ranges of supernodes, postordered) with no supernode of one
-  /// an ancestor of the other's, about equal in factor entries, solved on two threads; Top,
-  /// the supernodes above them (ascending), solved by one. Empty: one thread for all.
-  std::vector<std::pair<int, int>> Halves[2];
+  /// Sets of whole subtrees (ranges of supernodes, postordered), no supernode of one set an
+  /// ancestor of another's, about equal in factor entries, each solved on a thread of its own
+  /// (at most one set per OpenMP thread); Top, the supernodes above them (ascending), solved
+  /// by one. Empty: one thread for all.
+  std::vector<std::vector<std::pair<int, int>>> Parts;
   std::vector<int> Top;
   std::vector<long> TopOffset; ///< per supernode, its place in a copy of the top (-1: none)
   long TopEntries = 0;         ///< the top's entries

@@ -200,6 +200,15 @@ bool SparseCholesky::IsSinglePrecision() const
 #endif
 }
 
+int SparseCholesky::Threads() const
+{
+#ifdef SPRINGBLEND_HAVE_CHOLMOD
+  return this->IsSinglePrecision() ? this->Impl->Single.Threads() : 1;
+#else
+  return 1;
+#endif
+}
+
 Eigen::MatrixXd SparseCholesky::Solve(const Eigen::MatrixXd& b) const
 {
 #ifdef SPRINGBLEND_HAVE_CHOLMOD

@@ -49,6 +49,9 @@ public:
   bool HasFactor() const;
   /// Whether the kept factor is the single-precision one.
   bool IsSinglePrecision() const;
+  /// The threads the kept factor's factorization and solves run on (1 but for a large
+  /// single-precision factor, whose tree is split among OpenMP's threads at the analysis).
+  int Threads() const;
   /// Forget the factor (the next solve needs a new factorization).
   void Reset();
   /// x = A^-1 b with the kept factor, in its precision.

@@ -18,12 +18,12 @@
 #ifndef vtkSpringBlendOBJReader_h
 #define vtkSpringBlendOBJReader_h
 
-#include "SpringBlendFiltersModule.h" // for export macro
+#include "SpringBlendIOModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
 #include <string> // for std::string
 
-class SPRINGBLENDFILTERS_EXPORT vtkSpringBlendOBJReader : public vtkPolyDataAlgorithm
+class SPRINGBLENDIO_EXPORT vtkSpringBlendOBJReader : public vtkPolyDataAlgorithm
 {
 public:
   static vtkSpringBlendOBJReader* New();

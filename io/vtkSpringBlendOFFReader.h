@@ -17,12 +17,12 @@
 #ifndef vtkSpringBlendOFFReader_h
 #define vtkSpringBlendOFFReader_h
 
-#include "SpringBlendFiltersModule.h" // for export macro
+#include "SpringBlendIOModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
 #include <string> // for std::string
 
-class SPRINGBLENDFILTERS_EXPORT vtkSpringBlendOFFReader : public vtkPolyDataAlgorithm
+class SPRINGBLENDIO_EXPORT vtkSpringBlendOFFReader : public vtkPolyDataAlgorithm
 {
 public:
   static vtkSpringBlendOFFReader* New();

@@ -10,14 +10,14 @@
 #ifndef vtkSpringBlendOFFWriter_h
 #define vtkSpringBlendOFFWriter_h
 
-#include "SpringBlendFiltersModule.h" // for export macro
+#include "SpringBlendIOModule.h" // for export macro
 #include "vtkWriter.h"
 
 #include <string> // for std::string
 
 class vtkPolyData;
 
-class SPRINGBLENDFILTERS_EXPORT vtkSpringBlendOFFWriter : public vtkWriter
+class SPRINGBLENDIO_EXPORT vtkSpringBlendOFFWriter : public vtkWriter
 {
 public:
   static vtkSpringBlendOFFWriter* New();

@@ -22,7 +22,7 @@
 #ifndef vtkSpringBlendOutputWindow_h
 #define vtkSpringBlendOutputWindow_h
 
-#include "SpringBlendFiltersModule.h" // for export macro
+#include "SpringBlendIOModule.h" // for export macro
 #include "vtkOutputWindow.h"
 
 #include <mutex>   // for std::recursive_mutex
@@ -31,7 +31,7 @@
 #include <utility> // for std::pair
 #include <vector>  // for std::vector
 
-class SPRINGBLENDFILTERS_EXPORT vtkSpringBlendOutputWindow : public vtkOutputWindow
+class SPRINGBLENDIO_EXPORT vtkSpringBlendOutputWindow : public vtkOutputWindow
 {
 public:
   static vtkSpringBlendOutputWindow* New();

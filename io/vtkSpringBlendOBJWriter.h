@@ -16,14 +16,14 @@
 #ifndef vtkSpringBlendOBJWriter_h
 #define vtkSpringBlendOBJWriter_h
 
-#include "SpringBlendFiltersModule.h" // for export macro
+#include "SpringBlendIOModule.h" // for export macro
 #include "vtkWriter.h"
 
 #include <string> // for std::string
 
 class vtkPolyData;
 
-class SPRINGBLENDFILTERS_EXPORT vtkSpringBlendOBJWriter : public vtkWriter
+class SPRINGBLENDIO_EXPORT vtkSpringBlendOBJWriter : public vtkWriter
 {
 public:
   static vtkSpringBlendOBJWriter* New();

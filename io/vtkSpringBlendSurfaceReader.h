@@ -17,12 +17,12 @@
 #ifndef vtkSpringBlendSurfaceReader_h
 #define vtkSpringBlendSurfaceReader_h
 
-#include "SpringBlendFiltersModule.h" // for export macro
+#include "SpringBlendIOModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
 #include <string> // for std::string
 
-class SPRINGBLENDFILTERS_EXPORT vtkSpringBlendSurfaceReader : public vtkPolyDataAlgorithm
+class SPRINGBLENDIO_EXPORT vtkSpringBlendSurfaceReader : public vtkPolyDataAlgorithm
 {
 public:
   static vtkSpringBlendSurfaceReader* New();

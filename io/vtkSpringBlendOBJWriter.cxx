@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkSpringBlendOBJWriter.h"
 
-#include "vtkSpringBlendConversion.h"
+#include "vtkSpringBlendSurfaceFile.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
@@ -51,7 +51,7 @@ void vtkSpringBlendOBJWriter::WriteData()
 {
   vtkPolyData* input = nullptr;
   FILE* file =
-    springblend_vtk::OpenSurfaceFile(this, this->GetInput(), this->FileName, "OBJ", input);
+    springblend_io::OpenSurfaceFile(this, this->GetInput(), this->FileName, "OBJ", input);
   if (!file)
   {
     if (input)

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkSpringBlendOFFWriter.h"
 
-#include "vtkSpringBlendConversion.h"
+#include "vtkSpringBlendSurfaceFile.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
@@ -23,7 +23,7 @@ void vtkSpringBlendOFFWriter::WriteData()
 {
   vtkPolyData* input = nullptr;
   FILE* file =
-    springblend_vtk::OpenSurfaceFile(this, this->GetInput(), this->FileName, "OFF", input);
+    springblend_io::OpenSurfaceFile(this, this->GetInput(), this->FileName, "OFF", input);
   if (!file)
   {
     if (input)
