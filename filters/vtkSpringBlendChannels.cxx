@@ -100,6 +100,13 @@ double Value(vtkTable* table, vtkIdType column, vtkIdType row)
     throw springblend::Error(std::string(TableName) + ": " + ColumnLabel(table, column) + " has " +
       std::to_string(array->GetNumberOfComponents()) + " components, not one value per row");
   }
+  if (row >= array->GetNumberOfTuples())
+  {
+    // A CSV reader makes a column shorter than the table where a row has fewer values than
+    // the header has columns.
+    throw springblend::Error(std::string(TableName) + ": " + RowLabel(row) + ": " +
+      ColumnLabel(table, column) + ": no value (the row has fewer values than the header)");
+  }
   double value = NAN;
   std::string text;
   if (vtkDataArray* numbers = vtkDataArray::SafeDownCast(array))

@@ -21,7 +21,9 @@ struct Channels
 };
 
 /// The frame column of `table`: the column named `frame` (in any case, surrounding blanks
-/// ignored), its values finite and strictly increasing. Throws springblend::Error naming the
+/// ignored), its values finite and strictly increasing. This is the only check of a channels
+/// table: ParaView's, pvpython's and `springblend animate`'s (which reads its file with the
+/// same CSV reader and hands it to the filter). Throws springblend::Error naming the
 /// column and the row at fault (rows counted from 0 as in vtkTable and ParaView's spreadsheet,
 /// with the CSV file's row, the header being row 1, beside it).
 std::vector<double> ReadChannelFrames(vtkTable* table);

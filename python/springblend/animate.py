@@ -3,16 +3,19 @@
 
 The channels file is a CSV with a `frame` column and one weight column per target, in the
 command line's order (header names free); the source takes what the targets leave (1 - sum).
+It is the filter's channels input (port 4), checked there, and its frames are the filter's
+time steps.
 Frames are solved in order, each warm-started from the one before. Under `mpirun -np N` (mpi4py)
 the frames are split into N contiguous chunks, one per rank, each warm-starting inside its
 chunk; every rank writes its frames' files and rank 0 writes blend.pvd and report.csv.
 """
 import csv
-import math
 import os
 import shutil
 import time
 
+from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline
+from vtkmodules.vtkIOInfovis import vtkDelimitedTextReader
 from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
 
 from . import meshio, rig, runs
@@ -34,48 +37,30 @@ def add_parser(commands, shape_help, add_contact_options, add_solver_options):
     add_solver_options(animate)
 
 
-def read_channels(path, target_count):
-    """[(frame, [w_1, ..., w_K])] from the channels file; SpringBlendError naming the file and
-    the row (the header is row 1) on a fault."""
-    try:
-        with open(path, newline="", encoding="utf-8-sig") as stream:
-            table = [row for row in csv.reader(stream) if any(cell.strip() for cell in row)]
-    except UnicodeDecodeError:
-        raise SpringBlendError(f"{path}: not a text (CSV) file") from None
-    if not table:
-        raise SpringBlendError(f"{path}: empty: expected a header with a 'frame' column and "
-                               f"{target_count} weight column(s)")
-    header = [cell.strip() for cell in table[0]]
-    if "frame" not in [h.lower() for h in header]:
-        raise SpringBlendError(f"{path}: row 1: no 'frame' column in the header "
-                               f"({', '.join(header)})")
-    frame_column = [h.lower() for h in header].index("frame")
-    weight_columns = [i for i in range(len(header)) if i != frame_column]
-    if len(weight_columns) != target_count:
-        raise SpringBlendError(f"{path}: row 1: {len(weight_columns)} weight column(s) for "
-                               f"{target_count} target(s) (one per target, in order)")
-    if len(table) == 1:
-        raise SpringBlendError(f"{path}: no rows after the header")
-    frames = []
-    for number, row in enumerate(table[1:], start=2):
-        if len(row) != len(header):
-            raise SpringBlendError(f"{path}: row {number}: {len(row)} values, the header has "
-                                   f"{len(header)} columns")
-        values = []
-        for i in [frame_column] + weight_columns:
-            try:
-                value = float(row[i])
-            except ValueError:
-                value = math.nan
-            if not math.isfinite(value):
-                raise SpringBlendError(f"{path}: row {number}: column '{header[i]}': "
-                                       f"'{row[i].strip()}' is not a number")
-            values.append(value)
-        if frames and values[0] <= frames[-1][0]:
-            raise SpringBlendError(f"{path}: row {number}: frame {values[0]:g} does not follow "
-                                   f"frame {frames[-1][0]:g} (frames must increase)")
-        frames.append((values[0], values[1:]))
-    return frames
+def read_channels(path):
+    """The channels file as ParaView's CSV Reader reads it (VTK's vtkDelimitedTextReader: a
+    header row, numeric columns detected, an empty cell of a numeric column 0): a vtkTable for
+    the filter's input 4. The filter checks it, as it does in ParaView."""
+    reader = vtkDelimitedTextReader()
+    reader.SetFileName(path)
+    reader.SetHaveHeaders(True)
+    reader.SetDetectNumericColumns(True)
+    reader.SetFieldDelimiterCharacters(",")
+    reader.SetUseStringDelimiter(True)
+    reader.Update()
+    return reader.GetOutput()
+
+
+def channel_frames(blend, messages):
+    """The frames of the filter's channels table, which are its time steps; SpringBlendError
+    with the filter's message (naming the file and the row) where the table is at fault."""
+    blend.UpdateInformation()
+    frames = blend.GetOutputInformation(0).Get(vtkStreamingDemandDrivenPipeline.TIME_STEPS())
+    if not frames:
+        blend.Update()  # no time steps: the blend says why (before any network is built)
+        messages.check()
+        raise SpringBlendError("the channels table has no frames")
+    return list(frames)
 
 
 def _communicator():
@@ -107,13 +92,12 @@ def _solve_frames(blend, frames, indices, output, ext, template, progress, messa
     rows, label = [], {"text": ""}
     restart_clock = runs.watch(blend, progress, lambda: label["text"])
     for count, index in enumerate(indices):
-        frame, channel = frames[index]
-        weights = [1.0 - sum(channel)] + list(channel)
+        frame = frames[index]
         label["text"] = f"[{count + 1:3d}/{len(indices)}] frame {frame:g}"
         restart_clock()
-        blend.SetWeights(weights)
-        blend.Update()
+        blend.UpdateTimeStep(frame)  # the filter takes the weights of the frame's row
         messages.check()
+        weights = list(runs.field_array(blend.GetMeshOutput(), "Weights"))
         output(None)  # the inputs are accepted: the folder can be made
         surface = blend.GetSurfaceOutput()
         name = _frame_name(frame)
@@ -132,7 +116,7 @@ def _solve_frames(blend, frames, indices, output, ext, template, progress, messa
 
 
 def _write_index(out_dir, frames, rows, target_count):
-    entries = [(frame, f"blend_{_frame_name(frame)}.vtp") for frame, _ in frames]
+    entries = [(frame, f"blend_{_frame_name(frame)}.vtp") for frame in frames]
     runs.write_pvd(os.path.join(out_dir, "blend.pvd"), entries)
     columns = ["frame"] + runs.REPORT_COLUMNS[:3] + [f"weight_{k}" for k in
                                                     range(target_count + 1)] + runs.REPORT_COLUMNS[3:]
@@ -154,10 +138,12 @@ def run_animate(args, progress=None):
     meshio.check_readable(args.source)
     if not os.path.isfile(args.channels):
         raise SpringBlendError(f"{args.channels}: no such file")
-    frames = read_channels(args.channels, len(args.targets))
     source, targets, obstacles = runs.read_inputs(args.source, args.targets, args.obstacle or [],
                                                  messages, args)
+    messages.name_channels(args.channels)
     blend = runs.make_filter(source, targets, args, obstacles)
+    blend.SetChannelsData(read_channels(args.channels))
+    frames = channel_frames(blend, messages)
     ext = os.path.splitext(args.source)[1]
     template = args.source if ext.lower() == ".obj" else None
     existed, written = os.path.isdir(args.output), []

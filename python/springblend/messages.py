@@ -22,6 +22,8 @@ from vtkmodules.util.misc import calldata_type
 from vtkmodules.vtkCommonCore import VTK_STRING, vtkCommand, vtkLogger, vtkOutputWindow
 
 PROGRAM = "springblend"
+# The filter's name for its channels input (filters/vtkSpringBlendChannels.cxx), named by its file.
+CHANNELS_TABLE = "the channels table (input 4)"
 
 
 class SpringBlendError(RuntimeError):
@@ -61,6 +63,10 @@ class Messages:
             self.window.AddInputName(f"target {k}", path)
         for k, path in enumerate(obstacles, 1):
             self.window.AddInputName(f"obstacle {k}", path)
+
+    def name_channels(self, path):
+        """Messages say the file's name instead of the filter's "the channels table (input 4)"."""
+        self.window.AddInputName(CHANNELS_TABLE, path)
 
     def clear(self):
         self.errors.clear()

@@ -29,6 +29,12 @@ def field(data, name, default=float("nan")):
     return array.GetValue(0) if array is not None else default
 
 
+def field_array(data, name):
+    """The values of the field data array `name` (empty where there is none)."""
+    array = data.GetFieldData().GetArray(name)
+    return [array.GetValue(i) for i in range(array.GetNumberOfTuples())] if array else []
+
+
 def parse_anchors(text):
     """Point ids from "3,17,42" or from a file of ids separated by spaces, commas or lines."""
     if text is None:

@@ -8,6 +8,7 @@
 #include "springblend/Geometry.h"
 
 #include "vtkDataArray.h"
+#include "vtkDataSetAttributes.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
@@ -348,6 +349,18 @@ TEST_F(BadChannels, ANonFiniteWeight)
 {
   Expect(MakeTable({ Numbers("frame", { 1 }), Numbers("bend", { NAN }), Numbers("twist", { 0 }) }),
     "row 0 (CSV row 2): column 'bend': 'nan' is not a number", true);
+}
+
+TEST_F(BadChannels, AShortRow)
+{
+  // vtkDelimitedTextReader's table where the last row has one value fewer than the header: its
+  // last column is a row short (vtkTable::AddColumn would refuse it; the reader sets the row
+  // data directly). Read past its end, this was undefined behaviour.
+  vtkSmartPointer<vtkTable> table =
+    MakeTable({ Numbers("frame", { 1, 2 }), Numbers("bend", { 0, 1 }) });
+  table->GetRowData()->AddArray(Numbers("twist", { 0 }));
+  Expect(table,
+    "row 1 (CSV row 3): column 'twist': no value (the row has fewer values than the header)", true);
 }
 
 TEST_F(BadChannels, NoRows)

@@ -122,13 +122,17 @@ def test_two_ranks_write_the_serial_files(serial_run, tmp_path):
         (folder / "out" / "blend.pvd").read_text()
 
 
+# The filter's own check of its channels input, the one ParaView runs, with the file named.
 @pytest.mark.parametrize("text, fault", [
-    ("bend,variation\n0.1,0.2\n", "row 1: no 'frame' column"),
-    ("frame,bend\n1,0.5\n", "row 1: 1 weight column(s) for 2 target(s)"),
-    ("frame,bend,variation\n1,0.1,0.2\n2,lots,0.1\n", "row 3: column 'bend': 'lots' is not"),
-    ("frame,bend,variation\n", "no rows after the header"),
-    ("", "empty"),
-    ("frame,bend,variation\n1,0.1\n", "row 2: 2 values"),
+    ("bend,variation\n0.1,0.2\n", "bad.csv: has no 'frame' column (its columns: 'bend', 'variation')"),
+    ("frame,bend\n1,0.5\n", "bad.csv: has 1 weight column(s) ('bend') for 2 target(s)"),
+    ("frame,bend,variation\n1,0.1,0.2\n2,lots,0.1\n",
+     "bad.csv: row 1 (CSV row 3): column 'bend': 'lots' is not a number"),
+    ("frame,bend,variation\n2,0.1,0.2\n1,0.1,0.2\n",
+     "bad.csv: row 1 (CSV row 3): frame 1 does not follow frame 2"),
+    ("frame,bend,variation\n", "bad.csv: has no rows after the header"),
+    ("", "bad.csv: has no columns"),
+    ("frame,bend,variation\n1,0.1\n", "bad.csv: row 0 (CSV row 2): column 'variation': no value"),
 ])
 def test_bad_channel_files_are_one_line_and_write_nothing(text, fault, tmp_path):
     (tmp_path / "bad.csv").write_text(text)
