@@ -8,11 +8,11 @@
 // barrier solves are always Newton's. Asserts nothing.
 #include "TestShapes.h"
 
-#include "springblend/Blend.h"
-#include "springblend/Geometry.h"
-#include "springblend/SelfContact.h"
-#include "springblend/SelfIntersection.h"
-#include "springblend/SpringBlender.h"
+#include "springblend/blend/Blend.h"
+#include "springblend/blend/SpringBlender.h"
+#include "springblend/energy/SelfContact.h"
+#include "springblend/geometry/Geometry.h"
+#include "springblend/geometry/SelfIntersection.h"
 
 #include <algorithm>
 #include <chrono>

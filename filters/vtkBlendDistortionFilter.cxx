@@ -16,7 +16,7 @@
 #include "vtkPolyData.h"
 #include "vtkTable.h"
 
-#include "springblend/Geometry.h"
+#include "springblend/geometry/Geometry.h"
 
 #include <algorithm>
 #include <cmath>

@@ -23,8 +23,8 @@
 #include "vtkTable.h"
 #include "vtkUnstructuredGrid.h"
 
-#include "springblend/Geometry.h"
-#include "springblend/SpringBlender.h"
+#include "springblend/blend/SpringBlender.h"
+#include "springblend/geometry/Geometry.h"
 
 #include <algorithm>
 #include <cmath>

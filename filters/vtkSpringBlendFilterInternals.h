@@ -8,7 +8,7 @@
 
 #include "vtkSpringBlendFilter.h"
 
-#include "springblend/SpringBlender.h"
+#include "springblend/blend/SpringBlender.h"
 
 #include <vector>
 

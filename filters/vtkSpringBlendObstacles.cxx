@@ -8,7 +8,7 @@
 #include "vtkInformationVector.h"
 #include "vtkPolyData.h"
 
-#include "springblend/SpringNetwork.h"
+#include "springblend/energy/SpringNetwork.h"
 
 namespace springblend_vtk
 {

@@ -3,7 +3,7 @@
 #ifndef vtkSpringBlendObstacles_h
 #define vtkSpringBlendObstacles_h
 
-#include "springblend/Contact.h"
+#include "springblend/energy/Contact.h"
 
 #include "vtkImplicitFunction.h"
 #include "vtkSmartPointer.h"

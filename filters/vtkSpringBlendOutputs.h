@@ -4,7 +4,7 @@
 #ifndef vtkSpringBlendOutputs_h
 #define vtkSpringBlendOutputs_h
 
-#include "springblend/SpringBlender.h"
+#include "springblend/blend/SpringBlender.h"
 
 #include <vector>
 

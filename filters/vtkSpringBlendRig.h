@@ -4,7 +4,7 @@
 #ifndef vtkSpringBlendRig_h
 #define vtkSpringBlendRig_h
 
-#include "springblend/SpringBlender.h"
+#include "springblend/blend/SpringBlender.h"
 
 #include <vector>
 

@@ -66,7 +66,8 @@ if (SPRINGBLEND_CHOLMOD_ENABLED)
 endif ()
 target_compile_options(springblend_solver PRIVATE -Wall -Wextra)
 
-# <prefix>/lib/libspringblend_solver.a and <prefix>/include/springblend/*.h. A static library
+# <prefix>/lib/libspringblend_solver.a and <prefix>/include/springblend/ (Types.h, a folder per
+# wing: springblend/blend/SpringBlender.h). A static library
 # passes its private dependencies on: SpringBlendConfig.cmake finds TetGen (and CHOLMOD).
 install(TARGETS springblend_solver
   EXPORT SpringBlend

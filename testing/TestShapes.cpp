@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "TestShapes.h"
 
-#include "springblend/Tetrahedralize.h"
+#include "springblend/network/Tetrahedralize.h"
 
 #include <Eigen/Geometry>
 

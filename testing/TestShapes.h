@@ -3,8 +3,8 @@
 // bundled ASCII PLY pair. VTK-free, like the solver (target springblend_testing).
 #pragma once
 
-#include "springblend/SpringNetwork.h"
 #include "springblend/Types.h"
+#include "springblend/energy/SpringNetwork.h"
 
 #include <string>
 

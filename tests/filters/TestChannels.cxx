@@ -5,7 +5,7 @@
 
 #include "vtkSpringBlendFilter.h"
 
-#include "springblend/Geometry.h"
+#include "springblend/geometry/Geometry.h"
 
 #include "vtkDataArray.h"
 #include "vtkDataSetAttributes.h"

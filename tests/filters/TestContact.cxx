@@ -13,7 +13,7 @@
 #include "vtkSphere.h"
 #include "vtkUnstructuredGrid.h"
 
-#include "springblend/Geometry.h"
+#include "springblend/geometry/Geometry.h"
 
 #include <Eigen/Eigenvalues>
 

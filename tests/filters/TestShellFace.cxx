@@ -12,7 +12,7 @@
 #include "vtkSpringBlendFilter.h"
 #include "vtkUnstructuredGrid.h"
 
-#include "springblend/SpringNetwork.h"
+#include "springblend/energy/SpringNetwork.h"
 
 #include <gtest/gtest.h>
 

@@ -4,8 +4,8 @@
 
 #include "vtkSpringBlendFilter.h"
 
-#include "springblend/Geometry.h"
-#include "springblend/SpringBlender.h"
+#include "springblend/blend/SpringBlender.h"
+#include "springblend/geometry/Geometry.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"

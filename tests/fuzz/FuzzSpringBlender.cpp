@@ -8,7 +8,7 @@
 #include "FuzzBytes.h"
 #include "TestShapes.h"
 
-#include "springblend/SpringBlender.h"
+#include "springblend/blend/SpringBlender.h"
 
 #include <cmath>
 #include <cstdint>

@@ -118,3 +118,18 @@ def test_the_solver_wings_include_only_the_wings_below_them(tmp_path):
 def test_the_readme_reads_in_ten_minutes():
     lines = open(os.path.join(SOURCE_DIR, "README.md"), encoding="utf-8").read().count("\n")
     assert lines <= 320, f"README.md has {lines} lines: usage goes there, the rest to docs/"
+
+
+def test_every_tuned_constant_of_the_solver_says_why(tmp_path):
+    result = run_checker("tuning_constants.py", ".")
+    assert result.returncode == 0 and result.stdout == "", result.stdout
+    # The checker finds a constant without its line of why, and lists the others.
+    (tmp_path / "solver" / "src" / "linalg").mkdir(parents=True)
+    (tmp_path / "solver" / "src" / "linalg" / "Tuned.cpp").write_text(
+        "/// Why this one.\nconstexpr int Known = 3;\n\nconstexpr double Unknown = 0.5;\n")
+    found = subprocess.run([sys.executable, os.path.join(SOURCE_DIR, "tests", "house",
+                                                         "tuning_constants.py"), "--list",
+                            str(tmp_path)], capture_output=True, text=True)
+    assert found.returncode == 1
+    assert "Tuned.cpp:4: Unknown has no line of why" in found.stdout
+    assert "Known = 3: Why this one." in found.stdout

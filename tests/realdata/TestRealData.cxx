@@ -6,11 +6,11 @@
 #include "vtkSpringBlendFilter.h"
 #include "vtkUnstructuredGrid.h"
 
-#include "springblend/Embedding.h"
-#include "springblend/Geometry.h"
-#include "springblend/SpringBlender.h"
-#include "springblend/SpringNetwork.h"
-#include "springblend/Tetrahedralize.h"
+#include "springblend/blend/SpringBlender.h"
+#include "springblend/energy/SpringNetwork.h"
+#include "springblend/geometry/Geometry.h"
+#include "springblend/network/Embedding.h"
+#include "springblend/network/Tetrahedralize.h"
 
 #include <gtest/gtest.h>
 

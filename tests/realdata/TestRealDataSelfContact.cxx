@@ -14,8 +14,8 @@
 #include "vtkSpringBlendFilter.h"
 #include "vtkUnstructuredGrid.h"
 
-#include "springblend/Geometry.h"
-#include "springblend/SelfIntersection.h"
+#include "springblend/geometry/Geometry.h"
+#include "springblend/geometry/SelfIntersection.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Rest lengths blended by weights.
-#include "springblend/Blend.h"
 #include "springblend/Types.h"
+#include "springblend/blend/Blend.h"
 
 #include <gtest/gtest.h>
 

@@ -4,12 +4,12 @@
 // loses it.
 #include "TestShapes.h"
 
-#include "springblend/Blend.h"
-#include "springblend/Embedding.h"
-#include "springblend/Geometry.h"
-#include "springblend/SelfIntersection.h"
-#include "springblend/SpringBlender.h"
-#include "springblend/Tetrahedralize.h"
+#include "springblend/blend/Blend.h"
+#include "springblend/blend/SpringBlender.h"
+#include "springblend/geometry/Geometry.h"
+#include "springblend/geometry/SelfIntersection.h"
+#include "springblend/network/Embedding.h"
+#include "springblend/network/Tetrahedralize.h"
 
 #include <gtest/gtest.h>
 

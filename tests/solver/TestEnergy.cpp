@@ -2,7 +2,7 @@
 // The spring energy: its gradient and Hessian blocks against finite differences.
 #include "TestShapes.h"
 
-#include "springblend/SpringEnergy.h"
+#include "springblend/energy/SpringEnergy.h"
 
 #include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>

@@ -3,11 +3,11 @@
 // fixed points stay fixed.
 #include "TestShapes.h"
 
-#include "springblend/Contact.h"
-#include "springblend/EquilibriumSolver.h"
-#include "springblend/Geometry.h"
-#include "springblend/SpringEnergy.h"
-#include "springblend/Tetrahedralize.h"
+#include "springblend/energy/Contact.h"
+#include "springblend/energy/SpringEnergy.h"
+#include "springblend/equilibrium/EquilibriumSolver.h"
+#include "springblend/geometry/Geometry.h"
+#include "springblend/network/Tetrahedralize.h"
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>

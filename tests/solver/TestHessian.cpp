@@ -11,11 +11,11 @@
 #include "linalg/ConjugateGradient.h"
 #include "linalg/HessianAssembly.h"
 
-#include "springblend/Contact.h"
-#include "springblend/Geometry.h"
-#include "springblend/SpringEnergy.h"
-#include "springblend/Tetrahedralize.h"
-#include "springblend/VolumeTerm.h"
+#include "springblend/energy/Contact.h"
+#include "springblend/energy/SpringEnergy.h"
+#include "springblend/energy/VolumeTerm.h"
+#include "springblend/geometry/Geometry.h"
+#include "springblend/network/Tetrahedralize.h"
 
 #include <Eigen/Dense>
 #include <gtest/gtest.h>

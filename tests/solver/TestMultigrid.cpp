@@ -10,8 +10,8 @@
 #include "linalg/Multigrid.h"
 #include "linalg/SparseCholesky.h"
 
-#include "springblend/EquilibriumSolver.h"
-#include "springblend/Geometry.h"
+#include "springblend/equilibrium/EquilibriumSolver.h"
+#include "springblend/geometry/Geometry.h"
 
 #include <Eigen/Cholesky>
 #include <gtest/gtest.h>

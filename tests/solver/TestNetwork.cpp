@@ -3,10 +3,10 @@
 // and surface edges; topology analysis.
 #include "TestShapes.h"
 
-#include "springblend/Geometry.h"
-#include "springblend/SelfIntersection.h"
-#include "springblend/SpringNetwork.h"
-#include "springblend/Tetrahedralize.h"
+#include "springblend/energy/SpringNetwork.h"
+#include "springblend/geometry/Geometry.h"
+#include "springblend/geometry/SelfIntersection.h"
+#include "springblend/network/Tetrahedralize.h"
 
 #include <gtest/gtest.h>
 

@@ -3,9 +3,9 @@
 // shape only, and an in-between shape is passed through exactly at its position.
 #include "TestShapes.h"
 
-#include "springblend/Blend.h"
-#include "springblend/Geometry.h"
-#include "springblend/SpringBlender.h"
+#include "springblend/blend/Blend.h"
+#include "springblend/blend/SpringBlender.h"
+#include "springblend/geometry/Geometry.h"
 
 #include <gtest/gtest.h>
 

@@ -6,12 +6,12 @@
 #include "TestShapes.h"
 
 #include "linalg/HessianAssembly.h"
-#include "springblend/Blend.h"
-#include "springblend/EquilibriumSolver.h"
-#include "springblend/Geometry.h"
-#include "springblend/SelfContact.h"
-#include "springblend/SelfIntersection.h"
-#include "springblend/SpringBlender.h"
+#include "springblend/blend/Blend.h"
+#include "springblend/blend/SpringBlender.h"
+#include "springblend/energy/SelfContact.h"
+#include "springblend/equilibrium/EquilibriumSolver.h"
+#include "springblend/geometry/Geometry.h"
+#include "springblend/geometry/SelfIntersection.h"
 
 #include <gtest/gtest.h>
 

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The shell network of open surfaces (ShellNetwork.h) and path independence of every network.
-#include "springblend/Geometry.h"
-#include "springblend/ShellNetwork.h"
-#include "springblend/SpringBlender.h"
+#include "springblend/blend/SpringBlender.h"
+#include "springblend/geometry/Geometry.h"
+#include "springblend/network/ShellNetwork.h"
 
 #include <gtest/gtest.h>
 

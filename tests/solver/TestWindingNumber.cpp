@@ -3,7 +3,7 @@
 #include "TestShapes.h"
 #include "geometry/FastWindingNumber.h"
 
-#include "springblend/Tetrahedralize.h"
+#include "springblend/network/Tetrahedralize.h"
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "springblend/Blend.h"
+#include "springblend/blend/Blend.h"
 
 #include "springblend/Types.h"
 

@@ -3,8 +3,8 @@
 // pressing against obstacles), for SpringBlender::Blend's ProgressCallback.
 #pragma once
 
-#include "springblend/EquilibriumSolver.h"
 #include "springblend/Types.h"
+#include "springblend/equilibrium/EquilibriumSolver.h"
 
 #include <algorithm>
 #include <memory>
@@ -48,6 +48,7 @@ public:
     };
   }
 
+  /// The iterations a phase's share of the bar is spread over (a typical solve's count).
   static constexpr double IterationsPerSolve = 20.0;
 
 private:

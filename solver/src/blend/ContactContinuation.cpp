@@ -2,7 +2,7 @@
 // SpringBlend solver: the contact penalty continuation.
 #include "blend/ContactContinuation.h"
 
-#include "springblend/Geometry.h"
+#include "springblend/geometry/Geometry.h"
 
 #include <algorithm>
 

@@ -5,8 +5,8 @@
 
 #include "blend/WarmStarts.h"
 
-#include "springblend/EquilibriumSolver.h"
-#include "springblend/SpringBlender.h"
+#include "springblend/blend/SpringBlender.h"
+#include "springblend/equilibrium/EquilibriumSolver.h"
 
 #include <Eigen/Core>
 

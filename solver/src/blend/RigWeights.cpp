@@ -2,7 +2,7 @@
 // SpringBlend solver: weight maps and in-betweens (RigWeights.h, docs/method.md section 4).
 #include "blend/RigWeights.h"
 
-#include "springblend/Geometry.h"
+#include "springblend/geometry/Geometry.h"
 
 #include <algorithm>
 #include <cmath>

@@ -10,10 +10,10 @@
 // sum_k w_k v_k, and the plain blends (Blend.h) are used as they are.
 #pragma once
 
-#include "springblend/Blend.h"
-#include "springblend/Embedding.h"
-#include "springblend/SpringNetwork.h"
 #include "springblend/Types.h"
+#include "springblend/blend/Blend.h"
+#include "springblend/energy/SpringNetwork.h"
+#include "springblend/network/Embedding.h"
 
 #include <Eigen/Core>
 

@@ -3,7 +3,7 @@
 // (NetworkBuild.cpp) and the blend (SpringBlender.cpp).
 #pragma once
 
-#include "springblend/SpringBlender.h"
+#include "springblend/blend/SpringBlender.h"
 
 #include "blend/BlendProgress.h"
 #include "blend/ContactContinuation.h"
@@ -12,12 +12,12 @@
 #include "geometry/Timing.h"
 #include "network/ShapeValidation.h"
 
-#include "springblend/Blend.h"
-#include "springblend/Embedding.h"
-#include "springblend/Geometry.h"
-#include "springblend/SelfIntersection.h"
-#include "springblend/SpringEnergy.h"
-#include "springblend/VolumeTerm.h"
+#include "springblend/blend/Blend.h"
+#include "springblend/energy/SpringEnergy.h"
+#include "springblend/energy/VolumeTerm.h"
+#include "springblend/geometry/Geometry.h"
+#include "springblend/geometry/SelfIntersection.h"
+#include "springblend/network/Embedding.h"
 
 #include <algorithm>
 #include <chrono>

@@ -2,8 +2,8 @@
 // SpringBlend solver: warm starts and the secant / quadratic predictor.
 #include "blend/WarmStarts.h"
 
-#include "springblend/Geometry.h"
-#include "springblend/SpringEnergy.h"
+#include "springblend/energy/SpringEnergy.h"
+#include "springblend/geometry/Geometry.h"
 
 #include <algorithm>
 #include <cmath>
@@ -14,6 +14,8 @@ namespace springblend
 namespace
 {
 
+/// Solved blends kept as starting points besides the shapes: the oldest go beyond this (a long
+/// sweep's memory stays bounded; the nearest blends are the recent ones).
 constexpr size_t MaxSolvedBlends = 64;
 
 /// The line w = last + t (last - before) through two solved blends' weights.

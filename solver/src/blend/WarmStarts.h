@@ -3,8 +3,8 @@
 // sweep.
 #pragma once
 
-#include "springblend/SpringNetwork.h"
 #include "springblend/Types.h"
+#include "springblend/energy/SpringNetwork.h"
 
 #include <Eigen/Core>
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "springblend/Contact.h"
+#include "springblend/energy/Contact.h"
 
 #include <algorithm>
 

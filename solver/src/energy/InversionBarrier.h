@@ -13,7 +13,7 @@
 // is, so they slide along it instead of stalling against it.
 #pragma once
 
-#include "springblend/EnergyTerm.h"
+#include "springblend/energy/EnergyTerm.h"
 
 #include <vector>
 

@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // SpringBlend solver: the self-contact barrier (see SelfContact.h).
-#include "springblend/SelfContact.h"
+#include "springblend/energy/SelfContact.h"
 
 #include "geometry/BoundingVolumeHierarchy.h"
 #include "geometry/PrimitiveDistance.h"
 
-#include "springblend/Geometry.h"
-#include "springblend/SelfIntersection.h"
+#include "springblend/geometry/Geometry.h"
+#include "springblend/geometry/SelfIntersection.h"
 
 #include <Eigen/Eigenvalues>
 

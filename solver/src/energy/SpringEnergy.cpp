@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "springblend/SpringEnergy.h"
+#include "springblend/energy/SpringEnergy.h"
 
 #include <algorithm>
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "springblend/SpringNetwork.h"
+#include "springblend/energy/SpringNetwork.h"
 
 #include <algorithm>
 #include <array>

@@ -3,8 +3,8 @@
 // the terms of the energy that act on tet volumes (the volume term, the inversion barrier).
 #pragma once
 
-#include "springblend/EnergyTerm.h"
 #include "springblend/Types.h"
+#include "springblend/energy/EnergyTerm.h"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // SpringBlend solver: the volume term's energy, gradient and Hessian.
-#include "springblend/VolumeTerm.h"
+#include "springblend/energy/VolumeTerm.h"
 
 #include "energy/TetrahedronDerivatives.h"
 

@@ -10,9 +10,9 @@
 #include "linalg/HessianAssembly.h"
 #include "linalg/SpringLaplacian.h"
 
-#include "springblend/EquilibriumSolver.h"
-#include "springblend/Geometry.h"
-#include "springblend/SpringEnergy.h"
+#include "springblend/energy/SpringEnergy.h"
+#include "springblend/equilibrium/EquilibriumSolver.h"
+#include "springblend/geometry/Geometry.h"
 
 #include <algorithm>
 #include <functional>

@@ -11,7 +11,7 @@
 
 #include "linalg/SparseCholesky.h"
 
-#include "springblend/EquilibriumSolver.h"
+#include "springblend/equilibrium/EquilibriumSolver.h"
 
 #include <Eigen/Core>
 

@@ -10,6 +10,7 @@ namespace springblend
 
 namespace
 {
+/// Triangles per leaf: a few, so that a query tests few primitives past its last box.
 constexpr int LeafSize = 4;
 }
 

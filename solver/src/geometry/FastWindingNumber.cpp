@@ -3,7 +3,7 @@
 #include "geometry/FastWindingNumber.h"
 
 #include "geometry/BoundingVolumeHierarchy.h"
-#include "springblend/Geometry.h"
+#include "springblend/geometry/Geometry.h"
 
 #include <Eigen/Geometry>
 
@@ -18,6 +18,7 @@ namespace springblend
 namespace
 {
 
+/// The solid angle of a whole sphere: a winding number is a solid angle over it.
 constexpr double FourPi = 4.0 * M_PI;
 /// At() gives each thread at least this many queries.
 constexpr Eigen::Index ParallelQueries = 2000;

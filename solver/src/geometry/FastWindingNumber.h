@@ -12,7 +12,7 @@
 // triangles' exact solid angles (van Oosterom and Strackee). The error falls like
 // 1 / Accuracy^3: about 1e-3 at the default (tests/solver/TestWindingNumber.cpp), and it does
 // not grow near the surface (the near field is exact). The exact sum, one
-// atan2 per triangle, is WindingNumber (springblend/Tetrahedralize.h).
+// atan2 per triangle, is WindingNumber (springblend/network/Tetrahedralize.h).
 #pragma once
 
 #include "springblend/Types.h"

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "springblend/Geometry.h"
+#include "springblend/geometry/Geometry.h"
 
 #include <Eigen/Dense>
 #include <Eigen/SVD>

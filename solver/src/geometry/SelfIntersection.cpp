@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // SpringBlend solver: the self-intersecting triangle pairs of a surface.
-#include "springblend/SelfIntersection.h"
+#include "springblend/geometry/SelfIntersection.h"
 
 #include "geometry/BoundingVolumeHierarchy.h"
 #include "geometry/PrimitiveDistance.h"

@@ -2,7 +2,7 @@
 // SpringBlend solver: the Hessian's fixed sparsity pattern and its assembly.
 #include "linalg/HessianAssembly.h"
 
-#include "springblend/SpringEnergy.h"
+#include "springblend/energy/SpringEnergy.h"
 
 #include <Eigen/SparseCore>
 
@@ -14,6 +14,7 @@ namespace springblend
 
 namespace
 {
+/// The place of an entry the lower triangle does not store.
 constexpr int NotStored = -1;
 
 /// The index of the corner pair (a, b), a != b, of a tet among its six pairs.

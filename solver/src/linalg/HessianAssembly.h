@@ -12,8 +12,8 @@
 
 #include "linalg/SparseCholesky.h"
 
-#include "springblend/EnergyTerm.h"
-#include "springblend/SpringNetwork.h"
+#include "springblend/energy/EnergyTerm.h"
+#include "springblend/energy/SpringNetwork.h"
 
 #include <Eigen/Core>
 

@@ -18,6 +18,8 @@ namespace
 
 using RowMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
 
+/// The hierarchy stops at this many levels even above CoarsestUnknowns (a guard: each level
+/// coarsens about tenfold, so 1,500 unknowns are reached long before it).
 constexpr int MostLevels = 10;
 /// Rigid motions per aggregate (3 translations, 3 rotations).
 constexpr int Modes = 6;

@@ -13,7 +13,7 @@
 #include "linalg/HessianAssembly.h"
 #include "linalg/SparseCholesky.h"
 
-#include "springblend/SpringNetwork.h"
+#include "springblend/energy/SpringNetwork.h"
 
 #include <Eigen/Core>
 

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "springblend/Embedding.h"
+#include "springblend/network/Embedding.h"
 
-#include "springblend/Geometry.h"
-#include "springblend/VolumeTerm.h"
+#include "springblend/energy/VolumeTerm.h"
+#include "springblend/geometry/Geometry.h"
 
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>

@@ -2,7 +2,7 @@
 // SpringBlend solver: validation of the shapes and weights of a blend.
 #include "network/ShapeValidation.h"
 
-#include "springblend/Geometry.h"
+#include "springblend/geometry/Geometry.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "springblend/ShellNetwork.h"
+#include "springblend/network/ShellNetwork.h"
 
-#include "springblend/Geometry.h"
-#include "springblend/Tetrahedralize.h"
+#include "springblend/geometry/Geometry.h"
+#include "springblend/network/Tetrahedralize.h"
 
 #include <Eigen/Geometry>
 

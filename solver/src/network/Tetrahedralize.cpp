@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "springblend/Tetrahedralize.h"
+#include "springblend/network/Tetrahedralize.h"
 
-#include "springblend/Geometry.h"
-#include "springblend/SelfIntersection.h"
-#include "springblend/ShellNetwork.h"
+#include "springblend/geometry/Geometry.h"
+#include "springblend/geometry/SelfIntersection.h"
+#include "springblend/network/ShellNetwork.h"
 
 #include "geometry/FastWindingNumber.h"
 

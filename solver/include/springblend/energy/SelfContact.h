@@ -36,8 +36,8 @@
 // evaluation does not depend on where the kept list was made.
 #pragma once
 
-#include "springblend/EnergyTerm.h"
 #include "springblend/Types.h"
+#include "springblend/energy/EnergyTerm.h"
 
 #include <Eigen/Core>
 

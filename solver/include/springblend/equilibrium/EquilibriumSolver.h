@@ -13,8 +13,8 @@
 // component along rigid motions, so the shift changes the steps, not the equilibrium.
 #pragma once
 
-#include "springblend/EnergyTerm.h"
-#include "springblend/SpringNetwork.h"
+#include "springblend/energy/EnergyTerm.h"
+#include "springblend/energy/SpringNetwork.h"
 
 #include <Eigen/Core>
 

@@ -14,8 +14,8 @@
 // points in input order, the back layers follow (layer by layer, in surface order).
 #pragma once
 
-#include "springblend/SpringNetwork.h"
 #include "springblend/Types.h"
+#include "springblend/energy/SpringNetwork.h"
 
 #include <Eigen/Core>
 

@@ -11,8 +11,8 @@
 // on the finger and the cactus: bench/README.md).
 #pragma once
 
-#include "springblend/EquilibriumSolver.h"
-#include "springblend/SpringNetwork.h"
+#include "springblend/energy/SpringNetwork.h"
+#include "springblend/equilibrium/EquilibriumSolver.h"
 
 #include <vector>
 

@@ -14,7 +14,7 @@
 // tet edges and so springs of the network.
 #pragma once
 
-#include "springblend/EnergyTerm.h"
+#include "springblend/energy/EnergyTerm.h"
 
 #include <Eigen/Core>
 

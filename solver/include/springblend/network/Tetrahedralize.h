@@ -2,8 +2,8 @@
 // SpringBlend solver: the TetGen adapter that fills a closed surface with tetrahedra.
 #pragma once
 
-#include "springblend/Geometry.h"
 #include "springblend/Types.h"
+#include "springblend/geometry/Geometry.h"
 
 #include <string>
 #include <utility>

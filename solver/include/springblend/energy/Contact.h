@@ -15,8 +15,8 @@
 // docs/method.md, section 7, gives the formulas and the continuation schedule.
 #pragma once
 
-#include "springblend/EnergyTerm.h"
 #include "springblend/Types.h"
+#include "springblend/energy/EnergyTerm.h"
 
 #include <Eigen/Core>
 

@@ -7,13 +7,13 @@
 // nearest blend already solved. This is the object a slider talks to.
 #pragma once
 
-#include "springblend/Contact.h"
-#include "springblend/Embedding.h"
-#include "springblend/EquilibriumSolver.h"
-#include "springblend/SelfContact.h"
-#include "springblend/ShellNetwork.h"
-#include "springblend/SpringNetwork.h"
-#include "springblend/Tetrahedralize.h"
+#include "springblend/energy/Contact.h"
+#include "springblend/energy/SelfContact.h"
+#include "springblend/energy/SpringNetwork.h"
+#include "springblend/equilibrium/EquilibriumSolver.h"
+#include "springblend/network/Embedding.h"
+#include "springblend/network/ShellNetwork.h"
+#include "springblend/network/Tetrahedralize.h"
 
 #include <functional>
 #include <memory>
@@ -155,6 +155,8 @@ public:
   /// the warm starts when it changes.
   void SetVolumeStiffness(double stiffness);
   double VolumeStiffness() const;
+  /// The springs' own stiffness: about half the pure network's volume error on the finger and
+  /// the cactus, at some cost in the largest triangle distortion (docs/method.md, section 5).
   static constexpr double DefaultVolumeStiffness = 1.0;
 
   /// Points that follow the linear blend (for example the root of a finger). Empty (the

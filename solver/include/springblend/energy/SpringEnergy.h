@@ -3,7 +3,7 @@
 // derivatives.
 #pragma once
 
-#include "springblend/SpringNetwork.h"
+#include "springblend/energy/SpringNetwork.h"
 
 #include <Eigen/Core>
 
