@@ -31,6 +31,7 @@ add_library(springblend_solver STATIC
   src/network/ShellNetwork.cpp
   src/network/Tetrahedralize.cpp
   src/blend/Blend.cpp
+  src/blend/BuiltNetwork.cpp
   src/blend/ContactContinuation.cpp
   src/blend/NetworkBuild.cpp
   src/blend/RigWeights.cpp

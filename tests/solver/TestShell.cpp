@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The shell network of open surfaces (ShellNetwork.h) and path independence of every network.
+#include "TestShapes.h"
+
 #include "springblend/blend/SpringBlender.h"
 #include "springblend/geometry/Geometry.h"
 #include "springblend/network/ShellNetwork.h"
@@ -223,3 +225,82 @@ TEST_P(PathIndependence, SweepEqualsColdBlend)
 
 INSTANTIATE_TEST_SUITE_P(
   EveryOpenNetwork, PathIndependence, ::testing::Values(NetworkMode::Auto, NetworkMode::Surface));
+
+/// A network given out by Built and restored into a fresh blender blends exactly as the
+/// blender that built it: a volumetric bar, a shell and a surface network, with an in-between
+/// set after the restore (its embedding uses the network's own options).
+class RestoredNetwork : public ::testing::TestWithParam<NetworkMode>
+{
+};
+
+TEST_P(RestoredNetwork, BlendsExactlyAsTheBuiltOne)
+{
+  const Sheet sheet = MakeSheet(21, 11, 1.2);
+  const Sheet half = MakeSheet(21, 11, 0.6);
+  std::vector<Points> shapes = { sheet.Flat, sheet.Bent };
+  Triangles faces = sheet.Faces;
+  Points inBetween = half.Bent;
+  if (GetParam() == NetworkMode::Volumetric)
+  {
+    const springblend_test::Surface straight = springblend_test::MakeBar(10, 12, 4.0, 0.5, 0.0);
+    shapes = { straight.Points, springblend_test::MakeBar(10, 12, 4.0, 0.5, 1.2).Points };
+    inBetween = springblend_test::MakeBar(10, 12, 4.0, 0.5, 0.6).Points;
+    faces = straight.Triangles;
+  }
+  BuildOptions options;
+  options.Mode = GetParam();
+  SpringBlender built, restored;
+  built.Build(shapes, faces, options);
+  restored.Restore(built.Built());
+  EXPECT_EQ(restored.Network().NumberOfPoints, built.Network().NumberOfPoints);
+  for (SpringBlender* blender : { &built, &restored })
+  {
+    blender->SetInBetweens(1, { { 0.5, inBetween } });
+  }
+  for (double alpha : { 0.3, 0.5, 0.9 })
+  {
+    const BlendResult a = built.Blend({ 1.0 - alpha, alpha });
+    const BlendResult b = restored.Blend({ 1.0 - alpha, alpha });
+    ASSERT_TRUE(a.Report.Converged && b.Report.Converged) << alpha;
+    EXPECT_EQ(a.Report.Iterations, b.Report.Iterations) << alpha;
+    EXPECT_EQ((a.Coordinates - b.Coordinates).cwiseAbs().maxCoeff(), 0.0) << alpha;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryNetwork, RestoredNetwork,
+  ::testing::Values(NetworkMode::Volumetric, NetworkMode::Shell, NetworkMode::Surface));
+
+TEST(RestoredNetwork, ANetworkThatDoesNotFitIsRefused)
+{
+  const Sheet sheet = MakeSheet(9, 7, 0.5);
+  SpringBlender blender;
+  blender.Build({ sheet.Flat, sheet.Bent }, sheet.Faces);
+  const BuiltNetwork good = blender.Built();
+  auto refused = [](const BuiltNetwork& built, const std::string& fault)
+  {
+    SpringBlender other;
+    try
+    {
+      other.Restore(built);
+      ADD_FAILURE() << "not refused: " << fault;
+    }
+    catch (const Error& error)
+    {
+      EXPECT_NE(std::string(error.what()).find(fault), std::string::npos) << error.what();
+    }
+    EXPECT_FALSE(other.IsBuilt());
+  };
+  BuiltNetwork shortShape = good;
+  shortShape.Shapes[1].conservativeResize(shortShape.Shapes[1].rows() - 1, 3);
+  refused(shortShape, "shape 1 has");
+  BuiltNetwork oneShape = good;
+  oneShape.Shapes.pop_back();
+  refused(oneShape, "1 shapes");
+  BuiltNetwork badTet = good;
+  badTet.Network.Tets(0, 0) = badTet.Network.NumberOfPoints;
+  refused(badTet, "a tet corner is not a network point");
+  BuiltNetwork badSpring = good;
+  badSpring.Network.Types.pop_back();
+  refused(badSpring, "not one per spring");
+  EXPECT_THROW(SpringBlender().Built(), Error);
+}

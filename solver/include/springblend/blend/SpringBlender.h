@@ -127,6 +127,24 @@ struct InBetween
   Points Surface; ///< the surface points, in the source's order
 };
 
+/// What Build makes and every blend uses: the network and each shape's points in it. Kept
+/// (vtkSpringNetworkFilter writes it as a file) and given to another blender by Restore, it
+/// blends exactly as the blender that built it.
+struct BuiltNetwork
+{
+  SpringNetwork Network;
+  std::vector<Points> Shapes; ///< per shape (source first), every network point in it
+  /// Per point of the input surface, the network point that stands for it (itself, the point
+  /// it was welded to, or -1 where no triangle uses it: it follows the linear blend).
+  std::vector<int> Representative;
+  int WeldedPoints = 0;       ///< of the cleaning that made Representative
+  int UnreferencedPoints = 0; ///< ...
+  int DroppedTriangles = 0;   ///< ...
+  bool HasShell = false;      ///< a shell network: the in-betweens carry ShellGeometry
+  Shell ShellGeometry;
+  EmbeddingOptions Embedding; ///< how the targets were embedded (the in-betweens are too)
+};
+
 class SpringBlender
 {
 public:
@@ -139,6 +157,13 @@ public:
     const BuildOptions& options = {}, const ProgressCallback& progress = {});
 
   bool IsBuilt() const;
+
+  /// The built network (IsBuilt() must hold).
+  BuiltNetwork Built() const;
+  /// Blend on `built` from now on, as if Build had made it: the anchors, weight maps,
+  /// in-betweens and warm starts are forgotten, as Build forgets them. Throws Error naming
+  /// what does not fit (a shape or a list of the wrong size, an index out of range).
+  void Restore(const BuiltNetwork& built);
 
   /// Blend with one weight per shape (source first), pressed against the obstacles of
   /// `contact` when given. Throws Error on wrong weights or an obstacle that contains the
