@@ -3,12 +3,14 @@ vtk_module_add_module(SpringBlend::Filters
   CLASSES
     vtkSpringBlendFilter
     vtkBlendDistortionFilter
+    vtkSpringNetworkFilter
   PRIVATE_CLASSES
     vtkSpringBlendChannels
     vtkSpringBlendConversion
     vtkSpringBlendObstacles
     vtkSpringBlendOutputs
     vtkSpringBlendRig
+    vtkSpringNetworkData
   SOURCES
     vtkSpringBlendFilterProperties.cxx
   PRIVATE_HEADERS

@@ -10,14 +10,20 @@
 #include "vtkSpringBlendOutputs.h"
 #include "vtkSpringBlendRig.h"
 #include "vtkSpringBlendWeights.h"
+#include "vtkSpringNetworkData.h"
 
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
+#include "vtkDataArray.h"
 #include "vtkDataObject.h"
+#include "vtkFieldData.h"
 #include "vtkIdList.h"
 #include "vtkImplicitFunction.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkTable.h"
@@ -59,6 +65,37 @@ std::vector<vtkPolyData*> CollectShapes(vtkInformationVector** inputVector)
   }
   return inputs;
 }
+
+/// The shapes a blend weighs: a network's own, or the source and the targets connected.
+size_t ShapeCount(vtkInformationVector** inputVector)
+{
+  vtkDataObject* first = vtkDataObject::GetData(inputVector[0], 0);
+  if (springblend_vtk::IsNetwork(first))
+  {
+    vtkDataArray* shapes = first->GetFieldData()->GetArray("NumberOfShapes");
+    return shapes && shapes->GetNumberOfTuples() == 1
+      ? static_cast<size_t>(std::max(0.0, shapes->GetComponent(0, 0)))
+      : 0;
+  }
+  return CollectShapes(inputVector).size(); // throws where there is no target
+}
+
+/// The network stage's progress as the first half of the blend filter's (`clientData`), and
+/// the blend filter's stop as the stage's.
+void ForwardBuildProgress(vtkObject* caller, unsigned long, void* clientData, void*)
+{
+  auto* self = static_cast<vtkSpringBlendFilter*>(clientData);
+  auto* builder = static_cast<vtkAlgorithm*>(caller);
+  self->SetProgressText(builder->GetProgressText());
+  self->UpdateProgress(0.5 * builder->GetProgress());
+  if (self->CheckAbort())
+  {
+    builder->SetAbortExecute(1);
+  }
+}
+
+/// The network stage's errors and warnings are the blend filter's to say (BuildNetwork).
+void Hush(vtkObject*, unsigned long, void*, void*) {}
 
 /// Warnings on a blend that is the best the solver could do, not an exact one.
 void WarnAbout(vtkSpringBlendFilter* self, const springblend::BlendResult& blend)
@@ -107,6 +144,14 @@ vtkSpringBlendFilter::vtkSpringBlendFilter()
 {
   this->SetNumberOfInputPorts(5);
   this->SetNumberOfOutputPorts(3);
+  vtkNew<vtkCallbackCommand> progress;
+  progress->SetCallback(ForwardBuildProgress);
+  progress->SetClientData(this);
+  this->Impl->Builder->AddObserver(vtkCommand::ProgressEvent, progress);
+  vtkNew<vtkCallbackCommand> hush;
+  hush->SetCallback(Hush);
+  this->Impl->Builder->AddObserver(vtkCommand::ErrorEvent, hush);
+  this->Impl->Builder->AddObserver(vtkCommand::WarningEvent, hush);
   // Every default is the solver's own (one source): the panel's and the command line's are
   // checked against these.
   const springblend::BuildOptions build;
@@ -144,6 +189,11 @@ int vtkSpringBlendFilter::FillInputPortInformation(int port, vtkInformation* inf
     return 1;
   }
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  if (port == 0)
+  {
+    // The source surface, or a network (vtkSpringNetworkFilter's output, or its file read).
+    info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkUnstructuredGrid");
+  }
   if (port >= 1)
   {
     info->Set(vtkAlgorithm::INPUT_IS_REPEATABLE(), 1);
@@ -237,68 +287,110 @@ int vtkSpringBlendFilter::RequestUpdateExtent(
   return 1;
 }
 
-void vtkSpringBlendFilter::UpdateNetwork(const std::vector<vtkPolyData*>& inputs)
+vtkUnstructuredGrid* vtkSpringBlendFilter::BuildNetwork(vtkInformationVector** inputVector)
 {
   Internals& impl = *this->Impl;
-  springblend_vtk::NetworkParameters parameters;
-  parameters.Mode = this->NetworkMode;
-  parameters.StructureStiffness = this->StructureStiffness;
-  parameters.BendingStiffness = this->BendingStiffness;
-  parameters.RadiusEdgeRatio = this->TetGenRadiusEdgeRatio;
-  parameters.MaxTetVolume = this->MaxTetVolume;
-  parameters.ShellThickness = this->ShellThickness;
-  std::vector<vtkDataObject*> inputObjects(inputs.begin(), inputs.end());
-  std::vector<vtkMTimeType> inputTimes;
-  for (vtkPolyData* input : inputs)
+  const std::vector<vtkPolyData*> inputs = CollectShapes(inputVector);
+  vtkSpringNetworkFilter* builder = impl.Builder;
+  // The shapes as the stage's inputs, connected again only where they changed (a connection
+  // is a change the stage builds again for).
+  if (builder->GetNumberOfInputConnections(0) == 0 ||
+    builder->GetInputDataObject(0, 0) != inputs[0])
   {
-    inputTimes.push_back(input ? input->GetMTime() : 0);
+    builder->SetSourceData(inputs[0]);
   }
-  if (impl.Built && inputObjects == impl.BuiltInputs && inputTimes == impl.BuiltInputTimes &&
-    parameters == impl.BuiltParameters)
+  bool sameTargets = builder->GetNumberOfTargets() == static_cast<int>(inputs.size()) - 1;
+  for (size_t t = 1; sameTargets && t < inputs.size(); ++t)
+  {
+    sameTargets = builder->GetInputDataObject(1, static_cast<int>(t) - 1) == inputs[t];
+  }
+  if (!sameTargets)
+  {
+    builder->RemoveAllTargets();
+    for (size_t t = 1; t < inputs.size(); ++t)
+    {
+      builder->AddTargetData(inputs[t]);
+    }
+  }
+  builder->SetNetworkMode(this->NetworkMode);
+  builder->SetStructureStiffness(this->StructureStiffness);
+  builder->SetBendingStiffness(this->BendingStiffness);
+  builder->SetTetGenRadiusEdgeRatio(this->TetGenRadiusEdgeRatio);
+  builder->SetMaxTetVolume(this->MaxTetVolume);
+  builder->SetShellThickness(this->ShellThickness);
+  builder->SetTolerance(this->Tolerance);
+  builder->SetMaxIterations(this->MaxIterations);
+  builder->SetLinearSolver(this->LinearSolver);
+  builder->SetAbortExecute(0); // a stop is this update's (ForwardBuildProgress)
+  builder->Update();
+  const vtkSpringNetworkFilter::Messages& said = *builder->Said;
+  if (said.Aborted || !said.Error.empty())
+  {
+    builder->Modified(); // tried again at the next update
+    if (said.Aborted)
+    {
+      throw springblend::Aborted();
+    }
+    throw springblend::Error(said.Error);
+  }
+  vtkUnstructuredGrid* network = builder->GetOutput();
+  if (network != impl.RestoredFrom || network->GetMTime() != impl.RestoredTime)
+  {
+    for (const std::string& warning : said.Warnings)
+    {
+      vtkWarningMacro(<< warning); // once per build, as the stage's own
+    }
+  }
+  return network;
+}
+
+void vtkSpringBlendFilter::UpdateNetwork(vtkInformationVector** inputVector)
+{
+  Internals& impl = *this->Impl;
+  vtkDataObject* first = vtkDataObject::GetData(inputVector[0], 0);
+  vtkUnstructuredGrid* network = nullptr;
+  if (springblend_vtk::IsNetwork(first))
+  {
+    if (inputVector[1]->GetNumberOfInformationObjects() > 0)
+    {
+      throw springblend::Error("input 0 is a spring network, which carries its shapes: "
+                               "disconnect the targets from input 1");
+    }
+    network = vtkUnstructuredGrid::SafeDownCast(first);
+  }
+  else if (vtkUnstructuredGrid::SafeDownCast(first))
+  {
+    throw springblend::Error(
+      "input 0 is an unstructured grid but not a spring network (no 'SpringNetworkVersion' field "
+      "data): connect the source surface, or a network from vtkSpringNetworkFilter");
+  }
+  else
+  {
+    network = this->BuildNetwork(inputVector);
+  }
+  if (network == impl.RestoredFrom && network->GetMTime() == impl.RestoredTime)
   {
     return;
   }
-  impl.Built = false;
-  std::vector<std::string> names;
-  for (size_t k = 0; k < inputs.size(); ++k)
+  impl.RestoredFrom = nullptr;
+  springblend_vtk::NetworkData data = springblend_vtk::ReadNetwork(network);
+  impl.Blender.Restore(data.Built);
+  impl.Surfaces = std::move(data.Surfaces);
+  impl.Triangles = std::move(data.Triangles);
+  impl.Source = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(impl.Surfaces[0].rows());
+  for (Eigen::Index i = 0; i < impl.Surfaces[0].rows(); ++i)
   {
-    names.push_back(InputName(k));
+    points->SetPoint(i, impl.Surfaces[0](i, 0), impl.Surfaces[0](i, 1), impl.Surfaces[0](i, 2));
   }
-  const std::string fault =
-    springblend_vtk::ExtractCorrespondingShapes(inputs, names, impl.Surfaces, impl.Triangles);
-  if (!fault.empty())
-  {
-    throw springblend::Error(fault);
-  }
-  springblend::BuildOptions options;
-  options.Mode = static_cast<springblend::NetworkMode>(this->NetworkMode);
-  options.Stiffness.Structure = this->StructureStiffness;
-  options.Stiffness.Bending = this->BendingStiffness;
-  options.Tetrahedralization.RadiusEdgeRatio = this->TetGenRadiusEdgeRatio;
-  options.Tetrahedralization.MaxVolumeFraction = this->MaxTetVolume;
-  options.Shell.Thickness = this->ShellThickness;
-  options.Embedding.Equilibrium.Tolerance = this->Tolerance;
-  options.Embedding.Equilibrium.GradientTolerance = this->Tolerance;
-  options.Embedding.Equilibrium.MaxIterations = this->MaxIterations;
-  options.Embedding.Equilibrium.Linear = static_cast<springblend::LinearSolver>(this->LinearSolver);
-  this->UpdateProgress(0.0);
-  const springblend::BuildReport report = impl.Blender.Build(impl.Surfaces, impl.Triangles, options,
-    [this](double fraction, const std::string& phase)
-    {
-      this->SetProgressText(phase.c_str());
-      this->UpdateProgress(0.5 * fraction);
-      return !this->CheckAbort();
-    });
-  for (const std::string& warning : report.Warnings)
-  {
-    vtkWarningMacro(<< warning);
-  }
-  impl.TetrahedralizeSeconds = report.TetrahedralizeSeconds;
-  impl.EmbedSeconds = report.EmbedSeconds;
-  impl.Built = true;
-  impl.BuiltInputs = inputObjects;
-  impl.BuiltInputTimes = inputTimes;
-  impl.BuiltParameters = parameters;
+  impl.Source->SetPoints(points);
+  impl.Source->SetPolys(data.SourcePolys);
+  impl.TetrahedralizeSeconds = data.TetrahedralizeSeconds;
+  impl.EmbedSeconds = data.EmbedSeconds;
+  impl.RestoredFrom = network;
+  impl.RestoredTime = network->GetMTime();
   impl.WarnedDefaultAnchors = false;
   ++this->NetworkBuildCount;
 }
@@ -320,11 +412,29 @@ void vtkSpringBlendFilter::UpdateAnchors(bool obstacles)
   impl.Blender.SetAnchors(anchors);
 }
 
-void vtkSpringBlendFilter::UpdateRig(
-  vtkInformationVector* inBetweens, const std::vector<vtkPolyData*>& inputs)
+void vtkSpringBlendFilter::UpdateRig(vtkInformationVector** inputVector)
 {
   Internals& impl = *this->Impl;
-  impl.Blender.SetWeightMaps(springblend_vtk::CollectWeightMaps(inputs, this->WeightMapArrayName));
+  vtkInformationVector* inBetweens = inputVector[3];
+  // The weight maps are painted on the targets: a network carries none.
+  std::vector<vtkPolyData*> inputs = { impl.Source };
+  if (springblend_vtk::IsNetwork(vtkDataObject::GetData(inputVector[0], 0)))
+  {
+    if (this->WeightMapArrayName && *this->WeightMapArrayName)
+    {
+      throw springblend::Error("WeightMapArrayName '" + std::string(this->WeightMapArrayName) +
+        "': weight maps are painted on the targets, and input 0 is a network: connect the "
+        "shapes to use them");
+    }
+    impl.Blender.SetWeightMaps(
+      std::vector<Eigen::VectorXd>(impl.Blender.ShapeCoordinates().size() - 1));
+  }
+  else
+  {
+    inputs = CollectShapes(inputVector);
+    impl.Blender.SetWeightMaps(
+      springblend_vtk::CollectWeightMaps(inputs, this->WeightMapArrayName));
+  }
   // The in-betweens are embedded again only when they, their settings or the network changed.
   std::vector<vtkMTimeType> key = { static_cast<vtkMTimeType>(this->NetworkBuildCount) };
   for (int i = 0; i < inBetweens->GetNumberOfInformationObjects(); ++i)
@@ -343,8 +453,8 @@ void vtkSpringBlendFilter::UpdateRig(
   {
     return;
   }
-  const auto shapes = springblend_vtk::CollectInBetweens(
-    inBetweens, this->InBetweenTargets, this->InBetweenPositions, inputs[0], inputs.size() - 1);
+  const auto shapes = springblend_vtk::CollectInBetweens(inBetweens, this->InBetweenTargets,
+    this->InBetweenPositions, impl.Source, impl.Blender.ShapeCoordinates().size() - 1);
   const bool any = inBetweens->GetNumberOfInformationObjects() > 0;
   const bool sameNetwork = !impl.InBetweenKey.empty() && impl.InBetweenKey[0] == key[0];
   impl.InBetweenKey.clear(); // until they are set
@@ -369,16 +479,15 @@ void vtkSpringBlendFilter::Blend(
   vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   Internals& impl = *this->Impl;
-  const std::vector<vtkPolyData*> inputs = CollectShapes(inputVector);
   std::vector<double> weights;
   double alpha = 0.0, time = 0.0;
-  this->ResolveWeights(
-    inputVector[4], outputVector->GetInformationObject(0), inputs.size(), weights, alpha, time);
+  this->ResolveWeights(inputVector[4], outputVector->GetInformationObject(0),
+    ShapeCount(inputVector), weights, alpha, time);
 
-  this->UpdateNetwork(inputs);
+  this->UpdateNetwork(inputVector);
   const auto obstacles =
     springblend_vtk::CollectObstacles(inputVector[2], this->ObstacleFunction, impl.Surfaces[0]);
-  this->UpdateRig(inputVector[3], inputs);
+  this->UpdateRig(inputVector);
   this->UpdateAnchors(!obstacles.empty());
   impl.Blender.SetVolumeStiffness(this->VolumeStiffness);
   springblend::SelfContactOptions selfContact;
@@ -417,7 +526,7 @@ void vtkSpringBlendFilter::Blend(
   springblend_vtk::WriteBlendOutputs(
     { impl.Blender.Network(), blend, impl.Surfaces, impl.Blender.ShapeTetVolumes(), impl.Triangles,
       weights, alpha, impl.TetrahedralizeSeconds, impl.EmbedSeconds },
-    inputs[0]->GetPolys(), vtkUnstructuredGrid::GetData(outputVector, 0),
+    impl.Source->GetPolys(), vtkUnstructuredGrid::GetData(outputVector, 0),
     vtkUnstructuredGrid::GetData(outputVector, 1), vtkPolyData::GetData(outputVector, 2));
   if (!std::isnan(time))
   {
@@ -488,7 +597,8 @@ int vtkSpringBlendFilter::RequestData(
   catch (const std::bad_alloc&)
   {
     vtkErrorMacro(<< "out of memory for a network of "
-                  << (this->Impl->Built ? this->Impl->Blender.Network().NumberOfPoints : 0)
+                  << (this->Impl->Blender.IsBuilt() ? this->Impl->Blender.Network().NumberOfPoints
+                                                    : 0)
                   << " points: coarsen the shapes or raise TetGenRadiusEdgeRatio");
     clearOutputs();
     return 0;

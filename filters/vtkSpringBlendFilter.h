@@ -434,12 +434,16 @@ private:
     std::vector<double>& weights, double& alpha, double& time);
   /// Brings the channels table up to date in RequestInformation, whose time steps it gives.
   vtkTable* UpdateChannels(vtkInformationVector* channels);
-  /// Rebuild the network when an input or a network property changed since the last build.
-  void UpdateNetwork(const std::vector<vtkPolyData*>& inputs);
+  /// The blender on input 0's network, or on the one the filter's network stage builds from
+  /// the shapes; restored only from a network it has not restored yet.
+  void UpdateNetwork(vtkInformationVector** inputVector);
+  /// The filter's network stage (Internals::Builder) brought up to date on the shapes of
+  /// inputs 0 and 1 and the network properties; its output.
+  vtkUnstructuredGrid* BuildNetwork(vtkInformationVector** inputVector);
   /// AnchorPointIds, or with obstacles and no anchors the least moving surface points.
   void UpdateAnchors(bool obstacles);
   /// The weight maps and in-betweens of the inputs, handed to the blender (vtkSpringBlendRig).
-  void UpdateRig(vtkInformationVector* inBetweens, const std::vector<vtkPolyData*>& inputs);
+  void UpdateRig(vtkInformationVector** inputVector);
 
   vtkSpringBlendFilter(const vtkSpringBlendFilter&) = delete;
   void operator=(const vtkSpringBlendFilter&) = delete;

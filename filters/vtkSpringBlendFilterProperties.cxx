@@ -173,17 +173,17 @@ vtkSpringBlendCxxWeightsMacro(vtkSpringBlendFilter, Impl->Weights);
 
 vtkIdType vtkSpringBlendFilter::GetNumberOfNetworkPoints()
 {
-  return this->Impl->Built ? this->Impl->Blender.Network().NumberOfPoints : 0;
+  return this->Impl->Blender.IsBuilt() ? this->Impl->Blender.Network().NumberOfPoints : 0;
 }
 
 vtkIdType vtkSpringBlendFilter::GetNumberOfSprings()
 {
-  return this->Impl->Built ? this->Impl->Blender.Network().NumberOfSprings() : 0;
+  return this->Impl->Blender.IsBuilt() ? this->Impl->Blender.Network().NumberOfSprings() : 0;
 }
 
 vtkIdType vtkSpringBlendFilter::GetNumberOfTets()
 {
-  return this->Impl->Built ? this->Impl->Blender.Network().Tets.rows() : 0;
+  return this->Impl->Blender.IsBuilt() ? this->Impl->Blender.Network().Tets.rows() : 0;
 }
 
 vtkUnstructuredGrid* vtkSpringBlendFilter::GetMeshOutput()
