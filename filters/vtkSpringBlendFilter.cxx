@@ -66,11 +66,34 @@ std::vector<vtkPolyData*> CollectShapes(vtkInformationVector** inputVector)
   return inputs;
 }
 
-/// The shapes a blend weighs: a network's own, or the source and the targets connected.
-size_t ShapeCount(vtkInformationVector** inputVector)
+/// Input 0's network, or null where input 0 is a surface (the source). Throws for an
+/// unstructured grid that is not a network, and for targets beside a network.
+vtkUnstructuredGrid* NetworkInput(vtkInformationVector** inputVector)
 {
   vtkDataObject* first = vtkDataObject::GetData(inputVector[0], 0);
   if (springblend_vtk::IsNetwork(first))
+  {
+    if (inputVector[1]->GetNumberOfInformationObjects() > 0)
+    {
+      throw springblend::Error("input 0 is a spring network, which carries its shapes: "
+                               "disconnect the targets from input 1");
+    }
+    return vtkUnstructuredGrid::SafeDownCast(first);
+  }
+  if (vtkUnstructuredGrid::SafeDownCast(first))
+  {
+    throw springblend::Error(
+      "input 0 is an unstructured grid but not a spring network (no 'SpringNetworkVersion' field "
+      "data): connect the source surface, or a network from vtkSpringNetworkFilter");
+  }
+  return nullptr;
+}
+
+/// The shapes a blend weighs: a network's own, or the source and the targets connected.
+size_t ShapeCount(vtkInformationVector** inputVector)
+{
+  vtkDataObject* first = NetworkInput(inputVector);
+  if (first)
   {
     vtkDataArray* shapes = first->GetFieldData()->GetArray("NumberOfShapes");
     return shapes && shapes->GetNumberOfTuples() == 1
@@ -347,24 +370,8 @@ vtkUnstructuredGrid* vtkSpringBlendFilter::BuildNetwork(vtkInformationVector** i
 void vtkSpringBlendFilter::UpdateNetwork(vtkInformationVector** inputVector)
 {
   Internals& impl = *this->Impl;
-  vtkDataObject* first = vtkDataObject::GetData(inputVector[0], 0);
-  vtkUnstructuredGrid* network = nullptr;
-  if (springblend_vtk::IsNetwork(first))
-  {
-    if (inputVector[1]->GetNumberOfInformationObjects() > 0)
-    {
-      throw springblend::Error("input 0 is a spring network, which carries its shapes: "
-                               "disconnect the targets from input 1");
-    }
-    network = vtkUnstructuredGrid::SafeDownCast(first);
-  }
-  else if (vtkUnstructuredGrid::SafeDownCast(first))
-  {
-    throw springblend::Error(
-      "input 0 is an unstructured grid but not a spring network (no 'SpringNetworkVersion' field "
-      "data): connect the source surface, or a network from vtkSpringNetworkFilter");
-  }
-  else
+  vtkUnstructuredGrid* network = NetworkInput(inputVector);
+  if (!network)
   {
     network = this->BuildNetwork(inputVector);
   }
@@ -418,7 +425,7 @@ void vtkSpringBlendFilter::UpdateRig(vtkInformationVector** inputVector)
   vtkInformationVector* inBetweens = inputVector[3];
   // The weight maps are painted on the targets: a network carries none.
   std::vector<vtkPolyData*> inputs = { impl.Source };
-  if (springblend_vtk::IsNetwork(vtkDataObject::GetData(inputVector[0], 0)))
+  if (NetworkInput(inputVector))
   {
     if (this->WeightMapArrayName && *this->WeightMapArrayName)
     {

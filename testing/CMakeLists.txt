@@ -10,4 +10,4 @@ target_link_libraries(springblend_testing PUBLIC SpringBlend::Solver)
 add_library(springblend_testing_vtk STATIC TestPolyData.cxx)
 target_link_libraries(springblend_testing_vtk
   PUBLIC springblend_testing VTK::CommonCore VTK::CommonDataModel
-  PRIVATE VTK::IOPLY SpringBlend::Filters SpringBlend::IO)
+  PRIVATE VTK::IOPLY VTK::IOXML SpringBlend::Filters SpringBlend::IO)

@@ -12,9 +12,14 @@
 #include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkPoints.h"
+#include "vtkSpringBlendFilter.h"
 #include "vtkSpringBlendSurfaceReader.h"
+#include "vtkSpringNetworkFilter.h"
 #include "vtkTable.h"
+#include "vtkUnstructuredGrid.h"
 #include "vtkVariant.h"
+#include "vtkXMLUnstructuredGridReader.h"
+#include "vtkXMLUnstructuredGridWriter.h"
 
 #include <algorithm>
 #include <array>
@@ -168,6 +173,67 @@ double Field(vtkDataObject* data, const char* name)
 {
   vtkDataArray* array = data->GetFieldData()->GetArray(name);
   return array ? array->GetTuple1(0) : std::nan("");
+}
+
+double NetworkFileDeviation(const std::vector<vtkPolyData*>& shapes,
+  const std::vector<std::vector<double>>& weights, const std::string& file,
+  const std::function<void(vtkSpringBlendFilter*)>& configure)
+{
+  vtkNew<vtkSpringNetworkFilter> network;
+  network->SetSourceData(shapes[0]);
+  for (size_t k = 1; k < shapes.size(); ++k)
+  {
+    network->AddTargetData(shapes[k]);
+  }
+  vtkNew<vtkXMLUnstructuredGridWriter> writer;
+  writer->SetInputConnection(network->GetOutputPort());
+  writer->SetFileName(file.c_str());
+  writer->SetDataModeToBinary();
+  if (writer->Write() != 1)
+  {
+    return INFINITY;
+  }
+  vtkNew<vtkXMLUnstructuredGridReader> reader;
+  reader->SetFileName(file.c_str());
+  vtkNew<vtkSpringBlendFilter> direct, saved;
+  direct->SetSourceData(shapes[0]);
+  for (size_t k = 1; k < shapes.size(); ++k)
+  {
+    direct->AddTargetData(shapes[k]);
+  }
+  saved->SetInputConnection(0, reader->GetOutputPort());
+  double diagonal = 0.0;
+  {
+    double bounds[6];
+    shapes[0]->GetBounds(bounds);
+    diagonal = std::sqrt(std::pow(bounds[1] - bounds[0], 2) + std::pow(bounds[3] - bounds[2], 2) +
+      std::pow(bounds[5] - bounds[4], 2));
+  }
+  double largest = 0.0;
+  for (vtkSpringBlendFilter* filter : { direct.Get(), saved.Get() })
+  {
+    if (configure)
+    {
+      configure(filter);
+    }
+  }
+  for (const std::vector<double>& w : weights)
+  {
+    for (vtkSpringBlendFilter* filter : { direct.Get(), saved.Get() })
+    {
+      filter->SetWeights(w);
+      filter->Update();
+    }
+    if (direct->GetSurfaceOutput()->GetNumberOfPoints() == 0 ||
+      direct->GetSurfaceOutput()->GetNumberOfPoints() !=
+        saved->GetSurfaceOutput()->GetNumberOfPoints())
+    {
+      return INFINITY;
+    }
+    largest = std::max(
+      largest, MaxPointDistance(direct->GetSurfaceOutput(), saved->GetSurfaceOutput()) / diagonal);
+  }
+  return largest;
 }
 
 } // namespace springblend_test

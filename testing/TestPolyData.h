@@ -7,10 +7,13 @@
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 
+#include <functional>
 #include <string>
 #include <utility>
+#include <vector>
 
 class vtkDataObject;
+class vtkSpringBlendFilter;
 
 namespace springblend_test
 {
@@ -45,6 +48,15 @@ double MaxPointDistance(vtkPolyData* a, vtkPolyData* b);
 /// `target` at `alpha`, and the interpolated-length bound's (vtkBlendDistortionFilter).
 std::pair<double, double> MeanAreaDistortionAndBound(
   vtkPolyData* blend, vtkPolyData* source, vtkPolyData* target, double alpha);
+
+/// The largest distance between the blended surfaces of a vtkSpringBlendFilter on `shapes`
+/// (source first) and of one on their network (vtkSpringNetworkFilter) written to `file` by
+/// VTK's XML writer and read back, over the blends at `weights` (one list per blend, in
+/// order), relative to the source's bounding-box diagonal; `configure` sets up both blend
+/// filters alike (in-betweens, say). Infinite where a blend fails.
+double NetworkFileDeviation(const std::vector<vtkPolyData*>& shapes,
+  const std::vector<std::vector<double>>& weights, const std::string& file,
+  const std::function<void(vtkSpringBlendFilter*)>& configure = {});
 
 /// The first value of the field-data array `name`, NaN where there is none.
 double Field(vtkDataObject* data, const char* name);

@@ -193,3 +193,28 @@ TEST(RealDataCentaur, TheFirstBlendsRedoWithTheInversionBarrierEnds)
             << ", linear " << linear.TriangleAreaDistortionMean << "\n";
   EXPECT_LT(spring.TriangleAreaDistortionMean, linear.TriangleAreaDistortionMean);
 }
+
+// A network written by VTK's XML writer and read back blends as the shapes do, within 1e-12
+// of the diagonal at three weights: the cactus (volumetric) and the ICT face (a shell).
+class RealDataNetworkFile : public ::testing::TestWithParam<std::pair<const char*, const char*>>
+{
+};
+
+TEST_P(RealDataNetworkFile, BlendsExactlyLikeTheShapes)
+{
+  const std::string source = SPRINGBLEND_SHARED_DATA "/" + std::string(GetParam().first);
+  const std::string target = SPRINGBLEND_SHARED_DATA "/" + std::string(GetParam().second);
+  if (!std::ifstream(source).good() || !std::ifstream(target).good())
+  {
+    GTEST_SKIP() << "no " << source;
+  }
+  const double deviation = NetworkFileDeviation({ ReadSurface(source), ReadSurface(target) },
+    { { 0.7, 0.3 }, { 0.5, 0.5 }, { 0.1, 0.9 } }, ::testing::TempDir() + "springblend_real.vtu");
+  std::cout << GetParam().first << ": network file against shapes, largest difference " << deviation
+            << " of the diagonal\n";
+  EXPECT_LE(deviation, 1e-12);
+}
+
+INSTANTIATE_TEST_SUITE_P(CactusAndFace, RealDataNetworkFile,
+  ::testing::Values(std::make_pair("cactus/cactus0.ply", "cactus/cactus15.ply"),
+    std::make_pair("ict-face-head/generic_neutral_mesh.obj", "ict-face-head/jawOpen.obj")));
