@@ -23,6 +23,7 @@ import vtkmodules.vtkIOCore  # noqa: F401
 from .SpringBlendFilters import (  # noqa: F401
     vtkBlendDistortionFilter,
     vtkSpringBlendFilter,
+    vtkSpringNetworkFilter,
 )
 from .SpringBlendIO import (  # noqa: F401
     vtkSpringBlendOBJReader,
@@ -30,5 +31,6 @@ from .SpringBlendIO import (  # noqa: F401
     vtkSpringBlendSurfaceReader,
 )
 
-__all__ = ["vtkBlendDistortionFilter", "vtkSpringBlendFilter", "vtkSpringBlendOBJReader",
+__all__ = ["vtkBlendDistortionFilter", "vtkSpringBlendFilter", "vtkSpringNetworkFilter",
+           "vtkSpringBlendOBJReader",
            "vtkSpringBlendOBJWriter", "vtkSpringBlendSurfaceReader"]

@@ -26,9 +26,11 @@ def add_parser(commands, shape_help, add_contact_options, add_solver_options):
     animate = commands.add_parser(
         "animate", help="one blend per frame of an animation-channel table (mpirun splits the "
         "frames over the ranks)", allow_abbrev=False)
-    animate.add_argument("source", help="source " + shape_help)
-    animate.add_argument("targets", nargs="+", metavar="TARGET",
-                         help="target surface(s) with the source's points and cells")
+    animate.add_argument("source", help="source " + shape_help + ", or a network (.vtu) made by "
+                         "`springblend network`")
+    animate.add_argument("targets", nargs="*", metavar="TARGET",
+                         help="target surface(s) with the source's points and cells (none after "
+                         "a network)")
     animate.add_argument("--channels", required=True, metavar="FILE.csv",
                          help="CSV: a 'frame' column and one weight column per target, in order")
     animate.add_argument("-o", "--output", required=True, help="output folder")
@@ -74,6 +76,44 @@ def _communicator():
         raise SpringBlendError("running under mpirun needs mpi4py (Debian: python3-mpi4py)") \
             from None
     return MPI.COMM_WORLD
+
+
+def _network_once(source, targets, args, comm, messages):
+    """Under mpirun: the network of the shapes, built by rank 0 only and sent to every rank (as
+    the bytes of its .vtu file), so that N ranks cost one build, not N."""
+    from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader, vtkXMLUnstructuredGridWriter
+    from .SpringBlendFilters import vtkSpringNetworkFilter
+    data, fault = None, None
+    if comm.Get_rank() == 0:
+        network = vtkSpringNetworkFilter()
+        network.SetSourceData(source)
+        for target in targets:
+            network.AddTargetData(target)
+        for option, setter in (("tolerance", "SetTolerance"), ("max_iterations", "SetMaxIterations"),
+                               ("bending_stiffness", "SetBendingStiffness"),
+                               ("shell_thickness", "SetShellThickness")):
+            value = getattr(args, option, None)
+            if value is not None:
+                getattr(network, setter)(value)
+        try:
+            network.Update()
+            messages.check()
+            writer = vtkXMLUnstructuredGridWriter()
+            writer.SetDataModeToBinary()  # base64 inline: text, every double exact
+            writer.SetWriteToOutputString(True)
+            writer.SetInputData(network.GetOutput())
+            writer.Write()
+            data = writer.GetOutputString()
+        except SpringBlendError as error:
+            fault = str(error)
+    data, fault = comm.bcast((data, fault), root=0)
+    if fault is not None:
+        raise SpringBlendError(fault)
+    reader = vtkXMLUnstructuredGridReader()
+    reader.ReadFromInputStringOn()
+    reader.SetInputString(data)
+    reader.Update()
+    return reader.GetOutput()
 
 
 def _chunk(count, rank, size):
@@ -135,16 +175,20 @@ def run_animate(args, progress=None):
     if os.path.exists(args.output) and not os.path.isdir(args.output):
         raise SpringBlendError(f"{args.output}: exists and is not a folder (-o names the output "
                                "folder)")
-    meshio.check_readable(args.source)
+    if not meshio.is_network_path(args.source):
+        meshio.check_readable(args.source)
     if not os.path.isfile(args.channels):
         raise SpringBlendError(f"{args.channels}: no such file")
     source, targets, obstacles = runs.read_inputs(args.source, args.targets, args.obstacle or [],
                                                  messages, args)
     messages.name_channels(args.channels)
+    if comm and targets:
+        source, targets = _network_once(source, targets, args, comm, messages), []
     blend = runs.make_filter(source, targets, args, obstacles)
     blend.SetChannelsData(read_channels(args.channels))
     frames = channel_frames(blend, messages)
-    ext = os.path.splitext(args.source)[1]
+    shapes = runs.shape_count(source, targets)
+    ext = runs.surface_extension(args.source)
     template = args.source if ext.lower() == ".obj" else None
     existed, written = os.path.isdir(args.output), []
 
@@ -177,7 +221,7 @@ def run_animate(args, progress=None):
     all_rows = comm.gather(rows, root=0) if comm else [rows]
     if rank == 0:
         rows = [row for chunk in all_rows for row in chunk]
-        _write_index(args.output, frames, rows, len(targets))
+        _write_index(args.output, frames, rows, shapes - 1)
         ranks = f" on {size} ranks" if size > 1 else ""
         progress.finish(f"{len(frames)} frames{ranks} in {time.perf_counter() - start:.2f} s; "
                         f"wrote {args.output}/blend.pvd, surface_NNNN{ext} and report.csv")

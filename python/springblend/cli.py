@@ -28,7 +28,7 @@ from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridWriter
 from . import meshio, rig
 from .messages import SpringBlendError, install
 from .runs import (REPORT_COLUMNS, OutputFolder, Progress, field, make_filter, read_inputs,
-                   report_rows, watch, weights_text, write_pvd)
+                   report_rows, shape_count, surface_extension, watch, weights_text, write_pvd)
 
 # The options that take a value: a value that looks like a negative number ("-0.2,0.7,0.5")
 # is that value, not an option.
@@ -117,7 +117,7 @@ def run_blend(source_path, target_paths, out_dir, alphas, options, weights=None,
         blend.SetWeights(weights)
         # Alpha means something only for one target: the weight of that target.
         alphas = [weights[1] if len(weights) == 2 else None]
-    ext = os.path.splitext(source_path)[1]
+    ext = surface_extension(source_path)
     template = source_path if ext.lower() == ".obj" else None
     writer = vtkXMLUnstructuredGridWriter()
     # Inline binary: Debian 12's VTK 9.2 cannot read back an appended-mode file that carries
@@ -154,11 +154,12 @@ def run_blend(source_path, target_paths, out_dir, alphas, options, weights=None,
                 f"{100 * field(mesh, 'VolumeError'):+7.3f} %  linear "
                 f"{100 * field(mesh, 'LinearVolumeError'):+7.3f} %", result=True)
         progress.finish(f"{blend.GetNumberOfNetworkPoints()} points "
-                        f"({source.GetNumberOfPoints()} on the surface), {blend.GetNumberOfTets()} "
+                        f"({blend.GetSurfaceOutput().GetNumberOfPoints()} on the surface), "
+                        f"{blend.GetNumberOfTets()} "
                         f"tets, {blend.GetNumberOfSprings()} springs; {len(alphas)} steps in "
                         f"{time.perf_counter() - start:.2f} s")
         write_pvd(output.file("blend.pvd"), entries)
-        columns = REPORT_COLUMNS[:3] + [f"weight_{k}" for k in range(len(targets) + 1)] \
+        columns = REPORT_COLUMNS[:3] + [f"weight_{k}" for k in range(shape_count(source, targets))] \
             + REPORT_COLUMNS[3:]
         with open(output.file("report.csv"), "w", newline="", encoding="utf-8") as f:
             w = csv.DictWriter(f, fieldnames=columns)
@@ -169,6 +170,45 @@ def run_blend(source_path, target_paths, out_dir, alphas, options, weights=None,
         output.discard()
         raise
     return rows
+
+
+def run_network(args, progress=None):
+    """Build the network of SOURCE and the TARGETs and write it to the -o file (.vtu)."""
+    from .SpringBlendFilters import vtkSpringNetworkFilter
+    if not meshio.is_network_path(args.output):
+        raise SpringBlendError(f"{args.output}: a network is written as .vtu")
+    messages = install()
+    progress = progress or Progress()
+    messages.on_warning = lambda line: progress.say(f"springblend: warning: {line}")
+    source, targets, _ = read_inputs(args.source, args.targets, [], messages, args)
+    network = vtkSpringNetworkFilter()
+    network.SetSourceData(source)
+    for target in targets:
+        network.AddTargetData(target)
+    for option, setter in (("tolerance", "SetTolerance"), ("max_iterations", "SetMaxIterations"),
+                           ("bending_stiffness", "SetBendingStiffness"),
+                           ("shell_thickness", "SetShellThickness")):
+        value = getattr(args, option, None)
+        if value is not None:
+            getattr(network, setter)(value)
+
+    def on_progress(obj, event):
+        detail = obj.GetProgressText()
+        progress.show(f"building the spring network{': ' + detail if detail else ''} "
+                      f"{100 * obj.GetProgress():3.0f} %  "
+                      f"{time.perf_counter() - progress.started:6.1f} s")
+
+    from vtkmodules.vtkCommonCore import vtkCommand
+    network.AddObserver(vtkCommand.ProgressEvent, on_progress)
+    start = time.perf_counter()
+    network.Update()
+    messages.check()
+    grid = network.GetOutput()
+    meshio.write_network(args.output, grid)
+    progress.finish(f"{grid.GetNumberOfPoints()} points ({source.GetNumberOfPoints()} on the "
+                    f"surface), {len(targets) + 1} shapes, built in "
+                    f"{time.perf_counter() - start:.2f} s; wrote {args.output}")
+    return 0
 
 
 def summary(rows):
@@ -314,12 +354,15 @@ def make_parser():
     parser = argparse.ArgumentParser(prog="springblend", description=__doc__.split("\n\n")[0],
                                      allow_abbrev=False)
     parser.add_argument("--version", action="version", version=f"springblend {VERSION}")
-    commands = parser.add_subparsers(dest="command", metavar="{blend,analyze,animate,demo}")
+    commands = parser.add_subparsers(dest="command",
+                                     metavar="{blend,analyze,animate,network,demo}")
     blend = commands.add_parser("blend", help="blend a source shape into target shapes",
                                 allow_abbrev=False)
-    blend.add_argument("source", help="source " + SHAPE_HELP)
-    blend.add_argument("targets", nargs="+", metavar="TARGET",
-                       help="target surface(s) with the source's points and cells")
+    blend.add_argument("source", help="source " + SHAPE_HELP + ", or a network (.vtu) made by "
+                       "`springblend network`")
+    blend.add_argument("targets", nargs="*", metavar="TARGET",
+                       help="target surface(s) with the source's points and cells (none after "
+                       "a network)")
     _add_alpha_options(blend, weights=True)
     blend.add_argument("-o", "--output", required=True, help="output folder")
     rig.add_rig_options(blend)
@@ -336,6 +379,15 @@ def make_parser():
     _add_solver_options(analyze)
     from . import animate
     animate.add_parser(commands, SHAPE_HELP, _add_contact_options, _add_solver_options)
+    network = commands.add_parser("network", help="build the spring network of the shapes once "
+                                  "and save it (.vtu) for `blend` and `animate`",
+                                  allow_abbrev=False)
+    network.add_argument("source", help="source " + SHAPE_HELP)
+    network.add_argument("targets", nargs="+", metavar="TARGET",
+                         help="target surface(s) with the source's points and cells")
+    network.add_argument("-o", "--output", required=True, metavar="NET.vtu",
+                         help="the network file to write (.vtu)")
+    _add_solver_options(network)
     demo = commands.add_parser("demo", help="blend the bundled finger pair", allow_abbrev=False)
     demo.add_argument("--steps", type=_integer_in(1, 100000), default=10,
                       help="steps from alpha 0 to 1 (default 10)")
@@ -353,7 +405,7 @@ def _blend_command(args, parser):
         args.alpha = None
     elif args.weights is not None:
         weights = args.weights
-        if len(weights) != len(args.targets) + 1:
+        if len(weights) != len(args.targets) + 1 and not meshio.is_network_path(args.source):
             parser.error(f"--weights: {len(weights)} weights for {len(args.targets) + 1} shapes "
                          "(one per shape, source first)")
     elif len(args.targets) > 1:
@@ -378,6 +430,8 @@ def main(argv=None):
         if args.command == "animate":
             from . import animate
             return animate.run_animate(args)
+        if args.command == "network":
+            return run_network(args)
         return _blend_command(args, parser)
     except SpringBlendError as error:
         sys.stderr.write(f"springblend: error: {error}\n")

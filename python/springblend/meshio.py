@@ -16,7 +16,8 @@ import os
 from vtkmodules.vtkCommonDataModel import vtkPolyData
 from vtkmodules.vtkIOLegacy import vtkPolyDataWriter
 from vtkmodules.vtkIOPLY import vtkPLYWriter
-from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
+from vtkmodules.vtkIOXML import (vtkXMLPolyDataWriter, vtkXMLUnstructuredGridReader,
+                                 vtkXMLUnstructuredGridWriter)
 
 from . import messages
 from .SpringBlendIO import vtkSpringBlendSurfaceReader
@@ -159,3 +160,44 @@ def write_surface(path, surface, template=None):
     if target != path:
         os.replace(target, path)
 
+
+# ---------------------------------------------------------------------------------------------
+# Spring networks (vtkSpringNetworkFilter's output), kept as VTK XML unstructured grids.
+
+NETWORK_EXTENSION = ".vtu"
+
+
+def is_network_path(path):
+    """Whether `path` names a network file (.vtu, any case) rather than a surface."""
+    return os.path.splitext(path)[1].lower() == NETWORK_EXTENSION
+
+
+def read_network(path):
+    """The spring network saved in `path`; MeshIOError in one line where it is no file, cannot
+    be read (truncated, say) or is not a network."""
+    from .SpringBlendFilters import vtkSpringNetworkFilter
+    if os.path.isdir(path):
+        raise MeshIOError(f"{path}: is a folder, not a network file")
+    if not os.path.exists(path):
+        raise MeshIOError(f"{path}: no such file")
+    reader = vtkXMLUnstructuredGridReader()
+    reader.SetFileName(path)
+    try:
+        _run(reader, path)
+    except MeshIOError:
+        raise MeshIOError(f"{path}: cannot be read as a VTK XML unstructured grid (a truncated "
+                          "or damaged file?)") from None
+    network = reader.GetOutput()
+    if not vtkSpringNetworkFilter.IsNetwork(network):
+        raise MeshIOError(f"{path}: not a spring network (make one with `springblend network`)")
+    return network
+
+
+def write_network(path, network):
+    """Write a network as a VTK XML unstructured grid (binary inline: Debian 12's VTK 9.2 cannot
+    read field data back from appended data)."""
+    writer = vtkXMLUnstructuredGridWriter()
+    writer.SetDataModeToBinary()
+    writer.SetFileName(path)
+    writer.SetInputData(network)
+    _run(writer, path)

@@ -64,6 +64,10 @@ class Messages:
         for k, path in enumerate(obstacles, 1):
             self.window.AddInputName(f"obstacle {k}", path)
 
+    def name_network(self, path):
+        """Messages say the file's name instead of the filter's "the network"."""
+        self.window.AddInputName("the network", path)
+
     def name_channels(self, path):
         """Messages say the file's name instead of the filter's "the channels table (input 4)"."""
         self.window.AddInputName(CHANNELS_TABLE, path)

@@ -166,11 +166,16 @@ class OutputFolder:
 # ---------------------------------------------------------------------------------------------
 # blend
 
+# The options that shape the network: a network file was built with its own.
+NETWORK_OPTIONS = {"bending_stiffness": "--bending-stiffness", "shell_thickness": "--shell-thickness"}
+
+
 def make_filter(source, targets, options, obstacles=()):
-    """A vtkSpringBlendFilter set up from the command-line options."""
+    """A vtkSpringBlendFilter set up from the command-line options; `source` is the source
+    surface (the targets then follow) or a network (vtkUnstructuredGrid, no targets)."""
     from .SpringBlendFilters import vtkSpringBlendFilter
     blend = vtkSpringBlendFilter()
-    blend.SetSourceData(source)
+    blend.SetInputData(0, source)
     for target in targets:
         blend.AddTargetData(target)
     # An option not given keeps the filter's own default.
@@ -192,12 +197,42 @@ def make_filter(source, targets, options, obstacles=()):
 
 def read_inputs(source_path, target_paths, obstacle_paths, messages, options=None):
     """The shapes and obstacles, every path checked first; messages name them by their files.
-    The targets keep the --weight-map array of `options`."""
+    The targets keep the --weight-map array of `options`. A network file as the source (made by
+    `springblend network`) comes back in the source's place, with no targets."""
+    if meshio.is_network_path(source_path):
+        if target_paths:
+            raise SpringBlendError(f"{source_path}: a network carries its shapes: give no "
+                                   f"targets ({', '.join(target_paths)})")
+        for option, flag in NETWORK_OPTIONS.items():
+            if getattr(options, option, None) is not None:
+                raise SpringBlendError(f"{flag}: {source_path} is a network, built with its own "
+                                       "(give it to `springblend network`)")
+        for path in obstacle_paths:
+            meshio.check_readable(path)
+        network = meshio.read_network(source_path)
+        messages.name_inputs(None, [], obstacle_paths)
+        messages.name_network(source_path)
+        return network, [], [meshio.read_surface(p) for p in obstacle_paths]
+    if not target_paths:
+        raise SpringBlendError(f"{source_path}: no target: give at least one (or a network made "
+                               "by `springblend network` in the source's place)")
     for path in [source_path, *target_paths, *obstacle_paths]:
         meshio.check_readable(path)
     messages.name_inputs(source_path, target_paths, obstacle_paths)
     return (meshio.read_surface(source_path), rig.read_targets(target_paths, options),
             [meshio.read_surface(p) for p in obstacle_paths])
+
+
+def shape_count(source, targets):
+    """The shapes a blend weighs: a network's own, or the source and the targets."""
+    if source.IsA("vtkUnstructuredGrid"):
+        return int(field(source, "NumberOfShapes", 0))
+    return len(targets) + 1
+
+
+def surface_extension(source_path):
+    """Blended surfaces are written in the source's format; from a network, as .vtp."""
+    return ".vtp" if meshio.is_network_path(source_path) else os.path.splitext(source_path)[1]
 
 
 def weights_text(weights):
