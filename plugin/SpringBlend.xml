@@ -52,6 +52,149 @@
 
   <ProxyGroup name="filters">
     <!-- ================================================================== -->
+    <SourceProxy name="SpringNetwork"
+                 class="vtkSpringNetworkFilter"
+                 label="Spring Network">
+      <Documentation
+        short_help="Build the mass-spring network of corresponding shapes once, to save, look at and blend."
+        long_help="The first stage of a spring blend: the source is filled with tetrahedra (or given a shell), springs sit on the tet edges and across faces, and the interior is embedded in every target. Connect its output to Spring Blend's Source, or save it (.vtu) and read it back: it blends exactly as the shapes do, without building again.">
+        The network as one unstructured grid: the tets, the springs (lines) and
+        the surface triangles as cells, with cell data NetworkCell (0 tet, 1
+        structure spring, 2 bending spring, 3 surface triangle), VolumeRatio1..
+        (a tet's volume in each target over the source's: below 0 it is
+        inverted), RestLengthRatio1.. (a spring's length in each target over the
+        source's), InvertingShapes and Stiffness; point data Shape1.. (every
+        point in each target); field data with the build's properties.
+        Threshold NetworkCell to see the tets or the springs alone. TetGen is
+        AGPL-3.0 licensed.
+      </Documentation>
+
+      <InputProperty name="Source"
+                     command="SetInputConnection"
+                     port_index="0">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <Documentation>The source shape, as Spring Blend's Source.</Documentation>
+      </InputProperty>
+
+      <InputProperty name="Targets"
+                     command="AddInputConnection"
+                     clean_command="RemoveAllTargets"
+                     port_index="1"
+                     multiple_input="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <Documentation>The target shape(s), in weight order, as Spring Blend's Targets.</Documentation>
+      </InputProperty>
+
+      <IntVectorProperty name="NetworkMode"
+                         label="Network Mode"
+                         command="SetNetworkMode"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Auto" />
+          <Entry value="1" text="Volumetric" />
+          <Entry value="2" text="Surface" />
+          <Entry value="3" text="Shell" />
+        </EnumerationDomain>
+        <Documentation>Which network to build, as Spring Blend's Network Mode.</Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="StructureStiffness"
+                            label="Structure Stiffness"
+                            command="SetStructureStiffness"
+                            number_of_elements="1"
+                            default_values="1">
+        <DoubleRangeDomain name="range" min="1e-12" />
+        <Documentation>Stiffness of the structure springs, as Spring Blend's.</Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="BendingStiffness"
+                            label="Bending Stiffness"
+                            command="SetBendingStiffness"
+                            number_of_elements="1"
+                            default_values="0.1">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>Stiffness of the bending springs, as Spring Blend's.</Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="ShellThickness"
+                            label="Shell Thickness"
+                            command="SetShellThickness"
+                            number_of_elements="1"
+                            default_values="0.01" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.0001" max="0.5" />
+        <Documentation>Thickness of the shell behind an open surface, as Spring Blend's.</Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="TetGenRadiusEdgeRatio"
+                            label="TetGen Radius Edge Ratio"
+                            command="SetTetGenRadiusEdgeRatio"
+                            number_of_elements="1"
+                            default_values="1.414" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1" max="10" />
+        <Documentation>TetGen's radius-edge quality bound (-q), as Spring Blend's.</Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="MaxTetVolume"
+                            label="Max Tet Volume"
+                            command="SetMaxTetVolume"
+                            number_of_elements="1"
+                            default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>Largest tet volume as a fraction of the enclosed volume (TetGen -a), as Spring Blend's.</Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="Tolerance"
+                            label="Tolerance"
+                            command="SetTolerance"
+                            number_of_elements="1"
+                            default_values="1e-6" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1e-12" max="0.1" />
+        <Documentation>The embedding's convergence tolerance, as Spring Blend's Tolerance.</Documentation>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="MaxIterations"
+                         label="Max Iterations"
+                         command="SetMaxIterations"
+                         number_of_elements="1"
+                         default_values="1000"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="100000" />
+        <Documentation>The embedding's iterations at most per solve, as Spring Blend's.</Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="LinearSolver"
+                         label="Linear Solver"
+                         command="SetLinearSolver"
+                         number_of_elements="1"
+                         default_values="2"
+                         panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Cholesky" />
+          <Entry value="1" text="Multigrid" />
+          <Entry value="2" text="Automatic" />
+        </EnumerationDomain>
+        <Documentation>The embedding's linear algebra, as Spring Blend's Linear Solver.</Documentation>
+      </IntVectorProperty>
+
+      <Hints>
+        <ShowInMenu category="SpringBlend" />
+      </Hints>
+    </SourceProxy>
+
+    <!-- ================================================================== -->
     <SourceProxy name="SpringBlend"
                  class="vtkSpringBlendFilter"
                  label="Spring Blend">
@@ -94,11 +237,14 @@
         </ProxyGroupDomain>
         <DataTypeDomain name="input_type">
           <DataType value="vtkPolyData" />
+          <DataType value="vtkUnstructuredGrid" />
         </DataTypeDomain>
         <Documentation>
           The source shape: one polygonal surface (triangles; quads and polygons
           are split as fans, points are never reordered). Its points and cells
-          are the ones of every output.
+          are the ones of every output. Or a spring network (Spring Network's
+          output, or its .vtu file read back), which carries its shapes: then no
+          Targets, and the network properties are the network's own.
         </Documentation>
       </InputProperty>
 

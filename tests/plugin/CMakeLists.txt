@@ -29,7 +29,15 @@ if (SPRINGBLEND_PVPYTHON)
     COMMAND "${SPRINGBLEND_PVPYTHON}" --force-offscreen-rendering
             "${CMAKE_CURRENT_SOURCE_DIR}/test_channels.py"
             "${springblend_plugin_file}" "${springblend_plugin_data}")
-  set_tests_properties(plugin_load plugin_channels PROPERTIES LABELS "plugin" TIMEOUT 300)
+  # Spring Network -> a saved .vtu -> ParaView's reader -> Spring Blend, against the network
+  # filter's output and against the shapes straight into Spring Blend.
+  add_test(NAME plugin_network
+    COMMAND "${SPRINGBLEND_PVPYTHON}" --force-offscreen-rendering
+            "${CMAKE_CURRENT_SOURCE_DIR}/test_network.py"
+            "${springblend_plugin_file}" "${springblend_plugin_data}"
+            "${CMAKE_CURRENT_BINARY_DIR}/network")
+  set_tests_properties(plugin_load plugin_channels plugin_network PROPERTIES
+    LABELS "plugin" TIMEOUT 300)
 endif ()
 
 if (SPRINGBLEND_PVBATCH AND SPRINGBLEND_XVFB_RUN)

@@ -3,14 +3,18 @@
 import os
 import xml.etree.ElementTree as ElementTree
 
+import pytest
+
 import springblend
 from conftest import SOURCE_DIR
 
 
-def test_every_panel_default_is_the_filters():
+
+@pytest.mark.parametrize("name", ["vtkSpringBlendFilter", "vtkSpringNetworkFilter"])
+def test_every_panel_default_is_the_filters(name):
     tree = ElementTree.parse(os.path.join(SOURCE_DIR, "plugin", "SpringBlend.xml"))
-    proxy = next(p for p in tree.iter("SourceProxy") if p.get("class") == "vtkSpringBlendFilter")
-    fresh = springblend.vtkSpringBlendFilter()
+    proxy = next(p for p in tree.iter("SourceProxy") if p.get("class") == name)
+    fresh = getattr(springblend, name)()
     checked = []
     for prop in list(proxy.iter("IntVectorProperty")) + list(proxy.iter("DoubleVectorProperty")):
         command, default = prop.get("command"), prop.get("default_values")
