@@ -15,8 +15,10 @@
  * rigidly aligned to the linear blend.
  *
  * Ports:
- * - input 0 (vtkPolyData, required): the source surface. Polygons only; quads and polygons are
- *   triangulated as fans without reordering points.
+ * - input 0 (vtkPolyData or vtkUnstructuredGrid, required): the source surface (polygons only;
+ *   quads and polygons are triangulated as fans without reordering points), or a network that
+ *   vtkSpringNetworkFilter made (or its .vtu file read back), which carries its shapes: then no
+ *   targets, and the network properties below are the network's own.
  * - input 1 (vtkPolyData, required, repeatable): the target surfaces, in weight order, with the
  *   source's point count and cells.
  * - input 2 (vtkPolyData, optional, repeatable): closed obstacle surfaces. With
@@ -75,9 +77,11 @@
  * and the row (counted from 0 as in vtkTable, with the CSV file's row, the header being row
  * 1), and empty outputs. Each frame warm-starts from the nearest equilibrium solved before.
  *
- * Changing only Alpha or Weights re-solves from the nearest equilibrium already solved; the
- * network (tetrahedralization, embedding) is rebuilt only when an input or a network property
- * (mode, stiffness, TetGen quality) changes.
+ * Changing only Alpha or Weights re-solves from the nearest equilibrium already solved. Given
+ * shapes, the filter builds the network with a vtkSpringNetworkFilter of its own, passing it
+ * the network properties (mode, stiffnesses, TetGen quality, shell thickness) and the
+ * embedding's (Tolerance, MaxIterations, LinearSolver); the pipeline re-executes that stage
+ * only when a shape or one of those properties changes.
  *
  * @warning TetGen is licensed under the AGPL-3.0; a program linking this module is bound by it.
  * @warning A source surface that is not closed gets a surface network (no interior points)
@@ -382,7 +386,7 @@ public:
   vtkIdType GetNumberOfNetworkPoints();
   vtkIdType GetNumberOfSprings();
   vtkIdType GetNumberOfTets();
-  /// How many times the network has been built (tetrahedralized and embedded).
+  /// How many networks the filter has taken up: built from its shapes, or read from input 0.
   vtkGetMacro(NetworkBuildCount, int);
 
 protected:

@@ -48,3 +48,28 @@ def test_the_docs_list_exactly_the_arrays_the_filter_writes(fingers):
     documented = documented_arrays()
     assert written - documented == set(), "written but not in docs/method.md section 8"
     assert documented - written == set(), "in docs/method.md section 8 but not written"
+
+
+def test_the_docs_list_exactly_the_arrays_the_network_has(fingers, tmp_path):
+    """Section 10 is the list of the network's arrays (a shell network, two targets: every
+    array is there; per-target names as `Shape<k>`)."""
+    from springblend import meshio
+    text = open(os.path.join(SOURCE_DIR, "docs", "method.md"), encoding="utf-8").read()
+    section = text[text.index("## 10 The network file"):]
+    documented = set()
+    for line in section.splitlines():
+        if line.startswith("| ") and not line.startswith("| part"):
+            column = [c.strip() for c in line.strip("|").split("|")][1]
+            documented.update(re.findall(r"`([\w<>]+)`", column))
+    network = springblend.vtkSpringNetworkFilter()
+    network.SetSourceData(fingers[0])
+    network.AddTargetData(fingers[1])
+    network.AddTargetData(fingers[1])
+    network.SetNetworkMode(network.NETWORK_SHELL)
+    network.Update()
+    path = str(tmp_path / "net.vtu")
+    meshio.write_network(path, network.GetOutput())
+    written = {re.sub(r"^(Shape|VolumeRatio|RestLengthRatio)\d+$", r"\1<k>", name)
+               for name in written_arrays(meshio.read_network(path))}
+    assert written - documented == set(), "in the network but not in docs/method.md section 10"
+    assert documented - written == set(), "in docs/method.md section 10 but not in the network"

@@ -22,7 +22,7 @@ from conftest import BINARY_DIR, FINGER, SOURCE_DIR
 README = "README.md"
 # The documents whose blocks run, relative to the source folder: the README and the docs that
 # examples moved to from it. A document that gets runnable blocks is added here.
-DOCUMENTS = (README, "docs/animation.md")
+DOCUMENTS = (README, "docs/animation.md", "docs/contact.md")
 BLOCK = re.compile(r"^```(sh|python)\n(.*?)^```$", re.S | re.M)
 
 
@@ -73,7 +73,7 @@ def test_readme_example_runs(language, code, env, tmp_path):
 
 
 def test_the_readme_ball_touches_the_finger(fingers):
-    """The obstacle example's ball (examples/data/finger/ball.off, and the vtkSphere of the
+    """The obstacle example's ball (examples/data/finger/ball.off, and the vtkSphere of docs/contact.md's
     Python example) lies in the finger's path: the blend at Alpha 0.5 presses against it."""
     from vtkmodules.util.numpy_support import vtk_to_numpy
     from vtkmodules.vtkCommonDataModel import vtkSphere
@@ -81,7 +81,7 @@ def test_the_readme_ball_touches_the_finger(fingers):
     import springblend
     from springblend import meshio
     center, radius = np.array([1.08, 3.22, 3.44]), 0.4
-    text = open(os.path.join(SOURCE_DIR, README), encoding="utf-8").read()
+    text = open(os.path.join(SOURCE_DIR, "docs", "contact.md"), encoding="utf-8").read()
     assert "ball.SetCenter(1.08, 3.22, 3.44); ball.SetRadius(0.4)" in text
     ball = vtk_to_numpy(meshio.read_surface(os.path.join(FINGER, "ball.off")).GetPoints().GetData())
     assert np.allclose(np.linalg.norm(ball - center, axis=1), radius, atol=1e-5)
