@@ -127,21 +127,21 @@ int vtkSpringNetworkFilter::RequestData(
     p.MaxIterations = this->MaxIterations;
     p.LinearSolver = this->LinearSolver;
     this->UpdateProgress(0.0);
-    springblend::SpringBlender blender;
-    const springblend::BuildReport report =
-      blender.Build(network.Surfaces, network.Triangles, springblend_vtk::BuildOptionsOf(p),
-        [this](double fraction, const std::string& phase)
-        {
-          this->SetProgressText(phase.c_str());
-          this->UpdateProgress(fraction);
-          return !this->CheckAbort();
-        });
+    springblend::BuildReport report;
+    network.Built = springblend::SpringBlender::BuildNetwork(
+      network.Surfaces, network.Triangles, springblend_vtk::BuildOptionsOf(p),
+      [this](double fraction, const std::string& phase)
+      {
+        this->SetProgressText(phase.c_str());
+        this->UpdateProgress(fraction);
+        return !this->CheckAbort();
+      },
+      &report);
     for (const std::string& warning : report.Warnings)
     {
       this->Said->Warnings.push_back(warning);
       vtkWarningMacro(<< warning);
     }
-    network.Built = blender.Built();
     network.SourcePolys = vtkSmartPointer<vtkCellArray>::New();
     network.SourcePolys->DeepCopy(inputs[0]->GetPolys());
     network.InvertedTets = report.InvertedTets;

@@ -62,11 +62,16 @@ void Validate(const BuiltNetwork& built)
 
 BuiltNetwork SpringBlender::Built() const
 {
-  const Internals& impl = *this->Impl;
   if (!this->IsBuilt())
   {
     throw Error("no network built yet");
   }
+  return this->Impl->Built();
+}
+
+BuiltNetwork SpringBlender::Internals::Built() const
+{
+  const Internals& impl = *this;
   BuiltNetwork built;
   built.Network = impl.Network;
   built.Shapes = impl.Shapes;

@@ -279,6 +279,29 @@ BuildReport SpringBlender::Build(const std::vector<Points>& shapes, const Triang
   const BuildOptions& options, const ProgressCallback& progress)
 {
   Internals& impl = *this->Impl;
+  const BuildReport report = impl.BuildNetwork(shapes, triangles, options, progress);
+  impl.MakeSolver();
+  impl.SeedWarmStarts();
+  return report;
+}
+
+BuiltNetwork SpringBlender::BuildNetwork(const std::vector<Points>& shapes,
+  const Triangles& triangles, const BuildOptions& options, const ProgressCallback& progress,
+  BuildReport* report)
+{
+  Internals impl;
+  const BuildReport built = impl.BuildNetwork(shapes, triangles, options, progress);
+  if (report)
+  {
+    *report = built;
+  }
+  return impl.Built();
+}
+
+BuildReport SpringBlender::Internals::BuildNetwork(const std::vector<Points>& shapes,
+  const Triangles& triangles, const BuildOptions& options, const ProgressCallback& progress)
+{
+  Internals& impl = *this;
   impl.Solver.reset();
   impl.SelfBarrier.reset();
   impl.Shapes.clear();
@@ -361,8 +384,6 @@ BuildReport SpringBlender::Build(const std::vector<Points>& shapes, const Triang
   impl.Anchors.clear();
   impl.Embedding = options.Embedding;
   impl.Rig.Clear(static_cast<int>(impl.Shapes.size()) - 1);
-  impl.MakeSolver();
-  impl.SeedWarmStarts();
   return report;
 }
 

@@ -185,6 +185,11 @@ struct SpringBlender::Internals
   void EmbedTargets(const std::vector<Points>& shapes, const Points& source, bool volumetric,
     const BuildOptions& options, const ProgressCallback& progress, BuildReport& report);
   void DropTetsTheTargetsInvert(const StiffnessOptions& stiffness, BuildReport& report);
+  /// The network as it stands (BuiltNetwork.cpp).
+  BuiltNetwork Built() const;
+  /// Build's network: everything but the solver and the warm starts (NetworkBuild.cpp).
+  BuildReport BuildNetwork(const std::vector<Points>& shapes, const Triangles& triangles,
+    const BuildOptions& options, const ProgressCallback& progress);
   int FirstBlendSubsteps(
     const std::vector<double>& weights, std::vector<double>& from, Points& coordinates) const;
   void SolveFreeBlend(const std::vector<double>& weights, const EquilibriumOptions& options,

@@ -158,6 +158,13 @@ public:
 
   bool IsBuilt() const;
 
+  /// Build's network alone, without a blender's solver (whose analysis a blender that
+  /// restores it makes): what vtkSpringNetworkFilter saves. The report, where given, is
+  /// Build's. Throws as Build does.
+  static BuiltNetwork BuildNetwork(const std::vector<Points>& shapes, const Triangles& triangles,
+    const BuildOptions& options = {}, const ProgressCallback& progress = {},
+    BuildReport* report = nullptr);
+
   /// The built network (IsBuilt() must hold).
   BuiltNetwork Built() const;
   /// Blend on `built` from now on, as if Build had made it: the anchors, weight maps,
