@@ -6,7 +6,8 @@
 Builds the finger's network with Spring Network, saves it (.vtu), reads it back with ParaView's
 XML reader and blends on it with Spring Blend; the blends at three Alphas must equal those of
 Spring Blend on the network filter's output and of Spring Blend on the shapes (the single-filter
-way). The network shows its quality arrays. Exits non-zero on failure.
+way), and a state that reads the saved network blends the same after a reload. The network
+shows its quality arrays. Exits non-zero on failure.
 """
 import os
 import sys
@@ -65,8 +66,25 @@ def main(argv):
             difference = largest_difference(surfaces[0], other)
             check(difference <= 1e-12, "at Alpha %g the saved network's blend differs from %s's "
                   "by %g" % (alpha, what, difference))
-    print("saved network: %d points, %d cells; blends equal at three Alphas"
-          % (grid.GetNumberOfPoints(), grid.GetNumberOfCells()))
+    # A state that reads the saved network: loaded in a fresh session, it blends as before
+    # (reader -> Spring Blend: no network stage in that pipeline to build anything), to the
+    # tolerance (the session's blend was warm-started by the Alphas before it, this one cold).
+    expected = fetch(from_file, 2)
+    state = os.path.join(out_dir, "finger-network.pvsm")
+    SaveState(state)
+    ResetSession()
+    LoadPlugin(plugin, ns=ns)
+    LoadState(state)
+    blends = [p for p in GetSources().values() if p.GetXMLName() == "SpringBlend"
+              and p.Source.GetXMLName() == "XMLUnstructuredGridReader"]
+    if check(len(blends) == 1, "the loaded state has %d Spring Blends on the reader" % len(blends)):
+        blends[0].UpdatePipeline()
+        difference = largest_difference(fetch(blends[0], 2), expected)
+        diagonal = expected.GetLength()
+        check(difference <= 1e-5 * diagonal, "the loaded state's blend differs by %g of the "
+              "diagonal" % (difference / diagonal))
+    print("saved network: %d points, %d cells; blends equal at three Alphas and after a state "
+          "reload" % (grid.GetNumberOfPoints(), grid.GetNumberOfCells()))
     return 1 if FAILURES else 0
 
 
