@@ -209,7 +209,8 @@ TEST_P(RealDataNetworkFile, BlendsExactlyLikeTheShapes)
     GTEST_SKIP() << "no " << source;
   }
   const double deviation = NetworkFileDeviation({ ReadSurface(source), ReadSurface(target) },
-    { { 0.7, 0.3 }, { 0.5, 0.5 }, { 0.1, 0.9 } }, ::testing::TempDir() + "springblend_real.vtu");
+    { { 0.7, 0.3 }, { 0.5, 0.5 }, { 0.1, 0.9 } },
+    ::testing::TempDir() + "springblend_real" + std::string(1, GetParam().first[0]) + ".vtu");
   std::cout << GetParam().first << ": network file against shapes, largest difference " << deviation
             << " of the diagonal\n";
   EXPECT_LE(deviation, 1e-12);
