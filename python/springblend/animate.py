@@ -82,19 +82,9 @@ def _network_once(source, targets, args, comm, messages):
     """Under mpirun: the network of the shapes, built by rank 0 only and sent to every rank (as
     the bytes of its .vtu file), so that N ranks cost one build, not N."""
     from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader, vtkXMLUnstructuredGridWriter
-    from .SpringBlendFilters import vtkSpringNetworkFilter
     data, fault = None, None
     if comm.Get_rank() == 0:
-        network = vtkSpringNetworkFilter()
-        network.SetSourceData(source)
-        for target in targets:
-            network.AddTargetData(target)
-        for option, setter in (("tolerance", "SetTolerance"), ("max_iterations", "SetMaxIterations"),
-                               ("bending_stiffness", "SetBendingStiffness"),
-                               ("shell_thickness", "SetShellThickness")):
-            value = getattr(args, option, None)
-            if value is not None:
-                getattr(network, setter)(value)
+        network = runs.make_network(source, targets, args)
         try:
             network.Update()
             messages.check()

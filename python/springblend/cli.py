@@ -27,8 +27,9 @@ from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridWriter
 
 from . import meshio, rig
 from .messages import SpringBlendError, install
-from .runs import (REPORT_COLUMNS, OutputFolder, Progress, field, make_filter, read_inputs,
-                   report_rows, shape_count, surface_extension, watch, weights_text, write_pvd)
+from .runs import (REPORT_COLUMNS, OutputFolder, Progress, field, make_filter, make_network,
+                   read_inputs, report_rows, shape_count, surface_extension, watch, weights_text,
+                   write_pvd)
 
 # The options that take a value: a value that looks like a negative number ("-0.2,0.7,0.5")
 # is that value, not an option.
@@ -174,23 +175,13 @@ def run_blend(source_path, target_paths, out_dir, alphas, options, weights=None,
 
 def run_network(args, progress=None):
     """Build the network of SOURCE and the TARGETs and write it to the -o file (.vtu)."""
-    from .SpringBlendFilters import vtkSpringNetworkFilter
     if not meshio.is_network_path(args.output):
         raise SpringBlendError(f"{args.output}: a network is written as .vtu")
     messages = install()
     progress = progress or Progress()
     messages.on_warning = lambda line: progress.say(f"springblend: warning: {line}")
     source, targets, _ = read_inputs(args.source, args.targets, [], messages, args)
-    network = vtkSpringNetworkFilter()
-    network.SetSourceData(source)
-    for target in targets:
-        network.AddTargetData(target)
-    for option, setter in (("tolerance", "SetTolerance"), ("max_iterations", "SetMaxIterations"),
-                           ("bending_stiffness", "SetBendingStiffness"),
-                           ("shell_thickness", "SetShellThickness")):
-        value = getattr(args, option, None)
-        if value is not None:
-            getattr(network, setter)(value)
+    network = make_network(source, targets, args)
 
     def on_progress(obj, event):
         detail = obj.GetProgressText()

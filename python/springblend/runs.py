@@ -195,6 +195,23 @@ def make_filter(source, targets, options, obstacles=()):
     return blend
 
 
+def make_network(source, targets, options):
+    """A vtkSpringNetworkFilter on the shapes, set up from the command-line options (the
+    network's and the embedding's)."""
+    from .SpringBlendFilters import vtkSpringNetworkFilter
+    network = vtkSpringNetworkFilter()
+    network.SetSourceData(source)
+    for target in targets:
+        network.AddTargetData(target)
+    for option, setter in (("tolerance", "SetTolerance"), ("max_iterations", "SetMaxIterations"),
+                           ("bending_stiffness", "SetBendingStiffness"),
+                           ("shell_thickness", "SetShellThickness")):
+        value = getattr(options, option, None)
+        if value is not None:
+            getattr(network, setter)(value)
+    return network
+
+
 def read_inputs(source_path, target_paths, obstacle_paths, messages, options=None):
     """The shapes and obstacles, every path checked first; messages name them by their files.
     The targets keep the --weight-map array of `options`. A network file as the source (made by
