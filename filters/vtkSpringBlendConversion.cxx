@@ -17,6 +17,18 @@
 namespace springblend_vtk
 {
 
+vtkSmartPointer<vtkPoints> ToPoints(const springblend::Points& coordinates)
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(coordinates.rows());
+  for (vtkIdType i = 0; i < coordinates.rows(); ++i)
+  {
+    points->SetPoint(i, coordinates(i, 0), coordinates(i, 1), coordinates(i, 2));
+  }
+  return points;
+}
+
 vtkSmartPointer<vtkDoubleArray> ToArray(const char* name, const Eigen::VectorXd& values)
 {
   vtkNew<vtkDoubleArray> array;

@@ -14,10 +14,14 @@
 class vtkAlgorithm;
 class vtkDataObject;
 class vtkDoubleArray;
+class vtkPoints;
 class vtkPolyData;
 
 namespace springblend_vtk
 {
+
+/// `coordinates` as double-precision vtkPoints.
+vtkSmartPointer<vtkPoints> ToPoints(const springblend::Points& coordinates);
 
 /// A one-component array named `name` with the values of `values`.
 vtkSmartPointer<vtkDoubleArray> ToArray(const char* name, const Eigen::VectorXd& values);

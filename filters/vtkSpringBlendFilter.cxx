@@ -385,14 +385,7 @@ void vtkSpringBlendFilter::UpdateNetwork(vtkInformationVector** inputVector)
   impl.Surfaces = std::move(data.Surfaces);
   impl.Triangles = std::move(data.Triangles);
   impl.Source = vtkSmartPointer<vtkPolyData>::New();
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(impl.Surfaces[0].rows());
-  for (Eigen::Index i = 0; i < impl.Surfaces[0].rows(); ++i)
-  {
-    points->SetPoint(i, impl.Surfaces[0](i, 0), impl.Surfaces[0](i, 1), impl.Surfaces[0](i, 2));
-  }
-  impl.Source->SetPoints(points);
+  impl.Source->SetPoints(springblend_vtk::ToPoints(impl.Surfaces[0]));
   impl.Source->SetPolys(data.SourcePolys);
   impl.TetrahedralizeSeconds = data.TetrahedralizeSeconds;
   impl.EmbedSeconds = data.EmbedSeconds;

@@ -38,18 +38,6 @@ void AddFieldValue(vtkFieldData* fd, const char* name, double value)
   fd->AddArray(array);
 }
 
-vtkSmartPointer<vtkPoints> ToPoints(const springblend::Points& coordinates)
-{
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(coordinates.rows());
-  for (vtkIdType i = 0; i < coordinates.rows(); ++i)
-  {
-    points->SetPoint(i, coordinates(i, 0), coordinates(i, 1), coordinates(i, 2));
-  }
-  return points;
-}
-
 /// Cells of one size, a row of point ids each, in one connectivity array (not cell by cell:
 /// inserting the ICT face's tets and springs one by one was a noticeable part of every update;
 /// bench/README.md).

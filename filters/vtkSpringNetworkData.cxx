@@ -402,14 +402,7 @@ void WriteNetwork(const NetworkData& network, vtkUnstructuredGrid* grid)
 {
   const springblend::BuiltNetwork& built = network.Built;
   grid->Initialize();
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(built.Shapes[0].rows());
-  for (Eigen::Index i = 0; i < built.Shapes[0].rows(); ++i)
-  {
-    points->SetPoint(i, built.Shapes[0](i, 0), built.Shapes[0](i, 1), built.Shapes[0](i, 2));
-  }
-  grid->SetPoints(points);
+  grid->SetPoints(ToPoints(built.Shapes[0]));
   WriteCells(built.Network, grid);
   WriteQuality(built, grid);
   for (size_t k = 1; k < built.Shapes.size(); ++k)
