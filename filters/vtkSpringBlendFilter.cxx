@@ -416,18 +416,13 @@ void vtkSpringBlendFilter::UpdateRig(vtkInformationVector** inputVector)
 {
   Internals& impl = *this->Impl;
   vtkInformationVector* inBetweens = inputVector[3];
-  // The weight maps are painted on the targets: a network carries none.
+  // The weight maps are painted on the targets; a network carries its targets' maps.
   std::vector<vtkPolyData*> inputs = { impl.Source };
-  if (NetworkInput(inputVector))
+  if (vtkUnstructuredGrid* network = NetworkInput(inputVector))
   {
-    if (this->WeightMapArrayName && *this->WeightMapArrayName)
-    {
-      throw springblend::Error("WeightMapArrayName '" + std::string(this->WeightMapArrayName) +
-        "': weight maps are painted on the targets, and input 0 is a network: connect the "
-        "shapes to use them");
-    }
+    // The maps the network's targets carried when it was built.
     impl.Blender.SetWeightMaps(
-      std::vector<Eigen::VectorXd>(impl.Blender.ShapeCoordinates().size() - 1));
+      springblend_vtk::NetworkWeightMaps(network, this->WeightMapArrayName));
   }
   else
   {

@@ -189,7 +189,9 @@ public:
   /// applies where it is painted; a target without the array uses 1 everywhere, the source
   /// takes what the targets leave. A spring takes the mean scale of its two end points, a tet
   /// of its four corners, an interior point that of its nearest surface point
-  /// (docs/method.md, section 4). Default none (no maps).
+  /// (docs/method.md, section 4). With a network on input 0, the maps of that name its targets
+  /// carried when it was built (vtkSpringNetworkFilter keeps every one-component point array
+  /// of the targets). Default none (no maps).
   vtkSetStringMacro(WeightMapArrayName);
   vtkGetStringMacro(WeightMapArrayName);
   ///@}

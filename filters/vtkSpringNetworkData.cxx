@@ -392,6 +392,42 @@ springblend::BuildOptions BuildOptionsOf(const NetworkParameters& parameters)
   return options;
 }
 
+std::string TargetArrayName(size_t target, const std::string& name)
+{
+  return "Target" + std::to_string(target) + "/" + name;
+}
+
+std::vector<Eigen::VectorXd> NetworkWeightMaps(vtkUnstructuredGrid* network, const char* name)
+{
+  const int shapes = FieldInt(network, "NumberOfShapes");
+  const int surface = FieldInt(network, "NumberOfSurfacePoints");
+  std::vector<Eigen::VectorXd> maps(static_cast<size_t>(std::max(shapes - 1, 0)));
+  for (size_t k = 1; name && *name && k <= maps.size(); ++k)
+  {
+    vtkDataArray* array = network->GetFieldData()->GetArray(TargetArrayName(k, name).c_str());
+    if (!array)
+    {
+      continue; // this target applies everywhere
+    }
+    if (array->GetNumberOfComponents() != 1 || array->GetNumberOfTuples() != surface)
+    {
+      throw springblend::Error("the weight map '" + std::string(name) + "' of target " +
+        std::to_string(k) + " in the network is not one value per surface point");
+    }
+    maps[k - 1].resize(surface);
+    for (int i = 0; i < surface; ++i)
+    {
+      maps[k - 1][i] = array->GetComponent(i, 0);
+      if (!std::isfinite(maps[k - 1][i]))
+      {
+        throw springblend::Error("the weight map '" + std::string(name) + "' of target " +
+          std::to_string(k) + " in the network has non-finite values");
+      }
+    }
+  }
+  return maps;
+}
+
 bool IsNetwork(vtkDataObject* data)
 {
   auto* grid = vtkUnstructuredGrid::SafeDownCast(data);

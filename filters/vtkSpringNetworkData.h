@@ -64,6 +64,15 @@ struct NetworkData
   double EmbedSeconds = 0.0;
 };
 
+/// The field data name of target `target`'s (1-based) point array `name` in a network: the
+/// painted weight maps a network carries (vtkSpringNetworkFilter copies every one-component
+/// point array of its targets).
+std::string TargetArrayName(size_t target, const std::string& name);
+
+/// Per target, the values of its map `name` in `network` (empty where that target had none);
+/// throws springblend::Error for a map that is not one finite value per surface point.
+std::vector<Eigen::VectorXd> NetworkWeightMaps(vtkUnstructuredGrid* network, const char* name);
+
 /// Whether `data` is a network (an unstructured grid with NetworkVersionName).
 bool IsNetwork(vtkDataObject* data);
 

@@ -7,9 +7,14 @@
 #include "vtkSpringNetworkData.h"
 
 #include "vtkCellArray.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkUnstructuredGrid.h"
 
@@ -148,6 +153,23 @@ int vtkSpringNetworkFilter::RequestData(
     network.TetrahedralizeSeconds = report.TetrahedralizeSeconds;
     network.EmbedSeconds = report.EmbedSeconds;
     springblend_vtk::WriteNetwork(network, output);
+    // Every one-component point array of a target (a painted weight map) goes with it.
+    for (size_t t = 1; t < inputs.size(); ++t)
+    {
+      vtkPointData* data = inputs[t]->GetPointData();
+      for (int a = 0; a < data->GetNumberOfArrays(); ++a)
+      {
+        vtkDataArray* array = data->GetArray(a);
+        if (array && array->GetName() && array->GetNumberOfComponents() == 1 &&
+          array->GetNumberOfTuples() == inputs[0]->GetNumberOfPoints())
+        {
+          vtkNew<vtkDoubleArray> copy;
+          copy->DeepCopy(array);
+          copy->SetName(springblend_vtk::TargetArrayName(t, array->GetName()).c_str());
+          output->GetFieldData()->AddArray(copy);
+        }
+      }
+    }
     ++this->BuildCount;
   }
   catch (const springblend::Aborted&)

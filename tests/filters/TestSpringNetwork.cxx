@@ -9,6 +9,7 @@
 
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
@@ -308,14 +309,36 @@ TEST_F(BadNetwork, TargetsBesideANetwork)
   EXPECT_EQ(filter->GetSurfaceOutput()->GetNumberOfPoints(), 0);
 }
 
-TEST_F(BadNetwork, WeightMapsBesideANetwork)
+TEST(SpringNetwork, ANetworkCarriesItsTargetsWeightMaps)
 {
-  vtkNew<vtkSpringBlendFilter> filter;
-  this->Messages->Observe(filter);
-  filter->SetInputData(0, this->Good);
-  filter->SetWeightMapArrayName("paint");
-  filter->Update();
-  EXPECT_TRUE(this->Messages->HasError("weight maps are painted on the targets"))
-    << this->Messages->AllErrors();
-  EXPECT_EQ(filter->GetSurfaceOutput()->GetNumberOfPoints(), 0);
+  // A map on the target (1 on the half of the points that move most, 0 elsewhere): the blend
+  // on the saved network with WeightMapArrayName equals the blend on the shapes with it.
+  const auto source = Finger(0), target = Finger(1);
+  vtkNew<vtkDoubleArray> paint;
+  paint->SetName("paint");
+  paint->SetNumberOfTuples(target->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < target->GetNumberOfPoints(); ++i)
+  {
+    double a[3], b[3];
+    source->GetPoint(i, a);
+    target->GetPoint(i, b);
+    paint->SetValue(i, std::abs(b[1] - a[1]) > 0.1 ? 1.0 : 0.0);
+  }
+  target->GetPointData()->AddArray(paint);
+  const double deviation = NetworkFileDeviation({ source, target }, { { 0.0, 1.0 }, { 0.5, 0.5 } },
+    TempFile("painted.vtu"),
+    [](vtkSpringBlendFilter* filter) { filter->SetWeightMapArrayName("paint"); });
+  EXPECT_LE(deviation, 1e-12);
+  // And the map changes the blend: at weight 1 the unpainted half keeps the source's shape.
+  vtkNew<vtkSpringBlendFilter> painted, plain;
+  for (vtkSpringBlendFilter* filter : { painted.Get(), plain.Get() })
+  {
+    filter->SetInputData(0, BuildNetwork(source, target));
+    filter->SetAlpha(1.0);
+  }
+  painted->SetWeightMapArrayName("paint");
+  painted->Update();
+  plain->Update();
+  EXPECT_GT(MaxPointDistance(painted->GetSurfaceOutput(), plain->GetSurfaceOutput()),
+    1e-3 * Diagonal(source));
 }

@@ -60,16 +60,25 @@ def test_the_docs_list_exactly_the_arrays_the_network_has(fingers, tmp_path):
     for line in section.splitlines():
         if line.startswith("| ") and not line.startswith("| part"):
             column = [c.strip() for c in line.strip("|").split("|")][1]
-            documented.update(re.findall(r"`([\w<>]+)`", column))
+            documented.update(re.findall(r"`([\w<>/]+)`", column))
+    from vtkmodules.vtkCommonCore import vtkDoubleArray
+    painted = type(fingers[1])()
+    painted.DeepCopy(fingers[1])
+    paint = vtkDoubleArray()
+    paint.SetName("paint")
+    paint.SetNumberOfTuples(painted.GetNumberOfPoints())
+    paint.Fill(0.5)
+    painted.GetPointData().AddArray(paint)
     network = springblend.vtkSpringNetworkFilter()
     network.SetSourceData(fingers[0])
     network.AddTargetData(fingers[1])
-    network.AddTargetData(fingers[1])
+    network.AddTargetData(painted)
     network.SetNetworkMode(network.NETWORK_SHELL)
     network.Update()
     path = str(tmp_path / "net.vtu")
     meshio.write_network(path, network.GetOutput())
-    written = {re.sub(r"^(Shape|VolumeRatio|RestLengthRatio)\d+$", r"\1<k>", name)
+    written = {re.sub(r"^Target\d+/.*$", "Target<k>/<name>",
+                      re.sub(r"^(Shape|VolumeRatio|RestLengthRatio)\d+$", r"\1<k>", name))
                for name in written_arrays(meshio.read_network(path))}
     assert written - documented == set(), "in the network but not in docs/method.md section 10"
     assert documented - written == set(), "in docs/method.md section 10 but not in the network"
