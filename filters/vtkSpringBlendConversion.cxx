@@ -7,6 +7,7 @@
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkIdList.h"
+#include "vtkInformationVector.h"
 #include "vtkNew.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
@@ -16,6 +17,30 @@
 
 namespace springblend_vtk
 {
+
+std::vector<vtkPolyData*> CollectShapes(
+  vtkInformationVector* source, vtkInformationVector* targets, std::vector<std::string>* names)
+{
+  std::vector<vtkPolyData*> shapes = { vtkPolyData::GetData(source, 0) };
+  const int targetCount = targets->GetNumberOfInformationObjects();
+  if (targetCount == 0)
+  {
+    throw springblend::Error("no target shape: connect at least one to input 1");
+  }
+  for (int t = 0; t < targetCount; ++t)
+  {
+    shapes.push_back(vtkPolyData::GetData(targets, t));
+  }
+  if (names)
+  {
+    names->assign({ "the source" });
+    for (int t = 1; t <= targetCount; ++t)
+    {
+      names->push_back("target " + std::to_string(t));
+    }
+  }
+  return shapes;
+}
 
 vtkSmartPointer<vtkPoints> ToPoints(const springblend::Points& coordinates)
 {

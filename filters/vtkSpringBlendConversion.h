@@ -14,6 +14,7 @@
 class vtkAlgorithm;
 class vtkDataObject;
 class vtkDoubleArray;
+class vtkInformationVector;
 class vtkPoints;
 class vtkPolyData;
 
@@ -37,6 +38,12 @@ std::string ExtractTriangles(
 
 /// Whether the polygons of two inputs are the same cells in the same order.
 bool SamePolygons(vtkPolyData* a, vtkPolyData* b);
+
+/// The source (on `source`) and the targets (on `targets`), in weight order, with the names
+/// messages give them ("the source", "target 1", ...). Throws springblend::Error where there is
+/// no target.
+std::vector<vtkPolyData*> CollectShapes(vtkInformationVector* source, vtkInformationVector* targets,
+  std::vector<std::string>* names = nullptr);
 
 /// The corresponding shapes of `inputs` (the first one defines the cells, the others must have
 /// its point count and cells): their points and the first one's triangulation. `names[k]`

@@ -14,9 +14,7 @@
 
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
-#include "vtkDataArray.h"
 #include "vtkDataObject.h"
-#include "vtkFieldData.h"
 #include "vtkIdList.h"
 #include "vtkImplicitFunction.h"
 #include "vtkInformation.h"
@@ -45,25 +43,10 @@ vtkStandardNewMacro(vtkSpringBlendFilter);
 namespace
 {
 
-std::string InputName(size_t shape)
-{
-  return shape == 0 ? std::string("the source") : "target " + std::to_string(shape);
-}
-
 /// The source (input 0) and the targets (input 1), in weight order.
 std::vector<vtkPolyData*> CollectShapes(vtkInformationVector** inputVector)
 {
-  std::vector<vtkPolyData*> inputs = { vtkPolyData::GetData(inputVector[0], 0) };
-  const int targetCount = inputVector[1]->GetNumberOfInformationObjects();
-  if (targetCount == 0)
-  {
-    throw springblend::Error("no target shape: connect at least one to input 1");
-  }
-  for (int t = 0; t < targetCount; ++t)
-  {
-    inputs.push_back(vtkPolyData::GetData(inputVector[1], t));
-  }
-  return inputs;
+  return springblend_vtk::CollectShapes(inputVector[0], inputVector[1]);
 }
 
 /// Input 0's network, or null where input 0 is a surface (the source). Throws for an
@@ -92,15 +75,9 @@ vtkUnstructuredGrid* NetworkInput(vtkInformationVector** inputVector)
 /// The shapes a blend weighs: a network's own, or the source and the targets connected.
 size_t ShapeCount(vtkInformationVector** inputVector)
 {
-  vtkDataObject* first = NetworkInput(inputVector);
-  if (first)
-  {
-    vtkDataArray* shapes = first->GetFieldData()->GetArray("NumberOfShapes");
-    return shapes && shapes->GetNumberOfTuples() == 1
-      ? static_cast<size_t>(std::max(0.0, shapes->GetComponent(0, 0)))
-      : 0;
-  }
-  return CollectShapes(inputVector).size(); // throws where there is no target
+  vtkUnstructuredGrid* network = NetworkInput(inputVector);
+  return network ? springblend_vtk::NetworkShapeCount(network)
+                 : CollectShapes(inputVector).size(); // throws where there is no target
 }
 
 /// The network stage's progress as the first half of the blend filter's (`clientData`), and
@@ -417,19 +394,10 @@ void vtkSpringBlendFilter::UpdateRig(vtkInformationVector** inputVector)
   Internals& impl = *this->Impl;
   vtkInformationVector* inBetweens = inputVector[3];
   // The weight maps are painted on the targets; a network carries its targets' maps.
-  std::vector<vtkPolyData*> inputs = { impl.Source };
-  if (vtkUnstructuredGrid* network = NetworkInput(inputVector))
-  {
-    // The maps the network's targets carried when it was built.
-    impl.Blender.SetWeightMaps(
-      springblend_vtk::NetworkWeightMaps(network, this->WeightMapArrayName));
-  }
-  else
-  {
-    inputs = CollectShapes(inputVector);
-    impl.Blender.SetWeightMaps(
-      springblend_vtk::CollectWeightMaps(inputs, this->WeightMapArrayName));
-  }
+  vtkUnstructuredGrid* network = NetworkInput(inputVector);
+  impl.Blender.SetWeightMaps(network
+      ? springblend_vtk::NetworkWeightMaps(network, this->WeightMapArrayName)
+      : springblend_vtk::CollectWeightMaps(CollectShapes(inputVector), this->WeightMapArrayName));
   // The in-betweens are embedded again only when they, their settings or the network changed.
   std::vector<vtkMTimeType> key = { static_cast<vtkMTimeType>(this->NetworkBuildCount) };
   for (int i = 0; i < inBetweens->GetNumberOfInformationObjects(); ++i)

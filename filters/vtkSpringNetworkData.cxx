@@ -47,16 +47,15 @@ std::string ShapeArrayName(size_t shape)
   return "Shape" + std::to_string(shape);
 }
 
-void AddField(vtkFieldData* field, const char* name, const std::vector<double>& values)
+/// The field data name of target `target`'s (1-based) point array `name`.
+std::string TargetArrayName(size_t target, const std::string& name)
 {
-  vtkNew<vtkDoubleArray> array;
-  array->SetName(name);
-  array->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
-  for (size_t i = 0; i < values.size(); ++i)
-  {
-    array->SetValue(static_cast<vtkIdType>(i), values[i]);
-  }
-  field->AddArray(array);
+  return "Target" + std::to_string(target) + "/" + name;
+}
+
+void AddField(vtkFieldData* field, const char* name, double value)
+{
+  field->AddArray(ToArray(name, Eigen::VectorXd::Constant(1, value)));
 }
 
 void AddIntField(vtkFieldData* field, const char* name, const std::vector<int>& values)
@@ -247,11 +246,9 @@ void WriteQuality(const springblend::BuiltNetwork& built, vtkUnstructuredGrid* g
 
 void WriteShell(const springblend::Shell& shell, vtkFieldData* field)
 {
-  AddField(field, "ShellDepth",
-    std::vector<double>(shell.Depth.data(), shell.Depth.data() + shell.Depth.size()));
-  AddField(field, "ShellSmoothing",
-    std::vector<double>(shell.Smoothing.data(), shell.Smoothing.data() + shell.Smoothing.size()));
-  AddField(field, "ShellSide", { shell.Side });
+  field->AddArray(ToArray("ShellDepth", shell.Depth));
+  field->AddArray(ToArray("ShellSmoothing", shell.Smoothing));
+  AddField(field, "ShellSide", shell.Side);
   AddIntField(field, "ShellLayers", { shell.Layers });
   AddIntField(field, "ShellNormalSmoothing", { shell.NormalSmoothing });
   AddIntField(field, "ShellThinnedPoints", { shell.ThinnedPoints });
@@ -392,16 +389,36 @@ springblend::BuildOptions BuildOptionsOf(const NetworkParameters& parameters)
   return options;
 }
 
-std::string TargetArrayName(size_t target, const std::string& name)
+size_t NetworkShapeCount(vtkUnstructuredGrid* network)
 {
-  return "Target" + std::to_string(target) + "/" + name;
+  return static_cast<size_t>(std::max(FieldInt(network, "NumberOfShapes"), 0));
+}
+
+void WriteTargetArrays(const std::vector<vtkPolyData*>& shapes, vtkUnstructuredGrid* grid)
+{
+  for (size_t t = 1; t < shapes.size(); ++t)
+  {
+    vtkPointData* data = shapes[t]->GetPointData();
+    for (int a = 0; a < data->GetNumberOfArrays(); ++a)
+    {
+      vtkDataArray* array = data->GetArray(a);
+      if (array && array->GetName() && array->GetNumberOfComponents() == 1 &&
+        array->GetNumberOfTuples() == shapes[0]->GetNumberOfPoints())
+      {
+        vtkNew<vtkDoubleArray> copy;
+        copy->DeepCopy(array);
+        copy->SetName(TargetArrayName(t, array->GetName()).c_str());
+        grid->GetFieldData()->AddArray(copy);
+      }
+    }
+  }
 }
 
 std::vector<Eigen::VectorXd> NetworkWeightMaps(vtkUnstructuredGrid* network, const char* name)
 {
-  const int shapes = FieldInt(network, "NumberOfShapes");
+  const size_t shapes = NetworkShapeCount(network);
   const int surface = FieldInt(network, "NumberOfSurfacePoints");
-  std::vector<Eigen::VectorXd> maps(static_cast<size_t>(std::max(shapes - 1, 0)));
+  std::vector<Eigen::VectorXd> maps(shapes > 0 ? shapes - 1 : 0);
   for (size_t k = 1; name && *name && k <= maps.size(); ++k)
   {
     vtkDataArray* array = network->GetFieldData()->GetArray(TargetArrayName(k, name).c_str());
@@ -451,16 +468,16 @@ void WriteNetwork(const NetworkData& network, vtkUnstructuredGrid* grid)
   AddIntField(field, "NumberOfShapes", { static_cast<int>(built.Shapes.size()) });
   AddIntField(field, "NumberOfSurfacePoints", { built.Network.NumberOfSurfacePoints });
   AddIntField(field, "NetworkMode", { p.Mode });
-  AddField(field, "StructureStiffness", { p.StructureStiffness });
-  AddField(field, "BendingStiffness", { p.BendingStiffness });
-  AddField(field, "TetGenRadiusEdgeRatio", { p.RadiusEdgeRatio });
-  AddField(field, "MaxTetVolume", { p.MaxTetVolume });
-  AddField(field, "ShellThickness", { p.ShellThickness });
-  AddField(field, "Tolerance", { p.Tolerance });
+  AddField(field, "StructureStiffness", p.StructureStiffness);
+  AddField(field, "BendingStiffness", p.BendingStiffness);
+  AddField(field, "TetGenRadiusEdgeRatio", p.RadiusEdgeRatio);
+  AddField(field, "MaxTetVolume", p.MaxTetVolume);
+  AddField(field, "ShellThickness", p.ShellThickness);
+  AddField(field, "Tolerance", p.Tolerance);
   AddIntField(field, "MaxIterations", { p.MaxIterations });
   AddIntField(field, "LinearSolver", { p.LinearSolver });
-  AddField(field, "TetrahedralizeSeconds", { network.TetrahedralizeSeconds });
-  AddField(field, "EmbedSeconds", { network.EmbedSeconds });
+  AddField(field, "TetrahedralizeSeconds", network.TetrahedralizeSeconds);
+  AddField(field, "EmbedSeconds", network.EmbedSeconds);
   AddIntField(field, "InvertedTets", network.InvertedTets);
   AddIntField(field, "Representative", built.Representative);
   AddIntField(

@@ -15,6 +15,7 @@
 
 class vtkCellArray;
 class vtkDataObject;
+class vtkPolyData;
 class vtkUnstructuredGrid;
 
 /// What a vtkSpringNetworkFilter's last update said, for the vtkSpringBlendFilter that runs
@@ -64,10 +65,13 @@ struct NetworkData
   double EmbedSeconds = 0.0;
 };
 
-/// The field data name of target `target`'s (1-based) point array `name` in a network: the
-/// painted weight maps a network carries (vtkSpringNetworkFilter copies every one-component
-/// point array of its targets).
-std::string TargetArrayName(size_t target, const std::string& name);
+/// The shapes of a network (field data NumberOfShapes). Throws springblend::Error where it
+/// has none.
+size_t NetworkShapeCount(vtkUnstructuredGrid* network);
+
+/// Every one-component point array of the targets `shapes[1..]` (`shapes[0]` the source; the
+/// painted weight maps) into `grid`'s field data, as target k's `Target<k>/<name>`.
+void WriteTargetArrays(const std::vector<vtkPolyData*>& shapes, vtkUnstructuredGrid* grid);
 
 /// Per target, the values of its map `name` in `network` (empty where that target had none);
 /// throws springblend::Error for a map that is not one finite value per surface point.

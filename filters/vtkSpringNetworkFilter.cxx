@@ -7,14 +7,9 @@
 #include "vtkSpringNetworkData.h"
 
 #include "vtkCellArray.h"
-#include "vtkDataArray.h"
-#include "vtkDoubleArray.h"
-#include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
-#include "vtkNew.h"
 #include "vtkObjectFactory.h"
-#include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkUnstructuredGrid.h"
 
@@ -102,18 +97,9 @@ int vtkSpringNetworkFilter::RequestData(
   *this->Said = Messages();
   try
   {
-    std::vector<vtkPolyData*> inputs = { vtkPolyData::GetData(inputVector[0], 0) };
-    const int targets = inputVector[1]->GetNumberOfInformationObjects();
-    if (targets == 0)
-    {
-      throw springblend::Error("no target shape: connect at least one to input 1");
-    }
-    std::vector<std::string> names = { "the source" };
-    for (int t = 0; t < targets; ++t)
-    {
-      inputs.push_back(vtkPolyData::GetData(inputVector[1], t));
-      names.push_back("target " + std::to_string(t + 1));
-    }
+    std::vector<std::string> names;
+    const std::vector<vtkPolyData*> inputs =
+      springblend_vtk::CollectShapes(inputVector[0], inputVector[1], &names);
     springblend_vtk::NetworkData network;
     const std::string fault = springblend_vtk::ExtractCorrespondingShapes(
       inputs, names, network.Surfaces, network.Triangles);
@@ -153,23 +139,7 @@ int vtkSpringNetworkFilter::RequestData(
     network.TetrahedralizeSeconds = report.TetrahedralizeSeconds;
     network.EmbedSeconds = report.EmbedSeconds;
     springblend_vtk::WriteNetwork(network, output);
-    // Every one-component point array of a target (a painted weight map) goes with it.
-    for (size_t t = 1; t < inputs.size(); ++t)
-    {
-      vtkPointData* data = inputs[t]->GetPointData();
-      for (int a = 0; a < data->GetNumberOfArrays(); ++a)
-      {
-        vtkDataArray* array = data->GetArray(a);
-        if (array && array->GetName() && array->GetNumberOfComponents() == 1 &&
-          array->GetNumberOfTuples() == inputs[0]->GetNumberOfPoints())
-        {
-          vtkNew<vtkDoubleArray> copy;
-          copy->DeepCopy(array);
-          copy->SetName(springblend_vtk::TargetArrayName(t, array->GetName()).c_str());
-          output->GetFieldData()->AddArray(copy);
-        }
-      }
-    }
+    springblend_vtk::WriteTargetArrays(inputs, output);
     ++this->BuildCount;
   }
   catch (const springblend::Aborted&)

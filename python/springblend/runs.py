@@ -203,11 +203,10 @@ def make_network(source, targets, options):
     network.SetSourceData(source)
     for target in targets:
         network.AddTargetData(target)
-    for option, setter in (("tolerance", "SetTolerance"), ("max_iterations", "SetMaxIterations"),
-                           ("bending_stiffness", "SetBendingStiffness"),
-                           ("shell_thickness", "SetShellThickness")):
+    # The filter's options the network stage has too (the embedding's and the network's).
+    for option, setter in FILTER_OPTIONS.items():
         value = getattr(options, option, None)
-        if value is not None:
+        if value is not None and hasattr(network, setter):
             getattr(network, setter)(value)
     return network
 

@@ -103,14 +103,7 @@ void SpringBlender::Restore(const BuiltNetwork& built)
   impl.Cleaning.UnreferencedPoints = built.UnreferencedPoints;
   impl.Cleaning.DroppedTriangles = built.DroppedTriangles;
   impl.ShellGeometry.reset(built.HasShell ? new Shell(built.ShellGeometry) : nullptr);
-  // As the build's last step (EmbedTargets): the rest lengths and volumes of every shape.
-  impl.RestLengths.clear();
-  impl.TetVolumes.clear();
-  for (const Points& shape : impl.Shapes)
-  {
-    impl.RestLengths.push_back(impl.Network.Lengths(shape));
-    impl.TetVolumes.push_back(TetrahedronVolumes(shape, impl.Network.Tets));
-  }
+  impl.MeasureShapes(); // as the build's last step (EmbedTargets)
   impl.Anchors.clear();
   impl.Embedding = built.Embedding;
   impl.Rig.Clear(static_cast<int>(impl.Shapes.size()) - 1);

@@ -209,12 +209,11 @@ void SpringBlender::Internals::EmbedTargets(const std::vector<Points>& shapes, c
   {
     DropTetsTheTargetsInvert(options.Stiffness, report);
   }
+  MeasureShapes();
   const Eigen::VectorXd sourceVolumes = TetrahedronVolumes(source, Network.Tets);
   for (size_t k = 0; k < Shapes.size(); ++k)
   {
-    RestLengths.push_back(Network.Lengths(Shapes[k]));
-    TetVolumes.push_back(TetrahedronVolumes(Shapes[k], Network.Tets));
-    report.InvertedTets.push_back(CountInvertedTetrahedra(TetVolumes.back(), sourceVolumes));
+    report.InvertedTets.push_back(CountInvertedTetrahedra(TetVolumes[k], sourceVolumes));
     if (report.InvertedTets.back() > 0)
     {
       std::ostringstream message;

@@ -185,6 +185,17 @@ struct SpringBlender::Internals
   void EmbedTargets(const std::vector<Points>& shapes, const Points& source, bool volumetric,
     const BuildOptions& options, const ProgressCallback& progress, BuildReport& report);
   void DropTetsTheTargetsInvert(const StiffnessOptions& stiffness, BuildReport& report);
+  /// The rest lengths and tet volumes of every shape (RestLengths, TetVolumes), from Shapes.
+  void MeasureShapes()
+  {
+    RestLengths.clear();
+    TetVolumes.clear();
+    for (const Points& shape : Shapes)
+    {
+      RestLengths.push_back(Network.Lengths(shape));
+      TetVolumes.push_back(TetrahedronVolumes(shape, Network.Tets));
+    }
+  }
   /// The network as it stands (BuiltNetwork.cpp).
   BuiltNetwork Built() const;
   /// Build's network: everything but the solver and the warm starts (NetworkBuild.cpp).
