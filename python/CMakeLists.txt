@@ -10,7 +10,9 @@ set(springblend_python_files
   meshio.py
   messages.py
   animate.py
-  rig.py)
+  bake.py
+  rig.py
+  usd.py)
 set(springblend_python_outputs)
 foreach (file IN LISTS springblend_python_files)
   set(output "${CMAKE_BINARY_DIR}/${SPRINGBLEND_PYTHON_DESTINATION}/springblend/${file}")
@@ -39,8 +41,16 @@ configure_file(springblend-launcher.in "${CMAKE_CURRENT_BINARY_DIR}/springblend-
 install(PROGRAMS "${CMAKE_CURRENT_BINARY_DIR}/springblend-installed"
   DESTINATION "${CMAKE_INSTALL_BINDIR}" RENAME springblend)
 
-# _paths.py: the bundled data's folders, installed share/ first, then the source tree, and
-# the version.
+# The Python packages of optional outputs from PyPI (usd-core: OpenUSD for the USD output), which
+# `./run build` installs there with `pip install --target`; springblend.usd imports them from
+# there (or from _packages next to it in an install) only when USD is asked for.
+set(SPRINGBLEND_PYTHON_PACKAGES_DIR "${CMAKE_BINARY_DIR}/python-packages" CACHE PATH
+  "Folder of the PyPI packages of optional outputs (usd-core), installed there by ./run")
+install(DIRECTORY "${SPRINGBLEND_PYTHON_PACKAGES_DIR}/" OPTIONAL USE_SOURCE_PERMISSIONS
+  DESTINATION "${SPRINGBLEND_PYTHON_DESTINATION}/springblend/_packages")
+
+# _paths.py: the bundled data's folders, installed share/ first, then the source tree, the
+# version and the packages' folder.
 set(SPRINGBLEND_DATA_DIRS
   "\"${CMAKE_INSTALL_FULL_DATADIR}/springblend/data/finger\", \"${PROJECT_SOURCE_DIR}/examples/data/finger\"")
 configure_file(springblend/_paths.py.in

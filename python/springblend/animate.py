@@ -18,7 +18,7 @@ from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline
 from vtkmodules.vtkIOInfovis import vtkDelimitedTextReader
 from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
 
-from . import meshio, rig, runs
+from . import meshio, rig, runs, usd
 from .messages import SpringBlendError, install
 
 
@@ -33,7 +33,10 @@ def add_parser(commands, shape_help, add_contact_options, add_solver_options):
                          "a network)")
     animate.add_argument("--channels", required=True, metavar="FILE.csv",
                          help="CSV: a 'frame' column and one weight column per target, in order")
-    animate.add_argument("-o", "--output", required=True, help="output folder")
+    animate.add_argument("-o", "--output", required=True,
+                         help="output folder, or a USD file (.usd, .usda, .usdc) of the frames "
+                         "as a point cache")
+    usd.add_stage_options(animate)
     rig.add_rig_options(animate)
     add_contact_options(animate)
     add_solver_options(animate)
@@ -115,8 +118,9 @@ def _frame_name(frame):
     return f"{int(frame):04d}" if float(frame).is_integer() else f"{frame:g}".replace(".", "_")
 
 
-def _solve_frames(blend, frames, indices, output, ext, template, progress, messages):
-    """Blend the frames `indices` in order; write their files; return their report rows."""
+def _solve_frames(blend, frames, indices, output, ext, template, progress, messages, kept=None):
+    """Blend the frames `indices` in order; write their files (or, with the list `kept`, keep
+    their surface points there instead, for a USD cache); return their report rows."""
     writer = vtkXMLPolyDataWriter()
     writer.SetDataModeToBinary()  # VTK 9.2 cannot read back appended data with field data
     rows, label = [], {"text": ""}
@@ -130,11 +134,14 @@ def _solve_frames(blend, frames, indices, output, ext, template, progress, messa
         weights = list(runs.field_array(blend.GetMeshOutput(), "Weights"))
         output(None)  # the inputs are accepted: the folder can be made
         surface = blend.GetSurfaceOutput()
-        name = _frame_name(frame)
-        writer.SetFileName(output(f"blend_{name}.vtp"))
-        writer.SetInputData(surface)
-        writer.Write()
-        meshio.write_surface(output(f"surface_{name}{ext}"), surface, template=template)
+        if kept is not None:
+            kept.append((frame, usd.points_of(surface)))
+        else:
+            name = _frame_name(frame)
+            writer.SetFileName(output(f"blend_{name}.vtp"))
+            writer.SetInputData(surface)
+            writer.Write()
+            meshio.write_surface(output(f"surface_{name}{ext}"), surface, template=template)
         messages.check()
         for row in runs.report_rows(index, None, weights, blend.GetMeshOutput()):
             rows.append(dict(row, frame=f"{frame:g}"))
@@ -162,7 +169,12 @@ def run_animate(args, progress=None):
     messages = install()
     progress = progress or (runs.Progress() if rank == 0 else runs.Progress(open(os.devnull, "w")))
     messages.on_warning = lambda line: progress.say(f"springblend: warning: {line}")
-    if os.path.exists(args.output) and not os.path.isdir(args.output):
+    to_usd = usd.is_usd_path(args.output)
+    if to_usd:  # one USD file, checked before anything is solved
+        stage_options = usd.stage_options_of(args)
+        usd.pxr()
+        usd.FileOutput(args.output)
+    elif os.path.exists(args.output) and not os.path.isdir(args.output):
         raise SpringBlendError(f"{args.output}: exists and is not a folder (-o names the output "
                                "folder)")
     if not meshio.is_network_path(args.source):
@@ -181,8 +193,11 @@ def run_animate(args, progress=None):
     ext = runs.surface_extension(args.source)
     template = args.source if ext.lower() == ".obj" else None
     existed, written = os.path.isdir(args.output), []
+    kept = [] if to_usd else None
 
     def output(name):
+        if to_usd:
+            return None
         os.makedirs(args.output, exist_ok=True)
         if name:
             written.append(os.path.join(args.output, name))
@@ -192,7 +207,7 @@ def run_animate(args, progress=None):
     start, rows, fault = time.perf_counter(), [], None
     try:
         rows = _solve_frames(blend, frames, _chunk(len(frames), rank, size), output, ext,
-                             template, progress, messages)
+                             template, progress, messages, kept)
     except (SpringBlendError, OSError) as error:
         fault = error
     faults = comm.allgather(fault is not None) if comm else [fault is not None]
@@ -203,16 +218,24 @@ def run_animate(args, progress=None):
                 os.remove(path)
         if comm:
             comm.Barrier()
-        if rank == 0 and not existed and os.path.isdir(args.output):
+        if rank == 0 and not to_usd and not existed and os.path.isdir(args.output):
             shutil.rmtree(args.output, ignore_errors=True)
         if fault is not None:
             raise fault
         return 1
     all_rows = comm.gather(rows, root=0) if comm else [rows]
+    all_kept = (comm.gather(kept, root=0) if comm else [kept]) if to_usd else None
     if rank == 0:
         rows = [row for chunk in all_rows for row in chunk]
-        _write_index(args.output, frames, rows, shapes - 1)
         ranks = f" on {size} ranks" if size > 1 else ""
+        if to_usd:
+            usd.write_cache(args.output, blend, source, template or args.source,
+                            [frame for chunk in all_kept for frame in chunk], obstacles,
+                            args.obstacle or [], stage_options)
+            progress.finish(f"{len(frames)} frames{ranks} in {time.perf_counter() - start:.2f} "
+                            f"s; wrote {args.output}")
+            return 0
+        _write_index(args.output, frames, rows, shapes - 1)
         progress.finish(f"{len(frames)} frames{ranks} in {time.perf_counter() - start:.2f} s; "
                         f"wrote {args.output}/blend.pvd, surface_NNNN{ext} and report.csv")
     return 0

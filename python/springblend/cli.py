@@ -5,11 +5,14 @@
     python3 -m springblend blend SOURCE TARGET1 TARGET2 ... --weights W0,W1,W2,... -o DIR
     python3 -m springblend demo [-o DIR] [--steps N]
     python3 -m springblend analyze SOURCE TARGET [--steps N | --alpha A] [--obstacle F]... -o DIR
+    python3 -m springblend bake SOURCE TARGET... [--inbetweens 0.25,0.5,0.75] -o RIG.usd
 
 `blend` writes one .vtu per step with a .pvd collection (ParaView opens it as an animation),
 the blended surface of each step in the source's format (same points and cells; an OBJ source's
 vt, vn and f lines are kept), and report.csv with the global metrics of the spring blend and of
-the linear blend per step. `analyze` measures the distortion of both blends over Alpha and
+the linear blend per step; with `-o FILE.usd` (.usda, .usdc) it writes the steps as one USD point
+cache instead (springblend.usd). `bake` writes a USD blend-shape rig whose in-betweens are spring
+blends (springblend.bake). `analyze` measures the distortion of both blends over Alpha and
 writes distortion.csv, distortion.png and distortion-map.png.
 
 A refusal is one line `springblend: error: FILE: what is wrong` and exit status 1, before any
@@ -25,7 +28,7 @@ import time
 
 from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridWriter
 
-from . import meshio, rig
+from . import meshio, rig, usd
 from .messages import SpringBlendError, install
 from .runs import (REPORT_COLUMNS, OutputFolder, Progress, field, make_filter, make_network,
                    read_inputs, report_rows, shape_count, surface_extension, watch, weights_text,
@@ -34,7 +37,8 @@ from .runs import (REPORT_COLUMNS, OutputFolder, Progress, field, make_filter, m
 # The options that take a value: a value that looks like a negative number ("-0.2,0.7,0.5")
 # is that value, not an option.
 _VALUE_OPTIONS = ("--weights", "--alpha", "--steps", "--tolerance", "--max-iterations",
-                  "--bending-stiffness", "--shell-thickness", "--anchors", "--obstacle", "--inbetween", "--channels")
+                  "--bending-stiffness", "--shell-thickness", "--anchors", "--obstacle", "--inbetween", "--channels",
+                  "--inbetweens", "--fps", "--meters-per-unit")
 
 
 # ---------------------------------------------------------------------------------------------
@@ -110,7 +114,12 @@ def run_blend(source_path, target_paths, out_dir, alphas, options, weights=None,
     progress = progress or Progress()
     messages.on_warning = lambda line: progress.say(f"springblend: warning: {line}")
     obstacle_paths = list(getattr(options, "obstacle", None) or [])
-    output = OutputFolder(out_dir)
+    to_usd = usd.is_usd_path(out_dir)
+    if to_usd:  # one USD file, checked before anything is solved
+        stage_options = usd.stage_options_of(options)
+        usd.pxr()
+        usd_frames = []
+    output = usd.FileOutput(out_dir) if to_usd else OutputFolder(out_dir)
     source, targets, obstacles = read_inputs(source_path, target_paths, obstacle_paths, messages,
                                              options)
     blend = make_filter(source, targets, options, obstacles)
@@ -140,13 +149,16 @@ def run_blend(source_path, target_paths, out_dir, alphas, options, weights=None,
             messages.check()
             output.make()  # the inputs are accepted: now there is something to write
             mesh = blend.GetMeshOutput()
-            name = f"blend_{step:03d}.vtu"
-            writer.SetFileName(output.file(name))
-            writer.SetInputData(mesh)
-            writer.Write()
-            entries.append((alpha if alpha is not None else step, name))
-            meshio.write_surface(output.file(f"surface_{step:03d}{ext}"), blend.GetSurfaceOutput(),
-                                 template=template)
+            if to_usd:
+                usd_frames.append((step, usd.points_of(blend.GetSurfaceOutput())))
+            else:
+                name = f"blend_{step:03d}.vtu"
+                writer.SetFileName(output.file(name))
+                writer.SetInputData(mesh)
+                writer.Write()
+                entries.append((alpha if alpha is not None else step, name))
+                meshio.write_surface(output.file(f"surface_{step:03d}{ext}"),
+                                     blend.GetSurfaceOutput(), template=template)
             messages.check()
             rows += report_rows(step, alpha, step_weights, mesh)
             progress.show(
@@ -159,6 +171,10 @@ def run_blend(source_path, target_paths, out_dir, alphas, options, weights=None,
                         f"{blend.GetNumberOfTets()} "
                         f"tets, {blend.GetNumberOfSprings()} springs; {len(alphas)} steps in "
                         f"{time.perf_counter() - start:.2f} s")
+        if to_usd:
+            usd.write_cache(out_dir, blend, source, template or source_path, usd_frames,
+                            obstacles, obstacle_paths, stage_options)
+            return rows
         write_pvd(output.file("blend.pvd"), entries)
         columns = REPORT_COLUMNS[:3] + [f"weight_{k}" for k in range(shape_count(source, targets))] \
             + REPORT_COLUMNS[3:]
@@ -346,7 +362,7 @@ def make_parser():
                                      allow_abbrev=False)
     parser.add_argument("--version", action="version", version=f"springblend {VERSION}")
     commands = parser.add_subparsers(dest="command",
-                                     metavar="{blend,analyze,animate,network,demo}")
+                                     metavar="{blend,analyze,animate,bake,network,demo}")
     blend = commands.add_parser("blend", help="blend a source shape into target shapes",
                                 allow_abbrev=False)
     blend.add_argument("source", help="source " + SHAPE_HELP + ", or a network (.vtu) made by "
@@ -355,7 +371,10 @@ def make_parser():
                        help="target surface(s) with the source's points and cells (none after "
                        "a network)")
     _add_alpha_options(blend, weights=True)
-    blend.add_argument("-o", "--output", required=True, help="output folder")
+    blend.add_argument("-o", "--output", required=True,
+                       help="output folder, or a USD file (.usd, .usda, .usdc) of the steps as "
+                       "a point cache")
+    usd.add_stage_options(blend)
     rig.add_rig_options(blend)
     _add_contact_options(blend)
     _add_solver_options(blend)
@@ -368,8 +387,9 @@ def make_parser():
     rig.add_rig_options(analyze)
     _add_contact_options(analyze)
     _add_solver_options(analyze)
-    from . import animate
+    from . import animate, bake
     animate.add_parser(commands, SHAPE_HELP, _add_contact_options, _add_solver_options)
+    bake.add_parser(commands, SHAPE_HELP, _add_solver_options)
     network = commands.add_parser("network", help="build the spring network of the shapes once "
                                   "and save it (.vtu) for `blend` and `animate`",
                                   allow_abbrev=False)
@@ -404,8 +424,11 @@ def _blend_command(args, parser):
     alphas = [args.alpha] if args.alpha is not None else [i / args.steps for i in range(args.steps + 1)]
     rows = run_blend(args.source, args.targets, args.output, alphas, args, weights=weights)
     print(summary(rows))
-    print(f"wrote {args.output}/blend.pvd (open it in ParaView), the blended surfaces and "
-          f"{args.output}/report.csv")
+    if usd.is_usd_path(args.output):
+        print(f"wrote {args.output} (a USD point cache, one time sample per step)")
+    else:
+        print(f"wrote {args.output}/blend.pvd (open it in ParaView), the blended surfaces and "
+              f"{args.output}/report.csv")
     return 0
 
 
@@ -423,6 +446,9 @@ def main(argv=None):
             return animate.run_animate(args)
         if args.command == "network":
             return run_network(args)
+        if args.command == "bake":
+            from . import bake
+            return bake.run_bake(args)
         return _blend_command(args, parser)
     except SpringBlendError as error:
         sys.stderr.write(f"springblend: error: {error}\n")
