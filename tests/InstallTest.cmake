@@ -1,8 +1,8 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # Installs the build into a fresh prefix, then builds the standalone C++ example
 # (examples/cpp) against the installed CMake package and runs it on the finger pair; with the
-# Python package (WITH_PYTHON), checks that the installed package imports in /usr/bin/python3
-# and that the installed launcher runs the demo.
+# Python package (WITH_PYTHON), checks that the installed package imports in /usr/bin/python3,
+# that the installed launcher runs the demo, and writes USD with the installed usd-core.
 #   cmake -DBUILD=... -DPREFIX=... -DSOURCE=... [-DGENERATOR=... -DCXX_COMPILER=...
 #         -DBUILD_TYPE=... -DWITH_PYTHON=ON|OFF] -P InstallTest.cmake
 file(REMOVE_RECURSE "${PREFIX}")
@@ -64,5 +64,15 @@ execute_process(COMMAND "${PREFIX}/bin/springblend" demo --steps 1 -o "${PREFIX}
   RESULT_VARIABLE result OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if (result OR NOT EXISTS "${PREFIX}/demo/blend.pvd")
   message(FATAL_ERROR "the installed springblend demo failed: ${result}\n${out}\n${err}")
+endif ()
+# The USD output's package (usd-core), installed beside the package where the build has it.
+if (EXISTS "${BUILD}/python-packages/pxr")
+  set(finger "${SOURCE}/examples/data/finger")
+  execute_process(COMMAND "${PREFIX}/bin/springblend" blend "${finger}/finger0.ply"
+            "${finger}/finger1.ply" --alpha 0.5 -o "${PREFIX}/blend.usda"
+    RESULT_VARIABLE result OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if (result OR NOT EXISTS "${PREFIX}/blend.usda")
+    message(FATAL_ERROR "the installed springblend did not write USD: ${result}\n${out}\n${err}")
+  endif ()
 endif ()
 message(STATUS "installed package and launcher work from ${PREFIX}")

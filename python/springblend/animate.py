@@ -229,7 +229,7 @@ def run_animate(args, progress=None):
         rows = [row for chunk in all_rows for row in chunk]
         ranks = f" on {size} ranks" if size > 1 else ""
         if to_usd:
-            usd.write_cache(args.output, blend, source, template or args.source,
+            usd.write_cache(args.output, blend, source, args.source,
                             [frame for chunk in all_kept for frame in chunk], obstacles,
                             args.obstacle or [], stage_options)
             progress.finish(f"{len(frames)} frames{ranks} in {time.perf_counter() - start:.2f} "

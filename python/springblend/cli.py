@@ -172,7 +172,7 @@ def run_blend(source_path, target_paths, out_dir, alphas, options, weights=None,
                         f"tets, {blend.GetNumberOfSprings()} springs; {len(alphas)} steps in "
                         f"{time.perf_counter() - start:.2f} s")
         if to_usd:
-            usd.write_cache(out_dir, blend, source, template or source_path, usd_frames,
+            usd.write_cache(out_dir, blend, source, source_path, usd_frames,
                             obstacles, obstacle_paths, stage_options)
             return rows
         write_pvd(output.file("blend.pvd"), entries)

@@ -361,7 +361,7 @@ def write_animation(blend, path, source_file=None, name=None, **stage_options):
     cache = None
     for t in times:
         algorithm.UpdateTimeStep(t)
-        surface = algorithm.GetSurfaceOutput()
+        surface = algorithm.GetOutputDataObject(2)  # the blended surface
         if surface is None or surface.GetNumberOfPoints() == 0:
             raise SpringBlendError(f"write_animation: the blend at time {t:g} is empty (the "
                                    "filter's error says why)")

@@ -36,7 +36,15 @@ if (SPRINGBLEND_PVPYTHON)
             "${CMAKE_CURRENT_SOURCE_DIR}/test_network.py"
             "${springblend_plugin_file}" "${springblend_plugin_data}"
             "${CMAKE_CURRENT_BINARY_DIR}/network")
-  set_tests_properties(plugin_load plugin_channels plugin_network PROPERTIES
+  # A Spring Blend animation written as a USD point cache from pvpython (springblend.usd).
+  add_test(NAME plugin_usd
+    COMMAND "${SPRINGBLEND_PVPYTHON}" --force-offscreen-rendering
+            "${CMAKE_CURRENT_SOURCE_DIR}/test_usd.py"
+            "${springblend_plugin_file}" "${springblend_plugin_data}"
+            "${CMAKE_CURRENT_BINARY_DIR}/usd")
+  set_tests_properties(plugin_usd PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${SPRINGBLEND_PYTHON_DESTINATION}")
+  set_tests_properties(plugin_load plugin_channels plugin_network plugin_usd PROPERTIES
     LABELS "plugin" TIMEOUT 300)
 endif ()
 

@@ -22,7 +22,7 @@ from conftest import BINARY_DIR, FINGER, SOURCE_DIR
 README = "README.md"
 # The documents whose blocks run, relative to the source folder: the README and the docs that
 # examples moved to from it. A document that gets runnable blocks is added here.
-DOCUMENTS = (README, "docs/animation.md", "docs/contact.md")
+DOCUMENTS = (README, "docs/animation.md", "docs/contact.md", "docs/usd.md")
 BLOCK = re.compile(r"^```(sh|python)\n(.*?)^```$", re.S | re.M)
 
 

@@ -320,3 +320,35 @@ def test_inbetween_weights_strictly_inside_the_target(weights, tmp_path):
                          tmp_path)
     assert result.returncode == 2
     assert "--inbetweens" in result.stderr
+
+
+def test_two_ranks_write_the_serial_cache(finger_animation, tmp_path):
+    """Under mpirun every rank solves its chunk of frames and rank 0 writes the one file."""
+    import shutil
+    mpirun = shutil.which("mpirun")
+    try:
+        import mpi4py  # noqa: F401
+    except ImportError:
+        mpi4py = None
+    if not mpirun or mpi4py is None:
+        pytest.skip("mpirun or mpi4py (python3-mpi4py) is missing: the MPI split is not tested")
+    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
+               OMPI_MCA_rmaps_base_oversubscribe="1")
+    launcher = [mpirun, "-np", "2"] + (["--allow-run-as-root"] if os.getuid() == 0 else []) + \
+        ["-x", "PYTHONPATH", PYTHON, "-m", "springblend"]
+    result = subprocess.run(launcher + ["animate", SOURCE, TARGET, "--channels",
+                                        str(finger_animation / "channels.csv"), "-o",
+                                        str(tmp_path / "mpi.usdc")],
+                            env=env, capture_output=True, text=True, timeout=600)
+    assert result.returncode == 0, result.stderr
+    assert "on 2 ranks" in result.stderr
+    _, serial_stage, serial = open_mesh(finger_animation / "anim.usdc")
+    _, ranks_stage, ranks = open_mesh(tmp_path / "mpi.usdc")  # (a stage lives while its prims)
+    assert ranks.GetPointsAttr().GetTimeSamples() == serial.GetPointsAttr().GetTimeSamples()
+    scale = diagonal(surface_points(SOURCE))
+    worst = max(float(numpy.linalg.norm(numpy.array(ranks.GetPointsAttr().Get(t)) -
+                                        numpy.array(serial.GetPointsAttr().Get(t)), axis=1).max())
+                for t in serial.GetPointsAttr().GetTimeSamples()) / scale
+    print(f"2 ranks against serial: largest difference {worst:.2e} of the diagonal")
+    assert worst < 1e-5
+    assert os.listdir(tmp_path) == ["mpi.usdc"]
