@@ -17,9 +17,11 @@
 #include "vtkTable.h"
 
 #include "springblend/geometry/Geometry.h"
+#include "springblend/geometry/SelfIntersection.h"
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 
 vtkStandardNewMacro(vtkBlendDistortionFilter);
 
@@ -147,12 +149,24 @@ int vtkBlendDistortionFilter::RequestData(
   column("AreaError", metrics.AreaError);
   column("TriangleAreaDistortionMean", metrics.TriangleAreaDistortionMean);
   column("TriangleAreaDistortionMax", metrics.TriangleAreaDistortionMax);
+  column("TrianglesLeftOut", metrics.TrianglesLeftOut);
+  // Triangles that cross another one (the peers' "self-intersecting faces").
+  std::set<int> crossing;
+  for (const auto& pair : springblend::SelfIntersectingTrianglePairs(blend, triangles))
+  {
+    crossing.insert(pair.first);
+    crossing.insert(pair.second);
+  }
+  column("SelfIntersectingTriangles", static_cast<double>(crossing.size()));
   column("EdgeStrainMean", strains.size() ? strains.cwiseAbs().mean() : 0.0);
   column("EdgeStrainMax", strains.size() ? strains.cwiseAbs().maxCoeff() : 0.0);
   // What a blend with exactly the interpolated edge lengths would have (no shape needed).
-  const Eigen::VectorXd bound =
-    springblend::InterpolatedLengthAreaDistortion(triangles, references, weights);
-  column("InterpolatedLengthTriangleAreaDistortionMean", bound.size() ? bound.mean() : 0.0);
+  double boundMean = 0.0, boundMax = 0.0;
+  int boundLeftOut = 0;
+  springblend::FiniteMeanAndMax(
+    springblend::InterpolatedLengthAreaDistortion(triangles, references, weights), boundMean,
+    boundMax, boundLeftOut);
+  column("InterpolatedLengthTriangleAreaDistortionMean", boundMean);
 
   // The triangulated surface, coloured.
   vtkNew<vtkPoints> points;

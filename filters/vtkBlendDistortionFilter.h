@@ -14,13 +14,16 @@
  * - input 1 (vtkPolyData, repeatable): the reference shapes, source first.
  * - output 0 (vtkTable): one row with columns `VolumeError` (V / V* - 1), `AreaError`
  *   (A / A* - 1), `TriangleAreaDistortionMean` and `TriangleAreaDistortionMax`
- *   (|A_f / A*_f - 1|), `EdgeStrainMean` and `EdgeStrainMax` (|L_e / L*_e - 1| over the
+ *   (|A_f / A*_f - 1|), `TrianglesLeftOut` (triangles whose reference area A*_f is not
+ *   positive, left out of that mean and max: extrapolating weights),
+ *   `SelfIntersectingTriangles` (triangles that cross another one), `EdgeStrainMean` and
+ *   `EdgeStrainMax` (|L_e / L*_e - 1| over the
  *   surface edges), `InterpolatedLengthTriangleAreaDistortionMean` (the mean triangle area
  *   distortion of a blend whose edges had exactly the interpolated lengths sum_k w_k L_k: the
  *   bound of any method that interpolates lengths, such as the spring blend, on this metric).
  * - output 1 (vtkPolyData): the blended surface, triangulated as the metrics see it, with
- *   cell data `AreaDistortion` and point data `EdgeStrain` (the largest |edge strain| at the
- *   point), ready to colour.
+ *   cell data `AreaDistortion` (NaN on the triangles left out) and point data `EdgeStrain`
+ *   (the largest |edge strain| at the point), ready to colour.
  *
  * The weights are `Weights` (one per reference, source first) or, for two references,
  * (1 - Alpha, Alpha).

@@ -211,6 +211,7 @@ void AddDistortion(
   // The worst triangle, under the name the summaries use.
   AddFieldValue(
     fieldData, (p + "MaxTriangleDistortion").c_str(), metrics.TriangleAreaDistortionMax);
+  AddFieldValue(fieldData, (p + "TrianglesLeftOut").c_str(), metrics.TrianglesLeftOut);
 }
 
 vtkSmartPointer<vtkFieldData> MakeFieldData(const BlendOutputs& blend)

@@ -11,6 +11,7 @@ set(springblend_python_files
   messages.py
   animate.py
   bake.py
+  peers.py
   rig.py
   usd.py)
 set(springblend_python_outputs)

@@ -21,12 +21,27 @@ from .SpringBlendFilters import vtkBlendDistortionFilter
 
 # tri_area_bound: the mean triangle area distortion a blend with exactly the interpolated edge
 # lengths would have (the same for both methods: the bound of any length-interpolating blend).
+# tri_left_out: triangles left out of tri_area_mean and tri_area_max, their reference area not
+# being positive (extrapolating weights; docs/method.md, section 9).
+# self_intersecting: triangles that cross another one. Methods: spring, linear and, with
+# peers, arap (springblend.peers).
 COLUMNS = ["alpha", "method", "volume_error", "area_error", "tri_area_mean", "tri_area_max",
-           "edge_strain_max", "tri_area_bound", "iterations", "seconds"]
+           "tri_left_out", "edge_strain_max", "tri_area_bound", "self_intersecting",
+           "iterations", "seconds"]
 
 
 def points_of(data):
     return vtk_to_numpy(data.GetPoints().GetData()).astype(float)
+
+
+def surface_with(points, cells_of):
+    """vtkPolyData with `points` (#P by 3) and the polygons of `cells_of`."""
+    vtk_points = vtkPoints()
+    vtk_points.SetData(numpy_to_vtk(np.ascontiguousarray(points, dtype=float), deep=True))
+    surface = vtkPolyData()
+    surface.SetPoints(vtk_points)
+    surface.SetPolys(cells_of.GetPolys())
+    return surface
 
 
 def linear_blend(spring_surface):
@@ -40,13 +55,7 @@ def linear_blend(spring_surface):
     displacement = spring_surface.GetPointData().GetArray("Displacement")
     if displacement is None or spring_surface.GetNumberOfPoints() == 0:
         raise RuntimeError("the spring blend has no Displacement to take the linear blend from")
-    coordinates = points_of(spring_surface) - vtk_to_numpy(displacement)
-    points = vtkPoints()
-    points.SetData(numpy_to_vtk(np.ascontiguousarray(coordinates), deep=True))
-    blend = vtkPolyData()
-    blend.SetPoints(points)
-    blend.SetPolys(spring_surface.GetPolys())
-    return blend
+    return surface_with(points_of(spring_surface) - vtk_to_numpy(displacement), spring_surface)
 
 
 def measure(blend, shapes, weights):
@@ -72,8 +81,10 @@ def _row(alpha, method, m, iterations, seconds):
                 area_error=f"{m['AreaError']:.6e}",
                 tri_area_mean=f"{m['TriangleAreaDistortionMean']:.6e}",
                 tri_area_max=f"{m['TriangleAreaDistortionMax']:.6e}",
+                tri_left_out=int(m["TrianglesLeftOut"]),
                 edge_strain_max=f"{m['EdgeStrainMax']:.6e}",
                 tri_area_bound=f"{m['InterpolatedLengthTriangleAreaDistortionMean']:.6e}",
+                self_intersecting=int(m["SelfIntersectingTriangles"]),
                 iterations=iterations,
                 seconds=f"{seconds:.4f}")
 
@@ -83,15 +94,25 @@ def _status_line(text):
     sys.stderr.flush()
 
 
-def analyze(blend_filter, shapes, alphas, out_dir, status=None):
+def map_alpha_of(alphas):
+    """The alpha the maps (and the peers' table) show: 0.5, or the one alpha."""
+    return alphas[0] if len(alphas) == 1 else 0.5
+
+
+def analyze(blend_filter, shapes, alphas, out_dir, status=None, peers=False):
     """Sweep `blend_filter` (a configured vtkSpringBlendFilter) over `alphas`; returns the rows.
 
     The maps show Alpha 0.5, or the one alpha when `alphas` holds one. `status(text)` shows the
-    progress line of each step (default: redrawn on stderr)."""
+    progress line of each step (default: redrawn on stderr). With `peers`, the
+    as-rigid-as-possible interpolation (springblend.peers) is measured too (method "arap")."""
     status = status or _status_line
     os.makedirs(out_dir, exist_ok=True)
-    map_alpha = alphas[0] if len(alphas) == 1 else 0.5
+    map_alpha = map_alpha_of(alphas)
     rows, maps = [], {}
+    if peers:
+        from . import peers as peer_methods
+        shape_points = [points_of(s) for s in shapes]
+        triangles = peer_methods.fan_triangles(shapes[0])
     start = time.perf_counter()
     for i, alpha in enumerate(alphas):
         spring, linear, pair = _measure_both(blend_filter, shapes, alpha)
@@ -99,6 +120,12 @@ def analyze(blend_filter, shapes, alphas, out_dir, status=None):
         rows.append(_row(alpha, "spring", spring, int(fd.GetArray("Iterations").GetValue(0)),
                          fd.GetArray("SolveSeconds").GetValue(0)))
         rows.append(_row(alpha, "linear", linear, 0, pair["linear_seconds"]))
+        if peers:
+            t0 = time.perf_counter()
+            arap = peer_methods.arap_blend(shape_points, triangles, (1.0 - alpha, alpha))
+            seconds = time.perf_counter() - t0
+            measured, _ = measure(surface_with(arap, shapes[0]), shapes, (1.0 - alpha, alpha))
+            rows.append(_row(alpha, "arap", measured, 0, seconds))
         if abs(alpha - map_alpha) < 1e-9:
             maps = pair
         status(f"[{i + 1:3d}/{len(alphas)}] alpha {alpha:6.3f}  volume error: spring "
@@ -136,12 +163,39 @@ def summary(rows):
     """A small terminal table: the largest errors over alpha of each method."""
     lines = [f"{'method':8s} {'max |volume|':>13s} {'max |area|':>11s} {'max tri mean':>13s} "
              f"{'max tri max':>12s} {'max edge':>9s}"]
-    for method in ("spring", "linear"):
+    for method in ("spring", "linear", "arap"):
         r = [x for x in rows if x["method"] == method]
+        if not r:
+            continue
         worst = lambda key: max(abs(float(x[key])) for x in r)  # noqa: E731
         lines.append(f"{method:8s} {100 * worst('volume_error'):12.3f}% {100 * worst('area_error'):10.3f}% "
                      f"{100 * worst('tri_area_mean'):12.3f}% {100 * worst('tri_area_max'):11.2f}% "
                      f"{100 * worst('edge_strain_max'):8.2f}%")
+    left_out = max(int(x["tri_left_out"]) for x in rows)
+    if left_out:
+        lines.append(f"({left_out} triangles left out of the triangle figures where their "
+                     "reference area is not positive: extrapolating weights)")
+    return "\n".join(lines)
+
+
+PEER_NAMES = {"linear": "linear blend", "arap": "ARAP interpolation",
+              "spring": "spring blend"}
+
+
+def peer_table(rows, alpha):
+    """The methods side by side at `alpha`, as a Markdown table: volume error, mean and worst
+    triangle area distortion, triangles that cross another one, seconds."""
+    lines = [f"| at alpha {alpha:g} | volume error | mean triangle area distortion | worst "
+             "triangle | self-intersecting triangles | seconds |", "|---|---|---|---|---|---|"]
+    for method in ("linear", "arap", "spring"):
+        row = next((x for x in rows if x["method"] == method
+                    and abs(float(x["alpha"]) - alpha) < 1e-9), None)
+        if row is None:
+            continue
+        lines.append(f"| {PEER_NAMES[method]} | {100 * float(row['volume_error']):+.3f} % | "
+                     f"{100 * float(row['tri_area_mean']):.3f} % | "
+                     f"{100 * float(row['tri_area_max']):.2f} % | {row['self_intersecting']} | "
+                     f"{float(row['seconds']):.3f} |")
     return "\n".join(lines)
 
 
@@ -159,10 +213,12 @@ def plot_errors(rows, path):
               ("edge_strain_max", "largest edge strain (%)")]
     fig, axes = plt.subplots(2, 2, figsize=(9, 6.5), sharex=True)
     for ax, (key, label) in zip(axes.flat, panels):
-        for method, style in (("linear", "o--"), ("spring", "s-")):
+        for method, style in (("linear", "o--"), ("arap", "^-."), ("spring", "s-")):
             r = [x for x in rows if x["method"] == method]
+            if not r:
+                continue
             ax.plot([float(x["alpha"]) for x in r], [100 * abs(float(x[key])) for x in r], style,
-                    label=f"{method} blend", markersize=4)
+                    label=PEER_NAMES[method], markersize=4)
         if key == "tri_area_mean":
             r = [x for x in rows if x["method"] == "spring"]
             ax.plot([float(x["alpha"]) for x in r], [100 * float(x["tri_area_bound"]) for x in r],
@@ -173,7 +229,9 @@ def plot_errors(rows, path):
     for ax in axes[1]:
         ax.set_xlabel("Alpha")
     axes[0, 0].legend()
-    fig.suptitle("Distortion of the spring blend and the linear blend")
+    fig.suptitle("Distortion of the spring blend and its peers" if any(
+        x["method"] == "arap" for x in rows) else
+        "Distortion of the spring blend and the linear blend")
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
@@ -184,21 +242,51 @@ def _triangles(surface):
     return cells
 
 
-def view_axes(points):
+def view_axes(points, facing=None):
     """The rows of a rotation that shows `points` (#P by 3) upright: row 0 (horizontal) along
     the principal axis of the largest extent, row 1 (vertical) along the second, row 2 toward
     the viewer (right-handed). Each in-plane axis points the way of the world axis it follows
-    most (a model with +Y up stays upright when its height is its second extent)."""
+    most (a model with +Y up stays upright when its height is its second extent); a shape whose
+    largest extent is within 30 degrees of world +Y and at most 1.6 times its second (a head,
+    a standing figure) stands upright instead of lying on its side. With `facing` (a vector),
+    the viewer is on the side it points to: the map shows where its distorted triangles face
+    (a face from the front where its expression moves it, not the back of its head)."""
     centered = points - points.mean(axis=0)
     _, _, axes = np.linalg.svd(centered, full_matrices=False)
     extents = np.ptp(centered @ axes.T, axis=0)
-    axes = axes[np.argsort(-extents, kind="stable")]
+    order = np.argsort(-extents, kind="stable")
+    axes, extents = axes[order], extents[order]
+    if abs(axes[0, 1]) > np.cos(np.radians(30)) and extents[0] <= 1.6 * extents[1]:
+        axes[[0, 1]] = axes[[1, 0]]
     for row in range(2):
         dominant = int(np.argmax(np.abs(axes[row])))
         if axes[row, dominant] < 0:
             axes[row] = -axes[row]
     axes[2] = np.cross(axes[0], axes[1])
+    if facing is not None and np.dot(facing, axes[2]) < 0:
+        axes[0], axes[2] = -axes[0], -axes[2]  # turned about the vertical: still upright
     return axes
+
+
+def distorted_facing(points, triangles, distortion):
+    """Where the distorted triangles face: the sum of their area-weighted normals, each
+    weighted by its distortion (left-out triangles count nothing)."""
+    a, b, c = (points[triangles[:, i]] for i in range(3))
+    normals = np.cross(b - a, c - a)  # area-weighted
+    return np.nan_to_num(distortion) @ normals
+
+
+def colour_scale(values):
+    """A logarithmic colour scale (in %) that separates the distortions: from the 2nd to the
+    99.5th percentile of the finite values (at most 1000 to 1 wide), and its bar label."""
+    from matplotlib.colors import LogNorm
+    finite = 100 * values[np.isfinite(values)]
+    positive = finite[finite > 0]
+    high = max(float(np.percentile(positive, 99.5)) if len(positive) else 1.0, 1e-6)
+    low = max(float(np.percentile(positive, 2)) if len(positive) else high / 1000, high / 1000)
+    label = (f"triangle area distortion (%), log scale, clipped to {low:.2g}-{high:.2g} "
+             "(2nd-99.5th percentile)")
+    return LogNorm(vmin=low, vmax=max(high, low * 10), clip=True), label
 
 
 def map_figure(maps, alpha=0.5):
@@ -207,11 +295,18 @@ def map_figure(maps, alpha=0.5):
     from matplotlib.collections import PolyCollection
     spring_points = points_of(maps["spring"])
     center = spring_points.mean(axis=0)
-    axes = view_axes(spring_points)
+    triangles = _triangles(maps["spring"])
     values = [vtk_to_numpy(maps[m].GetCellData().GetArray("AreaDistortion")) for m in ("spring", "linear")]
-    vmax = max(float(np.percentile(np.concatenate(values), 99)), 1e-6)
+    axes = view_axes(spring_points, distorted_facing(spring_points, triangles,
+                                                     values[0] + values[1]))
+    extent = np.ptp((spring_points - center) @ axes[:2].T, axis=0)
+    tall = extent[1] > extent[0]  # panels side by side for a tall shape, stacked for a long one
+    norm, label = colour_scale(np.concatenate(values))
+    colours = plt.get_cmap("viridis").copy()
+    colours.set_bad("lightgray")  # triangles left out: no reference area (extrapolation)
     # Constrained layout keeps the colour bar beside the panels, clear of the titles.
-    fig, panels = plt.subplots(2, 1, figsize=(9, 7.5), layout="constrained")
+    fig, panels = plt.subplots(1, 2, figsize=(11, 6.5), layout="constrained") if tall else \
+        plt.subplots(2, 1, figsize=(9, 7.5), layout="constrained")
     collection = None
     for ax, method, value in zip(panels, ("spring", "linear"), values):
         p = (points_of(maps[method]) - center) @ axes.T
@@ -219,17 +314,19 @@ def map_figure(maps, alpha=0.5):
         depth = p[tris, 2].mean(axis=1)
         order = np.argsort(depth)  # far to near: the viewer is on +row 2
         polygons = p[tris[order]][:, :, :2]
-        collection = PolyCollection(polygons, array=100 * value[order], cmap="viridis",
-                                    edgecolors="none")
-        collection.set_clim(0, 100 * vmax)
+        collection = PolyCollection(polygons, array=np.ma.masked_invalid(100 * value[order]),
+                                    cmap=colours, norm=norm, edgecolors="none")
         ax.add_collection(collection)
         ax.autoscale_view()
         ax.set_aspect("equal")
         ax.set_axis_off()
-        ax.set_title(f"{method} blend at Alpha {alpha:g}: triangle area distortion mean "
-                     f"{100 * value.mean():.2f} %, max {100 * value.max():.1f} %")
-    fig.colorbar(collection, ax=list(panels), shrink=0.8, location="right",
-                 label="triangle area distortion (%)")
+        left_out = int(np.count_nonzero(~np.isfinite(value)))
+        title = (f"{method} blend at Alpha {alpha:g}\ntriangle area distortion mean "
+                 f"{100 * np.nanmean(value):.2f} %, max {100 * np.nanmax(value):.1f} %")
+        if left_out:
+            title += f"\n({left_out} left out, grey: no reference area)"
+        ax.set_title(title)
+    fig.colorbar(collection, ax=list(panels), shrink=0.8, location="right", label=label)
     return fig
 
 

@@ -4,7 +4,7 @@
     python3 -m springblend blend SOURCE TARGET [--steps N | --alpha A] [--obstacle F]... [--anchors IDS|FILE] -o DIR
     python3 -m springblend blend SOURCE TARGET1 TARGET2 ... --weights W0,W1,W2,... -o DIR
     python3 -m springblend demo [-o DIR] [--steps N]
-    python3 -m springblend analyze SOURCE TARGET [--steps N | --alpha A] [--obstacle F]... -o DIR
+    python3 -m springblend analyze SOURCE TARGET [--steps N | --alpha A] [--peers] [--obstacle F]... -o DIR
     python3 -m springblend bake SOURCE TARGET... [--inbetweens 0.25,0.5,0.75] -o RIG.usd
 
 `blend` writes one .vtu per step with a .pvd collection (ParaView opens it as an animation),
@@ -230,6 +230,10 @@ def summary(rows):
         triangle = max(float(x["tri_area_max"]) for x in r)
         text = (f"{method} blend: largest |volume error| {100 * volume:.3f} %, worst triangle "
                 f"area distortion {100 * triangle:.2f} %")
+        left_out = max(int(x["tri_left_out"]) for x in r)
+        if left_out:
+            text += (f" ({left_out} triangles left out: their reference area is not positive "
+                     "at these weights)")
         inverted = [int(x["inverted_tets"]) for x in r if x["inverted_tets"] != ""]
         if inverted:
             text += f", inverted tets {max(inverted)}"
@@ -261,7 +265,8 @@ def run_analyze(args, progress=None):
         messages.check()
         output.make()
         rows = analysis.analyze(blend, [source] + targets, alphas, output.path,
-                                status=lambda text: progress.show(text, result=True))
+                                status=lambda text: progress.show(text, result=True),
+                                peers=args.peers)
         messages.check()
     except BaseException:
         progress.finish(erase=True)
@@ -269,6 +274,8 @@ def run_analyze(args, progress=None):
         raise
     progress.finish()
     print(analysis.summary(rows))
+    if args.peers:
+        print(analysis.peer_table(rows, analysis.map_alpha_of(alphas)))
     print(f"wrote {args.output}/distortion.csv, distortion.png and distortion-map.png")
     return 0
 
@@ -383,6 +390,9 @@ def make_parser():
     analyze.add_argument("source", help="source " + SHAPE_HELP)
     analyze.add_argument("target", help="target surface with the source's points and cells")
     _add_alpha_options(analyze, weights=False)
+    analyze.add_argument("--peers", action="store_true",
+                         help="measure the as-rigid-as-possible interpolation (Xu et al. 2005) "
+                         "too, and print the methods side by side")
     analyze.add_argument("-o", "--output", required=True, help="output folder")
     rig.add_rig_options(analyze)
     _add_contact_options(analyze)

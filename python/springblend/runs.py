@@ -14,8 +14,8 @@ from . import meshio, rig
 from .messages import SpringBlendError
 
 REPORT_COLUMNS = ["step", "alpha", "weights", "method", "converged", "iterations", "seconds",
-                  "volume_error", "area_error", "tri_area_mean", "tri_area_max", "inverted_tets",
-                  "max_penetration", "contact_points", "self_intersections"]
+                  "volume_error", "area_error", "tri_area_mean", "tri_area_max", "tri_left_out",
+                  "inverted_tets", "max_penetration", "contact_points", "self_intersections"]
 
 # The command-line options that set a filter property, and its setter.
 FILTER_OPTIONS = {"tolerance": "SetTolerance", "max_iterations": "SetMaxIterations",
@@ -268,6 +268,7 @@ def report_rows(step, alpha, weights, mesh):
                   area_error=f"{field(mesh, 'AreaError'):.6e}",
                   tri_area_mean=f"{field(mesh, 'TriangleAreaDistortionMean'):.6e}",
                   tri_area_max=f"{field(mesh, 'TriangleAreaDistortionMax'):.6e}",
+                  tri_left_out=int(field(mesh, "TrianglesLeftOut", 0)),
                   inverted_tets="" if inverted is None else int(inverted),
                   max_penetration=f"{field(mesh, 'MaxPenetration'):.3e}",
                   contact_points=int(field(mesh, "ContactPoints", 0)),
@@ -277,6 +278,7 @@ def report_rows(step, alpha, weights, mesh):
                   area_error=f"{field(mesh, 'LinearAreaError'):.6e}",
                   tri_area_mean=f"{field(mesh, 'LinearTriangleAreaDistortionMean'):.6e}",
                   tri_area_max=f"{field(mesh, 'LinearTriangleAreaDistortionMax'):.6e}",
+                  tri_left_out=int(field(mesh, "LinearTrianglesLeftOut", 0)),
                   inverted_tets="" if linear_inverted is None else int(linear_inverted),
                   max_penetration="", contact_points="", self_intersections="")
     return [spring, linear]

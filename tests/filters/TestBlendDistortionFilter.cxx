@@ -111,3 +111,56 @@ TEST(BlendDistortionFilter, MismatchedReferenceIsAnError)
     << messages->AllErrors();
   EXPECT_EQ(filter->GetMetricsOutput()->GetNumberOfColumns(), 0);
 }
+
+TEST(BlendDistortionFilter, TrianglesWithoutAPositiveReferenceAreaAreLeftOutAndCounted)
+{
+  // Two separate right triangles of area 0.5; in the second reference the first is squeezed to
+  // a tenth of its area and the second doubled. Weights (-0.25, 1.25) extrapolate the first's
+  // reference area to -0.25 * 0.5 + 1.25 * 0.05 < 0; the second's stays positive.
+  Surface pair;
+  pair.Points.resize(6, 3);
+  pair.Points << 0, 0, 0, 1, 0, 0, 0, 1, 0, 3, 0, 0, 4, 0, 0, 3, 1, 0;
+  pair.Triangles.resize(2, 3);
+  pair.Triangles << 0, 1, 2, 3, 4, 5;
+  Surface changed = pair;
+  changed.Points(1, 0) = 0.1;
+  changed.Points(4, 0) = 5.0;
+  vtkNew<vtkBlendDistortionFilter> filter;
+  filter->SetBlendData(ToPolyData(pair));
+  filter->AddReferenceData(ToPolyData(pair));
+  filter->AddReferenceData(ToPolyData(changed));
+  filter->SetWeights({ -0.25, 1.25 });
+  filter->Update();
+  EXPECT_EQ(Metric(filter, "TrianglesLeftOut"), 1.0);
+  vtkDataArray* distortion = filter->GetSurfaceOutput()->GetCellData()->GetArray("AreaDistortion");
+  ASSERT_NE(distortion, nullptr);
+  EXPECT_TRUE(std::isnan(distortion->GetTuple1(0)));
+  // The second: area 0.5 against -0.25 * 0.5 + 1.25 * 1 = 1.125.
+  const double second = std::abs(0.5 / 1.125 - 1.0);
+  EXPECT_NEAR(distortion->GetTuple1(1), second, 1e-12);
+  EXPECT_NEAR(Metric(filter, "TriangleAreaDistortionMax"), second, 1e-12);
+  EXPECT_NEAR(Metric(filter, "TriangleAreaDistortionMean"), second, 1e-12);
+  EXPECT_TRUE(std::isfinite(Metric(filter, "InterpolatedLengthTriangleAreaDistortionMean")));
+  // Interpolation (no negative weight) leaves nothing out.
+  filter->SetWeights({ 0.5, 0.5 });
+  filter->Update();
+  EXPECT_EQ(Metric(filter, "TrianglesLeftOut"), 0.0);
+}
+
+TEST(BlendDistortionFilter, CountsTheTrianglesThatCrossAnother)
+{
+  // The cube is closed and clean; pushing one top corner through the bottom makes the top's
+  // triangles at that corner cross the bottom face.
+  const Surface cube = Cube();
+  vtkNew<vtkBlendDistortionFilter> filter;
+  filter->SetBlendData(ToPolyData(cube));
+  filter->AddReferenceData(ToPolyData(cube));
+  filter->AddReferenceData(ToPolyData(cube));
+  filter->Update();
+  EXPECT_EQ(Metric(filter, "SelfIntersectingTriangles"), 0.0);
+  Surface folded = cube;
+  folded.Points.row(6) << 0.6, 0.6, -0.5; // corner (1, 1, 1) below the bottom (z = 0)
+  filter->SetBlendData(ToPolyData(folded));
+  filter->Update();
+  EXPECT_GT(Metric(filter, "SelfIntersectingTriangles"), 0.0);
+}

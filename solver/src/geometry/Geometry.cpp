@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <utility>
 
 namespace springblend
@@ -150,7 +151,32 @@ Eigen::VectorXd TriangleAreaDistortion(const Points& surface, const Triangles& t
   }
   const Eigen::VectorXd target = WeightedSum(referenceAreas, weights);
   const Eigen::VectorXd areas = TriangleAreas(surface, triangles);
-  return (areas.array() / target.array() - 1.0).abs().matrix();
+  Eigen::VectorXd distortion(areas.size());
+  for (Eigen::Index f = 0; f < areas.size(); ++f)
+  {
+    // Extrapolating weights can make a reference area zero or negative: no distortion then.
+    distortion[f] = target[f] > 0.0 ? std::abs(areas[f] / target[f] - 1.0)
+                                    : std::numeric_limits<double>::quiet_NaN();
+  }
+  return distortion;
+}
+
+void FiniteMeanAndMax(const Eigen::VectorXd& values, double& mean, double& max, int& leftOut)
+{
+  double sum = 0.0;
+  int count = 0;
+  mean = max = 0.0;
+  for (Eigen::Index i = 0; i < values.size(); ++i)
+  {
+    if (std::isfinite(values[i]))
+    {
+      sum += values[i];
+      max = count == 0 ? values[i] : std::max(max, values[i]);
+      ++count;
+    }
+  }
+  mean = count > 0 ? sum / count : 0.0;
+  leftOut = static_cast<int>(values.size()) - count;
 }
 
 Eigen::VectorXd InterpolatedLengthAreaDistortion(const Triangles& triangles,
@@ -181,7 +207,8 @@ Eigen::VectorXd InterpolatedLengthAreaDistortion(const Triangles& triangles,
     const double a = l[0], b = l[1], c = l[2];
     const double product = (a + (b + c)) * (c - (a - b)) * (c + (a - b)) * (a + (b - c));
     const double area = product > 0.0 ? 0.25 * std::sqrt(product) : 0.0;
-    distortion[f] = target[f] != 0.0 ? std::abs(area / target[f] - 1.0) : 0.0;
+    distortion[f] =
+      target[f] > 0.0 ? std::abs(area / target[f] - 1.0) : std::numeric_limits<double>::quiet_NaN();
   }
   return distortion;
 }
@@ -199,13 +226,9 @@ DistortionMetrics ComputeDistortion(const Points& surface, const Triangles& tria
   }
   metrics.VolumeError = SignedVolume(surface, triangles) / targetVolume - 1.0;
   metrics.AreaError = SurfaceArea(surface, triangles) / targetArea - 1.0;
-  const Eigen::VectorXd distortion =
-    TriangleAreaDistortion(surface, triangles, references, weights);
-  if (distortion.size() > 0)
-  {
-    metrics.TriangleAreaDistortionMean = distortion.mean();
-    metrics.TriangleAreaDistortionMax = distortion.maxCoeff();
-  }
+  FiniteMeanAndMax(TriangleAreaDistortion(surface, triangles, references, weights),
+    metrics.TriangleAreaDistortionMean, metrics.TriangleAreaDistortionMax,
+    metrics.TrianglesLeftOut);
   return metrics;
 }
 

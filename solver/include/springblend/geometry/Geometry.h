@@ -70,6 +70,9 @@ struct DistortionMetrics
   double AreaError = 0.0;                  ///< A(x) / A* - 1
   double TriangleAreaDistortionMean = 0.0; ///< mean |A_f(x) / A*_f - 1|
   double TriangleAreaDistortionMax = 0.0;  ///< max |A_f(x) / A*_f - 1|
+  /// Triangles left out of the mean and the max: their reference area A*_f is not positive
+  /// (extrapolating weights past a shape where they shrink), so no distortion is defined.
+  int TrianglesLeftOut = 0;
 };
 
 /// Metrics of `surface` against references: V* = sum_k w_k V_k, A* = sum_k w_k A_k and
@@ -77,17 +80,22 @@ struct DistortionMetrics
 DistortionMetrics ComputeDistortion(const Points& surface, const Triangles& triangles,
   const std::vector<const Points*>& references, const std::vector<double>& weights);
 
-/// Per-triangle area distortion |A_f(x) / A*_f - 1|.
+/// Per-triangle area distortion |A_f(x) / A*_f - 1|; NaN where A*_f is not positive.
 Eigen::VectorXd TriangleAreaDistortion(const Points& surface, const Triangles& triangles,
   const std::vector<const Points*>& references, const std::vector<double>& weights);
 
 /// Per triangle, the area distortion a blend would have if its edges had exactly the
 /// interpolated lengths L* = sum_k w_k L_k: |Heron(L*) / A*_f - 1| (Heron's area is 0 where
-/// the lengths form no triangle, so the distortion is 1 there; 0 where A*_f is 0). The bound
+/// the lengths form no triangle, so the distortion is 1 there; NaN where A*_f is not
+/// positive). The bound
 /// below which no method that interpolates edge lengths gets on this metric: where shapes
 /// stretch rather than rotate, it is close to the linear blend's distortion.
 Eigen::VectorXd InterpolatedLengthAreaDistortion(const Triangles& triangles,
   const std::vector<const Points*>& references, const std::vector<double>& weights);
+
+/// The mean and the largest of the finite `values` (0 and 0 where none is), and how many are
+/// not finite (left out: the NaN of the distortions above).
+void FiniteMeanAndMax(const Eigen::VectorXd& values, double& mean, double& max, int& leftOut);
 
 /// The unique edges of a triangle list, each (smaller id, larger id), in a stable order.
 Eigen::Matrix<int, Eigen::Dynamic, 2, Eigen::RowMajor> UniqueEdges(const Triangles& triangles);
