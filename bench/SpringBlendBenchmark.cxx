@@ -3,8 +3,9 @@
 // sweep on one filter instance, with Newton iterations and factorizations per step and the
 // peak memory. Prints figures; asserts nothing.
 //
-//   springblend_bench [--steps N] [--repetitions R] [--volume-stiffness K] [--method
-//   newton|laplacian|factored] SOURCE TARGET [...] springblend_bench --scaling [--steps N]
+//   springblend_bench [--steps N] [--repetitions R] [--volume-stiffness K] [--area-stiffness K]
+//   [--method newton|laplacian|factored] SOURCE TARGET [...] springblend_bench --scaling [--steps
+//   N]
 //   [--smallest SURFACE_POINTS] [--largest SURFACE_POINTS] (default 100000: the last row)
 //
 // --scaling blends a straight bar into a bent one (90 degrees) at growing resolutions and
@@ -60,8 +61,10 @@ struct Sweep
   std::string FirstPath;     ///< field SolvePath of the first update
 };
 
-/// The filter's VolumeStiffness for every sweep; negative: the filter's default.
+/// The filter's VolumeStiffness and AreaStiffness for every sweep; negative: the filter's
+/// default.
 double VolumeStiffness = -1.0;
+double AreaStiffness = -1.0;
 /// The filter's EquilibriumMethod for every sweep; negative: the filter's default.
 int Method = -1;
 /// The filter's LinearSolver for every sweep; negative: the filter's default.
@@ -73,6 +76,10 @@ Sweep RunSweep(vtkPolyData* source, vtkPolyData* target, int steps, const std::s
   if (VolumeStiffness >= 0.0)
   {
     filter->SetVolumeStiffness(VolumeStiffness);
+  }
+  if (AreaStiffness >= 0.0)
+  {
+    filter->SetAreaStiffness(AreaStiffness);
   }
   if (Method >= 0)
   {
@@ -254,6 +261,10 @@ int main(int argc, char* argv[])
     {
       VolumeStiffness = std::atof(argv[++i]);
     }
+    else if (!std::strcmp(argv[i], "--area-stiffness") && i + 1 < argc)
+    {
+      AreaStiffness = std::atof(argv[++i]);
+    }
     else if (!std::strcmp(argv[i], "--scaling"))
     {
       scaling = true;
@@ -278,7 +289,8 @@ int main(int argc, char* argv[])
   if (files.size() < 2 || files.size() % 2)
   {
     std::fprintf(stderr,
-      "usage: %s [--steps N] [--repetitions R] [--volume-stiffness K] [--method "
+      "usage: %s [--steps N] [--repetitions R] [--volume-stiffness K] [--area-stiffness K] "
+      "[--method "
       "newton|laplacian|factored] [--linear cholesky|multigrid] SOURCE TARGET [...]\n"
       "       %s --scaling [--smallest SURFACE_POINTS] [--largest SURFACE_POINTS] [...]\n",
       argv[0], argv[0]);

@@ -169,6 +169,7 @@ vtkSpringBlendFilter::vtkSpringBlendFilter()
   this->EquilibriumMethod = static_cast<int>(solve.Method);
   this->LinearSolver = static_cast<int>(solve.Linear);
   this->VolumeStiffness = springblend::SpringBlender::DefaultVolumeStiffness;
+  this->AreaStiffness = springblend::SpringBlender::DefaultAreaStiffness;
   this->SelfCollision = selfContact.Enabled;
   this->SelfContactDistance = selfContact.Distance;
   this->ContactTolerance = springblend::ContactOptions().Tolerance;
@@ -453,6 +454,7 @@ void vtkSpringBlendFilter::Blend(
   this->UpdateRig(inputVector);
   this->UpdateAnchors(!obstacles.empty());
   impl.Blender.SetVolumeStiffness(this->VolumeStiffness);
+  impl.Blender.SetAreaStiffness(this->AreaStiffness);
   springblend::SelfContactOptions selfContact;
   selfContact.Enabled = this->SelfCollision;
   selfContact.Distance = this->SelfContactDistance;
@@ -590,6 +592,7 @@ void vtkSpringBlendFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaxIterations: " << this->MaxIterations << "\n";
   os << indent << "UseExactHessian: " << this->UseExactHessian << "\n";
   os << indent << "VolumeStiffness: " << this->VolumeStiffness << "\n";
+  os << indent << "AreaStiffness: " << this->AreaStiffness << "\n";
   os << indent << "EquilibriumMethod: " << this->EquilibriumMethod << "\n";
   os << indent << "LinearSolver: " << this->LinearSolver << "\n";
   os << indent << "SelfCollision: " << this->SelfCollision << "\n";

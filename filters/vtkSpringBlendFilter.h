@@ -276,10 +276,20 @@ public:
 
   ///@{
   /// Stiffness k_V of the volume term, which pulls every tet's volume to the blend of its
-  /// volumes in the shapes (docs/method.md): default 1.0, >= 0; 0 is the paper's pure spring
-  /// network. Volumetric networks only. A change re-solves without rebuilding the network.
+  /// volumes in the shapes (docs/method.md): default 5.0, >= 0; 0 with AreaStiffness 0 is the
+  /// paper's pure spring network. Volumetric networks only. A change re-solves without
+  /// rebuilding the network.
   vtkSetClampMacro(VolumeStiffness, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(VolumeStiffness, double);
+  ///@}
+
+  ///@{
+  /// Stiffness k_A of the area term, which pulls every surface triangle's area to the blend of
+  /// its areas in the shapes (docs/method.md): default 15.0, >= 0; 0 leaves the
+  /// areas to the springs (with VolumeStiffness 0: the paper's pure spring network). A rig
+  /// (weight maps, in-betweens) blends without it. A change re-solves without rebuilding.
+  vtkSetClampMacro(AreaStiffness, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(AreaStiffness, double);
   ///@}
 
   ///@{
@@ -417,6 +427,7 @@ protected:
   int MaxIterations;
   bool UseExactHessian;
   double VolumeStiffness;
+  double AreaStiffness;
   int EquilibriumMethod;
   int LinearSolver;
   bool SelfCollision;

@@ -560,12 +560,27 @@
                             label="Volume Stiffness"
                             command="SetVolumeStiffness"
                             number_of_elements="1"
-                            default_values="1.0">
+                            default_values="5.0">
         <DoubleRangeDomain name="range" min="0.0" />
         <Documentation>
           Stiffness of the volume term, which pulls every tet's volume to the
-          blend of its volumes in the shapes (default 1.0, at least 0; 0 is the
-          paper's pure spring network). Volumetric networks only.
+          blend of its volumes in the shapes (default 5.0, at least 0; 0 with
+          Area Stiffness 0 is the paper's pure spring network). Volumetric
+          networks only.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="AreaStiffness"
+                            label="Area Stiffness"
+                            command="SetAreaStiffness"
+                            number_of_elements="1"
+                            default_values="15.0">
+        <DoubleRangeDomain name="range" min="0.0" />
+        <Documentation>
+          Stiffness of the area term, which pulls every surface triangle's area
+          to the blend of its areas in the shapes (default 15.0, at least 0; 0
+          leaves the areas to the springs). A rig with weight maps or
+          in-betweens blends without it.
         </Documentation>
       </DoubleVectorProperty>
 
@@ -789,6 +804,7 @@
       <PropertyGroup label="Network">
         <Property name="StructureStiffness" />
         <Property name="VolumeStiffness" />
+        <Property name="AreaStiffness" />
         <Property name="BendingStiffness" />
         <Property name="NetworkMode" />
         <Property name="ShellThickness" />

@@ -9,6 +9,7 @@ add_library(springblend_solver STATIC
   src/geometry/Geometry.cpp
   src/geometry/RigidMotion.cpp
   src/geometry/SelfIntersection.cpp
+  src/energy/AreaTerm.cpp
   src/energy/Contact.cpp
   src/energy/InversionBarrier.cpp
   src/energy/SelfContact.cpp

@@ -148,8 +148,8 @@ TEST(SpringBlendFilter, FingerBlendKeepsVolumeAndAreaWithAllOutputs)
 TEST(SpringBlendFilter, TheVolumeTermKeepsTheVolumeWithinATenthOfAPercent)
 {
   // Finger at Alpha 0.5 (linear blend: -6.5 %): within 0.1 % with the default volume term, and
-  // closer than the pure spring network of the paper (VolumeStiffness 0), with no more
-  // triangle distortion on average. Changing VolumeStiffness re-solves, it does not rebuild.
+  // closer than without it (VolumeStiffness 0), for a little more triangle distortion on
+  // average. Changing VolumeStiffness re-solves, it does not rebuild.
   const Pair fingers = Fingers();
   vtkNew<MessageObserver> messages;
   auto filter = MakeFilter(fingers, messages);
@@ -163,9 +163,43 @@ TEST(SpringBlendFilter, TheVolumeTermKeepsTheVolumeWithinATenthOfAPercent)
   EXPECT_EQ(filter->GetNetworkBuildCount(), 1);
   EXPECT_LT(std::abs(withTerm), 1e-3);
   EXPECT_LT(std::abs(withTerm), 0.75 * std::abs(springsOnly));
-  EXPECT_LE(distortion, Field(filter->GetMeshOutput(), "TriangleAreaDistortionMean"));
-  EXPECT_LT(distortion, 9e-4);
+  // Keeping the tets costs the surface a little mean distortion, which the area term holds.
+  EXPECT_LE(distortion, 1.6 * Field(filter->GetMeshOutput(), "TriangleAreaDistortionMean"));
+  EXPECT_LT(distortion, 5e-4);
   EXPECT_EQ(Field(filter->GetMeshOutput(), "InvertedTets"), 0.0);
+  EXPECT_TRUE(messages->Errors.empty()) << messages->AllErrors();
+}
+
+TEST(SpringBlendFilter, TheAreaTermKeepsTheWorstTriangleWhereTheVolumeTermWouldSqueezeIt)
+{
+  // Finger at Alpha 0.5: with the volume term alone its most compressed knuckle triangle is
+  // about a tenth smaller than its interpolated area; the area term (the default) brings the
+  // worst triangle and the mean down by more than half, keeping the volume within 0.04 %, and
+  // it re-solves without rebuilding. Both terms off is the paper's pure spring network.
+  const Pair fingers = Fingers();
+  vtkNew<MessageObserver> messages;
+  auto filter = MakeFilter(fingers, messages);
+  EXPECT_GT(filter->GetAreaStiffness(), 0.0);
+  filter->SetAlpha(0.5);
+  filter->Update();
+  vtkUnstructuredGrid* mesh = filter->GetMeshOutput();
+  const double worst = Field(mesh, "TriangleAreaDistortionMax");
+  const double mean = Field(mesh, "TriangleAreaDistortionMean");
+  const double volume = Field(mesh, "VolumeError");
+  EXPECT_EQ(Field(mesh, "Converged"), 1.0);
+  filter->SetAreaStiffness(0.0);
+  filter->Update();
+  const double worstWithout = Field(filter->GetMeshOutput(), "TriangleAreaDistortionMax");
+  const double meanWithout = Field(filter->GetMeshOutput(), "TriangleAreaDistortionMean");
+  EXPECT_LT(worst, 0.5 * worstWithout);
+  EXPECT_LT(mean, 0.5 * meanWithout);
+  // The volume error grows a little (the area term pulls the surface, the tets pull back).
+  EXPECT_LT(std::abs(volume), 1.6 * std::abs(Field(filter->GetMeshOutput(), "VolumeError")));
+  EXPECT_LT(std::abs(volume), 4e-4);
+  filter->SetVolumeStiffness(0.0);
+  filter->Update();
+  EXPECT_GT(std::abs(Field(filter->GetMeshOutput(), "VolumeError")), 2.0 * std::abs(volume));
+  EXPECT_EQ(filter->GetNetworkBuildCount(), 1);
   EXPECT_TRUE(messages->Errors.empty()) << messages->AllErrors();
 }
 

@@ -11,6 +11,7 @@
 #include "linalg/ConjugateGradient.h"
 #include "linalg/HessianAssembly.h"
 
+#include "springblend/energy/AreaTerm.h"
 #include "springblend/energy/Contact.h"
 #include "springblend/energy/SpringEnergy.h"
 #include "springblend/energy/VolumeTerm.h"
@@ -201,6 +202,39 @@ TEST(Hessian, VolumeTermMatchesFiniteDifferencesOfItsGradient)
   const Points rotated = (x * rotation.transpose()).rowwise() + Eigen::RowVector3d(1.0, -2.0, 0.5);
   EXPECT_NEAR(
     volume.Energy(rotated, nullptr), volume.Energy(x, nullptr), 1e-12 * volume.Energy(x, nullptr));
+}
+
+TEST(Hessian, AreaTermMatchesFiniteDifferencesOfItsGradient)
+{
+  const Ball ball = MakeBall();
+  const Points x = Perturbed(ball.Rest, 0.06, 23);
+  const Eigen::VectorXd rest = ball.Network.Lengths(ball.Rest);
+  const Triangles& surface = ball.Network.SurfaceTriangles;
+  ASSERT_GT(surface.rows(), 0);
+  // Rest areas 30 % larger than the current ones: the second-derivative part shows.
+  const AreaTerm area(surface, 1.3 * TriangleAreas(ball.Rest, surface), ball.Rest, 2.0);
+  const DegreesOfFreedom dofs(ball.Network.NumberOfPoints, {});
+  HessianAssembly assembly(ball.Network, dofs);
+  const Eigen::MatrixXd withArea = Assembled(assembly, rest, x, false, { &area });
+  const Eigen::MatrixXd springsOnly = Assembled(assembly, rest, x, false, {});
+  const Eigen::MatrixXd reference =
+    FiniteDifferenceHessian(ball.Network, rest, x, { &area }, dofs, 1e-6);
+  EXPECT_LT(
+    (withArea - reference).lpNorm<Eigen::Infinity>(), 1e-6 * reference.lpNorm<Eigen::Infinity>());
+  EXPECT_GT((withArea - springsOnly).lpNorm<Eigen::Infinity>(), 0.1); // the term is there
+  // Its projection is the Gauss-Newton part: positive semi-definite.
+  const Eigen::MatrixXd projectedTerm =
+    Assembled(assembly, rest, x, true, { &area }) - Assembled(assembly, rest, x, true, {});
+  EXPECT_GT(
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(projectedTerm).eigenvalues().minCoeff(), -1e-9);
+  // The term vanishes at its rest areas and is blind to rigid motion.
+  const AreaTerm atRest(surface, TriangleAreas(ball.Rest, surface), ball.Rest, 2.0);
+  EXPECT_EQ(atRest.Energy(ball.Rest, nullptr), 0.0);
+  const Eigen::Matrix3d rotation =
+    Eigen::AngleAxisd(0.7, Eigen::Vector3d(1.0, 2.0, 3.0).normalized()).toRotationMatrix();
+  const Points rotated = (x * rotation.transpose()).rowwise() + Eigen::RowVector3d(1.0, -2.0, 0.5);
+  EXPECT_NEAR(
+    area.Energy(rotated, nullptr), area.Energy(x, nullptr), 1e-12 * area.Energy(x, nullptr));
 }
 
 TEST(Hessian, InversionBarrierMatchesFiniteDifferencesNearTheWall)

@@ -283,6 +283,25 @@ double SpringBlender::VolumeStiffness() const
   return this->Impl->VolumeStiffness;
 }
 
+void SpringBlender::SetAreaStiffness(double stiffness)
+{
+  if (!(stiffness >= 0.0) || !std::isfinite(stiffness))
+  {
+    throw Error(
+      "the area stiffness must be a finite number >= 0, got " + std::to_string(stiffness));
+  }
+  if (stiffness != this->Impl->AreaStiffness)
+  {
+    this->Impl->AreaStiffness = stiffness;
+    this->Impl->SeedWarmStarts();
+  }
+}
+
+double SpringBlender::AreaStiffness() const
+{
+  return this->Impl->AreaStiffness;
+}
+
 void SpringBlender::ClearWarmStarts()
 {
   this->Impl->SeedWarmStarts();
@@ -447,16 +466,8 @@ BlendResult SpringBlender::Blend(const std::vector<double>& weights,
   result.LinearCoordinates = impl.LinearCoordinates(weights);
   if (pressing && !result.Report.Aborted)
   {
-    const std::unique_ptr<VolumeTerm> volume = impl.MakeVolumeTerm(weights);
-    std::vector<const EnergyTerm*> others;
-    if (volume)
-    {
-      others.push_back(volume.get());
-    }
-    if (selfContact)
-    {
-      others.push_back(selfContact);
-    }
+    const Internals::ShapeTerms shapeTerms = impl.MakeShapeTerms(weights);
+    const std::vector<const EnergyTerm*> others = shapeTerms.List({ selfContact });
     impl.Pressed.Press(*impl.Solver, impl.Network, weights, resumeContact, rest.RestLengths, others,
       *contact, options,
       blendProgress.Solve(selfContact ? 2 : 1, 0, 1, "pressing against the obstacles"), result);

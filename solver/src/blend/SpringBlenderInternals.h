@@ -13,6 +13,7 @@
 #include "network/ShapeValidation.h"
 
 #include "springblend/blend/Blend.h"
+#include "springblend/energy/AreaTerm.h"
 #include "springblend/energy/SpringEnergy.h"
 #include "springblend/energy/VolumeTerm.h"
 #include "springblend/geometry/Geometry.h"
@@ -43,7 +44,9 @@ struct SpringBlender::Internals
   std::vector<Points> Shapes;
   std::vector<Eigen::VectorXd> RestLengths;
   std::vector<Eigen::VectorXd> TetVolumes;
+  std::vector<Eigen::VectorXd> SurfaceAreas; ///< per shape, the surface triangles' areas
   double VolumeStiffness = SpringBlender::DefaultVolumeStiffness;
+  double AreaStiffness = SpringBlender::DefaultAreaStiffness;
   std::unique_ptr<EquilibriumSolver> Solver;
   WarmStarts Solved; ///< the shapes themselves first, then solved blends
   ContactContinuation Pressed;
@@ -190,10 +193,12 @@ struct SpringBlender::Internals
   {
     RestLengths.clear();
     TetVolumes.clear();
+    SurfaceAreas.clear();
     for (const Points& shape : Shapes)
     {
       RestLengths.push_back(Network.Lengths(shape));
       TetVolumes.push_back(TetrahedronVolumes(shape, Network.Tets));
+      SurfaceAreas.push_back(TriangleAreas(shape, Network.SurfaceTriangles));
     }
   }
   /// The network as it stands (BuiltNetwork.cpp).
@@ -218,6 +223,72 @@ struct SpringBlender::Internals
       Network.Tets, Rig.RestVolumes(TetVolumes, weights), Shapes[0], VolumeStiffness));
   }
 
+  /// The area term at `weights` (null without one): A*_f = sum_k w_k A_f,k, a triangle left
+  /// out below ExtrapolatedAreaFloor. A rig (weight maps, in-betweens) blends without it: its
+  /// triangles have no one set of weights.
+  std::unique_ptr<AreaTerm> MakeAreaTerm(const std::vector<double>& weights) const
+  {
+    if (AreaStiffness <= 0.0 || !Rig.IsPlain() || Network.SurfaceTriangles.rows() == 0)
+    {
+      return nullptr;
+    }
+    Eigen::VectorXd restAreas = WeightedSum(SurfaceAreas, weights);
+    for (Eigen::Index f = 0; f < restAreas.size(); ++f)
+    {
+      double smallest = SurfaceAreas[0][f];
+      for (const Eigen::VectorXd& areas : SurfaceAreas)
+      {
+        smallest = std::min(smallest, areas[f]);
+      }
+      if (!(restAreas[f] >= ExtrapolatedAreaFloor * smallest) || !(smallest > 0.0))
+      {
+        restAreas[f] = 0.0;
+      }
+    }
+    return std::unique_ptr<AreaTerm>(
+      new AreaTerm(Network.SurfaceTriangles, std::move(restAreas), Shapes[0], AreaStiffness));
+  }
+
+  /// A triangle that extrapolating weights shrink below this fraction of its smallest area in
+  /// the shapes has no area worth keeping and is left to the springs (as the metric leaves out
+  /// A*_f <= 0). Pulled to a clamped area instead, the finger's inner knuckle at weight 1.6
+  /// crossed itself where self-contact does not look (8 pairs between near neighbours); left
+  /// out at 0.05 or 0.1 it does not, with the same blend at 1.3; at 0.25 or 0.5 the blend at
+  /// 1.3 lost its area term on too many triangles (worst triangle 620 % against 92 %).
+  static constexpr double ExtrapolatedAreaFloor = 0.1;
+
+  /// The terms beside the springs that keep the shapes' volumes and areas at `weights`.
+  struct ShapeTerms
+  {
+    std::unique_ptr<VolumeTerm> Volume;
+    std::unique_ptr<AreaTerm> Area;
+    /// Those there are, with `others` after them.
+    std::vector<const EnergyTerm*> List(const std::vector<const EnergyTerm*>& others = {}) const
+    {
+      std::vector<const EnergyTerm*> terms;
+      if (Volume)
+      {
+        terms.push_back(Volume.get());
+      }
+      if (Area)
+      {
+        terms.push_back(Area.get());
+      }
+      for (const EnergyTerm* term : others)
+      {
+        if (term)
+        {
+          terms.push_back(term);
+        }
+      }
+      return terms;
+    }
+  };
+  ShapeTerms MakeShapeTerms(const std::vector<double>& weights) const
+  {
+    return { MakeVolumeTerm(weights), MakeAreaTerm(weights) };
+  }
+
   /// One equilibrium solve at `weights` from `coordinates`, aligned to the linear blend and
   /// kept as a warm start.
   EquilibriumReport SolveAt(const std::vector<double>& weights, Points& coordinates,
@@ -232,18 +303,9 @@ struct SpringBlender::Internals
       Solved.Predict(Network, weights, rest.RestLengths, coordinates);
     }
     HoldAnchors(weights, coordinates);
-    const std::unique_ptr<VolumeTerm> volume = MakeVolumeTerm(weights);
-    std::vector<const EnergyTerm*> terms;
-    if (volume)
-    {
-      terms.push_back(volume.get());
-    }
-    if (selfContact)
-    {
-      terms.push_back(selfContact);
-    }
-    EquilibriumReport report =
-      Solver->Solve(rest.RestLengths, coordinates, options, callback, terms);
+    const ShapeTerms shapeTerms = MakeShapeTerms(weights);
+    EquilibriumReport report = Solver->Solve(
+      rest.RestLengths, coordinates, options, callback, shapeTerms.List({ selfContact }));
     if (Anchors.empty())
     {
       // The energy is blind to rigid motion: align to the linear blend so it never drifts.

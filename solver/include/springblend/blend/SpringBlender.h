@@ -187,9 +187,22 @@ public:
   /// the warm starts when it changes.
   void SetVolumeStiffness(double stiffness);
   double VolumeStiffness() const;
-  /// The springs' own stiffness: about half the pure network's volume error on the finger and
-  /// the cactus, at some cost in the largest triangle distortion (docs/method.md, section 5).
-  static constexpr double DefaultVolumeStiffness = 1.0;
+  /// With the area term's default: the finger's and the cactus's volume error a quarter to a
+  /// half of the pure network's, and no cost in the largest triangle distortion (the area term
+  /// pays it; docs/method.md, section 5, and bench/README.md, thirteenth round).
+  static constexpr double DefaultVolumeStiffness = 5.0;
+
+  /// k_A of the area term (AreaTerm.h), which pulls every surface triangle's area to the blend
+  /// of its areas in the shapes; 0 leaves the areas to the springs (with VolumeStiffness 0:
+  /// the paper's pure spring network). Plain blends only (a rig with weight maps or in-betweens
+  /// blends without it). Default DefaultAreaStiffness. Throws Error for a negative or
+  /// non-finite value. Clears the warm starts when it changes.
+  void SetAreaStiffness(double stiffness);
+  double AreaStiffness() const;
+  /// Measured with DefaultVolumeStiffness on the finger, the cactus and the ICT face: the
+  /// largest triangle area distortion a third to a sixth of the springs' alone (bench/README.md,
+  /// thirteenth round).
+  static constexpr double DefaultAreaStiffness = 15.0;
 
   /// Points that follow the linear blend (for example the root of a finger). Empty (the
   /// default): none, and the result is rigidly aligned to the linear blend instead. Throws
