@@ -212,20 +212,28 @@ def plot_errors(rows, path):
               ("tri_area_mean", "mean triangle area distortion (%)"),
               ("edge_strain_max", "largest edge strain (%)")]
     fig, axes = plt.subplots(2, 2, figsize=(9, 6.5), sharex=True)
+
+    def curve(r, key):
+        """(alpha, |value| in %) off the shapes themselves: at alpha 0 and 1 a blend is its
+        shape, and what is left there is rounding, which a log scale would stretch over decades."""
+        points = [(float(x["alpha"]), 100 * abs(float(x[key]))) for x in r]
+        return zip(*[(a, v) for a, v in points if min(abs(a), abs(a - 1.0)) > 1e-9 and v > 0]
+                   or [(float("nan"), float("nan"))])
     for ax, (key, label) in zip(axes.flat, panels):
         for method, style in (("linear", "o--"), ("arap", "^-."), ("spring", "s-")):
             r = [x for x in rows if x["method"] == method]
             if not r:
                 continue
-            ax.plot([float(x["alpha"]) for x in r], [100 * abs(float(x[key])) for x in r], style,
-                    label=PEER_NAMES[method], markersize=4)
+            ax.plot(*curve(r, key), style, label=PEER_NAMES[method], markersize=4)
         if key == "tri_area_mean":
             r = [x for x in rows if x["method"] == "spring"]
-            ax.plot([float(x["alpha"]) for x in r], [100 * float(x["tri_area_bound"]) for x in r],
-                    ":", color="gray", label="interpolated edge lengths")
+            ax.plot(*curve(r, "tri_area_bound"), ":", color="gray",
+                    label="interpolated edge lengths")
             ax.legend(fontsize=8)
-        ax.set_ylabel(label)
-        ax.grid(True, alpha=0.3)
+        # Logarithmic: the blends differ by orders of magnitude.
+        ax.set_yscale("log")
+        ax.set_ylabel(label + ", log scale")
+        ax.grid(True, which="both", alpha=0.3)
     for ax in axes[1]:
         ax.set_xlabel("Alpha")
     axes[0, 0].legend()

@@ -36,18 +36,6 @@ def _positions(text):
     return values
 
 
-def _count(low, high):
-    def parse(text):
-        try:
-            value = int(text)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"expected an integer, got '{text}'")
-        if not low <= value <= high:
-            raise argparse.ArgumentTypeError(f"expected an integer in [{low}, {high}], got '{text}'")
-        return value
-    return parse
-
-
 def add_parser(commands, shape_help, add_solver_options):
     bake = commands.add_parser(
         "bake", help="bake the spring blend into a USD blend-shape rig with in-between shapes",
@@ -60,10 +48,10 @@ def add_parser(commands, shape_help, add_solver_options):
     bake.add_argument("--inbetweens", type=_positions, default=[0.25, 0.5, 0.75],
                       metavar="W1,W2,...", help="the weights of each target's in-between shapes, "
                       "strictly between 0 and 1 (default 0.25,0.5,0.75)")
-    bake.add_argument("--sweep", type=_count(1, 10000), default=20, metavar="N",
+    bake.add_argument("--sweep", type=runs.integer_in(1, 10000), default=20, metavar="N",
                       help="measure the playback at N evenly spaced weights of each target "
                       "(default 20)")
-    bake.add_argument("--mix-grid", type=_count(0, 100), default=4, metavar="G",
+    bake.add_argument("--mix-grid", type=runs.integer_in(0, 100), default=4, metavar="G",
                       help="and at the G x G weights k/G (k = 1..G) of every pair of targets, "
                       "those summing to at most 1 (the source's weight not negative) apart from "
                       "the rest (default 4; 0: none)")

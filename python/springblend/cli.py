@@ -30,9 +30,9 @@ from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridWriter
 
 from . import meshio, rig, usd
 from .messages import SpringBlendError, install
-from .runs import (REPORT_COLUMNS, OutputFolder, Progress, field, make_filter, make_network,
-                   read_inputs, report_rows, shape_count, surface_extension, watch, weights_text,
-                   write_pvd)
+from .runs import (REPORT_COLUMNS, OutputFolder, Progress, field, integer_in, make_filter,
+                   make_network, read_inputs, report_rows, shape_count, surface_extension, watch,
+                   weights_text, write_pvd)
 
 # The options that take a value: a value that looks like a negative number ("-0.2,0.7,0.5")
 # is that value, not an option.
@@ -62,18 +62,6 @@ def _number_in(low, high, low_open=False):
         value = _number(text)
         if value < low or value > high or (low_open and value == low):
             raise argparse.ArgumentTypeError(f"expected a number {bounds}, got '{text}'")
-        return value
-    return parse
-
-
-def _integer_in(low, high):
-    def parse(text):
-        try:
-            value = int(text)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"expected an integer, got '{text}'")
-        if value < low or value > high:
-            raise argparse.ArgumentTypeError(f"expected an integer in [{low}, {high}], got '{text}'")
         return value
     return parse
 
@@ -298,7 +286,7 @@ def demo_data_dir():
 
 def _add_alpha_options(parser, weights):
     group = parser.add_mutually_exclusive_group()
-    group.add_argument("--steps", type=_integer_in(1, 100000), default=10,
+    group.add_argument("--steps", type=integer_in(1, 100000), default=10,
                        help="steps from alpha 0 to 1 (default 10)")
     group.add_argument("--alpha", type=_number,
                        help="one blend at this alpha (outside [0, 1] extrapolates)")
@@ -324,7 +312,7 @@ def _filter_number(name, integer=False):
     """A parser of values in the filter's own range of property `name`."""
     fresh = _fresh_filter()
     low, high = getattr(fresh, f"Get{name}MinValue")(), getattr(fresh, f"Get{name}MaxValue")()
-    return _integer_in(int(low), int(high)) if integer else _number_in(low, high)
+    return integer_in(int(low), int(high)) if integer else _number_in(low, high)
 
 
 def _add_contact_options(parser):
@@ -410,7 +398,7 @@ def make_parser():
                          help="the network file to write (.vtu)")
     _add_solver_options(network)
     demo = commands.add_parser("demo", help="blend the bundled finger pair", allow_abbrev=False)
-    demo.add_argument("--steps", type=_integer_in(1, 100000), default=10,
+    demo.add_argument("--steps", type=integer_in(1, 100000), default=10,
                       help="steps from alpha 0 to 1 (default 10)")
     demo.add_argument("-o", "--output", default="springblend-demo", help="output folder")
     _add_solver_options(demo)

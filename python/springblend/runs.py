@@ -3,6 +3,7 @@
 read, the progress line, the output folder, and the report rows and collections they write.
 
 `cli` (blend, demo, analyze) and `animate` both build on this module; it imports neither."""
+import argparse
 import os
 import shutil
 import sys
@@ -33,6 +34,19 @@ def field_array(data, name):
     """The values of the field data array `name` (empty where there is none)."""
     array = data.GetFieldData().GetArray(name)
     return [array.GetValue(i) for i in range(array.GetNumberOfTuples())] if array else []
+
+
+def integer_in(low, high):
+    """An argparse type: an integer in [low, high]."""
+    def parse(text):
+        try:
+            value = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"expected an integer, got '{text}'")
+        if value < low or value > high:
+            raise argparse.ArgumentTypeError(f"expected an integer in [{low}, {high}], got '{text}'")
+        return value
+    return parse
 
 
 def parse_anchors(text):

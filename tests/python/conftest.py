@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: BSD-3-Clause
 """Shared fixtures: where the sources, the build and the bundled shapes are."""
 import os
+import shutil
 
 import pytest
 
@@ -69,3 +70,20 @@ def ball_pair(tmp_path):
     source.write_text(ball_obj_text())
     target.write_text(ball_obj_text(scale=(1.6, 1.0, 0.8)))
     return str(source), str(target)
+
+
+def mpi_launcher(ranks=2):
+    """`mpirun -np ranks` (as root where need be) and its environment for a subprocess, or a
+    pytest skip where mpirun or mpi4py is missing."""
+    mpirun = shutil.which("mpirun")
+    try:
+        import mpi4py  # noqa: F401
+    except ImportError:
+        mpi4py = None
+    if not mpirun or mpi4py is None:
+        pytest.skip("mpirun or mpi4py (python3-mpi4py) is missing: the MPI split is not tested")
+    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
+               OMPI_MCA_rmaps_base_oversubscribe="1")
+    launcher = [mpirun, "-np", str(ranks)] + (["--allow-run-as-root"] if os.getuid() == 0 else []) \
+        + ["-x", "PYTHONPATH"]
+    return launcher, env

@@ -177,6 +177,6 @@ def test_analyze_peers_sets_the_spring_blend_beside_arap(finger_paths, env, tmp_
     for key in ("volume_error", "tri_area_mean", "tri_area_max"):
         assert abs(float(spring[key])) < abs(float(linear[key])), key
     assert int(spring["tri_left_out"]) >= 1 and spring["tri_left_out"] == linear["tri_left_out"]
-    assert float(spring["tri_area_max"]) < 10  # 643 %, not 2036 %
+    assert float(spring["tri_area_max"]) < 10  # 119 % (643 % without the area term), not 2036 %
     assert "| ARAP interpolation |" in result.stdout and "| spring blend |" in result.stdout
     assert "left out" in result.stdout

@@ -9,7 +9,7 @@ import subprocess
 import numpy
 import pytest
 
-from conftest import FINGER
+from conftest import FINGER, mpi_launcher
 
 PYTHON = "/usr/bin/python3"
 SHAPES = [os.path.join(FINGER, f) for f in ("finger0.ply", "finger1.ply", "finger_var.ply")]
@@ -94,18 +94,8 @@ def test_paraview_opens_the_animation(serial_run, tmp_path):
 
 
 def test_two_ranks_write_the_serial_files(serial_run, tmp_path):
-    mpirun = shutil.which("mpirun")
-    try:
-        import mpi4py  # noqa: F401
-    except ImportError:
-        mpi4py = None
-    if not mpirun or mpi4py is None:
-        pytest.skip("mpirun or mpi4py (python3-mpi4py) is missing: the MPI split is not tested")
+    launcher, env = mpi_launcher()
     folder, _ = serial_run
-    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
-               OMPI_MCA_rmaps_base_oversubscribe="1")
-    launcher = [mpirun, "-np", "2"] + (["--allow-run-as-root"] if os.getuid() == 0 else []) + \
-        ["-x", "PYTHONPATH"]
     result = springblend(["animate", *SHAPES, "--channels", str(folder / "channels.csv"), "-o",
                           str(tmp_path / "mpi")], env, launcher=launcher)
     assert result.returncode == 0, result.stderr

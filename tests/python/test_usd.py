@@ -8,7 +8,7 @@ import subprocess
 import numpy
 import pytest
 
-from conftest import FINGER
+from conftest import FINGER, mpi_launcher
 
 PYTHON = "/usr/bin/python3"
 SHARED = os.environ.get("SPRINGBLEND_SHARED_DATA",
@@ -324,19 +324,8 @@ def test_inbetween_weights_strictly_inside_the_target(weights, tmp_path):
 
 def test_two_ranks_write_the_serial_cache(finger_animation, tmp_path):
     """Under mpirun every rank solves its chunk of frames and rank 0 writes the one file."""
-    import shutil
-    mpirun = shutil.which("mpirun")
-    try:
-        import mpi4py  # noqa: F401
-    except ImportError:
-        mpi4py = None
-    if not mpirun or mpi4py is None:
-        pytest.skip("mpirun or mpi4py (python3-mpi4py) is missing: the MPI split is not tested")
-    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
-               OMPI_MCA_rmaps_base_oversubscribe="1")
-    launcher = [mpirun, "-np", "2"] + (["--allow-run-as-root"] if os.getuid() == 0 else []) + \
-        ["-x", "PYTHONPATH", PYTHON, "-m", "springblend"]
-    result = subprocess.run(launcher + ["animate", SOURCE, TARGET, "--channels",
+    launcher, env = mpi_launcher()
+    result = subprocess.run(launcher + [PYTHON, "-m", "springblend", "animate", SOURCE, TARGET, "--channels",
                                         str(finger_animation / "channels.csv"), "-o",
                                         str(tmp_path / "mpi.usdc")],
                             env=env, capture_output=True, text=True, timeout=600)
