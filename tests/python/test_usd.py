@@ -341,3 +341,44 @@ def test_two_ranks_write_the_serial_cache(finger_animation, tmp_path):
     print(f"2 ranks against serial: largest difference {worst:.2e} of the diagonal")
     assert worst < 1e-5
     assert os.listdir(tmp_path) == ["mpi.usdc"]
+
+
+def ply_with_uv(path, points, triangles):
+    """An ASCII PLY with per-vertex texture coordinates u, v (VTK's PLY reader keeps them)."""
+    uv = (points[:, :2] - points[:, :2].min(axis=0)) / numpy.ptp(points[:, :2], axis=0)
+    lines = ["ply", "format ascii 1.0", f"element vertex {len(points)}", "property float x",
+             "property float y", "property float z", "property float u", "property float v",
+             f"element face {len(triangles)}", "property list uchar int vertex_indices",
+             "end_header"]
+    lines += [f"{p[0]} {p[1]} {p[2]} {t[0]} {t[1]}" for p, t in zip(points, uv)]
+    lines += ["3 " + " ".join(str(i) for i in f) for f in triangles]
+    path.write_text("\n".join(lines) + "\n")
+    return uv
+
+
+
+def test_a_ply_sources_texture_coordinates_and_the_obstacles(tmp_path, ball_pair):
+    """A PLY source's per-vertex texture coordinates become vertex-interpolated `st`; an
+    obstacle is a static mesh of its own beside the blend."""
+    from springblend import meshio, peers
+    source, target = (meshio.read_surface(p) for p in ball_pair)
+    triangles = peers.fan_triangles(source)
+    uv = ply_with_uv(tmp_path / "ball0.ply", surface_points(ball_pair[0]), triangles)
+    ply_with_uv(tmp_path / "ball1.ply", surface_points(ball_pair[1]), triangles)
+    obstacle = os.path.join(FINGER, "ball.off")
+    result = springblend(["blend", "ball0.ply", "ball1.ply", "--steps", "1", "-o", "ball.usda"],
+                         tmp_path)
+    assert result.returncode == 0, result.stderr
+    p, stage, mesh = open_mesh(tmp_path / "ball.usda")
+    st = p.UsdGeom.PrimvarsAPI(mesh).GetPrimvar("st")
+    assert st.GetInterpolation() == "vertex"
+    assert numpy.abs(numpy.array(st.Get(), dtype=float) - uv).max() < 1e-5
+    # The finger against its ball obstacle: the obstacle is in the stage, unmoved.
+    result = springblend(["blend", SOURCE, TARGET, "--steps", "1", "--obstacle", obstacle,
+                          "-o", "contact.usdc"], tmp_path)
+    assert result.returncode == 0, result.stderr
+    p, stage, _ = open_mesh(tmp_path / "contact.usdc")
+    ball = p.UsdGeom.Mesh(stage.GetPrimAtPath("/SpringBlend/Obstacles/ball"))
+    assert ball and not ball.GetPointsAttr().GetTimeSamples()
+    assert numpy.abs(numpy.array(ball.GetPointsAttr().Get(), dtype=float)
+                     - surface_points(obstacle)).max() < 1e-5
