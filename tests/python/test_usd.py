@@ -19,6 +19,16 @@ BENDS = [0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.0, 0.8, 0.6, 0
 CHANNELS = "frame,bend\n" + "".join(f"{f + 1},{b}\n" for f, b in enumerate(BENDS))
 
 
+def shared(*parts):
+    """A file of ../shared/data (the real shapes beside the repository), or a skip where that
+    folder is absent, as the realdata tests skip (the shapes are not in the repository; the
+    ball's UVs and the finger's rig cover the same code with shapes that are)."""
+    path = os.path.join(SHARED, *parts)
+    if not os.path.isfile(path):
+        pytest.skip(f"{path} is not here (the shared real shapes)")
+    return path
+
+
 def springblend(args, cwd, env=None, prelude=""):
     code = (prelude + "import sys; from springblend.cli import main; "
             "sys.exit(main(sys.argv[1:]))")
@@ -117,9 +127,9 @@ def obj_corners(path):
 
 
 def test_the_cow_keeps_its_faces_and_texture_coordinates(tmp_path):
-    cow = os.path.join(SHARED, "cow", "cow.obj")
-    result = springblend(["blend", cow, os.path.join(SHARED, "cow", "cow-3.obj"), "--alpha",
-                          "0.5", "-o", "cow.usdc"], tmp_path)
+    cow = shared("cow", "cow.obj")
+    result = springblend(["blend", cow, shared("cow", "cow-3.obj"), "--alpha", "0.5", "-o",
+                          "cow.usdc"], tmp_path)
     assert result.returncode == 0, result.stderr
     p, _, mesh = open_mesh(tmp_path / "cow.usdc")
     counts, indices = polygons(cow)
@@ -253,8 +263,7 @@ def test_the_finger_rig_plays_the_spring_blend_at_its_inbetweens(tmp_path):
 
 
 def test_a_three_shape_cactus_rig(tmp_path):
-    folder = os.path.join(SHARED, "cactus")
-    source, *targets = (os.path.join(folder, f"cactus{k}.ply") for k in (0, 13, 15))
+    source, *targets = (shared("cactus", f"cactus{k}.ply") for k in (0, 13, 15))
     result = springblend(["bake", source, *targets, "--sweep", "8", "--mix-grid", "2", "-o",
                           "cactus.usdc"], tmp_path)
     assert result.returncode == 0, result.stderr
