@@ -18,6 +18,7 @@ from vtkmodules.vtkCommonCore import vtkPoints
 from vtkmodules.vtkCommonDataModel import vtkPolyData
 
 from .SpringBlendFilters import vtkBlendDistortionFilter
+from .meshio import points_of
 
 # tri_area_bound: the mean triangle area distortion a blend with exactly the interpolated edge
 # lengths would have (the same for both methods: the bound of any length-interpolating blend).
@@ -28,10 +29,6 @@ from .SpringBlendFilters import vtkBlendDistortionFilter
 COLUMNS = ["alpha", "method", "volume_error", "area_error", "tri_area_mean", "tri_area_max",
            "tri_left_out", "edge_strain_max", "tri_area_bound", "self_intersecting",
            "iterations", "seconds"]
-
-
-def points_of(data):
-    return vtk_to_numpy(data.GetPoints().GetData()).astype(float)
 
 
 def surface_with(points, cells_of):

@@ -26,11 +26,7 @@ def add_parser(commands, shape_help, add_contact_options, add_solver_options):
     animate = commands.add_parser(
         "animate", help="one blend per frame of an animation-channel table (mpirun splits the "
         "frames over the ranks)", allow_abbrev=False)
-    animate.add_argument("source", help="source " + shape_help + ", or a network (.vtu) made by "
-                         "`springblend network`")
-    animate.add_argument("targets", nargs="*", metavar="TARGET",
-                         help="target surface(s) with the source's points and cells (none after "
-                         "a network)")
+    runs.add_shape_arguments(animate, shape_help)
     animate.add_argument("--channels", required=True, metavar="FILE.csv",
                          help="CSV: a 'frame' column and one weight column per target, in order")
     animate.add_argument("-o", "--output", required=True,
@@ -135,7 +131,7 @@ def _solve_frames(blend, frames, indices, output, ext, template, progress, messa
         output(None)  # the inputs are accepted: the folder can be made
         surface = blend.GetSurfaceOutput()
         if kept is not None:
-            kept.append((frame, usd.points_of(surface)))
+            kept.append((frame, meshio.points_of(surface)))
         else:
             name = _frame_name(frame)
             writer.SetFileName(output(f"blend_{name}.vtp"))
@@ -171,9 +167,7 @@ def run_animate(args, progress=None):
     messages.on_warning = lambda line: progress.say(f"springblend: warning: {line}")
     to_usd = usd.is_usd_path(args.output)
     if to_usd:  # one USD file, checked before anything is solved
-        stage_options = usd.stage_options_of(args)
-        usd.pxr()
-        usd.FileOutput(args.output)
+        _, stage_options = usd.prepare_output(args.output, args)
     elif os.path.exists(args.output) and not os.path.isdir(args.output):
         raise SpringBlendError(f"{args.output}: exists and is not a folder (-o names the output "
                                "folder)")

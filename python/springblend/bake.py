@@ -19,7 +19,7 @@ import os
 
 import numpy
 
-from . import runs, usd
+from . import meshio, runs, usd
 from .messages import SpringBlendError, install
 
 
@@ -40,11 +40,7 @@ def add_parser(commands, shape_help, add_solver_options):
     bake = commands.add_parser(
         "bake", help="bake the spring blend into a USD blend-shape rig with in-between shapes",
         allow_abbrev=False)
-    bake.add_argument("source", help="source " + shape_help + ", or a network (.vtu) made by "
-                      "`springblend network`")
-    bake.add_argument("targets", nargs="*", metavar="TARGET",
-                      help="target surface(s) with the source's points and cells (none after a "
-                      "network)")
+    runs.add_shape_arguments(bake, shape_help)
     bake.add_argument("--inbetweens", type=_positions, default=[0.25, 0.5, 0.75],
                       metavar="W1,W2,...", help="the weights of each target's in-between shapes, "
                       "strictly between 0 and 1 (default 0.25,0.5,0.75)")
@@ -109,9 +105,7 @@ def measure(playback, solve, names, inbetweens, sweep, grid, diagonal):
 def run_bake(args, progress=None):
     if not usd.is_usd_path(args.output):
         raise SpringBlendError(f"{args.output}: a rig is written as USD (.usd, .usda, .usdc)")
-    stage_options = usd.stage_options_of(args)
-    usd.pxr()  # the package is there before anything is solved
-    usd.FileOutput(args.output)
+    _, stage_options = usd.prepare_output(args.output, args)
     messages = install()
     progress = progress or runs.Progress()
     messages.on_warning = lambda line: progress.say(f"springblend: warning: {line}")
@@ -130,7 +124,7 @@ def run_bake(args, progress=None):
             blend.SetWeights([1.0 - sum(weights)] + list(weights))
             blend.Update()
             messages.check()
-            solved[key] = usd.points_of(blend.GetSurfaceOutput())
+            solved[key] = meshio.points_of(blend.GetSurfaceOutput())
         return solved[key]
 
     total = count * len(args.inbetweens)
@@ -146,7 +140,7 @@ def run_bake(args, progress=None):
         inbetweens.append(shape)
     # The targets' own offsets: the target files (a network: the blend at weight 1, which is
     # its embedded target).
-    full = [usd.points_of(t) for t in targets] if targets else [
+    full = [meshio.points_of(t) for t in targets] if targets else [
         solve([1.0 if j == k else 0.0 for j in range(count)]) for k in range(count)]
     topology = usd.topology_of(blend.GetSurfaceOutput(), source, args.source)
     shape_names = usd.write_rig(args.output, topology, list(zip(names, full)), inbetweens,

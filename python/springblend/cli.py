@@ -30,9 +30,9 @@ from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridWriter
 
 from . import meshio, rig, usd
 from .messages import SpringBlendError, install
-from .runs import (REPORT_COLUMNS, OutputFolder, Progress, field, integer_in, make_filter,
-                   make_network, read_inputs, report_rows, shape_count, surface_extension, watch,
-                   weights_text, write_pvd)
+from .runs import (REPORT_COLUMNS, OutputFolder, Progress, add_shape_arguments, field,
+                   integer_in, make_filter, make_network, read_inputs, report_rows, shape_count,
+                   surface_extension, watch, weights_text, write_pvd)
 
 # The options that take a value: a value that looks like a negative number ("-0.2,0.7,0.5")
 # is that value, not an option.
@@ -104,10 +104,10 @@ def run_blend(source_path, target_paths, out_dir, alphas, options, weights=None,
     obstacle_paths = list(getattr(options, "obstacle", None) or [])
     to_usd = usd.is_usd_path(out_dir)
     if to_usd:  # one USD file, checked before anything is solved
-        stage_options = usd.stage_options_of(options)
-        usd.pxr()
+        output, stage_options = usd.prepare_output(out_dir, options)
         usd_frames = []
-    output = usd.FileOutput(out_dir) if to_usd else OutputFolder(out_dir)
+    else:
+        output = OutputFolder(out_dir)
     source, targets, obstacles = read_inputs(source_path, target_paths, obstacle_paths, messages,
                                              options)
     blend = make_filter(source, targets, options, obstacles)
@@ -138,7 +138,7 @@ def run_blend(source_path, target_paths, out_dir, alphas, options, weights=None,
             output.make()  # the inputs are accepted: now there is something to write
             mesh = blend.GetMeshOutput()
             if to_usd:
-                usd_frames.append((step, usd.points_of(blend.GetSurfaceOutput())))
+                usd_frames.append((step, meshio.points_of(blend.GetSurfaceOutput())))
             else:
                 name = f"blend_{step:03d}.vtu"
                 writer.SetFileName(output.file(name))
@@ -360,11 +360,7 @@ def make_parser():
                                      metavar="{blend,analyze,animate,bake,network,demo}")
     blend = commands.add_parser("blend", help="blend a source shape into target shapes",
                                 allow_abbrev=False)
-    blend.add_argument("source", help="source " + SHAPE_HELP + ", or a network (.vtu) made by "
-                       "`springblend network`")
-    blend.add_argument("targets", nargs="*", metavar="TARGET",
-                       help="target surface(s) with the source's points and cells (none after "
-                       "a network)")
+    add_shape_arguments(blend, SHAPE_HELP)
     _add_alpha_options(blend, weights=True)
     blend.add_argument("-o", "--output", required=True,
                        help="output folder, or a USD file (.usd, .usda, .usdc) of the steps as "

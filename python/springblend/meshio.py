@@ -144,6 +144,38 @@ def read_surface(path, point_arrays=()):
     return surface
 
 
+def points_of(surface):
+    """The points of a vtkPolyData (or any point set) as a #P by 3 float array."""
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    return vtk_to_numpy(surface.GetPoints().GetData()).astype(float).reshape(-1, 3)
+
+
+def polygons(surface):
+    """The polygons of a vtkPolyData as (face vertex counts, vertex indices), in cell order."""
+    import numpy
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    polys = surface.GetPolys()
+    counts = numpy.diff(vtk_to_numpy(polys.GetOffsetsArray()).astype(int))
+    return counts, vtk_to_numpy(polys.GetConnectivityArray()).astype(int)
+
+
+def fan_triangles(counts, indices):
+    """Polygons (counts, indices) split as fans from each one's first corner, #T by 3 in cell
+    order (the split the metrics and the solver use)."""
+    import numpy
+    starts = numpy.concatenate([[0], numpy.cumsum(counts)[:-1]]).astype(int)
+    polygon, corner = [], []  # per triangle: its polygon, and its second corner's place
+    for k in range(3, int(counts.max(initial=2)) + 1):
+        polygon.append(numpy.nonzero(counts >= k)[0])
+        corner.append(starts[polygon[-1]] + k - 2)
+    if not polygon:
+        return numpy.zeros((0, 3), dtype=int)
+    polygon, corner = numpy.concatenate(polygon), numpy.concatenate(corner)
+    order = numpy.argsort(polygon, kind="stable")  # the fans of one polygon together
+    polygon, corner = polygon[order], corner[order]
+    return numpy.stack([indices[starts[polygon]], indices[corner], indices[corner + 1]], axis=1)
+
+
 def write_surface(path, surface, template=None):
     """Write a surface in the format its extension names, keeping points and cells. With
     `template`, an OBJ file with the surface's points as its `v` list, the OBJ is that file with

@@ -23,15 +23,8 @@ import numpy as np
 def fan_triangles(surface):
     """The polygons of a vtkPolyData as triangles (fans from each polygon's first corner, as
     the metrics split them), #T by 3."""
-    from vtkmodules.util.numpy_support import vtk_to_numpy
-    polys = surface.GetPolys()
-    offsets = vtk_to_numpy(polys.GetOffsetsArray()).astype(int)
-    connectivity = vtk_to_numpy(polys.GetConnectivityArray()).astype(int)
-    triangles = []
-    for start, end in zip(offsets[:-1], offsets[1:]):
-        for k in range(start + 1, end - 1):
-            triangles.append((connectivity[start], connectivity[k], connectivity[k + 1]))
-    return np.array(triangles, dtype=int).reshape(-1, 3)
+    from . import meshio
+    return meshio.fan_triangles(*meshio.polygons(surface))
 
 
 def _frames(points, triangles):

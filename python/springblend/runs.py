@@ -49,6 +49,15 @@ def integer_in(low, high):
     return parse
 
 
+def add_shape_arguments(parser, shape_help):
+    """SOURCE (a surface or a network file) and the TARGETs, as blend, animate and bake take them."""
+    parser.add_argument("source", help="source " + shape_help + ", or a network (.vtu) made by "
+                        "`springblend network`")
+    parser.add_argument("targets", nargs="*", metavar="TARGET",
+                        help="target surface(s) with the source's points and cells (none after "
+                        "a network)")
+
+
 def parse_anchors(text):
     """Point ids from "3,17,42" or from a file of ids separated by spaces, commas or lines."""
     if text is None:

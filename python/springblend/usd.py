@@ -31,6 +31,7 @@ import sys
 
 import numpy
 
+from . import meshio
 from .messages import SpringBlendError
 
 EXTENSIONS = (".usd", ".usda", ".usdc")
@@ -119,11 +120,6 @@ def identifier(text, taken=()):
 # ---------------------------------------------------------------------------------------------
 # The source's topology, texture coordinates and normals.
 
-def points_of(surface):
-    from vtkmodules.util.numpy_support import vtk_to_numpy
-    return vtk_to_numpy(surface.GetPoints().GetData()).astype(float).reshape(-1, 3)
-
-
 def _obj_corners(path, counts, indices):
     """The `vt` and `vn` lists of an OBJ file and the vt and vn index of every face corner, in
     face order; (None, None) for each list the faces do not all have. A file whose faces are
@@ -164,16 +160,13 @@ def _obj_corners(path, counts, indices):
     return attribute(vt, corner_vt, 2), attribute(vn, corner_vn, 3)
 
 
-def vertex_normals(points, counts, indices):
-    """Area-weighted vertex normals of the polygons (fans from each polygon's first corner)."""
+def vertex_normals(points, triangles):
+    """Area-weighted vertex normals of the triangles (#T by 3: a polygon's fan triangles)."""
     normals = numpy.zeros_like(points)
-    starts = numpy.concatenate([[0], numpy.cumsum(counts)[:-1]])
-    for k in range(3, int(counts.max(initial=3)) + 1):
-        polys = starts[counts >= k]
-        a, b, c = indices[polys], indices[polys + k - 2], indices[polys + k - 1]
-        n = numpy.cross(points[b] - points[a], points[c] - points[a])
-        for v in (a, b, c):
-            numpy.add.at(normals, v, n)
+    a, b, c = (triangles[:, i] for i in range(3))
+    n = numpy.cross(points[b] - points[a], points[c] - points[a])
+    for v in (a, b, c):
+        numpy.add.at(normals, v, n)
     length = numpy.linalg.norm(normals, axis=1, keepdims=True)
     return normals / numpy.where(length > 0, length, 1.0)
 
@@ -199,13 +192,11 @@ class Topology:
 
     def __init__(self, surface, obj_path=None):
         from vtkmodules.util.numpy_support import vtk_to_numpy
-        polys = surface.GetPolys()
-        if surface.GetNumberOfPoints() == 0 or polys.GetNumberOfCells() == 0:
+        if surface.GetNumberOfPoints() == 0 or surface.GetPolys().GetNumberOfCells() == 0:
             raise SpringBlendError("USD output: the surface has no points or no polygons")
-        offsets = vtk_to_numpy(polys.GetOffsetsArray()).astype(int)
-        self.counts = numpy.diff(offsets)
-        self.indices = vtk_to_numpy(polys.GetConnectivityArray()).astype(int)
-        self.source = points_of(surface)
+        self.counts, self.indices = meshio.polygons(surface)
+        self.triangles = meshio.fan_triangles(self.counts, self.indices)
+        self.source = meshio.points_of(surface)
         self.uv = self.normals = None  # (values, per-corner indices or None, interpolation)
         if obj_path and os.path.splitext(obj_path)[1].lower() == ".obj":
             (uv, uv_index), (vn, vn_index) = _obj_corners(obj_path, self.counts, self.indices)
@@ -222,7 +213,7 @@ class Topology:
             values, index, _ = self.normals
             length = numpy.linalg.norm(values, axis=1, keepdims=True)
             self.normals = (values / numpy.where(length > 0, length, 1.0), index, self.normals[2])
-            self._source_vertex = vertex_normals(self.source, self.counts, self.indices)
+            self._source_vertex = vertex_normals(self.source, self.triangles)
 
     def normals_at(self, points):
         """The normals of a frame (None where the source has none), one per value of the
@@ -230,7 +221,7 @@ class Topology:
         if self.normals is None:
             return None
         values, index, interpolation = self.normals
-        now = vertex_normals(points, self.counts, self.indices)
+        now = vertex_normals(points, self.triangles)
         vertex = self.indices if interpolation == "faceVarying" else numpy.arange(len(points))
         corner_values = values[index] if index is not None else values
         return _rotate(corner_values, self._source_vertex[vertex], now[vertex])
@@ -370,7 +361,7 @@ def write_animation(blend, path, source_file=None, name=None, **stage_options):
             cache = PointCache(path, topology, name or source_file or "blend", **stage_options)
             for k in range(algorithm.GetNumberOfInputConnections(2)):
                 cache.add_obstacle(algorithm.GetInputDataObject(2, k), f"obstacle_{k + 1}")
-        cache.add_frame(t, points_of(surface))
+        cache.add_frame(t, meshio.points_of(surface))
     cache.save()
     return times
 
@@ -387,12 +378,10 @@ def topology_of(surface, source=None, source_file=None):
     copy.ShallowCopy(surface)
     n = surface.GetNumberOfPoints()
     if source is not None and source.IsA("vtkUnstructuredGrid") and source.GetNumberOfPoints() >= n:
+        from vtkmodules.util.numpy_support import numpy_to_vtk
         from vtkmodules.vtkCommonCore import vtkPoints
         points = vtkPoints()  # a network: its first points are the source's surface, in order
-        points.SetDataTypeToDouble()
-        points.SetNumberOfPoints(n)
-        for i in range(n):
-            points.SetPoint(i, source.GetPoint(i))
+        points.SetData(numpy_to_vtk(meshio.points_of(source)[:n].copy(), deep=True))
         copy.SetPoints(points)
     elif source is not None and source.IsA("vtkPolyData") and source.GetNumberOfPoints() == n:
         copy.SetPoints(source.GetPoints())
@@ -416,6 +405,14 @@ def write_cache(path, blend, source, source_file, frames, obstacles=(), obstacle
     for time, points in frames:
         cache.add_frame(time, points)
     return cache.save()
+
+
+def prepare_output(path, args):
+    """What a command writing the USD file `path` checks before it solves anything: the stage
+    options of `args`, the package and the file's folder. Returns (FileOutput, options)."""
+    options = stage_options_of(args)
+    pxr()
+    return FileOutput(path), options
 
 
 class FileOutput:

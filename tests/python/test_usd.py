@@ -37,8 +37,8 @@ def springblend(args, cwd, env=None, prelude=""):
 
 
 def surface_points(path):
-    from springblend import meshio, usd
-    return usd.points_of(meshio.read_surface(str(path)))
+    from springblend import meshio
+    return meshio.points_of(meshio.read_surface(str(path)))
 
 
 def diagonal(points):
@@ -148,7 +148,7 @@ def test_the_cow_keeps_its_faces_and_texture_coordinates(tmp_path):
 def test_quads_stay_quads_and_normals_follow_the_surface(tmp_path, ball_pair):
     """A quad cube blends into a stretched one: the cache has its six quads; the textured
     ball's normals are the source's at frame 0 and unit normals of the blended surface after."""
-    from springblend import usd
+    from springblend import meshio, usd
     quads = os.path.join(os.path.dirname(__file__), "data", "quads.obj")
     stretched = tmp_path / "quads1.obj"
     lines = []
@@ -179,7 +179,7 @@ def test_quads_stay_quads_and_normals_follow_the_surface(tmp_path, ball_pair):
     points = numpy.array(mesh.GetPointsAttr().Get(2), dtype=float)
     counts = numpy.array(mesh.GetFaceVertexCountsAttr().Get())
     indices = numpy.array(mesh.GetFaceVertexIndicesAttr().Get())
-    smooth = usd.vertex_normals(points, counts, indices)[indices]
+    smooth = usd.vertex_normals(points, meshio.fan_triangles(counts, indices))[indices]
     assert numpy.allclose(numpy.linalg.norm(last, axis=1), 1.0, atol=1e-5)
     # The ball's normals are smooth: turned with the surface, they are its vertex normals.
     assert numpy.einsum("ij,ij->i", last, smooth).min() > 0.99
@@ -189,7 +189,7 @@ def test_quads_stay_quads_and_normals_follow_the_surface(tmp_path, ball_pair):
 def spring_blends(source, targets, weight_rows):
     """The filter's own blends at each row of target weights, as surface points."""
     import springblend
-    from springblend import meshio, usd
+    from springblend import meshio
     blend = springblend.vtkSpringBlendFilter()
     blend.SetInputData(0, meshio.read_surface(source))
     for t in targets:
@@ -198,7 +198,7 @@ def spring_blends(source, targets, weight_rows):
     for weights in weight_rows:
         blend.SetWeights([1.0 - sum(weights)] + list(weights))
         blend.Update()
-        out.append(usd.points_of(blend.GetSurfaceOutput()))
+        out.append(meshio.points_of(blend.GetSurfaceOutput()))
     return out
 
 

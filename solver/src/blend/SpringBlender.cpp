@@ -225,16 +225,29 @@ const std::vector<Eigen::VectorXd>& SpringBlender::ShapeTetVolumes() const
   return this->Impl->TetVolumes;
 }
 
-void SpringBlender::SetVolumeStiffness(double stiffness)
+namespace
+{
+
+/// Sets a term's stiffness `current` to `stiffness` (Error for a negative or non-finite one);
+/// returns whether it changed.
+bool SetTermStiffness(double& current, double stiffness, const char* term)
 {
   if (!(stiffness >= 0.0) || !std::isfinite(stiffness))
   {
-    throw Error(
-      "the volume stiffness must be a finite number >= 0, got " + std::to_string(stiffness));
+    throw Error(std::string("the ") + term + " stiffness must be a finite number >= 0, got " +
+      std::to_string(stiffness));
   }
-  if (stiffness != this->Impl->VolumeStiffness)
+  const bool changed = stiffness != current;
+  current = stiffness;
+  return changed;
+}
+
+} // namespace
+
+void SpringBlender::SetVolumeStiffness(double stiffness)
+{
+  if (SetTermStiffness(this->Impl->VolumeStiffness, stiffness, "volume"))
   {
-    this->Impl->VolumeStiffness = stiffness;
     this->Impl->SeedWarmStarts();
   }
 }
@@ -285,14 +298,8 @@ double SpringBlender::VolumeStiffness() const
 
 void SpringBlender::SetAreaStiffness(double stiffness)
 {
-  if (!(stiffness >= 0.0) || !std::isfinite(stiffness))
+  if (SetTermStiffness(this->Impl->AreaStiffness, stiffness, "area"))
   {
-    throw Error(
-      "the area stiffness must be a finite number >= 0, got " + std::to_string(stiffness));
-  }
-  if (stiffness != this->Impl->AreaStiffness)
-  {
-    this->Impl->AreaStiffness = stiffness;
     this->Impl->SeedWarmStarts();
   }
 }

@@ -2,6 +2,8 @@
 // SpringBlend solver: the area term's energy, gradient and Hessian.
 #include "springblend/energy/AreaTerm.h"
 
+#include "energy/TetrahedronDerivatives.h" // Cross
+
 #include <Eigen/Dense>
 
 #include <array>
@@ -12,13 +14,6 @@ namespace springblend
 
 namespace
 {
-
-Eigen::Matrix3d Cross(const Eigen::Vector3d& v)
-{
-  Eigen::Matrix3d m;
-  m << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
-  return m;
-}
 
 /// One triangle (a, b, c) at `points`: n = (b - a) x (c - a), its area |n| / 2 and the area's
 /// gradient per corner, grad_a A = n^ x (c - b) / 2 and cyclically.
