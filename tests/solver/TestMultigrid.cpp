@@ -15,6 +15,7 @@
 
 #include <Eigen/Cholesky>
 #include <gtest/gtest.h>
+#include <limits>
 
 #include <iostream>
 #include <omp.h>
@@ -310,11 +311,12 @@ TEST(SparseCholesky, ALargeFactorSolvedOnAnyNumberOfThreadsGivesTheOneThreadAnsw
   omp_set_num_threads(machine);
 }
 
-TEST(SparseCholesky, AMatrixSingularInSinglePrecisionGetsTheDoubleFactor)
+TEST(SparseCholesky, AMatrixSingularInSinglePrecisionGetsAShiftedSingleFactor)
 {
   // [1, 1 - 1e-9; 1 - 1e-9, 1]: positive definite (eigenvalues 1e-9 and 2), singular once
-  // rounded to single precision. The single-precision factorization fails, the double one is
-  // kept, and the solve is exact to double precision's share of the condition number (2e9).
+  // rounded to single precision. The single-precision factorization fails unshifted; the
+  // factor kept is the single one of A + d diag(A), d between float's epsilon and 100 times
+  // that: its solve along the small eigenvalue's vector is about b / (1e-9 + d), not b / 1e-9.
   SparseCholesky::Matrix lower(2, 2);
   lower.insert(0, 0) = 1.0;
   lower.insert(1, 0) = 1.0 - 1e-9;
@@ -323,8 +325,35 @@ TEST(SparseCholesky, AMatrixSingularInSinglePrecisionGetsTheDoubleFactor)
   SparseCholesky factor(SparseCholesky::Precision::Single);
   factor.AnalyzePattern(lower);
   ASSERT_TRUE(factor.Factorize(lower));
-  EXPECT_FALSE(factor.IsSinglePrecision());
-  const Eigen::Vector2d b(1.0, -1.0); // along the small eigenvalue's vector: x = b / 1e-9
+  const Eigen::Vector2d b(1.0, -1.0);
   const Eigen::VectorXd x = factor.Solve(Eigen::VectorXd(b));
-  EXPECT_LT((x - b / 1e-9).norm(), 1e-5 * (b / 1e-9).norm());
+  if (std::string(SparseCholesky::BackendName()) != "CHOLMOD supernodal")
+  {
+    EXPECT_LT((x - b / 1e-9).norm(), 1e-5 * (b / 1e-9).norm()); // Eigen's double factor
+    return;
+  }
+  EXPECT_TRUE(factor.IsSinglePrecision());
+  const double eps = std::numeric_limits<float>::epsilon();
+  const double shift = b.norm() / x.norm() - 1e-9; // x = b / (1e-9 + d)
+  EXPECT_GT(shift, 0.1 * eps); // d itself, to single precision's round-off at that scale
+  EXPECT_LT(shift, 200.0 * eps);
+  EXPECT_LT((x.normalized() - b.normalized()).norm(), 1e-3);
+  // The shift that passed is where the next factorization starts: it passes at once.
+  ASSERT_TRUE(factor.Factorize(lower));
+  EXPECT_NEAR((factor.Solve(Eigen::VectorXd(b)) - x).norm(), 0.0, 1e-6 * x.norm());
+}
+
+TEST(SparseCholesky, AnIndefiniteMatrixHasNoFactorInEitherPrecision)
+{
+  // [1, 2; 2, 1]: eigenvalues 3 and -1. No shift up to 100 float epsilons makes it positive,
+  // and the double factorization refuses it too.
+  SparseCholesky::Matrix lower(2, 2);
+  lower.insert(0, 0) = 1.0;
+  lower.insert(1, 0) = 2.0;
+  lower.insert(1, 1) = 1.0;
+  lower.makeCompressed();
+  SparseCholesky factor(SparseCholesky::Precision::Single);
+  factor.AnalyzePattern(lower);
+  EXPECT_FALSE(factor.Factorize(lower));
+  EXPECT_FALSE(factor.HasFactor());
 }

@@ -266,7 +266,7 @@ SingleSupernodalFactor::Supernode SingleSupernodalFactor::Node(int s) const
     this->Rows.data() + this->RowStart[s] + columns };
 }
 
-bool SingleSupernodalFactor::Factorize(const Matrix& lower)
+bool SingleSupernodalFactor::Factorize(const Matrix& lower, double shift)
 {
   if (!this->IsAnalyzed() || lower.nonZeros() != static_cast<Eigen::Index>(this->Positions.size()))
   {
@@ -277,6 +277,18 @@ bool SingleSupernodalFactor::Factorize(const Matrix& lower)
   for (size_t e = 0; e < this->Positions.size(); ++e)
   {
     this->Values[this->Positions[e]] += static_cast<float>(entries[e]);
+  }
+  if (shift != 0.0)
+  {
+    const int* inner = lower.innerIndexPtr();
+    const int* outer = lower.outerIndexPtr();
+    for (int c = 0; c < lower.cols(); ++c)
+    {
+      if (outer[c] < outer[c + 1] && inner[outer[c]] == c) // the diagonal leads its column
+      {
+        this->Values[this->Positions[outer[c]]] += static_cast<float>(shift * entries[outer[c]]);
+      }
+    }
   }
   if (this->Parts.empty())
   {

@@ -41,9 +41,10 @@ public:
   /// The threads its factorization and solves run on: one per part of the tree's split (1:
   /// no split).
   int Threads() const { return this->Parts.empty() ? 1 : static_cast<int>(this->Parts.size()); }
-  /// The numeric factorization of `lower` (the analyzed pattern). False where a pivot is not
-  /// positive in single precision; the factor is then gone.
-  bool Factorize(const Matrix& lower);
+  /// The numeric factorization of `lower` with its diagonal scaled by 1 + `shift` (the
+  /// analyzed pattern). False where a pivot is not positive in single precision; the factor is
+  /// then gone.
+  bool Factorize(const Matrix& lower, double shift = 0.0);
   /// Forget the factor (not the analysis).
   void Clear();
   /// x = A^-1 b to single precision (relative error about 1e-6 x the condition number's

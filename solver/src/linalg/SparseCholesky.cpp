@@ -13,10 +13,23 @@
 #include "linalg/BlasThreads.h"
 
 #include <algorithm>
+#include <limits>
 #include <vector>
 
 namespace springblend
 {
+
+#ifdef SPRINGBLEND_HAVE_CHOLMOD
+namespace
+{
+/// The shifted single-precision factorizations tried (each shift 10x the one before) before
+/// the double factorization: the finger's sweep needs the first (its diagonal times float's
+/// epsilon); a shift 10x that of the mean diagonal already cost it 1.5 more iterations a step,
+/// while the double factor it spares takes 6-9x a single one there (bench/README.md,
+/// fourteenth round).
+constexpr int SingleShiftAttempts = 2;
+}
+#endif
 
 #ifdef SPRINGBLEND_HAVE_CHOLMOD
 /// CHOLMOD's supernodal LL^T with its factor readable (Eigen keeps it protected).
@@ -95,6 +108,8 @@ struct SparseCholesky::Internals
   SupernodalFactorization Factorization;
   SingleSupernodalFactor Single; ///< Precision::Single: the factor, on CHOLMOD's analysis
   bool UsesSingle = false;       ///< whether the kept factor is Single's
+  /// The diagonal shift Single's last factor needed (0: none), where the next one starts.
+  double SingleShift = 0.0;
 #else
   Eigen::SimplicialLLT<Matrix, Eigen::Lower> Factorization;
 #endif
@@ -154,14 +169,24 @@ bool SparseCholesky::Factorize(const Matrix& lower)
   Internals& impl = *this->Impl;
   if (impl.Kind == Precision::Single && impl.Single.IsAnalyzed())
   {
-    impl.UsesSingle = impl.Single.Factorize(lower);
-    if (impl.UsesSingle)
+    // A pivot of a near-null direction (the rigid motions of a shape nothing holds, kept
+    // positive by the solver's 1e-9 regularization) is round-off in single precision and may
+    // come out negative: then the factor of A + shift diag(A), shift from float's epsilon,
+    // growing tenfold while it fails, and kept for the next factorization. Where a pivot
+    // still fails, the double factorization decides (a matrix that passes is too
+    // ill-conditioned for single-precision solves, which it then does not get).
+    for (int attempt = 0; attempt <= SingleShiftAttempts; ++attempt)
     {
-      impl.HasFactor = true;
-      return true;
+      impl.UsesSingle = impl.Single.Factorize(lower, impl.SingleShift);
+      if (impl.UsesSingle)
+      {
+        impl.HasFactor = true;
+        return true;
+      }
+      impl.SingleShift =
+        impl.SingleShift > 0.0 ? 10.0 * impl.SingleShift : std::numeric_limits<float>::epsilon();
     }
-    // Not positive in single precision: the double factorization decides (a matrix that
-    // passes is too ill-conditioned for single-precision solves, which it then does not get).
+    impl.SingleShift = 0.0;
   }
 #endif
   this->Impl->Factorization.factorize(lower);

@@ -24,9 +24,11 @@ public:
   /// What the numeric factorizations and solves keep. Single: with CHOLMOD, a
   /// single-precision supernodal factor on CHOLMOD's analysis (SingleSupernodal.h; faster to
   /// factor and half the memory traffic to solve with, relative error about 1e-6), for the
-  /// uses that need an approximate inverse only; where a pivot is not positive in single
-  /// precision, CHOLMOD's double factorization decides and is kept. Without CHOLMOD both are
-  /// Eigen's double SimplicialLLT.
+  /// uses that need an approximate inverse only. Where a pivot is not positive in single
+  /// precision (a near-null direction's pivot is round-off there), it factors A + d diag(A),
+  /// d from float's epsilon up to 100 times that, and keeps the d that passed for the next
+  /// factorization; where that fails too, CHOLMOD's double factorization decides and is kept.
+  /// Without CHOLMOD both are Eigen's double SimplicialLLT.
   enum class Precision
   {
     Double,
