@@ -5,9 +5,10 @@ The channels file is a CSV with a `frame` column and one weight column per targe
 command line's order (header names free); the source takes what the targets leave (1 - sum).
 It is the filter's channels input (port 4), checked there, and its frames are the filter's
 time steps.
-Frames are solved in order, each warm-started from the one before. Under `mpirun -np N` (mpi4py)
-the frames are split into N contiguous chunks, one per rank, each warm-starting inside its
-chunk; every rank writes its frames' files and rank 0 writes blend.pvd and report.csv.
+Frames are solved one after another, each warm-started from the one before, from the end nearer
+a shape's pose. Under `mpirun -np N` (mpi4py) the frames are split into N contiguous chunks, one
+per rank, each solved so inside its chunk; every rank writes its frames' files and rank 0 writes
+blend.pvd and report.csv.
 """
 import csv
 import os
@@ -110,6 +111,30 @@ def _chunk(count, rank, size):
     return range(count * rank // size, count * (rank + 1) // size)
 
 
+def _shape_distance(table, row):
+    """How far the weights of the channels table's `row` are from the nearest shape's (the
+    source: every channel 0; target k: channel k 1, the others 0), as the largest weight
+    difference."""
+    columns = [table.GetColumn(c) for c in range(table.GetNumberOfColumns())
+               if table.GetColumnName(c) != "frame"]
+    channels = [float(column.GetVariantValue(row).ToDouble()) for column in columns]
+    weights = [1.0 - sum(channels)] + channels
+    return min(max(abs(w - (1.0 if j == k else 0.0)) for j, w in enumerate(weights))
+               for k in range(len(weights)))
+
+
+def _solving_order(table, indices):
+    """The frames `indices` in the order they are solved: from the end of the chunk nearer a
+    shape toward the other, each warm-started from the one before. A chunk that starts at a
+    shape's pose (as the last of an animation ending at a target does) has no cold solve: on
+    the 16-frame finger, the second of 2 ranks started cold at frame 9 (57 iterations, about 3
+    frames' work) and starts at frame 16 (a target, 0 iterations) from its end."""
+    if len(indices) > 1 and _shape_distance(table, indices[-1]) < _shape_distance(table,
+                                                                                  indices[0]):
+        return list(reversed(indices))
+    return list(indices)
+
+
 def _frame_name(frame):
     return f"{int(frame):04d}" if float(frame).is_integer() else f"{frame:g}".replace(".", "_")
 
@@ -119,7 +144,7 @@ def _solve_frames(blend, frames, indices, output, ext, template, progress, messa
     their surface points there instead, for a USD cache); return their report rows."""
     writer = vtkXMLPolyDataWriter()
     writer.SetDataModeToBinary()  # VTK 9.2 cannot read back appended data with field data
-    rows, label = [], {"text": ""}
+    rows, label = {}, {"text": ""}
     restart_clock = runs.watch(blend, progress, lambda: label["text"])
     for count, index in enumerate(indices):
         frame = frames[index]
@@ -139,13 +164,15 @@ def _solve_frames(blend, frames, indices, output, ext, template, progress, messa
             writer.Write()
             meshio.write_surface(output(f"surface_{name}{ext}"), surface, template=template)
         messages.check()
-        for row in runs.report_rows(index, None, weights, blend.GetMeshOutput()):
-            rows.append(dict(row, frame=f"{frame:g}"))
+        rows[index] = [dict(row, frame=f"{frame:g}") for row in
+                       runs.report_rows(index, None, weights, blend.GetMeshOutput())]
         mesh = blend.GetMeshOutput()
         progress.show(f"{label['text']}  weights {runs.weights_text(weights)}  "
                       f"{int(runs.field(mesh, 'Iterations')):3d} it  "
                       f"{1000 * runs.field(mesh, 'SolveSeconds'):7.1f} ms", result=True)
-    return rows
+    if kept is not None:
+        kept.sort(key=lambda entry: entry[0])  # in frame order, whatever the solving order
+    return [row for index in sorted(rows) for row in rows[index]]  # in frame order
 
 
 def _write_index(out_dir, frames, rows, target_count):
@@ -181,7 +208,8 @@ def run_animate(args, progress=None):
     if comm and targets:
         source, targets = _network_once(source, targets, args, comm, messages), []
     blend = runs.make_filter(source, targets, args, obstacles)
-    blend.SetChannelsData(read_channels(args.channels))
+    channels = read_channels(args.channels)
+    blend.SetChannelsData(channels)
     frames = channel_frames(blend, messages)
     shapes = runs.shape_count(source, targets)
     ext = runs.surface_extension(args.source)
@@ -200,8 +228,9 @@ def run_animate(args, progress=None):
 
     start, rows, fault = time.perf_counter(), [], None
     try:
-        rows = _solve_frames(blend, frames, _chunk(len(frames), rank, size), output, ext,
-                             template, progress, messages, kept)
+        order = _solving_order(channels, _chunk(len(frames), rank, size))
+        rows = _solve_frames(blend, frames, order, output, ext, template, progress, messages,
+                             kept)
     except (SpringBlendError, OSError) as error:
         fault = error
     faults = comm.allgather(fault is not None) if comm else [fault is not None]

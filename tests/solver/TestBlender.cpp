@@ -125,6 +125,50 @@ TEST(SpringBlender, WarmStartsGiveTheSameEquilibriumInFewerIterations)
   EXPECT_GT(first.TotalIterations, 0);
 }
 
+TEST(SpringBlender, ACurvedPathOfThreeWeightsIsPredictedAndLandsOnTheColdBlends)
+{
+  // Straight, bent and thickened bars; the bend moves linearly, the thickening along a
+  // parabola, as two animation channels do: the weights leave the line through the last two
+  // blends, where the predictor across the recent blends takes over.
+  const BarPair bars = MakeBarPair();
+  Points thick = bars.Shapes[0];
+  thick.col(1) *= 1.3;
+  thick.col(2) *= 1.3;
+  const std::vector<Points> shapes = { bars.Shapes[0], bars.Shapes[1], thick };
+  SpringBlender animated;
+  animated.Build(shapes, bars.Faces);
+  const auto weightsAt = [](int frame)
+  {
+    const double t = frame / 8.0, thickening = 0.4 * 4.0 * t * (1.0 - t);
+    return std::vector<double>{ 1.0 - 0.6 * t - thickening, 0.6 * t, thickening };
+  };
+  int predicted = 0, cold = 0;
+  const double diagonal = BoundingBoxDiagonal(bars.Shapes[0]);
+  const Eigen::Index n = bars.Shapes[0].rows();
+  for (int frame = 1; frame <= 6; ++frame)
+  {
+    const BlendResult step = animated.Blend(weightsAt(frame));
+    ASSERT_TRUE(step.Report.Converged);
+    if (frame < 4)
+    {
+      continue; // the predictor needs blends behind it
+    }
+    SpringBlender fresh;
+    fresh.Build(shapes, bars.Faces);
+    const BlendResult direct = fresh.Blend(weightsAt(frame));
+    ASSERT_TRUE(direct.Report.Converged);
+    EXPECT_LT((step.Coordinates - direct.Coordinates).topRows(n).rowwise().norm().maxCoeff(),
+      1e-4 * diagonal)
+      << "frame " << frame;
+    predicted += step.TotalIterations;
+    SpringBlender stepwise; // from the frame before without the blends behind it
+    stepwise.Build(shapes, bars.Faces);
+    stepwise.Blend(weightsAt(frame - 1));
+    cold += stepwise.Blend(weightsAt(frame)).TotalIterations;
+  }
+  EXPECT_LT(predicted, cold) << "predicted " << predicted << " against " << cold;
+}
+
 TEST(SpringBlender, WeightsAreCheckedWithClearMessages)
 {
   const BarPair bars = MakeBarPair();

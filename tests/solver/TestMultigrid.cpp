@@ -338,7 +338,7 @@ TEST(SparseCholesky, AMatrixSingularInSinglePrecisionGetsAShiftedSingleFactor)
   EXPECT_GT(shift, 0.1 * eps); // d itself, to single precision's round-off at that scale
   EXPECT_LT(shift, 200.0 * eps);
   EXPECT_LT((x.normalized() - b.normalized()).norm(), 1e-3);
-  // The shift that passed is where the next factorization starts: it passes at once.
+  // The next factorization starts unshifted again and lands on the same factor.
   ASSERT_TRUE(factor.Factorize(lower));
   EXPECT_NEAR((factor.Solve(Eigen::VectorXd(b)) - x).norm(), 0.0, 1e-6 * x.norm());
 }

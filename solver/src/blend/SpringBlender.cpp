@@ -3,7 +3,10 @@
 // Validation, warm starts and the contact continuation are units of their own.
 #include "blend/SpringBlenderInternals.h"
 
+#include <algorithm>
 #include <limits>
+
+#include <omp.h>
 
 namespace springblend
 {
@@ -125,10 +128,12 @@ bool SpringBlender::Internals::ResolveSelfContact(const std::vector<double>& wei
 {
   const SelfContactBarrier* barrier = SelfContactTerm();
   // The crossings counted on one OpenMP thread while another finds the pairs in reach: two
-  // searches of their own, each about half of the check (ICT face: bench/README.md).
+  // searches of their own, each about half of the check (ICT face: bench/README.md); one
+  // after the other where OpenMP has one thread (OMP_NUM_THREADS=1, an MPI rank's share).
   std::vector<std::pair<int, int>> crossing;
   std::vector<SelfContactPair> active;
-#pragma omp parallel sections num_threads(2)
+  const int threads = std::min(2, omp_get_max_threads());
+#pragma omp parallel sections num_threads(threads)
   {
 #pragma omp section
     crossing = SelfIntersectingTrianglePairs(result.Coordinates, Network.SurfaceTriangles);

@@ -5,6 +5,8 @@
 #include "springblend/energy/SpringEnergy.h"
 #include "springblend/geometry/Geometry.h"
 
+#include <Eigen/QR>
+
 #include <algorithm>
 #include <cmath>
 
@@ -17,6 +19,16 @@ namespace
 /// Solved blends kept as starting points besides the shapes: the oldest go beyond this (a long
 /// sweep's memory stays bounded; the nearest blends are the recent ones).
 constexpr size_t MaxSolvedBlends = 64;
+
+/// How far the predictor across the recent blends extrapolates: the sum of its coefficients'
+/// magnitudes, in units of their steps (the line's predictor goes up to 2 steps beyond; two
+/// nearly parallel steps of a curved path need about 4, a quadratic extrapolation's).
+constexpr double MaxAcrossSteps = 6.0;
+/// The largest part of the weights' change the recent steps may miss (the predictor then
+/// extrapolates the part they reach): on the 16-frame finger animation, whose variation channel
+/// moves along a parabola, the third frame's step misses 3 % of its change and takes 5
+/// iterations from the prediction instead of 15 from the last blend.
+constexpr double MaxAcrossMiss = 0.25;
 
 /// The line w = last + t (last - before) through two solved blends' weights.
 struct WeightLine
@@ -203,7 +215,11 @@ std::vector<Points> WarmStarts::Extrapolations(const std::vector<double>& weight
   const WeightLine line{ last.Weights, before.Weights };
   double offLine = 0.0;
   const double s = line.SquaredLength() > 0.0 ? line.Along(weights, offLine) : 0.0;
-  if (!(s > 0.0 && s <= 2.0) || offLine > 1e-9)
+  if (offLine > 1e-9)
+  {
+    return AcrossRecentBlends(weights);
+  }
+  if (!(s > 0.0 && s <= 2.0))
   {
     return {};
   }
@@ -225,6 +241,44 @@ std::vector<Points> WarmStarts::Extrapolations(const std::vector<double>& weight
     }
   }
   return candidates;
+}
+
+std::vector<Points> WarmStarts::AcrossRecentBlends(const std::vector<double>& weights) const
+{
+  // w - w_last as a combination of the steps from the last solved blend to the ones before
+  // it, the fewest that reach it (one fewer than the weights: they sum to 1).
+  const SolvedBlend& last = Solved.back();
+  const size_t solved = Solved.size() - ShapeCount;
+  const size_t used = std::min(solved - 1, weights.size() - 1);
+  const Eigen::Index k = static_cast<Eigen::Index>(weights.size());
+  Eigen::MatrixXd steps(k, static_cast<Eigen::Index>(used));
+  Eigen::VectorXd wanted(k);
+  for (Eigen::Index i = 0; i < k; ++i)
+  {
+    wanted(i) = weights[i] - last.Weights[i];
+    for (size_t j = 0; j < used; ++j)
+    {
+      steps(i, static_cast<Eigen::Index>(j)) =
+        Solved[Solved.size() - 2 - j].Weights[i] - last.Weights[i];
+    }
+  }
+  // The least-squares combination: where the steps do not span the change (the second blend
+  // of a curved path has one step behind it), the part of it they reach.
+  const Eigen::VectorXd c = steps.completeOrthogonalDecomposition().solve(wanted);
+  if (!c.allFinite() ||
+    (steps * c - wanted).lpNorm<Eigen::Infinity>() >
+      MaxAcrossMiss * wanted.lpNorm<Eigen::Infinity>() ||
+    c.lpNorm<1>() > MaxAcrossSteps)
+  {
+    return {}; // far off the recent blends' span, or too far beyond them
+  }
+  Points predicted = last.Coordinates;
+  for (size_t j = 0; j < used; ++j)
+  {
+    predicted += c(static_cast<Eigen::Index>(j)) *
+      (AlignedTo(Solved[Solved.size() - 2 - j].Coordinates, last.Coordinates) - last.Coordinates);
+  }
+  return { predicted };
 }
 
 void WarmStarts::Predict(const SpringNetwork& network, const std::vector<double>& weights,

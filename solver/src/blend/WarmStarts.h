@@ -65,13 +65,16 @@ public:
 
   /// Predictor along a sweep: when `weights` continue the line through the last two solved
   /// blends, extrapolate their equilibria (linearly, and quadratically with a third one on
-  /// the line); `start` becomes the prediction with the least spring energy for
+  /// the line); off that line (an animation whose channels do not move in proportion), the
+  /// linear extrapolation across the steps to the last few solved blends that reach
+  /// `weights`. `start` becomes the prediction with the least spring energy for
   /// `restLengths` where that is less than its own.
   void Predict(const SpringNetwork& network, const std::vector<double>& weights,
     const Eigen::VectorXd& restLengths, Points& start) const;
 
 private:
   std::vector<Points> Extrapolations(const std::vector<double>& weights) const;
+  std::vector<Points> AcrossRecentBlends(const std::vector<double>& weights) const;
 
   size_t ShapeCount = 0;
   std::deque<SolvedBlend> Solved;

@@ -24,9 +24,8 @@ namespace
 {
 /// The shifted single-precision factorizations tried (each shift 10x the one before) before
 /// the double factorization: the finger's sweep needs the first (its diagonal times float's
-/// epsilon); a shift 10x that of the mean diagonal already cost it 1.5 more iterations a step,
-/// while the double factor it spares takes 6-9x a single one there (bench/README.md,
-/// fourteenth round).
+/// epsilon); larger shifts cost iterations, while the double factor they spare costs several
+/// single ones (bench/README.md, fourteenth round).
 constexpr int SingleShiftAttempts = 2;
 }
 #endif
@@ -108,8 +107,6 @@ struct SparseCholesky::Internals
   SupernodalFactorization Factorization;
   SingleSupernodalFactor Single; ///< Precision::Single: the factor, on CHOLMOD's analysis
   bool UsesSingle = false;       ///< whether the kept factor is Single's
-  /// The diagonal shift Single's last factor needed (0: none), where the next one starts.
-  double SingleShift = 0.0;
 #else
   Eigen::SimplicialLLT<Matrix, Eigen::Lower> Factorization;
 #endif
@@ -172,21 +169,22 @@ bool SparseCholesky::Factorize(const Matrix& lower)
     // A pivot of a near-null direction (the rigid motions of a shape nothing holds, kept
     // positive by the solver's 1e-9 regularization) is round-off in single precision and may
     // come out negative: then the factor of A + shift diag(A), shift from float's epsilon,
-    // growing tenfold while it fails, and kept for the next factorization. Where a pivot
-    // still fails, the double factorization decides (a matrix that passes is too
-    // ill-conditioned for single-precision solves, which it then does not get).
+    // growing tenfold while it fails. Where a pivot still fails, the double factorization
+    // decides (a matrix that passes is too ill-conditioned for single-precision solves, which
+    // it then does not get).
+    // (Each factorization starts unshifted: a shift kept from one to the next stalled a
+    // finger blend at Tolerance 1e-11.)
+    double shift = 0.0;
     for (int attempt = 0; attempt <= SingleShiftAttempts; ++attempt)
     {
-      impl.UsesSingle = impl.Single.Factorize(lower, impl.SingleShift);
+      impl.UsesSingle = impl.Single.Factorize(lower, shift);
       if (impl.UsesSingle)
       {
         impl.HasFactor = true;
         return true;
       }
-      impl.SingleShift =
-        impl.SingleShift > 0.0 ? 10.0 * impl.SingleShift : std::numeric_limits<float>::epsilon();
+      shift = shift > 0.0 ? 10.0 * shift : std::numeric_limits<float>::epsilon();
     }
-    impl.SingleShift = 0.0;
   }
 #endif
   this->Impl->Factorization.factorize(lower);

@@ -26,8 +26,8 @@ public:
   /// factor and half the memory traffic to solve with, relative error about 1e-6), for the
   /// uses that need an approximate inverse only. Where a pivot is not positive in single
   /// precision (a near-null direction's pivot is round-off there), it factors A + d diag(A),
-  /// d from float's epsilon up to 100 times that, and keeps the d that passed for the next
-  /// factorization; where that fails too, CHOLMOD's double factorization decides and is kept.
+  /// d from float's epsilon up to 100 times that; where that fails too, CHOLMOD's double
+  /// factorization decides and is kept.
   /// Without CHOLMOD both are Eigen's double SimplicialLLT.
   enum class Precision
   {
