@@ -169,6 +169,27 @@ TEST(SpringBlender, ACurvedPathOfThreeWeightsIsPredictedAndLandsOnTheColdBlends)
   EXPECT_LT(predicted, cold) << "predicted " << predicted << " against " << cold;
 }
 
+TEST(SpringBlender, ANudgeOfTheWeightsKeepsTheFactorAndLandsOnTheColdBlend)
+{
+  const BarPair bars = MakeBarPair();
+  SpringBlender blender;
+  blender.Build(bars.Shapes, bars.Faces);
+  for (double alpha : { 0.4, 0.45, 0.5 })
+  {
+    ASSERT_TRUE(blender.Blend(AlphaWeights(alpha)).Report.Converged);
+  }
+  const BlendResult nudged = blender.Blend(AlphaWeights(0.5 + 1e-3));
+  ASSERT_TRUE(nudged.Report.Converged);
+  EXPECT_EQ(nudged.TotalFactorizations, 0) << "the factor kept from Alpha 0.5 was not used";
+  EXPECT_LE(nudged.TotalIterations, 5);
+  SpringBlender cold;
+  cold.Build(bars.Shapes, bars.Faces);
+  const BlendResult direct = cold.Blend(AlphaWeights(0.5 + 1e-3));
+  const Eigen::Index n = bars.Shapes[0].rows();
+  EXPECT_LT((nudged.Coordinates - direct.Coordinates).topRows(n).rowwise().norm().maxCoeff(),
+    1e-4 * BoundingBoxDiagonal(bars.Shapes[0]));
+}
+
 TEST(SpringBlender, WeightsAreCheckedWithClearMessages)
 {
   const BarPair bars = MakeBarPair();

@@ -336,17 +336,23 @@ TEST(Equilibrium, FactoredQuasiNewtonRefactorsWhenSlowAndReusesTheFactorOtherwis
   const EquilibriumReport small = solver.Solve(nearby, points, options);
   ASSERT_TRUE(small.Converged);
   EXPECT_EQ(small.Factorizations, 0) << "the kept factor was not reused";
-  // A larger change: without RefactorAtStart the kept factor goes on; with it, the solve
-  // factors once at its start point.
+  // A larger change: without RefactorAtStart the kept factor goes on; with it, a solve whose
+  // rest lengths are farther from the factor's than KeptFactorRestChange factors at its start.
   Points again = points;
   EquilibriumOptions keep = options;
   keep.Tuning.RefactorAtStart = false;
   const EquilibriumReport kept = solver.Solve(rest * (1.0 + 1e-4), again, keep);
   ASSERT_TRUE(kept.Converged);
   EXPECT_EQ(kept.Factorizations, 0) << "RefactorAtStart off still factored";
-  const EquilibriumReport refactored = solver.Solve(rest * (1.0 + 2e-4), points, options);
+  // With it too, where the kept factor was made for rest lengths within KeptFactorRestChange
+  // (0.1 %) of these (a nudge: here 2e-4, its gradient above 100x its tolerance).
+  Points nudged = points;
+  const EquilibriumReport nudge = solver.Solve(rest * (1.0 + 2e-4), nudged, options);
+  ASSERT_TRUE(nudge.Converged);
+  EXPECT_EQ(nudge.Factorizations, 0) << "a factor made for rest lengths 2e-4 away was not kept";
+  const EquilibriumReport refactored = solver.Solve(rest * (1.0 + 5e-3), points, options);
   ASSERT_TRUE(refactored.Converged);
-  EXPECT_EQ(refactored.Factorizations, 1) << "no factorization at the start of a far solve";
+  EXPECT_GE(refactored.Factorizations, 1) << "no factorization at the start of a far solve";
 }
 
 TEST(Equilibrium, PreparedSolverGivesTheSameEquilibrium)

@@ -33,6 +33,11 @@ constexpr double Regularization = 1e-9;
 /// After the exact Hessian was found indefinite in a solve, it is tried again only once the
 /// residual (as in GradientTolerance) is below this: near the equilibrium it is definite.
 constexpr double ExactHessianResidual = 1e-3;
+/// A factor kept from an earlier solve whose rest lengths differ from this one's by at most
+/// this fraction each is used from the start (RefactorAtStart does not apply): a nudge of the
+/// weights by 1e-4 after a sweep changes the cactus's by about 1e-5, one of its 36 sweep steps
+/// by about 1e-2.
+constexpr double KeptFactorRestChange = 1e-3;
 /// A truncated Newton step's conjugate gradients: at most this many iterations ...
 constexpr int MaxKrylovIterations = 25;
 /// ... and a step that needed more than this is taken, then the Hessian is refactored (the
@@ -118,6 +123,7 @@ struct EquilibriumSolver::Internals
   std::unique_ptr<HessianInverse> Inverse;
   LinearSolver InverseKind = LinearSolver::Cholesky;
   std::vector<double> FactorCurvatureScales; ///< the kept factor's terms' CurvatureScale
+  Eigen::VectorXd FactorRestLengths;         ///< the rest lengths the kept factor was made for
   std::vector<bool> GuardedTets;             ///< the inversion barrier's tets ...
   Eigen::VectorXd BarrierSizes;              ///< ... their sizes (empty: no barrier) ...
   Eigen::VectorXd BarrierReaches;            ///< ... and reaches
@@ -200,6 +206,19 @@ struct EquilibriumSolver::Internals
   {
     return Inverse && InverseKind == KindFor(state.Options) && Inverse->HasFactor() &&
       FactorCurvatureScales == state.CurvatureScales;
+  }
+
+  /// Whether the kept inverse fits `state` (HasInverseFor) and was made for rest lengths that
+  /// differ from its by at most KeptFactorRestChange each (a nudge of the weights).
+  bool KeptInverseIsNear(const equilibrium::SolveState& state) const
+  {
+    if (!HasInverseFor(state) || FactorRestLengths.size() != state.RestLengths.size())
+    {
+      return false;
+    }
+    const Eigen::ArrayXd change =
+      (state.RestLengths - FactorRestLengths).array().abs() / state.RestLengths.array().abs();
+    return change.size() == 0 || change.maxCoeff() <= equilibrium::KeptFactorRestChange;
   }
 
   /// A new inverse of the Hessian assembled last (at `points`); false where it failed.

@@ -172,6 +172,7 @@ bool EquilibriumSolver::Internals::FactorizeAssembled(
   if (factored)
   {
     FactorCurvatureScales = state.CurvatureScales;
+    FactorRestLengths = state.RestLengths;
   }
   return factored;
 }

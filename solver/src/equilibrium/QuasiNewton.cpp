@@ -43,9 +43,12 @@ constexpr int QuasiNewtonPairs = 10;
 class FactorSchedule
 {
 public:
-  FactorSchedule(const EquilibriumOptions& options, bool needFactor)
+  /// `keptIsNear`: the factor kept is one made for nearly these rest lengths (a nudge), used
+  /// from the start.
+  FactorSchedule(const EquilibriumOptions& options, bool needFactor, bool keptIsNear)
     : Options(options)
     , Need(needFactor)
+    , KeptIsNear(keptIsNear)
   {
   }
 
@@ -53,7 +56,8 @@ public:
   {
     ++this->Since;
     const double close = FinishWithFactorResidual * this->Options.GradientTolerance;
-    if (iteration == 0 && this->Options.Tuning.RefactorAtStart && residual >= close)
+    if (iteration == 0 && this->Options.Tuning.RefactorAtStart && !this->KeptIsNear &&
+      residual >= close)
     {
       this->Need = true;
     }
@@ -79,6 +83,7 @@ public:
 private:
   const EquilibriumOptions& Options;
   bool Need;
+  bool KeptIsNear;
   int Since = 0;    // iterations with the current factor
   int CutSteps = 0; // line searches in a row that cut the step to StaleFactorStep or less
 };
@@ -182,7 +187,9 @@ EquilibriumReport EquilibriumSolver::Internals::MinimizeQuasiNewton(
     equilibrium::FactorCurvatureScalesOf(terms), report, {} };
   // The kept factor, where it was made with the same terms; else one at the first iteration
   // that needs a step (a solve that starts at its equilibrium factors nothing).
-  FactorSchedule schedule(options, !(options.Tuning.ReuseFactorization && HasInverseFor(state)));
+  const bool reuse = options.Tuning.ReuseFactorization;
+  FactorSchedule schedule(
+    options, !(reuse && HasInverseFor(state)), reuse && KeptInverseIsNear(state));
   StallWatch stall;
   const auto initial = InitialInverseHessian(factored, report);
   LimitedMemoryBfgs bfgs(QuasiNewtonPairs, initial);
