@@ -38,7 +38,8 @@ from .runs import (REPORT_COLUMNS, OutputFolder, Progress, add_shape_arguments, 
 # is that value, not an option.
 _VALUE_OPTIONS = ("--weights", "--alpha", "--steps", "--tolerance", "--max-iterations",
                   "--bending-stiffness", "--shell-thickness", "--anchors", "--obstacle", "--inbetween", "--channels",
-                  "--inbetweens", "--fps", "--meters-per-unit")
+                  "--inbetweens", "--fps", "--meters-per-unit", "--volume-stiffness",
+                  "--area-stiffness")
 
 
 # ---------------------------------------------------------------------------------------------
@@ -342,6 +343,14 @@ def _add_solver_options(parser):
                         help="bending spring stiffness, structure springs have "
                              f"{_filter_default('StructureStiffness'):g} "
                              f"(default {_filter_default('BendingStiffness'):g})")
+    parser.add_argument("--volume-stiffness", type=_filter_number("VolumeStiffness"),
+                        help="stiffness of the term that holds each tet's volume to the blend of "
+                             "the shapes' (0 with --area-stiffness 0: the paper's pure spring "
+                             f"network; default {_filter_default('VolumeStiffness'):g})")
+    parser.add_argument("--area-stiffness", type=_filter_number("AreaStiffness"),
+                        help="stiffness of the term that holds each surface triangle's area to "
+                             "the blend of the shapes' (plain blends; default "
+                             f"{_filter_default('AreaStiffness'):g})")
     parser.add_argument("--shell-thickness", type=_filter_number("ShellThickness"),
                         help="thickness of the shell of tets behind an open source (a face), "
                              "as a fraction of its diagonal "

@@ -22,7 +22,8 @@ REPORT_COLUMNS = ["step", "alpha", "weights", "method", "converged", "iterations
 FILTER_OPTIONS = {"tolerance": "SetTolerance", "max_iterations": "SetMaxIterations",
                   "bending_stiffness": "SetBendingStiffness", "shell_thickness": "SetShellThickness",
                   "self_collision": "SetSelfCollision",
-                  "self_contact_distance": "SetSelfContactDistance"}
+                  "self_contact_distance": "SetSelfContactDistance",
+                  "volume_stiffness": "SetVolumeStiffness", "area_stiffness": "SetAreaStiffness"}
 
 
 def field(data, name, default=float("nan")):

@@ -159,3 +159,23 @@ def test_self_collision_options(finger_paths, env, tmp_path):
                  env)
     assert result.returncode != 0
     assert "--self-contact-distance" in result.stderr
+
+
+def test_the_volume_and_area_terms_from_the_command_line(finger_paths, env, tmp_path):
+    """--volume-stiffness 0 --area-stiffness 0 is the paper's pure spring network: the finger's
+    volume error and worst triangle grow against the defaults' (README's table). A stiffness
+    below 0 is refused before anything runs."""
+    figures = {}
+    for name, flags in (("defaults", []), ("pure", ["--volume-stiffness", "0",
+                                                     "--area-stiffness", "0"])):
+        out = tmp_path / name
+        result = run(["blend", *finger_paths, "--alpha", "0.5", *flags, "-o", str(out)], env)
+        assert result.returncode == 0, result.stderr
+        row = next(r for r in csv.DictReader(open(out / "report.csv")) if r["method"] == "spring")
+        figures[name] = (abs(float(row["volume_error"])), float(row["tri_area_max"]))
+    assert figures["pure"][0] > 2 * figures["defaults"][0], figures
+    assert figures["pure"][1] > figures["defaults"][1], figures
+    result = run(["blend", *finger_paths, "--area-stiffness", "-1", "-o", str(tmp_path / "x")],
+                 env)
+    assert result.returncode != 0
+    assert "--area-stiffness" in result.stderr and not (tmp_path / "x").exists()
