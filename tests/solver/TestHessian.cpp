@@ -97,6 +97,36 @@ Eigen::MatrixXd Assembled(HessianAssembly& assembly, const Eigen::VectorXd& rest
   return lower.selfadjointView<Eigen::Lower>();
 }
 
+/// The checks of a shape term (the volume or area term) at `x`, away from its rest: its exact
+/// Hessian matches finite differences of its gradient and is there (not zero beside the
+/// springs'); its projection is the Gauss-Newton part, positive semi-definite; `atRest` (the
+/// same term at the ball's own rest measures) vanishes at the rest shape; the term is blind to
+/// rigid motion.
+void ExpectAShapeTermsHessian(
+  const Ball& ball, const Points& x, const EnergyTerm& term, const EnergyTerm& atRest)
+{
+  const Eigen::VectorXd rest = ball.Network.Lengths(ball.Rest);
+  const DegreesOfFreedom dofs(ball.Network.NumberOfPoints, {});
+  HessianAssembly assembly(ball.Network, dofs);
+  const Eigen::MatrixXd withTerm = Assembled(assembly, rest, x, false, { &term });
+  const Eigen::MatrixXd springsOnly = Assembled(assembly, rest, x, false, {});
+  const Eigen::MatrixXd reference =
+    FiniteDifferenceHessian(ball.Network, rest, x, { &term }, dofs, 1e-6);
+  EXPECT_LT(
+    (withTerm - reference).lpNorm<Eigen::Infinity>(), 1e-6 * reference.lpNorm<Eigen::Infinity>());
+  EXPECT_GT((withTerm - springsOnly).lpNorm<Eigen::Infinity>(), 0.1); // the term is there
+  const Eigen::MatrixXd projectedTerm =
+    Assembled(assembly, rest, x, true, { &term }) - Assembled(assembly, rest, x, true, {});
+  EXPECT_GT(
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(projectedTerm).eigenvalues().minCoeff(), -1e-9);
+  EXPECT_EQ(atRest.Energy(ball.Rest, nullptr), 0.0);
+  const Eigen::Matrix3d rotation =
+    Eigen::AngleAxisd(0.7, Eigen::Vector3d(1.0, 2.0, 3.0).normalized()).toRotationMatrix();
+  const Points rotated = (x * rotation.transpose()).rowwise() + Eigen::RowVector3d(1.0, -2.0, 0.5);
+  EXPECT_NEAR(
+    term.Energy(rotated, nullptr), term.Energy(x, nullptr), 1e-12 * term.Energy(x, nullptr));
+}
+
 } // namespace
 
 TEST(Hessian, SpringsMatchFiniteDifferencesOfTheGradient)
@@ -173,68 +203,24 @@ TEST(Hessian, ContactTermMatchesFiniteDifferencesOfItsGradient)
 TEST(Hessian, VolumeTermMatchesFiniteDifferencesOfItsGradient)
 {
   const Ball ball = MakeBall();
-  const Points x = Perturbed(ball.Rest, 0.06, 21);
-  const Eigen::VectorXd rest = ball.Network.Lengths(ball.Rest);
   // Rest volumes 30 % larger than the current ones: the term's second-derivative part (the
   // volume excess times d^2 V) is large, so an error in it shows.
   const VolumeTerm volume(
     ball.Network.Tets, 1.3 * TetrahedronVolumes(ball.Rest, ball.Network.Tets), ball.Rest, 2.0);
-  const DegreesOfFreedom dofs(ball.Network.NumberOfPoints, {});
-  HessianAssembly assembly(ball.Network, dofs);
-  const Eigen::MatrixXd withVolume = Assembled(assembly, rest, x, false, { &volume });
-  const Eigen::MatrixXd springsOnly = Assembled(assembly, rest, x, false, {});
-  const Eigen::MatrixXd reference =
-    FiniteDifferenceHessian(ball.Network, rest, x, { &volume }, dofs, 1e-6);
-  EXPECT_LT(
-    (withVolume - reference).lpNorm<Eigen::Infinity>(), 1e-6 * reference.lpNorm<Eigen::Infinity>());
-  EXPECT_GT((withVolume - springsOnly).lpNorm<Eigen::Infinity>(), 0.1); // the term is there
-  // Its projection is the Gauss-Newton part: positive semi-definite.
-  const Eigen::MatrixXd projectedTerm =
-    Assembled(assembly, rest, x, true, { &volume }) - Assembled(assembly, rest, x, true, {});
-  EXPECT_GT(
-    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(projectedTerm).eigenvalues().minCoeff(), -1e-9);
-  // The term vanishes at its rest volumes and is blind to rigid motion.
   const VolumeTerm atRest(
     ball.Network.Tets, TetrahedronVolumes(ball.Rest, ball.Network.Tets), ball.Rest, 2.0);
-  EXPECT_EQ(atRest.Energy(ball.Rest, nullptr), 0.0);
-  const Eigen::Matrix3d rotation =
-    Eigen::AngleAxisd(0.7, Eigen::Vector3d(1.0, 2.0, 3.0).normalized()).toRotationMatrix();
-  const Points rotated = (x * rotation.transpose()).rowwise() + Eigen::RowVector3d(1.0, -2.0, 0.5);
-  EXPECT_NEAR(
-    volume.Energy(rotated, nullptr), volume.Energy(x, nullptr), 1e-12 * volume.Energy(x, nullptr));
+  ExpectAShapeTermsHessian(ball, Perturbed(ball.Rest, 0.06, 21), volume, atRest);
 }
 
 TEST(Hessian, AreaTermMatchesFiniteDifferencesOfItsGradient)
 {
   const Ball ball = MakeBall();
-  const Points x = Perturbed(ball.Rest, 0.06, 23);
-  const Eigen::VectorXd rest = ball.Network.Lengths(ball.Rest);
   const Triangles& surface = ball.Network.SurfaceTriangles;
   ASSERT_GT(surface.rows(), 0);
   // Rest areas 30 % larger than the current ones: the second-derivative part shows.
   const AreaTerm area(surface, 1.3 * TriangleAreas(ball.Rest, surface), ball.Rest, 2.0);
-  const DegreesOfFreedom dofs(ball.Network.NumberOfPoints, {});
-  HessianAssembly assembly(ball.Network, dofs);
-  const Eigen::MatrixXd withArea = Assembled(assembly, rest, x, false, { &area });
-  const Eigen::MatrixXd springsOnly = Assembled(assembly, rest, x, false, {});
-  const Eigen::MatrixXd reference =
-    FiniteDifferenceHessian(ball.Network, rest, x, { &area }, dofs, 1e-6);
-  EXPECT_LT(
-    (withArea - reference).lpNorm<Eigen::Infinity>(), 1e-6 * reference.lpNorm<Eigen::Infinity>());
-  EXPECT_GT((withArea - springsOnly).lpNorm<Eigen::Infinity>(), 0.1); // the term is there
-  // Its projection is the Gauss-Newton part: positive semi-definite.
-  const Eigen::MatrixXd projectedTerm =
-    Assembled(assembly, rest, x, true, { &area }) - Assembled(assembly, rest, x, true, {});
-  EXPECT_GT(
-    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(projectedTerm).eigenvalues().minCoeff(), -1e-9);
-  // The term vanishes at its rest areas and is blind to rigid motion.
   const AreaTerm atRest(surface, TriangleAreas(ball.Rest, surface), ball.Rest, 2.0);
-  EXPECT_EQ(atRest.Energy(ball.Rest, nullptr), 0.0);
-  const Eigen::Matrix3d rotation =
-    Eigen::AngleAxisd(0.7, Eigen::Vector3d(1.0, 2.0, 3.0).normalized()).toRotationMatrix();
-  const Points rotated = (x * rotation.transpose()).rowwise() + Eigen::RowVector3d(1.0, -2.0, 0.5);
-  EXPECT_NEAR(
-    area.Energy(rotated, nullptr), area.Energy(x, nullptr), 1e-12 * area.Energy(x, nullptr));
+  ExpectAShapeTermsHessian(ball, Perturbed(ball.Rest, 0.06, 23), area, atRest);
 }
 
 TEST(Hessian, InversionBarrierMatchesFiniteDifferencesNearTheWall)
