@@ -257,27 +257,41 @@ TEST(Equilibrium, TheInversionBarrierKeepsValidTetsValid)
   // Only the moved point is free: the rest of the ball holds it in place.
   std::vector<bool> fixed(ball.Network.NumberOfPoints, true);
   fixed[moved] = false;
-  for (const bool prevent : { false, true })
+  // Without the barrier, with it on a redo, with it from the start (no solve to redo).
+  Points redone;
+  int redoIterations = 0;
+  for (const int variant : { 0, 1, 2 })
   {
     EquilibriumSolver solver(ball.Network, fixed);
     solver.SetInversionBarrier({ ball.Rest });
     EquilibriumOptions options;
-    options.PreventInversion = prevent;
+    options.PreventInversion = variant > 0;
+    options.Tuning.InversionBarrierFromStart = variant == 2;
     options.MaxIterations = 1000; // against the wall, the barrier solve slides slowly
     Points x = ball.Rest;
     const EquilibriumReport report = solver.Solve(rest, x, options);
-    EXPECT_TRUE(report.Converged) << "PreventInversion " << prevent << ": " << report.Iterations
+    EXPECT_TRUE(report.Converged) << "variant " << variant << ": " << report.Iterations
                                   << " iterations, residual " << report.Residual;
     const int inverted = CountInvertedTetrahedra(TetrahedronVolumes(x, tets), restVolumes);
-    if (prevent)
-    {
-      EXPECT_EQ(inverted, 0);
-      EXPECT_EQ(report.BarrierSolves, 1);
-    }
-    else
+    if (variant == 0)
     {
       EXPECT_GT(inverted, 0) << "the plain solve should fold the ball, or this test shows nothing";
+      continue;
     }
+    EXPECT_EQ(inverted, 0) << "variant " << variant;
+    EXPECT_EQ(report.BarrierSolves, 1) << "variant " << variant;
+    if (variant == 1)
+    {
+      EXPECT_NE(report.Path.find("redone with the inversion barrier"), std::string::npos)
+        << report.Path;
+      redone = x;
+      redoIterations = report.Iterations;
+      continue;
+    }
+    EXPECT_EQ(report.Path.rfind("with the inversion barrier from the start", 0), 0) << report.Path;
+    EXPECT_LT(report.Iterations, redoIterations) << "the solve without the barrier is saved";
+    EXPECT_LT((x - redone).rowwise().norm().maxCoeff(), 1e-4 * BoundingBoxDiagonal(ball.Rest))
+      << "the same equilibrium as the redo";
   }
 }
 

@@ -101,7 +101,11 @@ void SpringBlender::Internals::SolveFreeBlend(const std::vector<double>& weights
     }
     const IterationCallback callback =
       progress.Solve(0, step - 1, substeps, "solving the equilibrium");
-    result.Report = SolveAt(w, result.Coordinates, rest, options, callback);
+    // A step after one that inverted a tet starts with the inversion barrier (without it, it
+    // inverts one too: the centaur's two steps).
+    EquilibriumOptions stepOptions = options;
+    stepOptions.Tuning.InversionBarrierFromStart |= result.Report.BarrierSolves > 0 && step > 1;
+    result.Report = SolveAt(w, result.Coordinates, rest, stepOptions, callback);
     result.TotalIterations += result.Report.Iterations;
     result.TotalFactorizations += result.Report.Factorizations;
     result.TotalTimings += result.Report.Timings;
@@ -116,6 +120,26 @@ namespace
 {
 /// The conjugate gradients' relative residual in the self-contact (barrier) solves.
 constexpr double BarrierKrylovTolerance = 0.1;
+/// The start toward the free blend is halved at most this often where it would invert a tet
+/// (then the self-contact solve starts where it was: 1/256 of the way gains nothing).
+constexpr int MaxStartHalvings = 8;
+}
+
+Points SpringBlender::Internals::TowardTheFreeBlend(
+  const SelfContactBarrier& barrier, const Tetrahedra& tets, const Points& from, const Points& free)
+{
+  const Eigen::VectorXd before = TetrahedronVolumes(from, tets);
+  double t = barrier.StepBound(from, free);
+  for (int halving = 0; halving < MaxStartHalvings && t > 0.0; ++halving, t *= 0.5)
+  {
+    Points start = from + t * (free - from);
+    const Eigen::VectorXd after = TetrahedronVolumes(start, tets);
+    if (((before.array() > 0.0) <= (after.array() > 0.0)).all())
+    {
+      return start;
+    }
+  }
+  return from;
 }
 
 /// Self-contact after the free solve (docs/method.md, section 7): nothing to do where the free
@@ -174,6 +198,9 @@ bool SpringBlender::Internals::ResolveSelfContact(const std::vector<double>& wei
   // the same (the ICT face and the finger, cold: bench/README.md).
   barrierOptions.Tuning.KrylovTolerance =
     std::max(options.Tuning.KrylovTolerance, BarrierKrylovTolerance);
+  // Where the free solve at these weights inverted a tet, so does this one without the
+  // inversion barrier: it starts with it (the centaur: half the iterations; bench/README.md).
+  const bool freeNeededTheBarrier = result.Report.BarrierSolves > 0;
   for (int step = 1; step <= substeps; ++step)
   {
     std::vector<double> w(weights.size());
@@ -181,6 +208,19 @@ bool SpringBlender::Internals::ResolveSelfContact(const std::vector<double>& wei
     for (size_t k = 0; k < w.size(); ++k)
     {
       w[k] = step == substeps ? weights[k] : (1.0 - t) * from[k] + t * weights[k];
+    }
+    barrierOptions.Tuning.InversionBarrierFromStart =
+      options.Tuning.InversionBarrierFromStart || (step == substeps && freeNeededTheBarrier);
+    // Toward the free equilibrium at these weights (the free solve's, or its substep's): most
+    // of the surface is nearer to it than to the last step's (the centaur: bench/README.md).
+    const SolvedBlend& free = Solved.Nearest(w);
+    if (step == substeps && from != weights)
+    {
+      coordinates = TowardTheFreeBlend(*barrier, Network.Tets, coordinates, result.Coordinates);
+    }
+    else if (WeightDistance(free.Weights, w) < 1e-12)
+    {
+      coordinates = TowardTheFreeBlend(*barrier, Network.Tets, coordinates, free.Coordinates);
     }
     result.Report = SolveAt(w, coordinates, rest, barrierOptions,
       progress.Solve(1, step - 1, substeps, "resolving self-contact"), barrier);

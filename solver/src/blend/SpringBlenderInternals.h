@@ -153,6 +153,11 @@ struct SpringBlender::Internals
     }
     return SelfBarrier.get();
   }
+  /// From `from` (a blend free of crossings of its own) along the straight line toward the
+  /// free equilibrium `free` as far as the surface goes without passing through itself (the
+  /// barrier's step bound) and without inverting a tet valid at `from`.
+  static Points TowardTheFreeBlend(const SelfContactBarrier& barrier, const Tetrahedra& tets,
+    const Points& from, const Points& free);
   /// Returns whether it changed the coordinates (else the result's self-contact figures are
   /// filled).
   bool ResolveSelfContact(const std::vector<double>& weights, const EquilibriumOptions& options,

@@ -74,6 +74,22 @@ EquilibriumReport EquilibriumSolver::Solve(const Eigen::VectorXd& restLengths, P
       valid[t] = impl.GuardedTets[t] && volumes[t] > 0.0;
     }
   }
+  // The barrier keeps every tet valid at the start valid.
+  const auto guarded = [&]()
+  {
+    const InversionBarrier barrier(tets, valid, impl.BarrierSizes, impl.BarrierReaches);
+    std::vector<const EnergyTerm*> withBarrier = terms;
+    withBarrier.push_back(&barrier);
+    EquilibriumReport report = impl.Minimize(restLengths, points, options, callback, withBarrier);
+    report.BarrierSolves = 1;
+    return report;
+  };
+  if (!valid.empty() && options.Tuning.InversionBarrierFromStart)
+  {
+    EquilibriumReport report = guarded();
+    report.Path = "with the inversion barrier from the start: " + report.Path;
+    return report;
+  }
   const Points start = valid.empty() ? Points() : points;
   EquilibriumReport report = impl.Minimize(restLengths, points, options, callback, terms);
   if (valid.empty() || report.Aborted || !InvertsAny(valid, points, tets))
@@ -81,15 +97,11 @@ EquilibriumReport EquilibriumSolver::Solve(const Eigen::VectorXd& restLengths, P
     return report;
   }
   // The equilibrium inverted a tet that was valid: solve again from the start with the
-  // barrier, which keeps every such tet valid. Most solves never need it (the volume term
-  // alone keeps the tets valid), and the barrier's stiffness near the wall costs iterations.
-  const InversionBarrier barrier(tets, valid, impl.BarrierSizes, impl.BarrierReaches);
-  std::vector<const EnergyTerm*> withBarrier = terms;
-  withBarrier.push_back(&barrier);
+  // barrier. Most solves never need it (the volume term alone keeps the tets valid), and the
+  // barrier's stiffness near the wall costs iterations.
   points = start;
-  EquilibriumReport again = impl.Minimize(restLengths, points, options, callback, withBarrier);
+  EquilibriumReport again = guarded();
   AddEarlierSolve(again, report);
-  again.BarrierSolves = 1;
   // (The linear algebra is the first solve's: said once.)
   again.Path = report.Path + "; inverted a tet: redone with the inversion barrier by " +
     again.Path.substr(0, again.Path.find(';'));

@@ -15,6 +15,11 @@ namespace springblend
 namespace
 {
 
+/// An untangling round that fixes fewer than this fraction of its tets ends the rounds: the
+/// rest lie where the target's own surface folds, and stiffer rounds fix few more (the
+/// centaur: 261, 233, 226, then 223 tets over three rounds; bench/README.md).
+constexpr double UntanglingLeastProgress = 0.25;
+
 /// Interior positions: source positions plus the harmonic extension (uniform graph Laplacian
 /// over the structure springs) of the surface displacement.
 Points HarmonicGuess(
@@ -122,6 +127,71 @@ std::vector<bool> NearbyInteriorFixed(
   return fixed;
 }
 
+/// Untangling (EmbedInterior): a tet left inverted with an interior corner (the held surface
+/// does not decide it) is pulled back through zero volume by a stiffer volume term on it
+/// alone, the barrier keeping every valid tet valid, until none is left, a round fixes fewer
+/// than UntanglingLeastProgress of its tets, or the rounds run out. `stage(begin, width,
+/// phase)` makes a round's progress callback. False where the callback stopped it.
+template <class Stage>
+bool Untangle(const SpringNetwork& network, const Points& source,
+  const Eigen::VectorXd& sourceVolumes, const Eigen::VectorXd& restLengths,
+  const EmbeddingOptions& options, const Stage& stage, EmbeddingResult& result)
+{
+  const int surfaceCount = network.NumberOfSurfacePoints;
+  const double sourceVolume = sourceVolumes.sum();
+  const double scale = TetrahedronVolumes(result.Coordinates, network.Tets).sum() / sourceVolume;
+  double factor = 1.0;
+  const int rounds = options.UntanglingRounds;
+  std::vector<bool> untangle(network.Tets.rows(), false);
+  const auto tangles = [&]()
+  {
+    int tangled = 0;
+    for (Eigen::Index t = 0; t < network.Tets.rows(); ++t)
+    {
+      untangle[t] = result.Inverted[t] && network.Tets.row(t).maxCoeff() >= surfaceCount;
+      tangled += untangle[t] ? 1 : 0;
+    }
+    return tangled;
+  };
+  for (int round = 0, tangled = tangles();
+       round < rounds && tangled > 0 && options.VolumeStiffness > 0.0; ++round)
+  {
+    factor *= 10.0;
+    VolumeTerm volume(network.Tets, scale * sourceVolumes, source, options.VolumeStiffness);
+    volume.Stiffen(untangle, factor);
+    // Only the interior points near the inverted tets move (a few tet rings): the cost of a
+    // round follows the tangles, not the network (the 64k bent bar has 137k points).
+    EquilibriumSolver local(network, NearbyInteriorFixed(network, untangle, 3));
+    local.SetInversionBarrier({ source });
+    // Truncated Newton whatever the blends use, as for the self-contact barrier: the stiffened
+    // tets and the barrier make a stiff problem whose Hessian L-BFGS only learns from its pairs
+    // (the 64k bent bar's first round, 3 tets: L-BFGS on the kept factor crawled in its line
+    // searches where truncated Newton takes a few iterations; bench/README.md).
+    EquilibriumOptions untangling = options.Equilibrium;
+    untangling.Method = EquilibriumMethod::TruncatedNewton;
+    untangling.MaxIterations = std::min(untangling.MaxIterations, options.UntanglingIterations);
+    result.Report = local.Solve(restLengths, result.Coordinates, untangling,
+      stage(0.8 + 0.2 * round / rounds, 0.2 / rounds,
+        "untangling " + std::to_string(tangled) + (tangled == 1 ? " tet" : " tets")),
+      { &volume });
+    result.TotalIterations += result.Report.Iterations;
+    if (result.Report.Aborted)
+    {
+      return false;
+    }
+    result.UntanglingRounds = round + 1;
+    result.Inverted =
+      InvertedTetrahedra(TetrahedronVolumes(result.Coordinates, network.Tets), sourceVolumes);
+    const int left = tangles();
+    if (left > (1.0 - UntanglingLeastProgress) * tangled)
+    {
+      break;
+    }
+    tangled = left;
+  }
+  return true;
+}
+
 } // namespace
 
 EmbeddingResult EmbedInterior(const SpringNetwork& network, const Points& source,
@@ -194,51 +264,9 @@ EmbeddingResult EmbedInterior(const SpringNetwork& network, const Points& source
   }
   result.Inverted =
     InvertedTetrahedra(TetrahedronVolumes(result.Coordinates, network.Tets), sourceVolumes);
-  // Untangling: a tet left inverted with an interior corner (the held surface does not decide
-  // it) is pulled back through zero volume by a stiffer volume term on it alone, the barrier
-  // keeping every valid tet valid, until none is left or the rounds run out.
-  const double scale = TetrahedronVolumes(result.Coordinates, network.Tets).sum() / sourceVolume;
-  double factor = 1.0;
-  const int rounds = options.UntanglingRounds;
-  for (int round = 0; round < rounds && options.VolumeStiffness > 0.0; ++round)
+  if (!Untangle(network, source, sourceVolumes, restLengths, options, stage, result))
   {
-    std::vector<bool> untangle(network.Tets.rows(), false);
-    int tangled = 0;
-    for (Eigen::Index t = 0; t < network.Tets.rows(); ++t)
-    {
-      untangle[t] = result.Inverted[t] && network.Tets.row(t).maxCoeff() >= surfaceCount;
-      tangled += untangle[t] ? 1 : 0;
-    }
-    if (tangled == 0)
-    {
-      break;
-    }
-    factor *= 10.0;
-    VolumeTerm volume(network.Tets, scale * sourceVolumes, source, options.VolumeStiffness);
-    volume.Stiffen(untangle, factor);
-    // Only the interior points near the inverted tets move (a few tet rings): the cost of a
-    // round follows the tangles, not the network (the 64k bent bar has 137k points).
-    EquilibriumSolver local(network, NearbyInteriorFixed(network, untangle, 3));
-    local.SetInversionBarrier({ source });
-    // Truncated Newton whatever the blends use, as for the self-contact barrier: the stiffened
-    // tets and the barrier make a stiff problem whose Hessian L-BFGS only learns from its pairs
-    // (the 64k bent bar's first round, 3 tets: L-BFGS on the kept factor crawled in its line
-    // searches where truncated Newton takes a few iterations; bench/README.md).
-    EquilibriumOptions untangling = options.Equilibrium;
-    untangling.Method = EquilibriumMethod::TruncatedNewton;
-    untangling.MaxIterations = std::min(untangling.MaxIterations, options.UntanglingIterations);
-    result.Report = local.Solve(restLengths, result.Coordinates, untangling,
-      stage(0.8 + 0.2 * round / rounds, 0.2 / rounds,
-        "untangling " + std::to_string(tangled) + (tangled == 1 ? " tet" : " tets")),
-      { &volume });
-    result.TotalIterations += result.Report.Iterations;
-    if (result.Report.Aborted)
-    {
-      return result;
-    }
-    result.UntanglingRounds = round + 1;
-    result.Inverted =
-      InvertedTetrahedra(TetrahedronVolumes(result.Coordinates, network.Tets), sourceVolumes);
+    return result;
   }
   result.InvertedTets =
     static_cast<int>(std::count(result.Inverted.begin(), result.Inverted.end(), true));

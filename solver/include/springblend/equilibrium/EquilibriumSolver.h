@@ -96,6 +96,11 @@ struct EquilibriumTuning
   /// ... on the exact Hessian (stopping at a direction of negative curvature; CG on the
   /// projected Hessian when the first direction already has one), or on the projected one.
   bool KrylovExactHessian = true;
+  /// With PreventInversion: solve with the inversion barrier from the start instead of first
+  /// without it (the blender's self-contact solve at weights whose free solve had to be redone
+  /// with the barrier: its solve without the barrier inverts a tet too, and would be redone;
+  /// the centaur: bench/README.md).
+  bool InversionBarrierFromStart = false;
 };
 
 /// How a solve runs and when it has converged.

@@ -37,7 +37,9 @@ struct EmbeddingOptions
   int Substeps = 1;
   double VolumeStiffness = 10.0; ///< k_V of the volume term (VolumeTerm.h)
   /// Rounds of untangling: where tets with an interior corner are left inverted, the volume
-  /// term on them is made 10 times stiffer per round and the interior solved again.
+  /// term on them is made 10 times stiffer per round and the interior solved again; a round
+  /// that fixes fewer than a quarter of its tets is the last (the rest lie where the target's
+  /// surface folds).
   int UntanglingRounds = 3;
   /// Iterations of one untangling round at most (the budget that bounds it, counted in
   /// iterations, not seconds): a round that has not converged by then hands what it reached
