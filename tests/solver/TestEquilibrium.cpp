@@ -288,7 +288,8 @@ TEST(Equilibrium, TheInversionBarrierKeepsValidTetsValid)
       redoIterations = report.Iterations;
       continue;
     }
-    EXPECT_EQ(report.Path.rfind("with the inversion barrier from the start", 0), 0) << report.Path;
+    EXPECT_NE(report.Path.find("; with the inversion barrier from the start"), std::string::npos)
+      << report.Path;
     EXPECT_LT(report.Iterations, redoIterations) << "the solve without the barrier is saved";
     EXPECT_LT((x - redone).rowwise().norm().maxCoeff(), 1e-4 * BoundingBoxDiagonal(ball.Rest))
       << "the same equilibrium as the redo";

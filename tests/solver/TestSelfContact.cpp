@@ -289,27 +289,36 @@ struct TwoSheets
 /// that searches afresh, after small moves (kept pairs) and after large ones (a new search).
 TEST(SelfContact, KeptPairsGiveWhatAFreshSearchGives)
 {
-  const double dhat = 0.05;
-  const TwoSheets sheets(12, 0.6 * dhat);
-  const SelfContactBarrier kept(sheets.Faces, { sheets.Rest }, dhat, 1.0);
-  Eigen::VectorXd g0 = Eigen::VectorXd::Zero(3 * sheets.Rest.rows());
-  EXPECT_GT(kept.Energy(sheets.Near, &g0), 0.0);
-  std::srand(7);
-  for (const double scale : { 0.2 * dhat, 0.45 * dhat, 3.0 * dhat, 0.1 * dhat })
+  // 12 x 12 points a sheet: the kept pairs searched on one thread; 60 x 60 (13,924 triangles):
+  // on two. Either way the same pairs as a one-off search on one thread.
+  for (const int n : { 12, 60 })
   {
-    // Random moves of at most `scale` per coordinate (sqrt(3) scale per point).
-    const Points moved = sheets.Near + scale * Points::Random(sheets.Rest.rows(), 3);
-    const SelfContactBarrier fresh(sheets.Faces, { sheets.Rest }, dhat, 1.0);
-    Eigen::VectorXd gk = Eigen::VectorXd::Zero(3 * moved.rows()), gf = gk;
-    const double ek = kept.Energy(moved, &gk);
-    const double ef = fresh.Energy(moved, &gf);
-    EXPECT_NEAR(ek, ef, 1e-12 * std::max(1.0, std::abs(ef))) << scale;
-    EXPECT_LT((gk - gf).norm(), 1e-10 * std::max(1.0, gf.norm())) << scale;
-    EXPECT_EQ(kept.ActivePairs(moved).size(), fresh.ActivePairs(moved).size()) << scale;
-    EXPECT_GT(fresh.ActivePairs(moved).size(), 0u) << scale;
+    const double dhat = 0.55 / (n - 1);
+    const TwoSheets sheets(n, 0.6 * dhat);
+    const SelfContactBarrier kept(sheets.Faces, { sheets.Rest }, dhat, 1.0);
+    Eigen::VectorXd g0 = Eigen::VectorXd::Zero(3 * sheets.Rest.rows());
+    EXPECT_GT(kept.Energy(sheets.Near, &g0), 0.0);
+    std::srand(7);
+    for (const double scale : { 0.2 * dhat, 0.45 * dhat, 3.0 * dhat, 0.1 * dhat })
+    {
+      // Random moves of at most `scale` per coordinate (sqrt(3) scale per point).
+      const Points moved = sheets.Near + scale * Points::Random(sheets.Rest.rows(), 3);
+      const SelfContactBarrier fresh(sheets.Faces, { sheets.Rest }, dhat, 1.0);
+      const SelfContactBarrier oneOff(sheets.Faces, { sheets.Rest }, dhat, 1.0);
+      const size_t searched = oneOff.ActivePairs(moved).size(); // before it keeps any
+      Eigen::VectorXd gk = Eigen::VectorXd::Zero(3 * moved.rows()), gf = gk;
+      const double ek = kept.Energy(moved, &gk);
+      const double ef = fresh.Energy(moved, &gf);
+      EXPECT_NEAR(ek, ef, 1e-12 * std::max(1.0, std::abs(ef))) << n << " " << scale;
+      EXPECT_LT((gk - gf).norm(), 1e-10 * std::max(1.0, gf.norm())) << n << " " << scale;
+      EXPECT_EQ(kept.ActivePairs(moved).size(), searched) << n << " " << scale;
+      EXPECT_EQ(fresh.ActivePairs(moved).size(), searched) << n << " " << scale;
+      EXPECT_GT(searched, 0u) << n << " " << scale;
+    }
   }
   // A point that crosses a triangle within the margin of the kept pairs is stopped before
   // it: a corner of the upper sheet 0.3 dhat above the lower one moved 0.45 dhat down.
+  const double dhat = 0.05;
   const TwoSheets close(12, 0.3 * dhat);
   const SelfContactBarrier near(close.Faces, { close.Rest }, dhat, 1.0);
   EXPECT_GT(near.Energy(close.Near, nullptr), 0.0); // the pairs are kept at close.Near

@@ -25,6 +25,11 @@ using distance::Case;
 using distance::Jet;
 using Quad = std::array<Eigen::Vector3d, 4>;
 
+/// The kept pairs are searched on two threads from this many triangles on (icospheres: 82k
+/// triangles 1.8-1.9x faster on two, 20k 1.5x; 5k no faster, and 1k far slower: the second
+/// thread's start costs more than it saves; bench/README.md).
+constexpr Eigen::Index ParallelSearchTriangles = 10000;
+
 /// The fraction of a pair's starting distance the step bound lets it come to (IPC's s).
 constexpr double BoundGap = 0.1;
 
@@ -315,8 +320,10 @@ bool SelfContactBarrier::WithinRings(int a, int b) const
 
 /// The pairs of triangles f and g: each point, edge, is taken from the one triangle that owns
 /// it, so every pair is visited once however many triangles meet there. Which corners of f
-/// are rest-surface neighbours of which corners of g is looked up once (nine lookups, not one
-/// per pair and corner).
+/// are rest-surface neighbours of which corners of g is looked up when a pair first asks, and
+/// kept for the others (most triangle pairs own few points and edges: of the nine lookups, a
+/// few; the lookups were the largest part of the centaur's self-contact search:
+/// bench/README.md).
 template <class Visit>
 void SelfContactBarrier::Generate(int f, int g, Visit& visit) const
 {
@@ -339,14 +346,20 @@ void SelfContactBarrier::Generate(int f, int g, Visit& visit) const
       }
     }
   }
-  std::array<std::array<bool, 3>, 3> near{};
-  for (int i = 0; i < 3; ++i)
+  std::array<std::array<signed char, 3>, 3> known;
+  for (auto& row : known)
   {
-    for (int j = 0; j < 3; ++j)
-    {
-      near[i][j] = WithinRings(Tris(f, i), Tris(g, j));
-    }
+    row.fill(-1);
   }
+  const auto near = [&](int i, int j)
+  {
+    signed char& k = known[i][j];
+    if (k < 0)
+    {
+      k = WithinRings(Tris(f, i), Tris(g, j)) ? 1 : 0;
+    }
+    return k == 1;
+  };
   for (int side = 0; side < 2; ++side)
   {
     const int own = side == 0 ? f : g;
@@ -354,9 +367,9 @@ void SelfContactBarrier::Generate(int f, int g, Visit& visit) const
     for (int c = 0; c < 3; ++c)
     {
       const int p = Tris(own, c);
-      const bool excluded = side == 0 ? (near[c][0] || near[c][1] || near[c][2])
-                                      : (near[0][c] || near[1][c] || near[2][c]);
-      if (PointOwner[p] != own || excluded)
+      if (PointOwner[p] != own ||
+        (side == 0 ? (near(c, 0) || near(c, 1) || near(c, 2))
+                   : (near(0, c) || near(1, c) || near(2, c))))
       {
         continue;
       }
@@ -379,7 +392,7 @@ void SelfContactBarrier::Generate(int f, int g, Visit& visit) const
     {
       const int h = TriangleEdges(g, j);
       const int i1 = (i + 1) % 3, j1 = (j + 1) % 3;
-      if (EdgeOwner[h] != g || near[i][j] || near[i][j1] || near[i1][j] || near[i1][j1])
+      if (EdgeOwner[h] != g || near(i, j) || near(i, j1) || near(i1, j) || near(i1, j1))
       {
         continue;
       }
@@ -395,7 +408,7 @@ void SelfContactBarrier::Generate(int f, int g, Visit& visit) const
 
 template <class Visit>
 void SelfContactBarrier::ForEachCandidateByTree(
-  const Points& points, double reach, Visit&& visit) const
+  const Points& points, double reach, Visit&& visit, bool twoThreads) const
 {
   std::vector<Box> boxes(Tris.rows());
   for (Eigen::Index t = 0; t < Tris.rows(); ++t)
@@ -407,22 +420,33 @@ void SelfContactBarrier::ForEachCandidateByTree(
     boxes[t].Inflate(0.5 * reach);
   }
   const BoundingVolumeHierarchy tree(std::move(boxes));
-  auto narrow = [&](const SelfContactPair& pair)
+  const auto narrow = [&](int thread)
   {
-    const Quad x = Gather(points, pair.Points);
-    const Case c = Classify(pair, x);
-    const double squared = distance::SquaredDistance(distance::Seed<double>(x), c);
-    if (!(squared < reach * reach))
+    return [&, thread](const SelfContactPair& pair)
     {
-      return; // (a pair's own reach is at most the one asked for)
-    }
-    const double pairReach = PairReach(pair);
-    if (pairReach > 0.0) // (0: at zero distance in a shape)
-    {
-      visit(pair, x, c, squared, pairReach);
-    }
+      const Quad x = Gather(points, pair.Points);
+      const Case c = Classify(pair, x);
+      const double squared = distance::SquaredDistance(distance::Seed<double>(x), c);
+      if (!(squared < reach * reach))
+      {
+        return; // (a pair's own reach is at most the one asked for)
+      }
+      const double pairReach = PairReach(pair);
+      if (pairReach > 0.0) // (0: at zero distance in a shape)
+      {
+        visit(thread, pair, x, c, squared, pairReach);
+      }
+    };
   };
-  tree.ForEachOverlappingPair([&](int f, int g) { Generate(f, g, narrow); });
+  auto first = narrow(0);
+  if (!twoThreads)
+  {
+    tree.ForEachOverlappingPair([&](int f, int g) { Generate(f, g, first); });
+    return;
+  }
+  auto second = narrow(1);
+  tree.ForEachOverlappingPairOnTwoThreads(
+    [&](int thread, int f, int g) { Generate(f, g, thread == 0 ? first : second); });
 }
 
 bool SelfContactBarrier::NearCache(const Points& points) const
@@ -448,11 +472,15 @@ void SelfContactBarrier::UpdateCache(const Points& points) const
   {
     return;
   }
-  std::vector<std::pair<std::uint64_t, std::pair<SelfContactPair, double>>> found;
-  ForEachCandidateByTree(points, Dhat + 2.0 * CacheMargin(),
-    [&](const SelfContactPair& pair, const Quad&, const Case&, double, double reach) {
-      found.push_back({ PairKey(pair), { pair, reach } });
-    });
+  // The search on two threads, each with its own list (the order: by the pairs' keys).
+  std::vector<std::pair<std::uint64_t, std::pair<SelfContactPair, double>>> found, second;
+  ForEachCandidateByTree(
+    points, Dhat + 2.0 * CacheMargin(),
+    [&](int thread, const SelfContactPair& pair, const Quad&, const Case&, double, double reach) {
+      (thread == 0 ? found : second).push_back({ PairKey(pair), { pair, reach } });
+    },
+    Tris.rows() >= ParallelSearchTriangles);
+  found.insert(found.end(), second.begin(), second.end());
   std::sort(
     found.begin(), found.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   CandidateCache& cache = *Cache;
@@ -476,7 +504,9 @@ void SelfContactBarrier::ForEachCandidate(const Points& points, Visit&& visit, b
   {
     // A one-off query (the check of a free blend): a search at dhat costs much less than one at
     // the kept pairs' 2 dhat (bench/README.md).
-    ForEachCandidateByTree(points, Dhat, visit);
+    ForEachCandidateByTree(points, Dhat,
+      [&](int, const SelfContactPair& pair, const Quad& x, const Case& c, double squared,
+        double pairReach) { visit(pair, x, c, squared, pairReach); });
     return;
   }
   UpdateCache(points);

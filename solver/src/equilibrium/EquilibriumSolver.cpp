@@ -87,7 +87,7 @@ EquilibriumReport EquilibriumSolver::Solve(const Eigen::VectorXd& restLengths, P
   if (!valid.empty() && options.Tuning.InversionBarrierFromStart)
   {
     EquilibriumReport report = guarded();
-    report.Path = "with the inversion barrier from the start: " + report.Path;
+    report.Path += "; with the inversion barrier from the start";
     return report;
   }
   const Points start = valid.empty() ? Points() : points;

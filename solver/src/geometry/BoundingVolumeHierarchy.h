@@ -6,6 +6,9 @@
 
 #include <Eigen/Core>
 
+#include <omp.h>
+
+#include <algorithm>
 #include <utility>
 #include <vector>
 
@@ -62,6 +65,44 @@ public:
     return Tree.empty() || SelfPairs(0, visit);
   }
 
+  /// The same on up to two OpenMP threads: `visit(thread, i, j)`, thread 0 for the pairs
+  /// within the root's first half, 1 for those within its second half and across (each
+  /// thread's calls one after the other).
+  template <class Visit>
+  void ForEachOverlappingPairOnTwoThreads(Visit&& visit) const
+  {
+    if (Tree.empty())
+    {
+      return;
+    }
+    const auto on = [&](int thread)
+    {
+      return [&visit, thread](int i, int j)
+      {
+        visit(thread, i, j);
+        return true;
+      };
+    };
+    auto first = on(0);
+    const Node& root = Tree[0];
+    if (root.Left < 0)
+    {
+      SelfPairs(0, first);
+      return;
+    }
+    auto second = on(1);
+#pragma omp parallel sections num_threads(std::min(2, omp_get_max_threads()))
+    {
+#pragma omp section
+      SelfPairs(root.Left, first);
+#pragma omp section
+      {
+        SelfPairs(root.Right, second);
+        Pairs(root.Left, root.Right, second);
+      }
+    }
+  }
+
   struct Node
   {
     Box Bounds;
@@ -70,8 +111,14 @@ public:
   };
   /// The nodes, the root first; a node's children come after it (so a reverse walk visits
   /// children before parents), and every node's primitives are Order()[Begin, End).
-  const std::vector<Node>& Nodes() const { return Tree; }
-  const std::vector<int>& Order() const { return Primitives; }
+  const std::vector<Node>& Nodes() const
+  {
+    return Tree;
+  }
+  const std::vector<int>& Order() const
+  {
+    return Primitives;
+  }
 
 private:
   int Build(int begin, int end);

@@ -139,10 +139,13 @@ private:
   template <class Reachable, class Visit>
   bool ForEachCandidateSwept(const Points& from, const Points& to, Reachable reachable,
     Visit&& visit, std::int64_t budget) const;
-  /// Calls `visit` as ForEachCandidate for the pairs closer than `reach` (passed on: the
-  /// pair's own, at most `reach`), by the box tree, every time.
+  /// Calls `visit(thread, ...)` as ForEachCandidate for the pairs closer than `reach` (passed
+  /// on: the pair's own, at most `reach`), by the box tree, every time; with `twoThreads` on
+  /// up to two OpenMP threads (thread 0 or 1; each thread's calls one after the other), else
+  /// on this one (thread 0).
   template <class Visit>
-  void ForEachCandidateByTree(const Points& points, double reach, Visit&& visit) const;
+  void ForEachCandidateByTree(
+    const Points& points, double reach, Visit&& visit, bool twoThreads = false) const;
   template <class Visit>
   void Generate(int f, int g, Visit& visit) const;
   /// The kept pairs (Cache), made anew at `points` unless they were made within
