@@ -25,9 +25,8 @@ using distance::Case;
 using distance::Jet;
 using Quad = std::array<Eigen::Vector3d, 4>;
 
-/// The kept pairs are searched on two threads from this many triangles on (icospheres: 82k
-/// triangles 1.8-1.9x faster on two, 20k 1.5x; 5k no faster, and 1k far slower: the second
-/// thread's start costs more than it saves; bench/README.md).
+/// The kept pairs are searched on two threads from this many triangles on: below it the
+/// second thread's start costs about what it saves, or more (icospheres: bench/README.md).
 constexpr Eigen::Index ParallelSearchTriangles = 10000;
 
 /// The fraction of a pair's starting distance the step bound lets it come to (IPC's s).
