@@ -97,6 +97,24 @@ Eigen::MatrixXd Assembled(HessianAssembly& assembly, const Eigen::VectorXd& rest
   return lower.selfadjointView<Eigen::Lower>();
 }
 
+/// The exact Hessian of the springs (at the ball's rest lengths) and `term` at `x`, checked
+/// against central differences of the gradient (step `h`) to `tolerance` of its largest entry;
+/// returns its difference from the springs' alone (the term's part, for the caller to see
+/// that the term is there).
+Eigen::MatrixXd CheckedTermHessian(
+  const Ball& ball, const Points& x, const EnergyTerm& term, double h, double tolerance)
+{
+  const Eigen::VectorXd rest = ball.Network.Lengths(ball.Rest);
+  const DegreesOfFreedom dofs(ball.Network.NumberOfPoints, {});
+  HessianAssembly assembly(ball.Network, dofs);
+  const Eigen::MatrixXd withTerm = Assembled(assembly, rest, x, false, { &term });
+  const Eigen::MatrixXd reference =
+    FiniteDifferenceHessian(ball.Network, rest, x, { &term }, dofs, h);
+  EXPECT_LT((withTerm - reference).lpNorm<Eigen::Infinity>(),
+    tolerance * reference.lpNorm<Eigen::Infinity>());
+  return withTerm - Assembled(assembly, rest, x, false, {});
+}
+
 /// The checks of a shape term (the volume or area term) at `x`, away from its rest: its exact
 /// Hessian matches finite differences of its gradient and is there (not zero beside the
 /// springs'); its projection is the Gauss-Newton part, positive semi-definite; `atRest` (the
@@ -105,16 +123,11 @@ Eigen::MatrixXd Assembled(HessianAssembly& assembly, const Eigen::VectorXd& rest
 void ExpectAShapeTermsHessian(
   const Ball& ball, const Points& x, const EnergyTerm& term, const EnergyTerm& atRest)
 {
+  EXPECT_GT(CheckedTermHessian(ball, x, term, 1e-6, 1e-6).lpNorm<Eigen::Infinity>(),
+    0.1); // the term is there
   const Eigen::VectorXd rest = ball.Network.Lengths(ball.Rest);
   const DegreesOfFreedom dofs(ball.Network.NumberOfPoints, {});
   HessianAssembly assembly(ball.Network, dofs);
-  const Eigen::MatrixXd withTerm = Assembled(assembly, rest, x, false, { &term });
-  const Eigen::MatrixXd springsOnly = Assembled(assembly, rest, x, false, {});
-  const Eigen::MatrixXd reference =
-    FiniteDifferenceHessian(ball.Network, rest, x, { &term }, dofs, 1e-6);
-  EXPECT_LT(
-    (withTerm - reference).lpNorm<Eigen::Infinity>(), 1e-6 * reference.lpNorm<Eigen::Infinity>());
-  EXPECT_GT((withTerm - springsOnly).lpNorm<Eigen::Infinity>(), 0.1); // the term is there
   const Eigen::MatrixXd projectedTerm =
     Assembled(assembly, rest, x, true, { &term }) - Assembled(assembly, rest, x, true, {});
   EXPECT_GT(
@@ -177,7 +190,6 @@ TEST(Hessian, ContactTermMatchesFiniteDifferencesOfItsGradient)
 {
   const Ball ball = MakeBall();
   const Points x = Perturbed(ball.Rest, 0.02, 5);
-  const Eigen::VectorXd rest = ball.Network.Lengths(ball.Rest);
   // A plane through the ball's middle: about half the surface points are inside, some in the
   // cubic part of the penalty and some in the quadratic part.
   const PlaneObstacle plane(Eigen::Vector3d(0.0, 0.0, 0.3), Eigen::Vector3d(0.2, 0.1, -1.0));
@@ -189,15 +201,8 @@ TEST(Hessian, ContactTermMatchesFiniteDifferencesOfItsGradient)
   const Eigen::VectorXd depth = contact.Penetrations(x);
   ASSERT_GT((depth.array() > contact.Smoothing).count(), 0);
   ASSERT_GT(((depth.array() > 0.0) && (depth.array() < contact.Smoothing)).count(), 0);
-  const DegreesOfFreedom dofs(ball.Network.NumberOfPoints, {});
-  HessianAssembly assembly(ball.Network, dofs);
-  const Eigen::MatrixXd withContact = Assembled(assembly, rest, x, false, { &contact });
-  const Eigen::MatrixXd springsOnly = Assembled(assembly, rest, x, false, {});
-  const Eigen::MatrixXd reference =
-    FiniteDifferenceHessian(ball.Network, rest, x, { &contact }, dofs, 1e-7);
-  EXPECT_LT((withContact - reference).lpNorm<Eigen::Infinity>(),
-    1e-5 * reference.lpNorm<Eigen::Infinity>());
-  EXPECT_GT((withContact - springsOnly).lpNorm<Eigen::Infinity>(), 1.0); // the term is there
+  EXPECT_GT(CheckedTermHessian(ball, x, contact, 1e-7, 1e-5).lpNorm<Eigen::Infinity>(),
+    1.0); // the term is there
 }
 
 TEST(Hessian, VolumeTermMatchesFiniteDifferencesOfItsGradient)
@@ -226,7 +231,6 @@ TEST(Hessian, AreaTermMatchesFiniteDifferencesOfItsGradient)
 TEST(Hessian, InversionBarrierMatchesFiniteDifferencesNearTheWall)
 {
   const Ball ball = MakeBall();
-  const Eigen::VectorXd rest = ball.Network.Lengths(ball.Rest);
   const Eigen::VectorXd sizes = RegularTetrahedronVolumes(ball.Network.Tets, ball.Rest);
   // Flatten one interior point's tets: move it most of the way onto the plane of one of its
   // tets' opposite faces, so that tet is inside the barrier's reach (but still valid).
@@ -244,14 +248,7 @@ TEST(Hessian, InversionBarrierMatchesFiniteDifferencesNearTheWall)
   ASSERT_LT(s, InversionBarrier::MaximumReach);
   ASSERT_GT(barrier.Energy(x, nullptr), 0.0);
   EXPECT_EQ(barrier.Energy(ball.Rest, nullptr), 0.0); // no tet of the rest shape is near the wall
-  const DegreesOfFreedom dofs(ball.Network.NumberOfPoints, {});
-  HessianAssembly assembly(ball.Network, dofs);
-  const Eigen::MatrixXd withBarrier = Assembled(assembly, rest, x, false, { &barrier });
-  const Eigen::MatrixXd reference =
-    FiniteDifferenceHessian(ball.Network, rest, x, { &barrier }, dofs, 1e-7);
-  EXPECT_LT((withBarrier - reference).lpNorm<Eigen::Infinity>(),
-    1e-5 * reference.lpNorm<Eigen::Infinity>());
-  EXPECT_GT((withBarrier - Assembled(assembly, rest, x, false, {})).norm(), 1e-3);
+  EXPECT_GT(CheckedTermHessian(ball, x, barrier, 1e-7, 1e-5).norm(), 1e-3);
   // Through the wall the energy is infinite: a line search never crosses it.
   Points crossed = x;
   crossed.row(tets(t, 0)) = (p - 1.2 * (p - a).dot(normal) * normal).transpose();

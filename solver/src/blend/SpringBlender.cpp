@@ -213,12 +213,14 @@ bool SpringBlender::Internals::ResolveSelfContact(const std::vector<double>& wei
       options.Tuning.InversionBarrierFromStart || (step == substeps && freeNeededTheBarrier);
     // Toward the free equilibrium at these weights (the free solve's, or its substep's): most
     // of the surface is nearer to it than to the last step's (the centaur: bench/README.md).
-    const SolvedBlend& free = Solved.Nearest(w);
-    if (step == substeps && from != weights)
+    if (step == substeps)
     {
-      coordinates = TowardTheFreeBlend(*barrier, Network.Tets, coordinates, result.Coordinates);
+      if (from != weights) // (else the solve starts at it)
+      {
+        coordinates = TowardTheFreeBlend(*barrier, Network.Tets, coordinates, result.Coordinates);
+      }
     }
-    else if (WeightDistance(free.Weights, w) < 1e-12)
+    else if (const SolvedBlend& free = Solved.Nearest(w); WeightDistance(free.Weights, w) < 1e-12)
     {
       coordinates = TowardTheFreeBlend(*barrier, Network.Tets, coordinates, free.Coordinates);
     }
