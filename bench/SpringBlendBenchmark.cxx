@@ -4,12 +4,15 @@
 // peak memory. Prints figures; asserts nothing.
 //
 //   springblend_bench [--steps N] [--repetitions R] [--volume-stiffness K] [--area-stiffness K]
-//   [--method newton|laplacian|factored] SOURCE TARGET [...] springblend_bench --scaling [--steps
-//   N]
-//   [--smallest SURFACE_POINTS] [--largest SURFACE_POINTS] (default 100000: the last row)
+//   [--method newton|laplacian|factored] [--linear cholesky|multigrid] SOURCE TARGET [...]
+//   springblend_bench --scaling [--steps N] [--smallest SURFACE_POINTS]
+//   [--largest SURFACE_POINTS] (default 100000: the last row)
 //
 // --scaling blends a straight bar into a bent one (90 degrees) at growing resolutions and
-// prints the time per step against the size with the growth exponent between sizes.
+// prints the time per step against the size with the growth exponent between sizes; its
+// sweeps take 6 steps unless --steps says otherwise (36, the default of the shape sweeps, is
+// hours at 64k surface points). Every update prints a progress line on stderr (the table
+// goes to stdout).
 #include "TestPolyData.h" // shapes as vtkPolyData, PLY reading, field data (testing/)
 
 #include "vtkSpringBlendFilter.h"
@@ -101,6 +104,8 @@ Sweep RunSweep(vtkPolyData* source, vtkPolyData* target, int steps, const std::s
     const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     vtkUnstructuredGrid* mesh = filter->GetMeshOutput();
+    std::fprintf(stderr, "%s: step %d of %d, %.2f s, %g iterations, %g factorizations\n",
+      name.c_str(), s, steps, seconds, Field(mesh, "Iterations"), Field(mesh, "Factorizations"));
     if (mesh->GetNumberOfPoints() == 0 || Field(mesh, "Converged") != 1.0)
     {
       std::fprintf(stderr, "%s: step %d did not converge\n", name.c_str(), s);
@@ -219,7 +224,7 @@ int Scaling(int steps, int smallest, int largest)
 
 int main(int argc, char* argv[])
 {
-  int steps = 36, repetitions = 1, smallest = 0, largest = 100000;
+  int steps = 0, repetitions = 1, smallest = 0, largest = 100000; // steps 0: the default
   bool scaling = false;
   std::vector<std::string> files;
   for (int i = 1; i < argc; ++i)
@@ -284,15 +289,17 @@ int main(int argc, char* argv[])
   }
   if (scaling)
   {
-    return Scaling(steps, smallest, largest);
+    return Scaling(steps > 0 ? steps : 6, smallest, largest);
   }
+  steps = steps > 0 ? steps : 36;
   if (files.size() < 2 || files.size() % 2)
   {
     std::fprintf(stderr,
       "usage: %s [--steps N] [--repetitions R] [--volume-stiffness K] [--area-stiffness K] "
       "[--method "
       "newton|laplacian|factored] [--linear cholesky|multigrid] SOURCE TARGET [...]\n"
-      "       %s --scaling [--smallest SURFACE_POINTS] [--largest SURFACE_POINTS] [...]\n",
+      "       %s --scaling [--steps N (6)] [--smallest SURFACE_POINTS] [--largest "
+      "SURFACE_POINTS] [...]\n",
       argv[0], argv[0]);
     return 2;
   }

@@ -256,8 +256,8 @@ public:
   ///@{
   /// The linear algebra under NEWTON and FACTORED_QUASI_NEWTON (the kept inverse of the
   /// projected Hessian): AUTOMATIC (default) multigrid from 200,000 free unknowns (about
-  /// 67k network points) on where the Cholesky factor would fill much (a solid), Cholesky
-  /// below and for a thin shell; CHOLESKY a sparse Cholesky factor, exact, whose
+  /// 67k network points) on where the Cholesky factor would be too large to hold (800 million
+  /// entries), Cholesky below; CHOLESKY a sparse Cholesky factor, exact, whose
   /// cost grows like n^2 and memory like n^(4/3) for a 3D network; MULTIGRID smoothed-aggregation
   /// algebraic multigrid, approximate, whose cost and memory grow like the network
   /// (bench/README.md). The result is the same to the Tolerance. docs/method.md, section 5.

@@ -154,7 +154,7 @@ TEST(Multigrid, AutomaticPicksMultigridFromMultigridUnknownsOn)
   options.Method = EquilibriumMethod::FactoredQuasiNewton;
   ASSERT_EQ(options.Linear, LinearSolver::Automatic);
   const int unknowns = 3 * ball.Network.NumberOfPoints;
-  options.Tuning.MultigridFill = 0.0; // the unknowns alone decide
+  options.Tuning.MultigridFactorEntries = 0.0; // the unknowns alone decide
   for (const int threshold : { unknowns + 1, unknowns })
   {
     options.Tuning.MultigridUnknowns = threshold;
@@ -165,12 +165,12 @@ TEST(Multigrid, AutomaticPicksMultigridFromMultigridUnknownsOn)
     EXPECT_EQ(
       report.Linear, threshold > unknowns ? LinearSolver::Cholesky : LinearSolver::Multigrid);
   }
-  // From MultigridUnknowns on, a factor that fills little stays Cholesky's, and one that fills
-  // much goes to multigrid; the path says which and why.
+  // From MultigridUnknowns on, a factor with fewer entries than MultigridFactorEntries stays
+  // Cholesky's, and a larger one goes to multigrid; the path says which and why.
   options.Tuning.MultigridUnknowns = unknowns;
-  for (const double fill : { 1e9, 1.0 })
+  for (const double fill : { 1e18, 1.0 })
   {
-    options.Tuning.MultigridFill = fill;
+    options.Tuning.MultigridFactorEntries = fill;
     Points x = ball.Rest;
     EquilibriumSolver solver(ball.Network);
     const EquilibriumReport report = solver.Solve(rest, x, options);

@@ -150,14 +150,15 @@ struct EquilibriumSolver::Internals
     {
       return { LinearSolver::Cholesky, unknowns };
     }
-    if (options.Tuning.MultigridFill <= 0.0 || Fill <= 0.0)
+    if (options.Tuning.MultigridFactorEntries <= 0.0 || FillEntries <= 0.0)
     {
       return { LinearSolver::Multigrid,
         unknowns + ", at least " + std::to_string(options.Tuning.MultigridUnknowns) };
     }
-    const std::string fill =
-      "the factor's fill " + std::to_string(static_cast<int>(Fill)) + " per unknown";
-    return Fill < options.Tuning.MultigridFill
+    const std::string fill = "the factor's fill " +
+      std::to_string(static_cast<long long>(FillEntries)) + " entries (" +
+      std::to_string(static_cast<int>(FillEntries / (3.0 * Dofs.FreePoints))) + " per unknown)";
+    return FillEntries < options.Tuning.MultigridFactorEntries
       ? std::make_pair(LinearSolver::Cholesky, unknowns + ", but " + fill)
       : std::make_pair(LinearSolver::Multigrid, unknowns + ", " + fill);
   }
@@ -166,21 +167,22 @@ struct EquilibriumSolver::Internals
     return KindAndReason(options).first;
   }
 
-  /// Automatic above MultigridUnknowns: the Cholesky factor's fill per unknown, from its
-  /// analysis (made once per solver; the analyzed factor is kept where it is chosen).
+  /// Automatic above MultigridUnknowns: the Cholesky factor's entries, from its analysis
+  /// (made once per solver; the analyzed factor is kept where it is chosen).
   void MeasureFill(const EquilibriumOptions& options)
   {
-    if (Fill != 0.0 || options.Linear != LinearSolver::Automatic ||
-      3 * Dofs.FreePoints < options.Tuning.MultigridUnknowns || options.Tuning.MultigridFill <= 0.0)
+    if (FillEntries != 0.0 || options.Linear != LinearSolver::Automatic ||
+      3 * Dofs.FreePoints < options.Tuning.MultigridUnknowns ||
+      options.Tuning.MultigridFactorEntries <= 0.0)
     {
       return;
     }
     // (-1: measured, but the factor cannot say (no CHOLMOD): the unknowns alone decide.)
     const double entries = InverseOf(LinearSolver::Cholesky).FactorEntries();
-    Fill = entries > 0.0 ? entries / (3.0 * Dofs.FreePoints) : -1.0;
+    FillEntries = entries > 0.0 ? entries : -1.0;
   }
-  double Fill = 0.0; ///< MeasureFill's: the Cholesky factor's entries per free unknown (0: not
-                     ///< measured yet)
+  double FillEntries = 0.0; ///< MeasureFill's: the Cholesky factor's entries (0: not
+                            ///< measured yet)
 
   /// The kept inverse of `kind` (a new, empty one where the kept one is of another kind).
   HessianInverse& InverseOf(LinearSolver kind)

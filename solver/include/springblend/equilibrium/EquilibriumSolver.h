@@ -62,8 +62,8 @@ enum class LinearSolver : int
   /// grow like the network.
   Multigrid = 1,
   /// Multigrid where the free unknowns are at least EquilibriumTuning::MultigridUnknowns and
-  /// the Cholesky factor would fill at least EquilibriumTuning::MultigridFill entries per
-  /// unknown (a solid), Cholesky otherwise (a thin shell's factor fills little).
+  /// the Cholesky factor would have at least EquilibriumTuning::MultigridFactorEntries entries
+  /// (a large solid), Cholesky otherwise.
   Automatic = 2,
 };
 
@@ -72,13 +72,14 @@ enum class LinearSolver : int
 /// bench/README.md).
 struct EquilibriumTuning
 {
-  /// LinearSolver::Automatic: multigrid from this many free unknowns (3 per point) on, where
-  /// it overtakes the sparse Cholesky factor on sweeps of a solid ...
+  /// LinearSolver::Automatic: below this many free unknowns (3 per point) Cholesky without
+  /// asking its analysis how large its factor would be ...
   int MultigridUnknowns = 200000;
-  /// ... where the Cholesky factor would fill at least this many entries per unknown (a large
-  /// solid's factor fills fast; a thin shell's, and a solid's interior alone, fill less, and
-  /// Cholesky stays much faster there; bench/README.md. 0: the unknowns alone decide).
-  double MultigridFill = 1000.0;
+  /// ... and from there on, multigrid where the Cholesky factor would have at least this many
+  /// entries (in single precision about the most a 4 GB run holds beside the network). Below
+  /// it Cholesky was the faster on every network measured, large solids included
+  /// (bench/README.md, seventeenth round). 0: the unknowns alone decide.
+  double MultigridFactorEntries = 8e8;
   /// FactoredQuasiNewton: a solve that has taken this many iterations since its last
   /// factorization refactors at its current point and starts its memory again (fewer: more
   /// factorizations; more: more iterations; both slower on the finger and cactus sweeps).
