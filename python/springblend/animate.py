@@ -88,8 +88,7 @@ def _network_once(source, targets, args, comm, messages):
         try:
             network.Update()
             messages.check()
-            writer = vtkXMLUnstructuredGridWriter()
-            writer.SetDataModeToBinary()  # base64 inline: text, every double exact
+            writer = meshio.xml_writer(vtkXMLUnstructuredGridWriter)  # text, every double exact
             writer.SetWriteToOutputString(True)
             writer.SetInputData(network.GetOutput())
             writer.Write()
@@ -142,8 +141,7 @@ def _frame_name(frame):
 def _solve_frames(blend, frames, indices, output, ext, template, progress, messages, kept=None):
     """Blend the frames `indices` in order; write their files (or, with the list `kept`, keep
     their surface points there instead, for a USD cache); return their report rows."""
-    writer = vtkXMLPolyDataWriter()
-    writer.SetDataModeToBinary()  # VTK 9.2 cannot read back appended data with field data
+    writer = meshio.xml_writer(vtkXMLPolyDataWriter)
     rows, label = {}, {"text": ""}
     restart_clock = runs.watch(blend, progress, lambda: label["text"])
     for count, index in enumerate(indices):

@@ -118,10 +118,7 @@ def run_blend(source_path, target_paths, out_dir, alphas, options, weights=None,
         alphas = [weights[1] if len(weights) == 2 else None]
     ext = surface_extension(source_path)
     template = source_path if ext.lower() == ".obj" else None
-    writer = vtkXMLUnstructuredGridWriter()
-    # Inline binary: Debian 12's VTK 9.2 cannot read back an appended-mode file that carries
-    # field data (it reads an empty grid), and ParaView 5.11 on Debian is that VTK.
-    writer.SetDataModeToBinary()
+    writer = meshio.xml_writer(vtkXMLUnstructuredGridWriter)
     rows, entries, start = [], [], time.perf_counter()
     step_label = {"text": ""}
     restart_clock = watch(blend, progress, lambda: step_label["text"])

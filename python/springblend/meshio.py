@@ -51,10 +51,21 @@ def _run(algorithm, path):
         raise MeshIOError(f"{path}: could not be written")
 
 
+def xml_writer(kind):
+    """A VTK XML writer of the class `kind` set up as SpringBlend writes every XML file:
+    binary inline (Debian 12's VTK 9.2, ParaView 5.11's, cannot read field data back from
+    appended data) and LZ4-compressed (VTK's default, zlib, took most of a sweep's writing time
+    for a quarter fewer bytes; bench/README.md). VTK and ParaView read either."""
+    writer = kind()
+    writer.SetDataModeToBinary()
+    writer.SetCompressorTypeToLZ4()
+    return writer
+
+
 def _writers():
     from .SpringBlendIO import vtkSpringBlendOBJWriter, vtkSpringBlendOFFWriter
     return {".ply": vtkPLYWriter, ".obj": vtkSpringBlendOBJWriter, ".off": vtkSpringBlendOFFWriter,
-            ".vtp": vtkXMLPolyDataWriter, ".vtk": vtkPolyDataWriter}
+            ".vtp": lambda: xml_writer(vtkXMLPolyDataWriter), ".vtk": vtkPolyDataWriter}
 
 
 def check_readable(path):
@@ -226,10 +237,8 @@ def read_network(path):
 
 
 def write_network(path, network):
-    """Write a network as a VTK XML unstructured grid (binary inline: Debian 12's VTK 9.2 cannot
-    read field data back from appended data)."""
-    writer = vtkXMLUnstructuredGridWriter()
-    writer.SetDataModeToBinary()
+    """Write a network as a VTK XML unstructured grid (xml_writer)."""
+    writer = xml_writer(vtkXMLUnstructuredGridWriter)
     writer.SetFileName(path)
     writer.SetInputData(network)
     _run(writer, path)

@@ -190,7 +190,9 @@ TEST(SpringNetwork, TheSameInputsAndPropertiesGiveTheSameOutputWhateverTheHistor
 {
   // Three histories to Alpha 0.6 with bending 0.1: straight there; a sweep with a stiffer
   // bending first; a network read from a file with another Alpha first. Within 1e-9 of the
-  // diagonal (warm starts differ: the tolerance is tight).
+  // diagonal (warm starts differ: the tolerance is tight, and as tight as an energy in double
+  // precision resolves: at 1e-11 the line searches of one history stopped with steps of 1e-17
+  // and the residual at 4.5e-10, short of that tolerance).
   const auto source = Finger(0), target = Finger(1);
   vtkNew<vtkSpringBlendFilter> straight, swept, saved;
   vtkNew<vtkXMLUnstructuredGridReader> reader;
@@ -198,7 +200,7 @@ TEST(SpringNetwork, TheSameInputsAndPropertiesGiveTheSameOutputWhateverTheHistor
   vtkNew<vtkSpringNetworkFilter> network;
   network->SetSourceData(source);
   network->AddTargetData(target);
-  network->SetTolerance(1e-11);
+  network->SetTolerance(1e-10);
   vtkNew<vtkXMLUnstructuredGridWriter> writer;
   writer->SetInputConnection(network->GetOutputPort());
   writer->SetFileName(file.c_str());
@@ -215,7 +217,7 @@ TEST(SpringNetwork, TheSameInputsAndPropertiesGiveTheSameOutputWhateverTheHistor
       filter->SetSourceData(source);
       filter->SetTargetData(target);
     }
-    filter->SetTolerance(1e-11);
+    filter->SetTolerance(1e-10);
   }
   swept->SetBendingStiffness(0.3);
   for (double alpha : { 0.2, 0.9 })

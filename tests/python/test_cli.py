@@ -28,7 +28,10 @@ def test_blend_writes_the_animation_surfaces_and_report(finger_paths, env, tmp_p
     assert all(r["converged"] == "1" for r in rows)
     pvd = (out / "blend.pvd").read_text()
     assert 'timestep="0.5"' in pvd and 'file="blend_001.vtu"' in pvd
-    # The animation frames read back (with their field data) in this VTK.
+    # The animation frames read back (with their field data) in this VTK, binary inline and
+    # LZ4-compressed (meshio.xml_writer).
+    header = (out / "blend_001.vtu").read_bytes()[:400].decode("ascii", "replace")
+    assert 'compressor="vtkLZ4DataCompressor"' in header and "appended" not in header
     from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
     reader = vtkXMLUnstructuredGridReader()
     reader.SetFileName(str(out / "blend_001.vtu"))
