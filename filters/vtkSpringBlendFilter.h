@@ -351,7 +351,8 @@ public:
 
   ///@{
   /// Convergence: the largest Newton step below Tolerance x bounding-box diagonal (default
-  /// 1e-6, in [1e-12, 1e-1]) and the gradient below Tolerance x the spring force scale.
+  /// 1e-6, in [1e-12, 1e-1]) and the gradient below Tolerance x the force scale (the largest
+  /// stiffness of the springs, VolumeStiffness and AreaStiffness, times the mean rest length).
   vtkSetClampMacro(Tolerance, double, 1e-12, 1e-1);
   vtkGetMacro(Tolerance, double);
   ///@}

@@ -537,7 +537,9 @@
         <DoubleRangeDomain name="range" min="1e-12" max="0.1" />
         <Documentation>
           Convergence: the largest Newton step below Tolerance x the bounding-box
-          diagonal and the gradient below Tolerance x the spring-force scale.
+          diagonal and the gradient below Tolerance x the force scale (the largest
+          stiffness of the springs, the volume and the area term, times the mean
+          rest length).
           Default 1e-6, in [1e-12, 0.1].
         </Documentation>
       </DoubleVectorProperty>

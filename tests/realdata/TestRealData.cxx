@@ -86,8 +86,10 @@ TEST_F(RealData, CactusThreeShapesWithWeights)
 TEST(RealDataCow, TheEmbeddingIsNewtonsAndAStalledLBfgsHandsOverToIt)
 {
   // The animal of ../shared/data/cow: L-BFGS on the kept factor crawled against the stiff
-  // volume term for minutes; truncated Newton (the default) embeds it in a few iterations,
-  // and L-BFGS, where it is asked for, stalls and hands over.
+  // volume term for minutes while the gradient was measured against the springs' forces
+  // alone. Truncated Newton (the default) embeds it in a few iterations; L-BFGS, where it is
+  // asked for, converges too, and asked for a tolerance it cannot reach in a few factors
+  // (1e-9) it stalls and hands over to truncated Newton.
   const std::string folder = SPRINGBLEND_SHARED_DATA "/cow/";
   if (!std::ifstream(folder + "cow.obj").good())
   {
@@ -111,17 +113,23 @@ TEST(RealDataCow, TheEmbeddingIsNewtonsAndAStalledLBfgsHandsOverToIt)
   EXPECT_FALSE(newton.Report.Stalled);
   EXPECT_LT(newton.TotalIterations, 30);
   EXPECT_EQ(newton.InvertedTets, 0);
-  options.Equilibrium.Method = springblend::EquilibriumMethod::FactoredQuasiNewton;
-  const springblend::EmbeddingResult quasi =
-    springblend::EmbedInterior(network, mesh.Coordinates, target.Points, options);
-  std::cout << "L-BFGS on the kept factor: " << quasi.TotalIterations << " iterations, "
-            << quasi.Report.Factorizations << " factorizations, stalled " << quasi.Report.Stalled
-            << "\n";
-  EXPECT_TRUE(quasi.Report.Stalled);
-  EXPECT_TRUE(quasi.Report.Converged);
-  EXPECT_LT(quasi.TotalIterations, 200);
   const double diagonal = springblend::BoundingBoxDiagonal(target.Points);
-  EXPECT_LT((quasi.Coordinates - newton.Coordinates).rowwise().norm().maxCoeff(), 1e-3 * diagonal);
+  options.Equilibrium.Method = springblend::EquilibriumMethod::FactoredQuasiNewton;
+  for (const double tolerance : { 1e-6, 1e-9 })
+  {
+    options.Equilibrium.Tolerance = options.Equilibrium.GradientTolerance = tolerance;
+    const springblend::EmbeddingResult quasi =
+      springblend::EmbedInterior(network, mesh.Coordinates, target.Points, options);
+    std::cout << "L-BFGS on the kept factor, tolerance " << tolerance << ": "
+              << quasi.TotalIterations << " iterations, " << quasi.Report.Factorizations
+              << " factorizations, stalled " << quasi.Report.Stalled << "\n";
+    EXPECT_EQ(quasi.Report.Stalled, tolerance < 1e-6) << "tolerance " << tolerance;
+    EXPECT_TRUE(quasi.Report.Converged) << "tolerance " << tolerance;
+    EXPECT_LT(quasi.TotalIterations, 200) << "tolerance " << tolerance;
+    EXPECT_LT((quasi.Coordinates - newton.Coordinates).rowwise().norm().maxCoeff(),
+      1e-3 * diagonal)
+      << "tolerance " << tolerance;
+  }
 }
 
 TEST(RealDataCentaur, TheFallbacksWindingNumbersFillTheInside)

@@ -293,6 +293,22 @@ struct SpringBlender::Internals
   {
     return { MakeVolumeTerm(weights), MakeAreaTerm(weights) };
   }
+  /// The energy a free solve starts at from `points`: the springs' at `restLengths` and the
+  /// shape terms'. The predictions are compared with the warm start by it: the warm start is
+  /// chosen by the spring energy alone (FirstBlendSubsteps; chosen by this energy, the shell
+  /// face's sweep reached another minimum than its cold blend), and may be one the volume and
+  /// area terms, far stiffer than the springs, pay for (the thickening bar's frame 5 of
+  /// SpringBlender.ACurvedPathOfThreeWeightsIsPredictedAndLandsOnTheColdBlends; bench/README.md).
+  static double StartEnergy(const SpringNetwork& network, const Eigen::VectorXd& restLengths,
+    const ShapeTerms& terms, const Points& points)
+  {
+    double energy = SpringEnergy(network, restLengths, points);
+    for (const EnergyTerm* term : terms.List())
+    {
+      energy += term->Energy(points, nullptr);
+    }
+    return energy;
+  }
 
   /// One equilibrium solve at `weights` from `coordinates`, aligned to the linear blend and
   /// kept as a warm start.
@@ -301,14 +317,16 @@ struct SpringBlender::Internals
     const SelfContactBarrier* selfContact = nullptr)
   {
     rest = Rig.RestLengths(RestLengths, weights);
+    const ShapeTerms shapeTerms = MakeShapeTerms(weights);
     if (!selfContact)
     {
       // (A prediction may pass the surface through itself: the self-contact solves start
       // where they are.)
-      Solved.Predict(Network, weights, rest.RestLengths, coordinates);
+      Solved.Predict(weights, coordinates,
+        [&](const Points& points)
+        { return StartEnergy(Network, rest.RestLengths, shapeTerms, points); });
     }
     HoldAnchors(weights, coordinates);
-    const ShapeTerms shapeTerms = MakeShapeTerms(weights);
     EquilibriumReport report = Solver->Solve(
       rest.RestLengths, coordinates, options, callback, shapeTerms.List({ selfContact }));
     if (Anchors.empty())

@@ -2,7 +2,6 @@
 // SpringBlend solver: warm starts and the secant / quadratic predictor.
 #include "blend/WarmStarts.h"
 
-#include "springblend/energy/SpringEnergy.h"
 #include "springblend/geometry/Geometry.h"
 
 #include <Eigen/QR>
@@ -281,23 +280,17 @@ std::vector<Points> WarmStarts::AcrossRecentBlends(const std::vector<double>& we
   return { predicted };
 }
 
-void WarmStarts::Predict(const SpringNetwork& network, const std::vector<double>& weights,
-  const Eigen::VectorXd& restLengths, Points& start) const
+void WarmStarts::Predict(const std::vector<double>& weights, Points& start,
+  const std::function<double(const Points&)>& energyAt) const
 {
   if (Solved.size() < ShapeCount + 2)
   {
     return; // fewer than two solved blends
   }
-  const SolvedBlend& last = Solved.back();
-  if (WeightDistance(last.Weights, weights) > 0.0 &&
-    !(last.Coordinates.rows() == start.rows() && (last.Coordinates - start).isZero(0.0)))
-  {
-    return; // the warm start is not the last solved blend
-  }
-  double best = SpringEnergy(network, restLengths, start);
+  double best = energyAt(start);
   for (Points& candidate : Extrapolations(weights))
   {
-    const double energy = SpringEnergy(network, restLengths, candidate);
+    const double energy = energyAt(candidate);
     if (energy < best)
     {
       best = energy;

@@ -10,6 +10,7 @@
 
 #include <array>
 #include <deque>
+#include <functional>
 #include <vector>
 
 namespace springblend
@@ -67,10 +68,10 @@ public:
   /// blends, extrapolate their equilibria (linearly, and quadratically with a third one on
   /// the line); off that line (an animation whose channels do not move in proportion), the
   /// linear extrapolation across the steps to the last few solved blends that reach
-  /// `weights`. `start` becomes the prediction with the least spring energy for
-  /// `restLengths` where that is less than its own.
-  void Predict(const SpringNetwork& network, const std::vector<double>& weights,
-    const Eigen::VectorXd& restLengths, Points& start) const;
+  /// `weights`. `start` becomes the prediction of least `energy` where that is less than its
+  /// own, whichever warm start `start` is.
+  void Predict(const std::vector<double>& weights, Points& start,
+    const std::function<double(const Points&)>& energy) const;
 
 private:
   std::vector<Points> Extrapolations(const std::vector<double>& weights) const;

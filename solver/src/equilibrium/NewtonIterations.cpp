@@ -242,8 +242,13 @@ EquilibriumSolver::Internals::SolveScales EquilibriumSolver::Internals::BeginSol
   const Eigen::VectorXd& restLengths = state.RestLengths;
   SolveScales scales;
   scales.Diagonal = std::max(BoundingBoxDiagonal(points), 1e-300);
-  scales.Force = std::max(
-    Network.Stiffness.maxCoeff() * (restLengths.size() ? restLengths.mean() : 1.0), 1e-300);
+  double stiffness = Network.Stiffness.maxCoeff();
+  for (const EnergyTerm* term : state.Terms)
+  {
+    stiffness = std::max(stiffness, term->ForceStiffness());
+  }
+  scales.Force =
+    std::max(stiffness * (restLengths.size() ? restLengths.mean() : 1.0), 1e-300);
   TriangularSeconds = 0.0;
   TriangularSolves = 0;
   energy = Energy(state, points, &gradient);

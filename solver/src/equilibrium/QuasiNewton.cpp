@@ -21,8 +21,11 @@ constexpr int StaleFactorCuts = 2;
 /// ... and after RefactorQuasiNewtonIterations with one factor, refactor unless the gradient
 /// is within this many times its tolerance: that close, a few more iterations cost less than a
 /// factorization (it saved some on the ICT face's sweep, none on the finger's or the cactus's;
-/// bench/README.md).
-constexpr double FinishWithFactorResidual = 100.0;
+/// bench/README.md). The same threshold decides RefactorAtStart. It was 100 while the residual
+/// was measured against the springs' force scale alone; the default area term's stiffness (15
+/// times theirs) now sets that scale, and 5 keeps the same starts refactoring (the cactus
+/// sweep's steps kept their old factor at 20 and took three times the iterations).
+constexpr double FinishWithFactorResidual = 5.0;
 /// A solve whose gradient has not fallen tenfold in StallWindow iterations has stalled (L-BFGS
 /// crawling against a term its pairs do not learn, as a stiff volume term): it stops, and
 /// Minimize goes on by truncated Newton from where it got.

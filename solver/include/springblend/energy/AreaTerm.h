@@ -37,6 +37,7 @@ public:
   void AddHessian(const Points& points, bool project, HessianSink& add) const override;
   bool IsRigidlyInvariant() const override { return true; }
   double CurvatureScale() const override { return this->Stiffness; }
+  double ForceStiffness() const override { return this->Stiffness; }
 
 private:
   const Triangles& Tris;

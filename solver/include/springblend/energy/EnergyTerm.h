@@ -50,6 +50,14 @@ public:
   /// changes the Hessian too much for the old factor to help).
   virtual double CurvatureScale() const = 0;
 
+  /// The stiffness k of a term whose forces grow like the springs' (k x strain x rest length:
+  /// the volume and area terms), 0 for the others (a contact penalty's stiffness says nothing
+  /// about the shape's forces). A solve's residual is its gradient against the largest of
+  /// these and the springs' stiffnesses, times the mean rest length: measured against the
+  /// springs' alone, a blend with the area term (15 times their stiffness) went on for
+  /// iterations whose moves were already far below the tolerance.
+  virtual double ForceStiffness() const { return 0.0; }
+
   /// Whether the term's Hessian touches only a few points at a time (the pairs of surface
   /// self-contact): a factorization made without it is then reused as the preconditioner of
   /// the Hessian with it (conjugate gradients take a few more iterations for a low-rank

@@ -36,6 +36,7 @@ public:
   void AddHessian(const Points& points, bool project, HessianSink& add) const override;
   bool IsRigidlyInvariant() const override { return true; }
   double CurvatureScale() const override { return this->Stiffness; }
+  double ForceStiffness() const override { return this->Stiffness; }
 
   /// Multiplies the stiffness of the flagged tets (#T flags) by `factor` (the embedding's
   /// untangling: a tet left inverted is pulled back through zero volume harder).

@@ -84,7 +84,7 @@ struct EquilibriumTuning
   /// factorization refactors at its current point and starts its memory again (fewer: more
   /// factorizations; more: more iterations; both slower on the finger and cactus sweeps).
   int RefactorQuasiNewtonIterations = 12;
-  /// FactoredQuasiNewton: a solve that starts with its gradient above 100 x GradientTolerance
+  /// FactoredQuasiNewton: a solve that starts with its gradient above 5 x GradientTolerance
   /// factors at its start point instead of going on with a factor kept from an earlier solve
   /// (made for other rest lengths, it makes little progress there).
   bool RefactorAtStart = true;
@@ -113,8 +113,9 @@ struct EquilibriumOptions
   LinearSolver Linear = LinearSolver::Automatic;
   /// Converged when the largest point step is below Tolerance x bounding-box diagonal ...
   double Tolerance = 1e-6;
-  /// ... and the largest gradient entry is below GradientTolerance x (largest stiffness x mean
-  /// rest length), the scale of the spring forces.
+  /// ... and the largest gradient entry is below GradientTolerance x the force scale: the
+  /// largest stiffness of the springs and of the terms whose forces grow like theirs (the
+  /// volume and area terms: EnergyTerm::ForceStiffness) times the mean rest length.
   double GradientTolerance = 1e-6;
   /// Iterations at most per solve (a solve that hands over from L-BFGS to truncated Newton
   /// may take as many again).
