@@ -126,8 +126,7 @@ TEST(RealDataCow, TheEmbeddingIsNewtonsAndAStalledLBfgsHandsOverToIt)
     EXPECT_EQ(quasi.Report.Stalled, tolerance < 1e-6) << "tolerance " << tolerance;
     EXPECT_TRUE(quasi.Report.Converged) << "tolerance " << tolerance;
     EXPECT_LT(quasi.TotalIterations, 200) << "tolerance " << tolerance;
-    EXPECT_LT((quasi.Coordinates - newton.Coordinates).rowwise().norm().maxCoeff(),
-      1e-3 * diagonal)
+    EXPECT_LT((quasi.Coordinates - newton.Coordinates).rowwise().norm().maxCoeff(), 1e-3 * diagonal)
       << "tolerance " << tolerance;
   }
 }

@@ -247,8 +247,7 @@ EquilibriumSolver::Internals::SolveScales EquilibriumSolver::Internals::BeginSol
   {
     stiffness = std::max(stiffness, term->ForceStiffness());
   }
-  scales.Force =
-    std::max(stiffness * (restLengths.size() ? restLengths.mean() : 1.0), 1e-300);
+  scales.Force = std::max(stiffness * (restLengths.size() ? restLengths.mean() : 1.0), 1e-300);
   TriangularSeconds = 0.0;
   TriangularSolves = 0;
   energy = Energy(state, points, &gradient);
