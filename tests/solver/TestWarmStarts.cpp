@@ -86,3 +86,39 @@ TEST(WarmStarts, QuadraticWeightsReproduceAQuadratic)
   EXPECT_NEAR(atNode[1], 1.0, 1e-12);
   EXPECT_NEAR(atNode[0], 0.0, 1e-12);
 }
+
+TEST(WarmStarts, APredictionIsComparedOnlyWhereThereIsOne)
+{
+  // A tetrahedron about the origin, scaled by alpha: a change no rigid alignment takes out,
+  // which the linear extrapolation through 0.25 and 0.5 gives exactly at 0.75.
+  Points tet(4, 3);
+  tet << 1, 1, 1, 1, -1, -1, -1, 1, -1, -1, -1, 1;
+  WarmStarts starts;
+  starts.Seed({ 0.0 * tet, tet });
+  for (double alpha : { 0.25, 0.5 })
+  {
+    starts.Add(Alpha(alpha), alpha * tet);
+  }
+  int evaluations = 0;
+  const auto distanceFrom = [&evaluations, &tet](double alpha)
+  {
+    return [&evaluations, &tet, alpha](const Points& points)
+    {
+      ++evaluations;
+      return (points - alpha * tet).squaredNorm();
+    };
+  };
+  Points start = 0.5 * tet;
+  starts.Predict(Alpha(0.1), start, distanceFrom(0.1));
+  EXPECT_EQ(evaluations, 0) << "behind the last solved blend: no prediction, nothing compared";
+  EXPECT_LT((start - 0.5 * tet).norm(), 1e-15);
+
+  starts.Predict(Alpha(0.75), start, distanceFrom(0.75));
+  EXPECT_EQ(evaluations, 2) << "the warm start's energy and the one prediction's";
+  EXPECT_LT((start - 0.75 * tet).norm(), 1e-12) << "the prediction, of lower energy, is taken";
+
+  // A warm start of lower energy than every prediction stays.
+  Points kept = 0.9 * tet;
+  starts.Predict(Alpha(0.75), kept, distanceFrom(0.9));
+  EXPECT_LT((kept - 0.9 * tet).norm(), 1e-15);
+}

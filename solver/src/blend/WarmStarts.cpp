@@ -287,8 +287,13 @@ void WarmStarts::Predict(const std::vector<double>& weights, Points& start,
   {
     return; // fewer than two solved blends
   }
+  std::vector<Points> candidates = Extrapolations(weights);
+  if (candidates.empty())
+  {
+    return; // off every line and out of reach of the recent blends: nothing to compare
+  }
   double best = energyAt(start);
-  for (Points& candidate : Extrapolations(weights))
+  for (Points& candidate : candidates)
   {
     const double energy = energyAt(candidate);
     if (energy < best)
