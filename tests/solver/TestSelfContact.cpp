@@ -352,6 +352,41 @@ TEST(SelfContact, ALongSweepOfAWholePartIsBoundedBeforeItCrosses)
   EXPECT_EQ(barrier.StepBound(sheets.Near, down), 1.0);
 }
 
+/// The start of a self-contact solve toward the free blend is bounded by the first contact on
+/// the whole way (WholeStepBound), where StepBound, for a line search, stops at the first
+/// piece of a long move that fits the budget: the centaur's legs, moving far between two
+/// weights, started the solve a quarter of the way to where nothing touched.
+TEST(SelfContact, TheWholeOfALongMoveIsBoundedByItsFirstContact)
+{
+  const double dhat = 0.01;
+  const TwoSheets sheets(40, 0.5);
+  const SelfContactBarrier barrier(sheets.Faces, { sheets.Rest }, dhat, 1.0);
+  // 3 sheet widths sideways and 1 down: past the lower sheet before it reaches its plane.
+  Points past = sheets.Near;
+  past.bottomRows(40 * 40).col(0).array() += 3.0;
+  past.bottomRows(40 * 40).col(2).array() -= 1.0;
+  EXPECT_LT(barrier.StepBound(sheets.Near, past), 0.5) << "cut by the budget";
+  EXPECT_EQ(barrier.WholeStepBound(sheets.Near, past), 1.0) << "nothing touches on the way";
+  // From 1.5 widths to the left: face to face with the lower sheet at t = 0.5.
+  Points from = sheets.Near;
+  from.bottomRows(40 * 40).col(0).array() -= 1.5;
+  Points onto = from;
+  onto.bottomRows(40 * 40).col(0).array() += 3.0;
+  onto.bottomRows(40 * 40).col(2).array() -= 1.0;
+  const double step = barrier.StepBound(from, onto);
+  const double whole = barrier.WholeStepBound(from, onto);
+  EXPECT_GE(whole, step);
+  EXPECT_GT(whole, 0.25) << "past the budget's first piece";
+  EXPECT_LT(whole, 0.5) << "before the contact";
+  const Points at = from + whole * (onto - from);
+  EXPECT_TRUE(std::isfinite(barrier.Energy(at, nullptr))) << "no pair touches there";
+  EXPECT_EQ(CountSelfIntersections(at, sheets.Faces), 0);
+  // A short move: the same as StepBound.
+  Points down = sheets.Near;
+  down.bottomRows(40 * 40).col(2).array() -= 0.3;
+  EXPECT_EQ(barrier.WholeStepBound(sheets.Near, down), barrier.StepBound(sheets.Near, down));
+}
+
 TEST(SelfIntersection, CountsCrossingTrianglesAndNotNeighbours)
 {
   TwoTriangles shape;

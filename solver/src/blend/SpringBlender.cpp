@@ -129,7 +129,7 @@ Points SpringBlender::Internals::TowardTheFreeBlend(
   const SelfContactBarrier& barrier, const Tetrahedra& tets, const Points& from, const Points& free)
 {
   const Eigen::VectorXd before = TetrahedronVolumes(from, tets);
-  double t = barrier.StepBound(from, free);
+  double t = barrier.WholeStepBound(from, free);
   for (int halving = 0; halving < MaxStartHalvings && t > 0.0; ++halving, t *= 0.5)
   {
     Points start = from + t * (free - from);

@@ -155,7 +155,9 @@ struct SpringBlender::Internals
   }
   /// From `from` (a blend free of crossings of its own) along the straight line toward the
   /// free equilibrium `free` as far as the surface goes without passing through itself (the
-  /// barrier's step bound) and without inverting a tet valid at `from`.
+  /// barrier's WholeStepBound: the first contact on the whole way, which a line search's
+  /// StepBound does not look for past its broad phase's budget) and without inverting a tet
+  /// valid at `from`.
   static Points TowardTheFreeBlend(const SelfContactBarrier& barrier, const Tetrahedra& tets,
     const Points& from, const Points& free);
   /// Returns whether it changed the coordinates (else the result's self-contact figures are

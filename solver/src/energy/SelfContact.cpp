@@ -648,64 +648,68 @@ void SelfContactBarrier::AddHessian(const Points& points, bool project, HessianS
     });
 }
 
+double SelfContactBarrier::PairStepBound(
+  const SelfContactPair& pair, const Points& from, const Points& to, double bound) const
+{
+  const Quad x0 = Gather(from, pair.Points);
+  const Quad x1 = Gather(to, pair.Points);
+  // The distance is blind to a common translation: take the mean move out of the four
+  // (ACCD), so that parts moving together bound nothing.
+  Quad move;
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (int i = 0; i < 4; ++i)
+  {
+    move[i] = x1[i] - x0[i];
+    mean += 0.25 * move[i];
+  }
+  for (int i = 0; i < 4; ++i)
+  {
+    move[i] -= mean;
+  }
+  const double reach = RelativeMove(pair, move);
+  if (!(reach > 0.0))
+  {
+    return bound;
+  }
+  auto distanceAt = [&](double t)
+  {
+    Quad x;
+    for (int i = 0; i < 4; ++i)
+    {
+      x[i] = x0[i] + t * move[i]; // (without the common translation)
+    }
+    return std::sqrt(distance::SquaredDistance(distance::Seed<double>(x), Classify(pair, x)));
+  };
+  const double d0 = distanceAt(0.0);
+  double step = (1.0 - BoundGap) * d0 / reach;
+  if (!(d0 > 0.0) || step >= bound)
+  {
+    return bound; // cannot come below a tenth of its distance within the bound
+  }
+  double t = 0.0;
+  for (int iteration = 0; iteration < 64; ++iteration)
+  {
+    if (t + step >= bound)
+    {
+      return bound;
+    }
+    t += step;
+    const double d = distanceAt(t);
+    if (d < BoundGap * d0)
+    {
+      break;
+    }
+    step = 0.9 * d / reach;
+  }
+  return std::min(bound, t);
+}
+
 double SelfContactBarrier::StepBound(const Points& from, const Points& to) const
 {
   double bound = 1.0;
   const Points* end = &to;
   auto advance = [&](const SelfContactPair& pair)
-  {
-    const Quad x0 = Gather(from, pair.Points);
-    const Quad x1 = Gather(*end, pair.Points);
-    // The distance is blind to a common translation: take the mean move out of the four
-    // (ACCD), so that parts moving together bound nothing.
-    Quad move;
-    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-    for (int i = 0; i < 4; ++i)
-    {
-      move[i] = x1[i] - x0[i];
-      mean += 0.25 * move[i];
-    }
-    for (int i = 0; i < 4; ++i)
-    {
-      move[i] -= mean;
-    }
-    const double reach = RelativeMove(pair, move);
-    if (!(reach > 0.0))
-    {
-      return;
-    }
-    auto distanceAt = [&](double t)
-    {
-      Quad x;
-      for (int i = 0; i < 4; ++i)
-      {
-        x[i] = x0[i] + t * move[i]; // (without the common translation)
-      }
-      return std::sqrt(distance::SquaredDistance(distance::Seed<double>(x), Classify(pair, x)));
-    };
-    const double d0 = distanceAt(0.0);
-    double step = (1.0 - BoundGap) * d0 / reach;
-    if (!(d0 > 0.0) || step >= bound)
-    {
-      return; // cannot come below a tenth of its distance within the bound
-    }
-    double t = 0.0;
-    for (int iteration = 0; iteration < 64; ++iteration)
-    {
-      if (t + step >= bound)
-      {
-        return;
-      }
-      t += step;
-      const double d = distanceAt(t);
-      if (d < BoundGap * d0)
-      {
-        break;
-      }
-      step = 0.9 * d / reach;
-    }
-    bound = std::min(bound, t);
-  };
+  { bound = PairStepBound(pair, from, *end, bound); };
   {
     // A move that stays within the kept pairs' margin: a pair that touches on it is one of
     // them (both its primitives moved at most the margin from where they were found).
@@ -738,6 +742,41 @@ double SelfContactBarrier::StepBound(const Points& from, const Points& to) const
     end = &shorter;
   }
   return 0.0;
+}
+
+double SelfContactBarrier::WholeStepBound(const Points& from, const Points& to) const
+{
+  // In pieces one after the other, each within the budget (a piece past it is halved), from
+  // where the last one ended; a piece that does not fit at MinMovePiece of the move ends the
+  // way there.
+  const std::int64_t budget = 64 * static_cast<std::int64_t>(Tris.rows()) + 4096;
+  double a = 0.0, length = 1.0;
+  Points start = from, end;
+  while (a < 1.0)
+  {
+    const double b = std::min(1.0, a + length);
+    end = from + b * (to - from);
+    double bound = 1.0;
+    const bool complete = ForEachCandidateSwept(
+      start, end, [&] { return bound; },
+      [&](const SelfContactPair& pair) { bound = PairStepBound(pair, start, end, bound); }, budget);
+    if (!complete)
+    {
+      if (length <= MinMovePiece)
+      {
+        return a;
+      }
+      length *= 0.5;
+      continue;
+    }
+    if (bound < 1.0)
+    {
+      return a + bound * (b - a);
+    }
+    a = b;
+    start.swap(end);
+  }
+  return 1.0;
 }
 
 std::vector<SelfContactPair> SelfContactBarrier::ActivePairs(const Points& points) const

@@ -105,6 +105,16 @@ public:
   /// start's (additive CCD, Li et al. 2021; at most 64 advances, then the bound so far).
   double StepBound(const Points& from, const Points& to) const override;
 
+  /// As StepBound, but over the whole of a long move (the start of a self-contact solve
+  /// toward the free blend, where whole limbs move): where the boxes swept by the move
+  /// overlap past StepBound's budget, it goes on in pieces one after the other (StepBound
+  /// takes its first piece that fits and stops there, for a line search). Ends where a piece
+  /// of MinMovePiece of the move does not fit either.
+  double WholeStepBound(const Points& from, const Points& to) const;
+  /// WholeStepBound's smallest piece: two sheets closing face to face bring all their pairs
+  /// into the budget near their contact, where halving pieces would end arbitrarily near it.
+  static constexpr double MinMovePiece = 0.125;
+
   /// The pairs closer than the contact distance at `points` (not excluded).
   std::vector<SelfContactPair> ActivePairs(const Points& points) const;
   /// Per network point (#P), 1 where an active pair holds it (its point, the triangle's
@@ -156,6 +166,10 @@ private:
   bool NearCache(const Points& points) const;
   double CacheMargin() const { return 0.5 * Dhat; }
   bool WithinRings(int a, int b) const;
+  /// StepBound of one pair: the largest t below `bound` its additive CCD allows (`bound` where
+  /// it cannot come near zero distance before it).
+  double PairStepBound(
+    const SelfContactPair& pair, const Points& from, const Points& to, double bound) const;
 
   Triangles Tris;
   Eigen::Matrix<int, Eigen::Dynamic, 2, Eigen::RowMajor> Edges;
