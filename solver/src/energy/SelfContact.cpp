@@ -726,7 +726,7 @@ double SelfContactBarrier::StepBound(const Points& from, const Points& to) const
   // A long step (a whole jaw swept across the mouth) makes the swept boxes of a part overlap
   // all of each other: past a budget of overlapping boxes, the step is halved and its bound
   // taken (the line search then starts from that fraction), so that the cost stays linear.
-  const std::int64_t budget = 64 * static_cast<std::int64_t>(Tris.rows()) + 4096;
+  const std::int64_t budget = SweptBudget();
   Points shorter;
   double scale = 1.0;
   for (int halving = 0; halving < 40; ++halving)
@@ -749,7 +749,7 @@ double SelfContactBarrier::WholeStepBound(const Points& from, const Points& to) 
   // In pieces one after the other, each within the budget (a piece past it is halved), from
   // where the last one ended; a piece that does not fit at MinMovePiece of the move ends the
   // way there.
-  const std::int64_t budget = 64 * static_cast<std::int64_t>(Tris.rows()) + 4096;
+  const std::int64_t budget = SweptBudget();
   double a = 0.0, length = 1.0;
   Points start = from, end;
   while (a < 1.0)
