@@ -4,6 +4,7 @@ add_executable(springblend_solver_tests
   TestBlender.cpp
   TestEnergy.cpp
   TestEquilibrium.cpp
+  TestGradientBlend.cpp
   TestHessian.cpp
   TestMultigrid.cpp
   TestNetwork.cpp

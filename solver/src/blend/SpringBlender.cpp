@@ -11,9 +11,26 @@
 namespace springblend
 {
 
+bool SpringBlender::Internals::GradientStart(
+  const std::vector<double>& weights, const Points& linear, Points& start) const
+{
+  if (!Rig.IsPlain() || !Network.IsVolumetric())
+  {
+    return false;
+  }
+  if (!Gradients)
+  {
+    Gradients.reset(new GradientBlend(Network.Tets, Shapes));
+  }
+  start = Gradients->At(weights, linear);
+  return start.rows() == linear.rows() &&
+    CountInvertedTetrahedra(TetrahedronVolumes(start, Network.Tets), TetVolumes[0]) == 0;
+}
+
 /// The start of a blend: the nearest solved blend, reached in substeps of at most
-/// MaxWarmStartGap from its weights `from`; or, far from every solved blend, the linear blend
-/// of the shapes when its spring energy is lower (surfaces that mostly stretch, like faces; a
+/// MaxWarmStartGap from its weights `from`; or, far from every solved blend, the interpolated
+/// deformation gradients (GradientBlend) or the linear blend of the shapes when its spring
+/// energy is lower (surfaces that mostly stretch, like faces; a
 /// rotating volume collapses under the linear blend and starts from the nearest solved blend).
 /// Within the gap, of the two nearest solved blends and their offsets from their linear blends
 /// carried onto this one (where parts move far between nearby weights, lips that part, that
@@ -74,6 +91,21 @@ int SpringBlender::Internals::FirstBlendSubsteps(
       }
     }
     return 1;
+  }
+  // Far from every solved blend: the interpolated gradients, where they invert no tet, start
+  // far closer than either where parts rotate (the finger and the cow: bench/README.md), in
+  // one step.
+  Points blended;
+  if (GradientStart(weights, linear, blended))
+  {
+    const double energy = SpringEnergy(Network, target, blended);
+    if (energy < SpringEnergy(Network, target, linear) &&
+      energy < SpringEnergy(Network, target, coordinates))
+    {
+      coordinates = std::move(blended);
+      from = weights;
+      return 1;
+    }
   }
   if (SpringEnergy(Network, target, linear) < SpringEnergy(Network, target, coordinates))
   {

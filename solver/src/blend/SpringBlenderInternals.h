@@ -7,6 +7,7 @@
 
 #include "blend/BlendProgress.h"
 #include "blend/ContactContinuation.h"
+#include "blend/GradientBlend.h"
 #include "blend/RigWeights.h"
 #include "blend/WarmStarts.h"
 #include "geometry/Timing.h"
@@ -58,6 +59,8 @@ struct SpringBlender::Internals
   std::unique_ptr<SelfContactBarrier> SelfBarrier; ///< made by the first blend that needs it
   WarmStarts SelfSolved;    ///< the shapes, then the blends solved with the self-contact barrier
   SurfaceCleaning Cleaning; ///< the weld and the points left out of the network (Build)
+  /// The start of a blend far from every solved one (made by the first that needs it).
+  mutable std::unique_ptr<GradientBlend> Gradients;
 
   /// Points the network leaves to others: a welded point takes the place of the point it was
   /// welded to, a point no triangle uses the linear blend's.
@@ -201,6 +204,7 @@ struct SpringBlender::Internals
     RestLengths.clear();
     TetVolumes.clear();
     SurfaceAreas.clear();
+    Gradients.reset();
     for (const Points& shape : Shapes)
     {
       RestLengths.push_back(Network.Lengths(shape));
@@ -213,6 +217,9 @@ struct SpringBlender::Internals
   /// Build's network: everything but the solver and the warm starts (NetworkBuild.cpp).
   BuildReport BuildNetwork(const std::vector<Points>& shapes, const Triangles& triangles,
     const BuildOptions& options, const ProgressCallback& progress);
+  /// The interpolated gradients at `weights` (GradientBlend) in `start`; false where there are
+  /// none (a rig, a surface network) or they invert a tet.
+  bool GradientStart(const std::vector<double>& weights, const Points& linear, Points& start) const;
   int FirstBlendSubsteps(
     const std::vector<double>& weights, std::vector<double>& from, Points& coordinates) const;
   void SolveFreeBlend(const std::vector<double>& weights, const EquilibriumOptions& options,
