@@ -282,8 +282,8 @@ TEST(SpringBlendFilter, EveryDefaultIsTheSolvers)
   EXPECT_EQ(filter->GetSelfCollision(), springblend::SelfContactOptions().Enabled);
   EXPECT_EQ(filter->GetSelfContactDistance(), springblend::SelfContactOptions().Distance);
   EXPECT_EQ(filter->GetContactTolerance(), springblend::ContactOptions().Tolerance);
-  // The embedding's solves are truncated Newton's whatever the blend's method.
-  EXPECT_EQ(build.Embedding.Equilibrium.Method, springblend::EquilibriumMethod::TruncatedNewton);
+  // The embedding's solves take the solver's default method whatever the blend's.
+  EXPECT_EQ(build.Embedding.Equilibrium.Method, springblend::EquilibriumOptions().Method);
 }
 
 TEST(SpringBlendFilter, ChangingAlphaReusesTheNetworkAndChangingAnInputRebuildsIt)

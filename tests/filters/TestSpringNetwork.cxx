@@ -192,7 +192,8 @@ TEST(SpringNetwork, TheSameInputsAndPropertiesGiveTheSameOutputWhateverTheHistor
   // bending first; a network read from a file with another Alpha first. Within 1e-9 of the
   // diagonal (warm starts differ: the tolerance is tight, and as tight as an energy in double
   // precision resolves: at 1e-11 the line searches of one history stopped with steps of 1e-17
-  // and the residual at 4.5e-10, short of that tolerance).
+  // and the residual at 4.5e-10, short of that tolerance; at 1e-10, since the embedding is
+  // L-BFGS's, the straight one at 2.4e-10).
   const auto source = Finger(0), target = Finger(1);
   vtkNew<vtkSpringBlendFilter> straight, swept, saved;
   vtkNew<vtkXMLUnstructuredGridReader> reader;
@@ -200,7 +201,7 @@ TEST(SpringNetwork, TheSameInputsAndPropertiesGiveTheSameOutputWhateverTheHistor
   vtkNew<vtkSpringNetworkFilter> network;
   network->SetSourceData(source);
   network->AddTargetData(target);
-  network->SetTolerance(1e-10);
+  network->SetTolerance(3e-10);
   vtkNew<vtkXMLUnstructuredGridWriter> writer;
   writer->SetInputConnection(network->GetOutputPort());
   writer->SetFileName(file.c_str());
@@ -217,7 +218,7 @@ TEST(SpringNetwork, TheSameInputsAndPropertiesGiveTheSameOutputWhateverTheHistor
       filter->SetSourceData(source);
       filter->SetTargetData(target);
     }
-    filter->SetTolerance(1e-10);
+    filter->SetTolerance(3e-10);
   }
   swept->SetBendingStiffness(0.3);
   for (double alpha : { 0.2, 0.9 })
@@ -235,6 +236,11 @@ TEST(SpringNetwork, TheSameInputsAndPropertiesGiveTheSameOutputWhateverTheHistor
     ASSERT_EQ(Field(filter->GetMeshOutput(), "Converged"), 1.0);
   }
   const double diagonal = Diagonal(source);
+  std::cout << "histories apart: "
+            << MaxPointDistance(straight->GetSurfaceOutput(), swept->GetSurfaceOutput()) / diagonal
+            << ", "
+            << MaxPointDistance(straight->GetSurfaceOutput(), saved->GetSurfaceOutput()) / diagonal
+            << " of the diagonal\n";
   EXPECT_LT(
     MaxPointDistance(straight->GetSurfaceOutput(), swept->GetSurfaceOutput()), 1e-9 * diagonal);
   EXPECT_LT(

@@ -83,13 +83,13 @@ TEST_F(RealData, CactusThreeShapesWithWeights)
             << Field(Filter->GetMeshOutput(), "Iterations") << " iterations\n";
 }
 
-TEST(RealDataCow, TheEmbeddingIsNewtonsAndAStalledLBfgsHandsOverToIt)
+TEST(RealDataCow, TheEmbeddingConvergesAndAStalledLBfgsHandsOverToNewton)
 {
   // The animal of ../shared/data/cow: L-BFGS on the kept factor crawled against the stiff
   // volume term for minutes while the gradient was measured against the springs' forces
-  // alone. Truncated Newton (the default) embeds it in a few iterations; L-BFGS, where it is
-  // asked for, converges too, and asked for a tolerance it cannot reach in a few factors
-  // (1e-9) it stalls and hands over to truncated Newton.
+  // alone. Now L-BFGS (the default) embeds it without a stall, truncated Newton where it is
+  // asked for too, to the same interior; asked for a tolerance it cannot reach in a few
+  // factors (1e-9) L-BFGS stalls and hands over to truncated Newton.
   const std::string folder = SPRINGBLEND_SHARED_DATA "/cow/";
   if (!std::ifstream(folder + "cow.obj").good())
   {
@@ -105,6 +105,7 @@ TEST(RealDataCow, TheEmbeddingIsNewtonsAndAStalledLBfgsHandsOverToIt)
       static_cast<int>(source.Points.rows()), mesh.Tets, source.Triangles, {});
   springblend::EmbeddingOptions options;
   options.Equilibrium.MaxIterations = 1000;
+  options.Equilibrium.Method = springblend::EquilibriumMethod::TruncatedNewton;
   const springblend::EmbeddingResult newton =
     springblend::EmbedInterior(network, mesh.Coordinates, target.Points, options);
   std::cout << "truncated Newton: " << newton.TotalIterations << " iterations, "
@@ -114,7 +115,8 @@ TEST(RealDataCow, TheEmbeddingIsNewtonsAndAStalledLBfgsHandsOverToIt)
   EXPECT_LT(newton.TotalIterations, 30);
   EXPECT_EQ(newton.InvertedTets, 0);
   const double diagonal = springblend::BoundingBoxDiagonal(target.Points);
-  options.Equilibrium.Method = springblend::EquilibriumMethod::FactoredQuasiNewton;
+  options.Equilibrium.Method = springblend::EmbeddingOptions().Equilibrium.Method;
+  ASSERT_EQ(options.Equilibrium.Method, springblend::EquilibriumMethod::FactoredQuasiNewton);
   for (const double tolerance : { 1e-6, 1e-9 })
   {
     options.Equilibrium.Tolerance = options.Equilibrium.GradientTolerance = tolerance;
@@ -126,6 +128,7 @@ TEST(RealDataCow, TheEmbeddingIsNewtonsAndAStalledLBfgsHandsOverToIt)
     EXPECT_EQ(quasi.Report.Stalled, tolerance < 1e-6) << "tolerance " << tolerance;
     EXPECT_TRUE(quasi.Report.Converged) << "tolerance " << tolerance;
     EXPECT_LT(quasi.TotalIterations, 200) << "tolerance " << tolerance;
+    EXPECT_EQ(quasi.InvertedTets, 0) << "tolerance " << tolerance;
     EXPECT_LT((quasi.Coordinates - newton.Coordinates).rowwise().norm().maxCoeff(), 1e-3 * diagonal)
       << "tolerance " << tolerance;
   }

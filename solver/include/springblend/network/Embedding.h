@@ -21,16 +21,10 @@ namespace springblend
 
 struct EmbeddingOptions
 {
-  /// Each substep's solve: truncated Newton (the stiff volume term's curvature is in every
-  /// Newton step; L-BFGS learns it only from its pairs and crawled: bench/README.md).
-  EquilibriumOptions Equilibrium = TruncatedNewtonOptions();
-
-  static EquilibriumOptions TruncatedNewtonOptions()
-  {
-    EquilibriumOptions options;
-    options.Method = EquilibriumMethod::TruncatedNewton;
-    return options;
-  }
+  /// Each substep's solve: L-BFGS on the kept factor, the blends' default. Where it stalls
+  /// against the stiff volume term (EquilibriumOptions' stall guard) it hands over to
+  /// truncated Newton, which sees that term's curvature in every step (bench/README.md).
+  EquilibriumOptions Equilibrium;
   /// The surface reaches the target in this many steps along the straight line (1: at once,
   /// which was best on the finger and the cactus: the straight path of a bending surface folds
   /// its inner side and flips tets there in every small step).
