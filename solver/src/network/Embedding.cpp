@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "springblend/network/Embedding.h"
 
+#include "linalg/SparseCholesky.h"
 #include "springblend/energy/VolumeTerm.h"
 #include "springblend/geometry/Geometry.h"
 
 #include <Eigen/Sparse>
-#include <Eigen/SparseCholesky>
 
 #include <algorithm>
 
@@ -56,20 +56,21 @@ Points HarmonicGuess(
       {
         rhs.row(a - surfaceCount) += displacement.row(b);
       }
-      else
+      else if (b < a)
       {
-        triplets.emplace_back(a - surfaceCount, b - surfaceCount, -1.0);
+        triplets.emplace_back(a - surfaceCount, b - surfaceCount, -1.0); // the lower triangle
       }
     }
   }
-  Eigen::SparseMatrix<double> laplacian(interiorCount, interiorCount);
+  SparseCholesky::Matrix laplacian(interiorCount, interiorCount);
   laplacian.setFromTriplets(triplets.begin(), triplets.end());
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(laplacian);
-  if (solver.info() != Eigen::Success)
+  SparseCholesky solver;
+  solver.AnalyzePattern(laplacian);
+  if (!solver.Factorize(laplacian))
   {
     throw Error("the interior of the network is not connected to its surface");
   }
-  const Eigen::MatrixXd interiorDisplacement = solver.solve(rhs);
+  const Eigen::MatrixXd interiorDisplacement = solver.Solve(rhs);
   guess.bottomRows(interiorCount) = source.bottomRows(interiorCount) + interiorDisplacement;
   return guess;
 }
