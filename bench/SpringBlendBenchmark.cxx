@@ -162,9 +162,25 @@ void PrintTimings(const Sweep& sweep, const char* what)
 
 int Scaling(int steps, int smallest, int largest)
 {
-  std::printf("%9s %9s %9s %9s %7s %7s %10s %10s %8s %8s %9s %8s %7s %7s\n", "surface", "points",
-    "springs", "build_s", "tet_s", "embed_s", "first_s", "step_ms", "it/step", "fac/step",
-    "exponent", "peak_MB", "emb_inv", "inv");
+  // exponent: the median step's growth from the row before (n^exponent), build_exp the build's.
+  std::printf("%9s %9s %9s %9s %7s %7s %10s %10s %8s %8s %9s %9s %8s %7s %7s\n", "surface",
+    "points", "springs", "build_s", "tet_s", "embed_s", "first_s", "step_ms", "it/step",
+    "fac/step", "exponent", "build_exp", "peak_MB", "emb_inv", "inv");
+  // The growth exponent between two rows; "-" where either time is zero (a single step).
+  const auto growth = [](double time, double previous, double size, double previousSize)
+  {
+    if (!(previousSize > 0.0))
+    {
+      return std::string();
+    }
+    if (!(time > 0.0) || !(previous > 0.0))
+    {
+      return std::string("-");
+    }
+    char text[32];
+    std::snprintf(text, sizeof text, "%.2f", std::log(time / previous) / std::log(size / previousSize));
+    return std::string(text);
+  };
   // The bar's length is 8 radii (4 x as many points along as around: about square surface
   // cells); the series doubles the points around, and ends with a row at `largest` where the
   // doubling stopped short of it by more than a fifth (the default: 1k, 4k, 16k, 66k, 99k).
@@ -187,7 +203,7 @@ int Scaling(int steps, int smallest, int largest)
   {
     rows.push_back(last);
   }
-  double previousSize = 0.0, previousTime = 0.0;
+  double previousSize = 0.0, previousTime = 0.0, previousBuild = 0.0;
   for (const int around : rows)
   {
     const int along = 4 * around;
@@ -197,25 +213,22 @@ int Scaling(int steps, int smallest, int largest)
       springblend_test::ToPolyData(springblend_test::MakeBar(around, along, 8.0, 1.0, M_PI / 2));
     const Sweep sweep = RunSweep(source, target, steps, "bar " + std::to_string(around));
     const double size = static_cast<double>(source->GetNumberOfPoints());
-    std::string exponent;
-    if (previousSize > 0.0)
-    {
-      char text[32];
-      std::snprintf(text, sizeof text, "%.2f",
-        std::log(sweep.MedianStep / previousTime) / std::log(size / previousSize));
-      exponent = text;
-    }
+    const std::string exponent = growth(sweep.MedianStep, previousTime, size, previousSize);
+    const std::string buildExponent = growth(sweep.Build, previousBuild, size, previousSize);
     rusage usage;
     getrusage(RUSAGE_SELF, &usage); // the rows grow: the process's peak is this row's
-    std::printf("%9lld %9lld %9lld %9.2f %7.2f %7.2f %10.2f %10.1f %8.1f %8.1f %9s %8.1f %7d %7d\n",
+    std::printf(
+      "%9lld %9lld %9lld %9.2f %7.2f %7.2f %10.2f %10.1f %8.1f %8.1f %9s %9s %8.1f %7d %7d\n",
       static_cast<long long>(size), static_cast<long long>(sweep.Points),
       static_cast<long long>(sweep.Springs), sweep.Build, sweep.Tetrahedralize, sweep.Embed,
       sweep.First, 1000 * sweep.MedianStep, sweep.Iterations, sweep.Factorizations,
-      exponent.c_str(), usage.ru_maxrss / 1024.0, sweep.EmbeddingInverted, sweep.MostInverted);
+      exponent.c_str(), buildExponent.c_str(), usage.ru_maxrss / 1024.0, sweep.EmbeddingInverted,
+      sweep.MostInverted);
     PrintTimings(sweep, "per later step (mean)");
     std::fflush(stdout);
     previousSize = size;
     previousTime = sweep.MedianStep;
+    previousBuild = sweep.Build;
   }
   return 0;
 }
