@@ -46,40 +46,14 @@ Eigen::Matrix<double, 4, 3> CornerGradient(const Eigen::Matrix3d& inverse)
 /// The tets that share a face with each tet (-1 where none: a face on the surface).
 std::vector<std::array<int, 4>> FaceNeighbours(const Tetrahedra& tets)
 {
-  std::vector<std::array<int, 4>> faces; // three sorted corners, then the tet
-  faces.reserve(static_cast<size_t>(tets.rows()) * 4);
-  for (Eigen::Index t = 0; t < tets.rows(); ++t)
-  {
-    for (int skip = 0; skip < 4; ++skip)
-    {
-      std::array<int, 4> face{};
-      for (int c = 0, i = 0; c < 4; ++c)
-      {
-        if (c != skip)
-        {
-          face[i++] = tets(t, c);
-        }
-      }
-      std::sort(face.begin(), face.begin() + 3);
-      face[3] = static_cast<int>(t);
-      faces.push_back(face);
-    }
-  }
-  std::sort(faces.begin(), faces.end());
   std::vector<std::array<int, 4>> neighbours(tets.rows(), { -1, -1, -1, -1 });
   std::vector<int> filled(tets.rows(), 0);
-  for (size_t f = 0; f + 1 < faces.size(); ++f)
+  for (const SharedTetFace& face : SharedTetFaces(tets))
   {
-    if (std::equal(faces[f].begin(), faces[f].begin() + 3, faces[f + 1].begin()))
-    {
-      const int a = faces[f][3];
-      const int b = faces[f + 1][3];
-      if (filled[a] < 4 && filled[b] < 4)
-      {
-        neighbours[a][filled[a]++] = b;
-        neighbours[b][filled[b]++] = a;
-      }
-    }
+    const int a = face.Tets[0];
+    const int b = face.Tets[1];
+    neighbours[a][filled[a]++] = b;
+    neighbours[b][filled[b]++] = a;
   }
   return neighbours;
 }

@@ -95,19 +95,20 @@ int SpringBlender::Internals::FirstBlendSubsteps(
   // Far from every solved blend: the interpolated gradients, where they invert no tet, start
   // far closer than either where parts rotate (the finger and the cow: bench/README.md), in
   // one step.
+  const double linearEnergy = SpringEnergy(Network, target, linear);
+  const double nearestEnergy = SpringEnergy(Network, target, coordinates);
   Points blended;
   if (GradientStart(weights, linear, blended))
   {
     const double energy = SpringEnergy(Network, target, blended);
-    if (energy < SpringEnergy(Network, target, linear) &&
-      energy < SpringEnergy(Network, target, coordinates))
+    if (energy < linearEnergy && energy < nearestEnergy)
     {
       coordinates = std::move(blended);
       from = weights;
       return 1;
     }
   }
-  if (SpringEnergy(Network, target, linear) < SpringEnergy(Network, target, coordinates))
+  if (linearEnergy < nearestEnergy)
   {
     coordinates = std::move(linear);
     from = weights;

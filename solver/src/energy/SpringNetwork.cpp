@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "springblend/energy/SpringNetwork.h"
 
+#include "springblend/geometry/Geometry.h"
+
 #include <algorithm>
 #include <array>
 #include <cstdint>
@@ -157,15 +159,6 @@ SpringNetwork BuildVolumetricNetwork(int numberOfPoints, int numberOfSurfacePoin
 {
   std::vector<Pair> structure;
   structure.reserve(6 * static_cast<size_t>(tets.rows()));
-  // Faces as (sorted corners, opposite corner) to find the interior faces (two tets).
-  struct FaceUse
-  {
-    std::array<int, 3> Corners;
-    int Opposite;
-    bool operator<(const FaceUse& other) const { return Corners < other.Corners; }
-  };
-  std::vector<FaceUse> faces;
-  faces.reserve(4 * static_cast<size_t>(tets.rows()));
   for (Eigen::Index t = 0; t < tets.rows(); ++t)
   {
     for (int a = 0; a < 4; ++a)
@@ -174,28 +167,14 @@ SpringNetwork BuildVolumetricNetwork(int numberOfPoints, int numberOfSurfacePoin
       {
         structure.push_back(Ordered(tets(t, a), tets(t, b)));
       }
-      std::array<int, 3> corners;
-      int c = 0;
-      for (int b = 0; b < 4; ++b)
-      {
-        if (b != a)
-        {
-          corners[c++] = tets(t, b);
-        }
-      }
-      std::sort(corners.begin(), corners.end());
-      faces.push_back({ corners, tets(t, a) });
     }
   }
-  std::sort(faces.begin(), faces.end());
+  // A bending spring across every interior face, between the corners opposite it.
   std::vector<Pair> bending;
-  for (size_t i = 0; i + 1 < faces.size(); ++i)
+  for (const SharedTetFace& face : SharedTetFaces(tets))
   {
-    if (faces[i].Corners == faces[i + 1].Corners)
-    {
-      bending.push_back(Ordered(faces[i].Opposite, faces[i + 1].Opposite));
-      ++i;
-    }
+    bending.push_back(Ordered(
+      tets(face.Tets[0], face.Opposite[0]), tets(face.Tets[1], face.Opposite[1])));
   }
   // Every surface edge is a structure spring, even where the tets do not carry it (the
   // robust fallbacks that keep tets by winding number may miss some).

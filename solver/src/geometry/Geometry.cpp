@@ -232,6 +232,47 @@ DistortionMetrics ComputeDistortion(const Points& surface, const Triangles& tria
   return metrics;
 }
 
+std::vector<SharedTetFace> SharedTetFaces(const Tetrahedra& tets)
+{
+  struct FaceUse
+  {
+    std::array<int, 3> Corners; // sorted
+    int Tet;
+    int Opposite;
+    bool operator<(const FaceUse& other) const { return Corners < other.Corners; }
+  };
+  std::vector<FaceUse> faces;
+  faces.reserve(4 * static_cast<size_t>(tets.rows()));
+  for (Eigen::Index t = 0; t < tets.rows(); ++t)
+  {
+    for (int a = 0; a < 4; ++a)
+    {
+      std::array<int, 3> corners;
+      for (int b = 0, c = 0; b < 4; ++b)
+      {
+        if (b != a)
+        {
+          corners[c++] = tets(t, b);
+        }
+      }
+      std::sort(corners.begin(), corners.end());
+      faces.push_back({ corners, static_cast<int>(t), a });
+    }
+  }
+  std::sort(faces.begin(), faces.end());
+  std::vector<SharedTetFace> shared;
+  for (size_t i = 0; i + 1 < faces.size(); ++i)
+  {
+    if (faces[i].Corners == faces[i + 1].Corners)
+    {
+      shared.push_back({ { faces[i].Tet, faces[i + 1].Tet },
+        { faces[i].Opposite, faces[i + 1].Opposite } });
+      ++i;
+    }
+  }
+  return shared;
+}
+
 Eigen::Matrix<int, Eigen::Dynamic, 2, Eigen::RowMajor> UniqueEdges(const Triangles& triangles)
 {
   std::vector<std::pair<int, int>> edges;

@@ -143,12 +143,12 @@ private:
   /// nothing instead).
   template <class Visit>
   void ForEachCandidate(const Points& points, Visit&& visit, bool keep = true) const;
-  /// The pairs whose triangles' boxes swept from `from` to `to` overlap and that can come to
-  /// zero distance before t = reachable(); false (and not all visited) where more than
-  /// `budget` pairs of boxes overlap.
   /// The overlapping swept boxes a StepBound (or a piece of WholeStepBound's way) may visit:
   /// 64 per triangle and a few thousand, so that a step's cost stays linear.
   std::int64_t SweptBudget() const { return 64 * static_cast<std::int64_t>(Tris.rows()) + 4096; }
+  /// The pairs whose triangles' boxes swept from `from` to `to` overlap and that can come to
+  /// zero distance before t = reachable(); false (and not all visited) where more than
+  /// `budget` pairs of boxes overlap.
   template <class Reachable, class Visit>
   bool ForEachCandidateSwept(const Points& from, const Points& to, Reachable reachable,
     Visit&& visit, std::int64_t budget) const;

@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 
+#include <array>
 #include <vector>
 
 namespace springblend
@@ -96,6 +97,17 @@ Eigen::VectorXd InterpolatedLengthAreaDistortion(const Triangles& triangles,
 /// The mean and the largest of the finite `values` (0 and 0 where none is), and how many are
 /// not finite (left out: the NaN of the distortions above).
 void FiniteMeanAndMax(const Eigen::VectorXd& values, double& mean, double& max, int& leftOut);
+
+/// A face two tets share: the two tets, and in each the corner (0 to 3) opposite the face.
+struct SharedTetFace
+{
+  std::array<int, 2> Tets;
+  std::array<int, 2> Opposite;
+};
+
+/// The faces that two tets share, in the order of their sorted corners (where more than two
+/// tets claim a face, which a manifold tet mesh never has, two of them).
+std::vector<SharedTetFace> SharedTetFaces(const Tetrahedra& tets);
 
 /// The unique edges of a triangle list, each (smaller id, larger id), in a stable order.
 Eigen::Matrix<int, Eigen::Dynamic, 2, Eigen::RowMajor> UniqueEdges(const Triangles& triangles);
