@@ -164,8 +164,8 @@ int Scaling(int steps, int smallest, int largest)
 {
   // exponent: the median step's growth from the row before (n^exponent), build_exp the build's.
   std::printf("%9s %9s %9s %9s %7s %7s %10s %10s %8s %8s %9s %9s %8s %7s %7s\n", "surface",
-    "points", "springs", "build_s", "tet_s", "embed_s", "first_s", "step_ms", "it/step",
-    "fac/step", "exponent", "build_exp", "peak_MB", "emb_inv", "inv");
+    "points", "springs", "build_s", "tet_s", "embed_s", "first_s", "step_ms", "it/step", "fac/step",
+    "exponent", "build_exp", "peak_MB", "emb_inv", "inv");
   // The growth exponent between two rows; "-" where either time is zero (a single step).
   const auto growth = [](double time, double previous, double size, double previousSize)
   {
@@ -178,7 +178,8 @@ int Scaling(int steps, int smallest, int largest)
       return std::string("-");
     }
     char text[32];
-    std::snprintf(text, sizeof text, "%.2f", std::log(time / previous) / std::log(size / previousSize));
+    std::snprintf(
+      text, sizeof text, "%.2f", std::log(time / previous) / std::log(size / previousSize));
     return std::string(text);
   };
   // The bar's length is 8 radii (4 x as many points along as around: about square surface

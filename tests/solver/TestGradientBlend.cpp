@@ -33,8 +33,7 @@ TetBar MakeTetBar(int along)
   const int across = 2;
   const double side = 0.5;
   const double length = 4.0;
-  const auto index = [&](int i, int j, int k)
-  { return (k * (across + 1) + j) * (across + 1) + i; };
+  const auto index = [&](int i, int j, int k) { return (k * (across + 1) + j) * (across + 1) + i; };
   TetBar bar;
   bar.Straight.resize((across + 1) * (across + 1) * (along + 1), 3);
   for (int k = 0; k <= along; ++k)
@@ -140,8 +139,7 @@ TEST(GradientBlend, HalfTheWeightsGiveHalfTheBendWhereTheLinearBlendCollapses)
 TEST(GradientBlend, AColdBlendFromItLandsWhereASweepDoes)
 {
   const springblend_test::Surface straight = springblend_test::MakeBar(12, 16, 4.0, 0.5, 0.0);
-  const springblend_test::Surface bent =
-    springblend_test::MakeBar(12, 16, 4.0, 0.5, 1.2 * M_PI);
+  const springblend_test::Surface bent = springblend_test::MakeBar(12, 16, 4.0, 0.5, 1.2 * M_PI);
   const std::vector<Points> shapes = { straight.Points, bent.Points };
   SpringBlender cold;
   cold.Build(shapes, straight.Triangles);

@@ -225,11 +225,10 @@ Points GradientBlend::At(const std::vector<double>& weights, const Points& linea
       ? Eigen::AngleAxisd(angle, log / angle).toRotationMatrix()
       : Eigen::Matrix3d::Identity();
     Eigen::Matrix3d stretch;
-    stretch << blended[3], blended[4], blended[5], blended[4], blended[6], blended[7],
-      blended[5], blended[7], blended[8];
+    stretch << blended[3], blended[4], blended[5], blended[4], blended[6], blended[7], blended[5],
+      blended[7], blended[8];
     // The corners' share of sum_t V_t F_t G_t^T.
-    contributions[t] =
-      Volumes[t] * (rotation * stretch) * CornerGradient(Inverses[t]).transpose();
+    contributions[t] = Volumes[t] * (rotation * stretch) * CornerGradient(Inverses[t]).transpose();
   }
   for (Eigen::Index t = 0; t < count; ++t)
   {

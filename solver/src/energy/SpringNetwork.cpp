@@ -173,8 +173,8 @@ SpringNetwork BuildVolumetricNetwork(int numberOfPoints, int numberOfSurfacePoin
   std::vector<Pair> bending;
   for (const SharedTetFace& face : SharedTetFaces(tets))
   {
-    bending.push_back(Ordered(
-      tets(face.Tets[0], face.Opposite[0]), tets(face.Tets[1], face.Opposite[1])));
+    bending.push_back(
+      Ordered(tets(face.Tets[0], face.Opposite[0]), tets(face.Tets[1], face.Opposite[1])));
   }
   // Every surface edge is a structure spring, even where the tets do not carry it (the
   // robust fallbacks that keep tets by winding number may miss some).

@@ -265,8 +265,8 @@ std::vector<SharedTetFace> SharedTetFaces(const Tetrahedra& tets)
   {
     if (faces[i].Corners == faces[i + 1].Corners)
     {
-      shared.push_back({ { faces[i].Tet, faces[i + 1].Tet },
-        { faces[i].Opposite, faces[i + 1].Opposite } });
+      shared.push_back(
+        { { faces[i].Tet, faces[i + 1].Tet }, { faces[i].Opposite, faces[i + 1].Opposite } });
       ++i;
     }
   }
