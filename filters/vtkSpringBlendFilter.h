@@ -277,8 +277,10 @@ public:
   ///@{
   /// Stiffness k_V of the volume term, which pulls every tet's volume to the blend of its
   /// volumes in the shapes (docs/method.md): default 5.0, >= 0; 0 with AreaStiffness 0 is the
-  /// paper's pure spring network. Volumetric networks only. A change re-solves without
-  /// rebuilding the network.
+  /// paper's pure spring network. Volumetric networks only. Over a closed surface the springs'
+  /// rest lengths carry the blended volumes (and, with AreaStiffness, the surface's areas) and
+  /// the term keeps a fifth of k_V; a shell (an open surface) takes all of it. A change
+  /// re-solves without rebuilding the network.
   vtkSetClampMacro(VolumeStiffness, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(VolumeStiffness, double);
   ///@}

@@ -568,7 +568,9 @@
           Stiffness of the volume term, which pulls every tet's volume to the
           blend of its volumes in the shapes (default 5.0, at least 0; 0 with
           Area Stiffness 0 is the paper's pure spring network). Volumetric
-          networks only.
+          networks only. Over a closed surface the springs' rest lengths carry
+          the blended volumes and areas as well, and the term keeps a fifth of
+          its stiffness; an open surface's shell takes all of it.
         </Documentation>
       </DoubleVectorProperty>
 

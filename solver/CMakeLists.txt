@@ -34,6 +34,7 @@ add_library(springblend_solver STATIC
   src/blend/Blend.cpp
   src/blend/BuiltNetwork.cpp
   src/blend/ContactContinuation.cpp
+  src/blend/ConsistentRestLengths.cpp
   src/blend/GradientBlend.cpp
   src/blend/NetworkBuild.cpp
   src/blend/RigWeights.cpp

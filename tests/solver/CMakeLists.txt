@@ -2,6 +2,7 @@
 add_executable(springblend_solver_tests
   TestBlend.cpp
   TestBlender.cpp
+  TestConsistentRestLengths.cpp
   TestEnergy.cpp
   TestEquilibrium.cpp
   TestGradientBlend.cpp

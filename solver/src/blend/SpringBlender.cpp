@@ -44,7 +44,7 @@ int SpringBlender::Internals::FirstBlendSubsteps(
   coordinates = nearest.Coordinates;
   const int substeps = std::max(
     1, static_cast<int>(std::ceil(WeightDistance(from, weights) / MaxWarmStartGap - 1e-9)));
-  const Eigen::VectorXd target = Rig.RestLengths(RestLengths, weights).RestLengths;
+  const Eigen::VectorXd target = RestLengthsAt(weights).RestLengths;
   Points linear = LinearCoordinates(weights);
   if (substeps == 1)
   {
@@ -537,7 +537,7 @@ BlendResult SpringBlender::Blend(const std::vector<double>& weights,
   {
     std::vector<double> from; // the nearest free blend: FreeCoordinates
     impl.FirstBlendSubsteps(weights, from, result.Coordinates);
-    rest = impl.Rig.RestLengths(impl.RestLengths, weights);
+    rest = impl.RestLengthsAt(weights);
     result.Report.Converged = true;
   }
   else

@@ -6,6 +6,7 @@
 #include "springblend/blend/SpringBlender.h"
 
 #include "blend/BlendProgress.h"
+#include "blend/ConsistentRestLengths.h"
 #include "blend/ContactContinuation.h"
 #include "blend/GradientBlend.h"
 #include "blend/RigWeights.h"
@@ -61,6 +62,13 @@ struct SpringBlender::Internals
   SurfaceCleaning Cleaning; ///< the weld and the points left out of the network (Build)
   /// The start of a blend far from every solved one (made by the first that needs it).
   mutable std::unique_ptr<GradientBlend> Gradients;
+  /// The tets' and triangles' springs for RestLengthsAt (made by the first blend that needs it).
+  mutable std::unique_ptr<ConsistentRestLengths> Consistent;
+  /// RestLengthsAt's last answer where CarriesShapes, and what it was for: its weights and
+  /// whether the volumes and the areas were carried (a blend asks twice).
+  mutable std::vector<double> CarriedWeights;
+  mutable std::pair<bool, bool> CarriedTerms;
+  mutable BlendedRestLengths Carried;
 
   /// Points the network leaves to others: a welded point takes the place of the point it was
   /// welded to, a point no triangle uses the linear blend's.
@@ -205,6 +213,8 @@ struct SpringBlender::Internals
     TetVolumes.clear();
     SurfaceAreas.clear();
     Gradients.reset();
+    Consistent.reset();
+    CarriedWeights.clear();
     for (const Points& shape : Shapes)
     {
       RestLengths.push_back(Network.Lengths(shape));
@@ -225,6 +235,46 @@ struct SpringBlender::Internals
   void SolveFreeBlend(const std::vector<double>& weights, const EquilibriumOptions& options,
     const BlendProgress& progress, BlendedRestLengths& rest, BlendResult& result);
 
+  /// Whether the rest lengths at a set of weights carry the blended volumes and areas
+  /// (ConsistentRestLengths): a closed surface's network with a plain rig. Not a shell's: its
+  /// flat tets' volumes follow their lengths badly (the ICT face's sweep took twice the
+  /// iterations for no better figure); not a rig's: its springs have no one set of weights.
+  bool CarriesShapes() const
+  {
+    return Network.IsVolumetric() && !ShellGeometry && Rig.IsPlain() &&
+      (VolumeStiffness > 0.0 || AreaStiffness > 0.0);
+  }
+  /// The rest lengths at `weights`: the rig's blend, carrying the blended volumes (where the
+  /// volume term is on) and areas (where the area term is) where CarriesShapes.
+  BlendedRestLengths RestLengthsAt(const std::vector<double>& weights) const
+  {
+    if (!CarriesShapes())
+    {
+      return Rig.RestLengths(RestLengths, weights);
+    }
+    const std::pair<bool, bool> terms(VolumeStiffness > 0.0, AreaStiffness > 0.0);
+    if (CarriedWeights != weights || CarriedTerms != terms)
+    {
+      if (!Consistent)
+      {
+        Consistent.reset(new ConsistentRestLengths(Network));
+      }
+      Carried = Rig.RestLengths(RestLengths, weights);
+      Consistent->Apply(terms.first ? Rig.RestVolumes(TetVolumes, weights) : Eigen::VectorXd(),
+        terms.second ? BlendedAreas(weights) : Eigen::VectorXd(), Carried.RestLengths);
+      CarriedWeights = weights;
+      CarriedTerms = terms;
+    }
+    return Carried;
+  }
+
+  /// What the volume term keeps of k_V where the rest lengths carry the volumes
+  /// (CarriesShapes): it has only the springs' remainder to pull, and at the full k_V it
+  /// pulled the worst triangles out of shape (the finger's 4.2 % against 2.4 % at a fifth, for
+  /// a volume error of 0.0014 against 0.0038 %; at a tenth and at none the cow's and the
+  /// cactus's volume errors grew again; bench/README.md, twenty-first round).
+  static constexpr double CarriedVolumeShare = 0.2;
+
   /// The volume term at `weights` (null without one): V*_t blended like the rest lengths, and
   /// kept positive the same way where the weights extrapolate.
   std::unique_ptr<VolumeTerm> MakeVolumeTerm(const std::vector<double>& weights) const
@@ -233,19 +283,14 @@ struct SpringBlender::Internals
     {
       return nullptr;
     }
-    return std::unique_ptr<VolumeTerm>(new VolumeTerm(
-      Network.Tets, Rig.RestVolumes(TetVolumes, weights), Shapes[0], VolumeStiffness));
+    return std::unique_ptr<VolumeTerm>(
+      new VolumeTerm(Network.Tets, Rig.RestVolumes(TetVolumes, weights), Shapes[0],
+        (CarriesShapes() ? CarriedVolumeShare : 1.0) * VolumeStiffness));
   }
 
-  /// The area term at `weights` (null without one): A*_f = sum_k w_k A_f,k, a triangle left
-  /// out below ExtrapolatedAreaFloor. A rig (weight maps, in-betweens) blends without it: its
-  /// triangles have no one set of weights.
-  std::unique_ptr<AreaTerm> MakeAreaTerm(const std::vector<double>& weights) const
+  /// A*_f = sum_k w_k A_f,k at `weights`, 0 (left out) below ExtrapolatedAreaFloor.
+  Eigen::VectorXd BlendedAreas(const std::vector<double>& weights) const
   {
-    if (AreaStiffness <= 0.0 || !Rig.IsPlain() || Network.SurfaceTriangles.rows() == 0)
-    {
-      return nullptr;
-    }
     Eigen::VectorXd restAreas = WeightedSum(SurfaceAreas, weights);
     for (Eigen::Index f = 0; f < restAreas.size(); ++f)
     {
@@ -259,8 +304,19 @@ struct SpringBlender::Internals
         restAreas[f] = 0.0;
       }
     }
+    return restAreas;
+  }
+
+  /// The area term at `weights` (null without one): A*_f = BlendedAreas. A rig (weight maps,
+  /// in-betweens) blends without it: its triangles have no one set of weights.
+  std::unique_ptr<AreaTerm> MakeAreaTerm(const std::vector<double>& weights) const
+  {
+    if (AreaStiffness <= 0.0 || !Rig.IsPlain() || Network.SurfaceTriangles.rows() == 0)
+    {
+      return nullptr;
+    }
     return std::unique_ptr<AreaTerm>(
-      new AreaTerm(Network.SurfaceTriangles, std::move(restAreas), Shapes[0], AreaStiffness));
+      new AreaTerm(Network.SurfaceTriangles, BlendedAreas(weights), Shapes[0], AreaStiffness));
   }
 
   /// A triangle that extrapolating weights shrink below this fraction of its smallest area in
@@ -325,7 +381,7 @@ struct SpringBlender::Internals
     BlendedRestLengths& rest, const EquilibriumOptions& options, const IterationCallback& callback,
     const SelfContactBarrier* selfContact = nullptr)
   {
-    rest = Rig.RestLengths(RestLengths, weights);
+    rest = RestLengthsAt(weights);
     const ShapeTerms shapeTerms = MakeShapeTerms(weights);
     if (!selfContact)
     {

@@ -182,18 +182,22 @@ public:
   void ClearWarmStarts();
 
   /// k_V of the volume term (VolumeTerm.h), which pulls every tet's volume to the blend of its
-  /// volumes in the shapes; 0 is the paper's pure spring network. Volumetric networks only.
-  /// Default DefaultVolumeStiffness. Throws Error for a negative or non-finite value. Clears
-  /// the warm starts when it changes.
+  /// volumes in the shapes; 0 is the paper's pure spring network. Volumetric networks only. In
+  /// a closed surface's network the rest lengths carry the blended volumes as well (the tets'
+  /// rest lengths scaled to them, docs/method.md section 5) and the term keeps a fifth of k_V;
+  /// a shell (an open surface) takes all of it. Default DefaultVolumeStiffness. Throws Error
+  /// for a negative or non-finite value. Clears the warm starts when it changes.
   void SetVolumeStiffness(double stiffness);
   double VolumeStiffness() const;
-  /// With the area term's default: the finger's and the cactus's volume error a quarter to a
-  /// half of the pure network's, and no cost in the largest triangle distortion (the area term
-  /// pays it; docs/method.md, section 5, and bench/README.md, thirteenth round).
+  /// With the area term's default, measured on the finger, the cactus, the cow and the ICT
+  /// face: the volume error far below the pure network's, and no cost in the largest triangle
+  /// distortion (the area term pays it; docs/method.md, section 5, and bench/README.md,
+  /// thirteenth and twenty-first rounds).
   static constexpr double DefaultVolumeStiffness = 5.0;
 
   /// k_A of the area term (AreaTerm.h), which pulls every surface triangle's area to the blend
-  /// of its areas in the shapes; 0 leaves the areas to the springs (with VolumeStiffness 0:
+  /// of its areas in the shapes (in a closed surface's network the surface springs' rest
+  /// lengths carry those areas too); 0 leaves the areas to the springs (with VolumeStiffness 0:
   /// the paper's pure spring network). Plain blends only (a rig with weight maps or in-betweens
   /// blends without it). Default DefaultAreaStiffness. Throws Error for a negative or
   /// non-finite value. Clears the warm starts when it changes.

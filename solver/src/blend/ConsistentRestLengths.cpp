@@ -1,0 +1,214 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// SpringBlend solver: rest lengths that carry the blended volumes and areas.
+#include "blend/ConsistentRestLengths.h"
+
+#include "springblend/geometry/Geometry.h" // SharedTetFaces
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <utility>
+
+namespace springblend
+{
+
+namespace
+{
+
+/// The corner pairs of a tet's six edges.
+constexpr int TetEdgeCorners[6][2] = { { 0, 1 }, { 0, 2 }, { 0, 3 }, { 1, 2 }, { 1, 3 }, { 2, 3 } };
+
+/// The volume of a tet whose six edges (in TetEdgeCorners' order) have `lengths`, by the
+/// Cayley-Menger determinant in closed form (Piero della Francesca's: 144 V^2 = the sum over
+/// the three pairs of opposite edges p, q of p^2 q^2 (the other four squared, less p^2 and q^2),
+/// less the product of the squares of each face's three edges); 0 where no tet has them.
+double VolumeFromLengths(const std::array<double, 6>& lengths)
+{
+  std::array<double, 6> d; // 01, 02, 03, 12, 13, 23, squared
+  for (int e = 0; e < 6; ++e)
+  {
+    d[e] = lengths[e] * lengths[e];
+  }
+  const double all = d[0] + d[1] + d[2] + d[3] + d[4] + d[5];
+  const double opposite = d[3] * d[2] * (all - 2.0 * (d[3] + d[2])) +
+    d[4] * d[1] * (all - 2.0 * (d[4] + d[1])) + d[5] * d[0] * (all - 2.0 * (d[5] + d[0]));
+  const double faces =
+    d[3] * d[4] * d[5] + d[0] * d[1] * d[3] + d[0] * d[2] * d[4] + d[1] * d[2] * d[5];
+  const double volume144 = opposite - faces;
+  return volume144 > 0.0 ? std::sqrt(volume144 / 144.0) : 0.0;
+}
+
+/// The area of a triangle whose sides are a, b, c (Heron); 0 where no triangle has them.
+double AreaFromLengths(double a, double b, double c)
+{
+  const double product = (a + b + c) * (-a + b + c) * (a - b + c) * (a + b - c);
+  return product > 0.0 ? 0.25 * std::sqrt(product) : 0.0;
+}
+
+} // namespace
+
+ConsistentRestLengths::ConsistentRestLengths(const SpringNetwork& network)
+{
+  // The springs of each type by their end points, sorted for the lookups below.
+  using Keyed = std::vector<std::pair<std::int64_t, int>>;
+  Keyed springs[2];
+  const auto key = [&](int a, int b)
+  { return static_cast<std::int64_t>(std::min(a, b)) * network.NumberOfPoints + std::max(a, b); };
+  for (Eigen::Index s = 0; s < network.NumberOfSprings(); ++s)
+  {
+    springs[network.Types[s] == SpringType::Structure ? 0 : 1].push_back(
+      { key(network.Ends(s, 0), network.Ends(s, 1)), static_cast<int>(s) });
+  }
+  for (Keyed& keyed : springs)
+  {
+    std::sort(keyed.begin(), keyed.end());
+  }
+  const auto find = [&](SpringType type, int a, int b)
+  {
+    const Keyed& keyed = springs[type == SpringType::Structure ? 0 : 1];
+    const std::int64_t wanted = key(a, b);
+    const auto it = std::lower_bound(keyed.begin(), keyed.end(), std::make_pair(wanted, -1));
+    return it != keyed.end() && it->first == wanted ? it->second : -1;
+  };
+  const Tetrahedra& tets = network.Tets;
+  TetEdges.resize(tets.rows());
+  for (Eigen::Index t = 0; t < tets.rows(); ++t)
+  {
+    for (int e = 0; e < 6; ++e)
+    {
+      TetEdges[t][e] =
+        find(SpringType::Structure, tets(t, TetEdgeCorners[e][0]), tets(t, TetEdgeCorners[e][1]));
+    }
+  }
+  for (const SharedTetFace& face : SharedTetFaces(tets))
+  {
+    const int s = find(SpringType::Bending, tets(face.Tets[0], face.Opposite[0]),
+      tets(face.Tets[1], face.Opposite[1]));
+    if (s >= 0)
+    {
+      TetBending.push_back({ s, face.Tets[0], face.Tets[1] });
+    }
+  }
+  const Triangles& triangles = network.SurfaceTriangles;
+  TriangleEdges.resize(triangles.rows());
+  // Each surface edge's uses (edge key, triangle, corner opposite), sorted: an edge's two
+  // triangles are neighbours, and the bending spring across it joins their opposite corners.
+  std::vector<std::array<std::int64_t, 3>> uses;
+  uses.reserve(3 * triangles.rows());
+  for (Eigen::Index f = 0; f < triangles.rows(); ++f)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      const int a = triangles(f, (c + 1) % 3), b = triangles(f, (c + 2) % 3);
+      TriangleEdges[f][c] = find(SpringType::Structure, a, b);
+      uses.push_back({ key(a, b), f, triangles(f, c) });
+    }
+  }
+  std::sort(uses.begin(), uses.end());
+  for (std::size_t i = 0; i + 1 < uses.size(); ++i)
+  {
+    if (uses[i][0] == uses[i + 1][0] && (i + 2 == uses.size() || uses[i + 2][0] != uses[i][0]))
+    {
+      const int s =
+        find(SpringType::Bending, static_cast<int>(uses[i][2]), static_cast<int>(uses[i + 1][2]));
+      if (s >= 0)
+      {
+        TriangleBending.push_back(
+          { s, static_cast<int>(uses[i][1]), static_cast<int>(uses[i + 1][1]) });
+      }
+    }
+  }
+}
+
+void ConsistentRestLengths::Apply(
+  const Eigen::VectorXd& volumes, const Eigen::VectorXd& areas, Eigen::VectorXd& restLengths) const
+{
+  const auto length = [&](int s) { return s >= 0 ? restLengths[s] : 0.0; };
+  const double none = std::numeric_limits<double>::quiet_NaN();
+  // The logarithm of each triangle's and each tet's factor (NaN: none), in parallel.
+  const long triangles = areas.size() > 0 ? static_cast<long>(TriangleEdges.size()) : 0;
+  std::vector<double> triangleFactors(triangles, none);
+#pragma omp parallel for schedule(static)
+  for (long f = 0; f < triangles; ++f)
+  {
+    const std::array<int, 3>& e = TriangleEdges[f];
+    const double area = AreaFromLengths(length(e[0]), length(e[1]), length(e[2]));
+    if (area > 0.0 && areas[f] > 0.0)
+    {
+      triangleFactors[f] = 0.5 * std::log(areas[f] / area);
+    }
+  }
+  const long tets = volumes.size() > 0 ? static_cast<long>(TetEdges.size()) : 0;
+  std::vector<double> tetFactors(tets, none);
+#pragma omp parallel for schedule(static)
+  for (long t = 0; t < tets; ++t)
+  {
+    std::array<double, 6> lengths;
+    for (int k = 0; k < 6; ++k)
+    {
+      lengths[k] = length(TetEdges[t][k]);
+    }
+    const double volume =
+      *std::min_element(lengths.begin(), lengths.end()) > 0.0 ? VolumeFromLengths(lengths) : 0.0;
+    if (volume > 0.0 && volumes[t] > 0.0)
+    {
+      tetFactors[t] = std::log(volumes[t] / volume) / 3.0;
+    }
+  }
+  // Per spring the sums of those logarithms and their counts: the triangles' (a surface edge
+  // and the bending spring across it take theirs), then the tets'.
+  const Eigen::Index count = restLengths.size();
+  Eigen::VectorXd surfaceLog = Eigen::VectorXd::Zero(count), surfaceUses = surfaceLog;
+  Eigen::VectorXd tetLog = surfaceLog, tetUses = surfaceLog;
+  const auto add = [](Eigen::VectorXd& logs, Eigen::VectorXd& uses, int s, double factor)
+  {
+    if (s >= 0 && !std::isnan(factor))
+    {
+      logs[s] += factor;
+      uses[s] += 1.0;
+    }
+  };
+  for (long f = 0; f < triangles; ++f)
+  {
+    for (int s : TriangleEdges[f])
+    {
+      add(surfaceLog, surfaceUses, s, triangleFactors[f]);
+    }
+  }
+  for (const std::array<int, 3>& bending : TriangleBending)
+  {
+    if (triangles > 0)
+    {
+      add(surfaceLog, surfaceUses, bending[0],
+        0.5 * (triangleFactors[bending[1]] + triangleFactors[bending[2]]));
+    }
+  }
+  for (long t = 0; t < tets; ++t)
+  {
+    for (int s : TetEdges[t])
+    {
+      add(tetLog, tetUses, s, tetFactors[t]);
+    }
+  }
+  for (const std::array<int, 3>& bending : TetBending)
+  {
+    if (tets > 0)
+    {
+      add(tetLog, tetUses, bending[0], 0.5 * (tetFactors[bending[1]] + tetFactors[bending[2]]));
+    }
+  }
+  for (Eigen::Index s = 0; s < count; ++s)
+  {
+    if (surfaceUses[s] > 0.0)
+    {
+      restLengths[s] *= std::exp(surfaceLog[s] / surfaceUses[s]);
+    }
+    else if (tetUses[s] > 0.0)
+    {
+      restLengths[s] *= std::exp(tetLog[s] / tetUses[s]);
+    }
+  }
+}
+
+} // namespace springblend
