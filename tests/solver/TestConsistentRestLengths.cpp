@@ -41,6 +41,13 @@ struct OneTet
 {
   SpringNetwork Network;
   std::vector<Points> Shapes;
+  /// The interpolated rest lengths halfway.
+  Eigen::VectorXd HalfwayRestLengths() const
+  {
+    return BlendRestLengths(
+      { Network.Lengths(Shapes[0]), Network.Lengths(Shapes[1]) }, AlphaWeights(0.5))
+      .RestLengths;
+  }
 };
 
 OneTet MakeOneTet()
@@ -62,14 +69,10 @@ OneTet MakeOneTet()
 TEST(ConsistentRestLengths, AGrowingTetTakesItsBlendedVolume)
 {
   const OneTet one = MakeOneTet();
-  const std::vector<double> weights = AlphaWeights(0.5);
-  Eigen::VectorXd rest = BlendRestLengths(
-    { one.Network.Lengths(one.Shapes[0]), one.Network.Lengths(one.Shapes[1]) }, weights)
-                           .RestLengths;
-  const Eigen::VectorXd volumes =
-    WeightedSum({ TetrahedronVolumes(one.Shapes[0], one.Network.Tets),
-                  TetrahedronVolumes(one.Shapes[1], one.Network.Tets) },
-      weights);
+  Eigen::VectorXd rest = one.HalfwayRestLengths();
+  const Eigen::VectorXd volumes = 0.5 *
+    (TetrahedronVolumes(one.Shapes[0], one.Network.Tets) +
+      TetrahedronVolumes(one.Shapes[1], one.Network.Tets));
   // The interpolated lengths are the shape at 1.5, with 1.5^3 = 3.375 of its volume, not the
   // blended 4.5: each length is scaled by (4.5 / 3.375)^(1/3), the shape at 4.5^(1/3).
   ConsistentRestLengths(one.Network).Apply(volumes, Eigen::VectorXd(), rest);
@@ -80,10 +83,7 @@ TEST(ConsistentRestLengths, AGrowingTetTakesItsBlendedVolume)
 TEST(ConsistentRestLengths, ASurfaceEdgeTakesItsTrianglesFactor)
 {
   const OneTet one = MakeOneTet();
-  const std::vector<double> weights = AlphaWeights(0.5);
-  Eigen::VectorXd rest = BlendRestLengths(
-    { one.Network.Lengths(one.Shapes[0]), one.Network.Lengths(one.Shapes[1]) }, weights)
-                           .RestLengths;
+  Eigen::VectorXd rest = one.HalfwayRestLengths();
   const Eigen::VectorXd volumes = 4.5 * TetrahedronVolumes(one.Shapes[0], one.Network.Tets);
   const Eigen::VectorXd areas = 2.5 * TriangleAreas(one.Shapes[0], one.Network.SurfaceTriangles);
   // Every edge is on the surface: the triangles' blended areas (2.5 of the small shape's)
