@@ -2,7 +2,7 @@
 // SpringBlend solver: rest lengths that carry the blended volumes and areas.
 #include "blend/ConsistentRestLengths.h"
 
-#include "springblend/geometry/Geometry.h" // SharedTetFaces
+#include "springblend/geometry/Geometry.h" // SharedTetFaces, SharedTriangleEdges
 
 #include <algorithm>
 #include <cmath>
@@ -37,13 +37,6 @@ double VolumeFromLengths(const std::array<double, 6>& lengths)
     d[3] * d[4] * d[5] + d[0] * d[1] * d[3] + d[0] * d[2] * d[4] + d[1] * d[2] * d[5];
   const double volume144 = opposite - faces;
   return volume144 > 0.0 ? std::sqrt(volume144 / 144.0) : 0.0;
-}
-
-/// The area of a triangle whose sides are a, b, c (Heron); 0 where no triangle has them.
-double AreaFromLengths(double a, double b, double c)
-{
-  const double product = (a + b + c) * (-a + b + c) * (a - b + c) * (a + b - c);
-  return product > 0.0 ? 0.25 * std::sqrt(product) : 0.0;
 }
 
 } // namespace
@@ -92,31 +85,21 @@ ConsistentRestLengths::ConsistentRestLengths(const SpringNetwork& network)
   }
   const Triangles& triangles = network.SurfaceTriangles;
   TriangleEdges.resize(triangles.rows());
-  // Each surface edge's uses (edge key, triangle, corner opposite), sorted: an edge's two
-  // triangles are neighbours, and the bending spring across it joins their opposite corners.
-  std::vector<std::array<std::int64_t, 3>> uses;
-  uses.reserve(3 * triangles.rows());
   for (Eigen::Index f = 0; f < triangles.rows(); ++f)
   {
     for (int c = 0; c < 3; ++c)
     {
-      const int a = triangles(f, (c + 1) % 3), b = triangles(f, (c + 2) % 3);
-      TriangleEdges[f][c] = find(SpringType::Structure, a, b);
-      uses.push_back({ key(a, b), f, triangles(f, c) });
+      TriangleEdges[f][c] =
+        find(SpringType::Structure, triangles(f, (c + 1) % 3), triangles(f, (c + 2) % 3));
     }
   }
-  std::sort(uses.begin(), uses.end());
-  for (std::size_t i = 0; i + 1 < uses.size(); ++i)
+  for (const SharedTriangleEdge& edge : SharedTriangleEdges(triangles))
   {
-    if (uses[i][0] == uses[i + 1][0] && (i + 2 == uses.size() || uses[i + 2][0] != uses[i][0]))
+    const int s = find(SpringType::Bending, triangles(edge.Triangles[0], edge.Opposite[0]),
+      triangles(edge.Triangles[1], edge.Opposite[1]));
+    if (s >= 0)
     {
-      const int s =
-        find(SpringType::Bending, static_cast<int>(uses[i][2]), static_cast<int>(uses[i + 1][2]));
-      if (s >= 0)
-      {
-        TriangleBending.push_back(
-          { s, static_cast<int>(uses[i][1]), static_cast<int>(uses[i + 1][1]) });
-      }
+      TriangleBending.push_back({ s, edge.Triangles[0], edge.Triangles[1] });
     }
   }
 }
@@ -133,7 +116,7 @@ void ConsistentRestLengths::Apply(
   for (long f = 0; f < triangles; ++f)
   {
     const std::array<int, 3>& e = TriangleEdges[f];
-    const double area = AreaFromLengths(length(e[0]), length(e[1]), length(e[2]));
+    const double area = TriangleAreaFromLengths(length(e[0]), length(e[1]), length(e[2]));
     if (area > 0.0 && areas[f] > 0.0)
     {
       triangleFactors[f] = 0.5 * std::log(areas[f] / area);
@@ -169,31 +152,31 @@ void ConsistentRestLengths::Apply(
       uses[s] += 1.0;
     }
   };
-  for (long f = 0; f < triangles; ++f)
+  if (triangles > 0)
   {
-    for (int s : TriangleEdges[f])
+    for (long f = 0; f < triangles; ++f)
     {
-      add(surfaceLog, surfaceUses, s, triangleFactors[f]);
+      for (int s : TriangleEdges[f])
+      {
+        add(surfaceLog, surfaceUses, s, triangleFactors[f]);
+      }
     }
-  }
-  for (const std::array<int, 3>& bending : TriangleBending)
-  {
-    if (triangles > 0)
+    for (const std::array<int, 3>& bending : TriangleBending)
     {
       add(surfaceLog, surfaceUses, bending[0],
         0.5 * (triangleFactors[bending[1]] + triangleFactors[bending[2]]));
     }
   }
-  for (long t = 0; t < tets; ++t)
+  if (tets > 0)
   {
-    for (int s : TetEdges[t])
+    for (long t = 0; t < tets; ++t)
     {
-      add(tetLog, tetUses, s, tetFactors[t]);
+      for (int s : TetEdges[t])
+      {
+        add(tetLog, tetUses, s, tetFactors[t]);
+      }
     }
-  }
-  for (const std::array<int, 3>& bending : TetBending)
-  {
-    if (tets > 0)
+    for (const std::array<int, 3>& bending : TetBending)
     {
       add(tetLog, tetUses, bending[0], 0.5 * (tetFactors[bending[1]] + tetFactors[bending[2]]));
     }

@@ -63,20 +63,15 @@ std::vector<EdgeUse> EdgeUses(const Triangles& surface)
 /// manifold edge.
 std::vector<Pair> SurfaceBendingPairs(const Triangles& surface)
 {
-  const std::vector<EdgeUse> uses = EdgeUses(surface);
   std::vector<Pair> pairs;
-  for (size_t i = 0; i < uses.size();)
+  for (const SharedTriangleEdge& edge : SharedTriangleEdges(surface))
   {
-    size_t j = i;
-    while (j < uses.size() && uses[j].Edge == uses[i].Edge)
+    const int a = surface(edge.Triangles[0], edge.Opposite[0]);
+    const int b = surface(edge.Triangles[1], edge.Opposite[1]);
+    if (a != b)
     {
-      ++j;
+      pairs.push_back(Ordered(a, b));
     }
-    if (j - i == 2 && uses[i].Opposite != uses[i + 1].Opposite)
-    {
-      pairs.push_back(Ordered(uses[i].Opposite, uses[i + 1].Opposite));
-    }
-    i = j;
   }
   return pairs;
 }

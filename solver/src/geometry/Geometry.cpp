@@ -201,12 +201,7 @@ Eigen::VectorXd InterpolatedLengthAreaDistortion(const Triangles& triangles,
   Eigen::VectorXd distortion(count);
   for (Eigen::Index f = 0; f < count; ++f)
   {
-    // Heron's formula in its stable form (lengths sorted a >= b >= c).
-    double l[3] = { lengths(f, 0), lengths(f, 1), lengths(f, 2) };
-    std::sort(l, l + 3, std::greater<double>());
-    const double a = l[0], b = l[1], c = l[2];
-    const double product = (a + (b + c)) * (c - (a - b)) * (c + (a - b)) * (a + (b - c));
-    const double area = product > 0.0 ? 0.25 * std::sqrt(product) : 0.0;
+    const double area = TriangleAreaFromLengths(lengths(f, 0), lengths(f, 1), lengths(f, 2));
     distortion[f] =
       target[f] > 0.0 ? std::abs(area / target[f] - 1.0) : std::numeric_limits<double>::quiet_NaN();
   }
@@ -271,6 +266,55 @@ std::vector<SharedTetFace> SharedTetFaces(const Tetrahedra& tets)
     }
   }
   return shared;
+}
+
+std::vector<SharedTriangleEdge> SharedTriangleEdges(const Triangles& triangles)
+{
+  struct EdgeUse
+  {
+    std::array<int, 2> Ends; // sorted
+    int Triangle;
+    int Opposite;
+    bool operator<(const EdgeUse& other) const { return Ends < other.Ends; }
+  };
+  std::vector<EdgeUse> uses;
+  uses.reserve(3 * static_cast<size_t>(triangles.rows()));
+  for (Eigen::Index f = 0; f < triangles.rows(); ++f)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      const int a = triangles(f, (c + 1) % 3);
+      const int b = triangles(f, (c + 2) % 3);
+      uses.push_back({ { std::min(a, b), std::max(a, b) }, static_cast<int>(f), c });
+    }
+  }
+  std::sort(uses.begin(), uses.end());
+  std::vector<SharedTriangleEdge> shared;
+  for (size_t i = 0; i < uses.size();)
+  {
+    size_t j = i;
+    while (j < uses.size() && uses[j].Ends == uses[i].Ends)
+    {
+      ++j;
+    }
+    if (j - i == 2)
+    {
+      shared.push_back(
+        { { uses[i].Triangle, uses[i + 1].Triangle }, { uses[i].Opposite, uses[i + 1].Opposite } });
+    }
+    i = j;
+  }
+  return shared;
+}
+
+double TriangleAreaFromLengths(double a, double b, double c)
+{
+  // Sorted a >= b >= c, so that no factor loses its digits to cancellation.
+  double l[3] = { a, b, c };
+  std::sort(l, l + 3, std::greater<double>());
+  a = l[0], b = l[1], c = l[2];
+  const double product = (a + (b + c)) * (c - (a - b)) * (c + (a - b)) * (a + (b - c));
+  return product > 0.0 ? 0.25 * std::sqrt(product) : 0.0;
 }
 
 Eigen::Matrix<int, Eigen::Dynamic, 2, Eigen::RowMajor> UniqueEdges(const Triangles& triangles)

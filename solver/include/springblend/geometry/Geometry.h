@@ -109,6 +109,22 @@ struct SharedTetFace
 /// tets claim a face, which a manifold tet mesh never has, two of them).
 std::vector<SharedTetFace> SharedTetFaces(const Tetrahedra& tets);
 
+/// An edge two surface triangles share: the two triangles, and in each the corner (0 to 2)
+/// opposite the edge.
+struct SharedTriangleEdge
+{
+  std::array<int, 2> Triangles;
+  std::array<int, 2> Opposite;
+};
+
+/// The edges that exactly two triangles share (an edge of one, or of more than two, is left
+/// out), in the order of their sorted end points.
+std::vector<SharedTriangleEdge> SharedTriangleEdges(const Triangles& triangles);
+
+/// The area of a triangle whose sides are a, b and c (Heron's formula in its stable form); 0
+/// where no triangle has those sides.
+double TriangleAreaFromLengths(double a, double b, double c);
+
 /// The unique edges of a triangle list, each (smaller id, larger id), in a stable order.
 Eigen::Matrix<int, Eigen::Dynamic, 2, Eigen::RowMajor> UniqueEdges(const Triangles& triangles);
 
