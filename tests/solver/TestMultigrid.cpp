@@ -357,3 +357,20 @@ TEST(SparseCholesky, AnIndefiniteMatrixHasNoFactorInEitherPrecision)
   EXPECT_FALSE(factor.Factorize(lower));
   EXPECT_FALSE(factor.HasFactor());
 }
+
+TEST(SparseCholesky, AMatrixWithNoEntriesHasNoFactorInEitherPrecision)
+{
+  // CHOLMOD's analysis of a matrix with no entries (interior points no spring reaches) gives
+  // no symbolic factor: the factorization fails instead of reading it.
+  for (const SparseCholesky::Precision precision :
+    { SparseCholesky::Precision::Double, SparseCholesky::Precision::Single })
+  {
+    SparseCholesky::Matrix empty(3, 3);
+    empty.makeCompressed();
+    SparseCholesky factor(precision);
+    factor.AnalyzePattern(empty);
+    EXPECT_FALSE(factor.Factorize(empty));
+    EXPECT_FALSE(factor.HasFactor());
+    EXPECT_EQ(factor.FactorEntries(), 0.0);
+  }
+}

@@ -186,6 +186,13 @@ bool SparseCholesky::Factorize(const Matrix& lower)
       shift = shift > 0.0 ? 10.0 * shift : std::numeric_limits<float>::epsilon();
     }
   }
+  if (!impl.Factorization.Factor())
+  {
+    // CHOLMOD's analysis gave no symbolic factor (a matrix with no entries): Eigen's
+    // factorize would read it.
+    impl.HasFactor = false;
+    return false;
+  }
 #endif
   this->Impl->Factorization.factorize(lower);
   this->Impl->HasFactor = this->Impl->Factorization.info() == Eigen::Success;
