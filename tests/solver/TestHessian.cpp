@@ -321,3 +321,25 @@ TEST(RigidMotion, RemovesExactlyTheRigidPartOfAStep)
   RemoveRigidMotion(x, again);
   EXPECT_LT((again - deformation).norm(), 1e-10 * deformation.norm());
 }
+
+TEST(AreaTerm, ATriangleShrunkBelowHalfItsSourceAreaWeighsByItsShareOfThatHalf)
+{
+  // One equilateral triangle of area U; the energy at twice its size, for rest areas of 0.8 U
+  // (the plain weight k / U), 0.1 U (U scaled by 0.1 / 0.5) and 1e-4 U (the floor, 0.01).
+  Points source(3, 3);
+  source << 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.5, std::sqrt(3.0) / 2.0, 0.0;
+  Triangles triangle(1, 3);
+  triangle << 0, 1, 2;
+  const double u = std::sqrt(3.0) / 4.0;
+  const Points twice = 2.0 * source;
+  const double k = 3.0;
+  for (const auto& [share, scale] : std::vector<std::pair<double, double>>{
+         { 0.8, 1.0 }, { 0.5, 1.0 }, { 0.1, 0.2 }, { 1e-4, 0.01 } })
+  {
+    const AreaTerm term(triangle, Eigen::VectorXd::Constant(1, share * u), source, k);
+    const double excess = 4.0 * u - share * u;
+    EXPECT_NEAR(term.Energy(twice, nullptr), 0.5 * k * excess * excess / (scale * u),
+      1e-12 * excess * excess / u)
+      << "rest area " << share << " U";
+  }
+}

@@ -6,6 +6,7 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -51,6 +52,29 @@ struct Triangle
   double Length = 0.0;
 };
 
+/// A triangle the blend shrinks below ShrinkKnee of its source area A_f,s has U_f scaled by
+/// A*_f / (ShrinkKnee A_f,s), no lower than SmallestAreaShare (a triangle nearly gone in an
+/// extrapolation would otherwise get a weight without bound).
+constexpr double ShrinkKnee = 0.5;
+constexpr double SmallestAreaShare = 0.01;
+
+/// U_f of triangle `f` (corners `triangles`) at the source's `points`, for its rest area
+/// `restArea` (the class's comment).
+double Normalization(
+  const Points& points, const Triangles& triangles, Eigen::Index f, double restArea)
+{
+  double edge = 0.0;
+  for (int c = 0; c < 3; ++c)
+  {
+    edge += (points.row(triangles(f, c)) - points.row(triangles(f, (c + 1) % 3))).norm() / 3.0;
+  }
+  const double equilateral = std::sqrt(3.0) / 4.0 * edge * edge;
+  const double area = Triangle(points, triangles, f).Area();
+  const double share =
+    area > 0.0 ? std::clamp(restArea / (ShrinkKnee * area), SmallestAreaShare, 1.0) : 1.0;
+  return share * equilateral;
+}
+
 } // namespace
 
 AreaTerm::AreaTerm(
@@ -62,14 +86,9 @@ AreaTerm::AreaTerm(
   Weights.resize(Tris.rows());
   for (Eigen::Index f = 0; f < Tris.rows(); ++f)
   {
-    double edge = 0.0;
-    for (int c = 0; c < 3; ++c)
-    {
-      edge += (source.row(Tris(f, c)) - source.row(Tris(f, (c + 1) % 3))).norm() / 3.0;
-    }
-    const double equilateral = std::sqrt(3.0) / 4.0 * edge * edge;
     // A triangle without a positive rest area is left to the springs.
-    Weights[f] = equilateral > 0.0 && RestAreas[f] > 0.0 ? Stiffness / equilateral : 0.0;
+    const double normalization = Normalization(source, Tris, f, RestAreas[f]);
+    Weights[f] = normalization > 0.0 && RestAreas[f] > 0.0 ? Stiffness / normalization : 0.0;
   }
 }
 

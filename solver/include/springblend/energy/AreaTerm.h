@@ -8,6 +8,10 @@
 // the source. For a well-shaped triangle U_f ~ A*_f and the term is 1/2 k_A A*_f (A_f / A*_f -
 // 1)^2: a length squared like a spring's energy, so k_A is a stiffness of the same kind as the
 // springs' and does not depend on the size of the shape; a sliver is not given a huge weight.
+// A triangle the blend shrinks below half its source area A_f,s (an extrapolation: the ICT
+// face's jaw at weight 1.3 leaves some at 3 % of theirs) has U_f scaled by A*_f / (A_f,s / 2),
+// down to 1 % of it: the term keeps it near the same relative error as the others instead of
+// leaving it to springs that want it larger (docs/method.md, "Area term").
 // Interpolated edge lengths give a triangle that shrinks or grows between the shapes an area
 // below the interpolated area (Heron's area is not linear in the lengths): the springs alone
 // leave the most compressed triangles several percent smaller than A*_f, the volume term pulls
