@@ -201,6 +201,9 @@ TEST(RealDataCentaur, TheFirstBlendsRedoWithTheInversionBarrierEnds)
   EXPECT_TRUE(blend.Report.Converged);
   EXPECT_NE(blend.Report.Path.find("inversion barrier"), std::string::npos);
   EXPECT_LT(blend.TotalIterations, 600);
+  // The interpolated rotations at 0.5 invert a tet (the legs), so the first substep starts
+  // with the barrier, as the second does after it: neither is solved twice.
+  EXPECT_EQ(blend.InversionRedos, 0);
   const springblend::SpringNetwork& network = blender.Network();
   EXPECT_EQ(springblend::CountInvertedTetrahedra(
               springblend::TetrahedronVolumes(blend.Coordinates, network.Tets),
@@ -215,6 +218,32 @@ TEST(RealDataCentaur, TheFirstBlendsRedoWithTheInversionBarrierEnds)
   std::cout << "mean triangle area distortion: spring " << spring.TriangleAreaDistortionMean
             << ", linear " << linear.TriangleAreaDistortionMean << "\n";
   EXPECT_LT(spring.TriangleAreaDistortionMean, linear.TriangleAreaDistortionMean);
+}
+
+TEST(RealDataCentaur, AFirstBlendPastTheMiddleComesFromTheEasierSide)
+{
+  // At 0.52 the target is the nearest shape, but from it the first free substep falls into a
+  // minimum whose crossings the self-contact took over a thousand Newton iterations to undo
+  // (285 crossing pairs left). The first substep's energy per squared weight step chooses the
+  // source: 313 iterations, the crossings only where the shapes cross.
+  const std::string folder = SPRINGBLEND_SHARED_DATA "/centaur/";
+  if (!std::ifstream(folder + "centaur0.off").good())
+  {
+    GTEST_SKIP() << "no " << folder;
+  }
+  const springblend_test::Surface source = ToSurface(ReadSurface(folder + "centaur0.off"));
+  const springblend_test::Surface target = ToSurface(ReadSurface(folder + "centaur1.off"));
+  springblend::SpringBlender blender;
+  blender.Build({ source.Points, target.Points }, source.Triangles, springblend::BuildOptions());
+  const springblend::BlendResult blend = blender.Blend({ 0.48, 0.52 });
+  std::cout << blend.TotalIterations << " iterations, " << blend.SelfIntersections
+            << " crossing pairs, " << blend.OwnSelfIntersections << " outside the shapes' own\n";
+  EXPECT_LT(blend.TotalIterations, 500);
+  EXPECT_EQ(blend.OwnSelfIntersections, 0);
+  EXPECT_EQ(springblend::CountInvertedTetrahedra(
+              springblend::TetrahedronVolumes(blend.Coordinates, blender.Network().Tets),
+              blender.ShapeTetVolumes()[0]),
+    0);
 }
 
 // A network written by VTK's XML writer and read back blends as the shapes do, within 1e-12

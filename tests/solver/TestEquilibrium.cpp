@@ -280,6 +280,7 @@ TEST(Equilibrium, TheInversionBarrierKeepsValidTetsValid)
     }
     EXPECT_EQ(inverted, 0) << "variant " << variant;
     EXPECT_EQ(report.BarrierSolves, 1) << "variant " << variant;
+    EXPECT_EQ(report.InversionRedos, variant == 1 ? 1 : 0) << "variant " << variant;
     if (variant == 1)
     {
       EXPECT_NE(report.Path.find("redone with the inversion barrier"), std::string::npos)

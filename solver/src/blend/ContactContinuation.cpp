@@ -114,9 +114,7 @@ void ContactContinuation::Press(EquilibriumSolver& solver, const SpringNetwork& 
     terms.insert(terms.end(), others.begin(), others.end());
     result.Report = solver.Solve(restLengths, result.Coordinates, pressOptions, callback, terms);
     result.Report.Path = "pressing by " + result.Report.Path;
-    result.TotalIterations += result.Report.Iterations;
-    result.TotalFactorizations += result.Report.Factorizations;
-    result.TotalTimings += result.Report.Timings;
+    AddToTotals(result);
     result.ContactDepth = penalty.Penetrations(result.Coordinates);
     ++result.ContactRounds;
     if (result.Report.Aborted)

@@ -15,6 +15,16 @@
 namespace springblend
 {
 
+/// Adds the blend's last solve (`result.Report`) to its totals over every solve of the blend:
+/// the free substeps, the self-contact substeps and the pressing rounds.
+inline void AddToTotals(BlendResult& result)
+{
+  result.TotalIterations += result.Report.Iterations;
+  result.TotalFactorizations += result.Report.Factorizations;
+  result.TotalTimings += result.Report.Timings;
+  result.InversionRedos += result.Report.InversionRedos;
+}
+
 class ContactContinuation
 {
 public:

@@ -4,6 +4,8 @@
 #include "blend/SpringBlenderInternals.h"
 
 #include <algorithm>
+#include <array>
+#include <functional>
 #include <limits>
 
 #include <omp.h>
@@ -12,7 +14,7 @@ namespace springblend
 {
 
 bool SpringBlender::Internals::GradientStart(
-  const std::vector<double>& weights, const Points& linear, Points& start) const
+  const std::vector<double>& weights, const Points& linear, Points& start, bool* inverts) const
 {
   if (!Rig.IsPlain() || !Network.IsVolumetric())
   {
@@ -23,8 +25,73 @@ bool SpringBlender::Internals::GradientStart(
     Gradients.reset(new GradientBlend(Network.Tets, Shapes));
   }
   start = Gradients->At(weights, linear);
-  return start.rows() == linear.rows() &&
-    CountInvertedTetrahedra(TetrahedronVolumes(start, Network.Tets), TetVolumes[0]) == 0;
+  if (start.rows() != linear.rows())
+  {
+    return false;
+  }
+  const bool inverted =
+    CountInvertedTetrahedra(TetrahedronVolumes(start, Network.Tets), TetVolumes[0]) > 0;
+  if (inverts)
+  {
+    *inverts = inverted;
+  }
+  return !inverted;
+}
+
+namespace
+{
+/// The substeps from `from` to `weights` (of at most MaxWarmStartGap each).
+int SubstepsBetween(const std::vector<double>& from, const std::vector<double>& weights)
+{
+  return std::max(
+    1, static_cast<int>(std::ceil(WeightDistance(from, weights) / MaxWarmStartGap - 1e-9)));
+}
+
+/// The weights of substep `step` (1 ... `substeps`) from `from` to `weights`: the last is
+/// `weights` exactly.
+std::vector<double> SubstepWeights(
+  const std::vector<double>& from, const std::vector<double>& weights, int step, int substeps)
+{
+  std::vector<double> w(weights.size());
+  const double t = static_cast<double>(step) / substeps;
+  for (size_t k = 0; k < w.size(); ++k)
+  {
+    w[k] = step == substeps ? weights[k] : (1.0 - t) * from[k] + t * weights[k];
+  }
+  return w;
+}
+}
+
+/// Of the warm starts at most MaxWarmStartGap farther than the nearest, the one whose first
+/// substep starts nearest to its rest lengths: the least spring energy at them per squared
+/// weight step. The nearest by weight can be the far harder way: the centaur above 0.5 from
+/// its target went into a minimum with crossings its self-contact took minutes to undo, from
+/// its source it did not (bench/README.md, twenty-third round).
+const SolvedBlend& SpringBlender::Internals::FarStart(
+  const WarmStarts& starts, const std::vector<double>& weights) const
+{
+  const SolvedBlend& nearest = starts.Nearest(weights);
+  const double distance = WeightDistance(nearest.Weights, weights);
+  if (distance <= MaxWarmStartGap + 1e-9)
+  {
+    return nearest;
+  }
+  const SolvedBlend* best = &nearest;
+  double lowest = std::numeric_limits<double>::infinity();
+  for (const SolvedBlend* start : starts.Within(weights, distance + MaxWarmStartGap, 8))
+  {
+    const std::vector<double> first =
+      SubstepWeights(start->Weights, weights, 1, SubstepsBetween(start->Weights, weights));
+    const double step = WeightDistance(start->Weights, first);
+    const double energy =
+      SpringEnergy(Network, RestLengthsAt(first).RestLengths, start->Coordinates) / (step * step);
+    if (energy < lowest)
+    {
+      lowest = energy;
+      best = start;
+    }
+  }
+  return *best;
 }
 
 /// The start of a blend: the nearest solved blend, reached in substeps of at most
@@ -36,14 +103,13 @@ bool SpringBlender::Internals::GradientStart(
 /// carried onto this one (where parts move far between nearby weights, lips that part, that
 /// starts much closer), and, between two solved blends at most two gaps apart, their offsets
 /// interpolated: the start of least spring energy.
-int SpringBlender::Internals::FirstBlendSubsteps(
-  const std::vector<double>& weights, std::vector<double>& from, Points& coordinates) const
+int SpringBlender::Internals::FirstBlendSubsteps(const std::vector<double>& weights,
+  std::vector<double>& from, Points& coordinates, bool* rotationsInvert) const
 {
-  const SolvedBlend& nearest = Solved.Nearest(weights);
+  const SolvedBlend& nearest = FarStart(Solved, weights);
   from = nearest.Weights;
   coordinates = nearest.Coordinates;
-  const int substeps = std::max(
-    1, static_cast<int>(std::ceil(WeightDistance(from, weights) / MaxWarmStartGap - 1e-9)));
+  const int substeps = SubstepsBetween(from, weights);
   const Eigen::VectorXd target = RestLengthsAt(weights).RestLengths;
   Points linear = LinearCoordinates(weights);
   if (substeps == 1)
@@ -98,7 +164,7 @@ int SpringBlender::Internals::FirstBlendSubsteps(
   const double linearEnergy = SpringEnergy(Network, target, linear);
   const double nearestEnergy = SpringEnergy(Network, target, coordinates);
   Points blended;
-  if (GradientStart(weights, linear, blended))
+  if (GradientStart(weights, linear, blended, rotationsInvert))
   {
     const double energy = SpringEnergy(Network, target, blended);
     if (energy < linearEnergy && energy < nearestEnergy)
@@ -123,25 +189,22 @@ void SpringBlender::Internals::SolveFreeBlend(const std::vector<double>& weights
   BlendResult& result)
 {
   std::vector<double> from;
-  const int substeps = FirstBlendSubsteps(weights, from, result.Coordinates);
+  bool rotationsInvert = false;
+  const int substeps = FirstBlendSubsteps(weights, from, result.Coordinates, &rotationsInvert);
   for (int step = 1; step <= substeps; ++step)
   {
-    std::vector<double> w(weights.size());
-    const double t = static_cast<double>(step) / substeps;
-    for (size_t k = 0; k < w.size(); ++k)
-    {
-      w[k] = step == substeps ? weights[k] : (1.0 - t) * from[k] + t * weights[k];
-    }
+    const std::vector<double> w = SubstepWeights(from, weights, step, substeps);
     const IterationCallback callback =
       progress.Solve(0, step - 1, substeps, "solving the equilibrium");
     // A step after one that inverted a tet starts with the inversion barrier (without it, it
-    // inverts one too: the centaur's two steps).
+    // inverts one too: the centaur's two steps); so does the first where the blended rotations
+    // themselves invert a tet (the centaur's legs: its first step inverted one, and was solved
+    // again with the barrier; bench/README.md).
     EquilibriumOptions stepOptions = options;
-    stepOptions.Tuning.InversionBarrierFromStart |= result.Report.BarrierSolves > 0 && step > 1;
+    stepOptions.Tuning.InversionBarrierFromStart |=
+      (result.Report.BarrierSolves > 0 && step > 1) || (rotationsInvert && step == 1);
     result.Report = SolveAt(w, result.Coordinates, rest, stepOptions, callback);
-    result.TotalIterations += result.Report.Iterations;
-    result.TotalFactorizations += result.Report.Factorizations;
-    result.TotalTimings += result.Report.Timings;
+    AddToTotals(result);
     if (result.Report.Aborted)
     {
       break;
@@ -156,21 +219,44 @@ constexpr double BarrierKrylovTolerance = 0.1;
 /// The start toward the free blend is halved at most this often where it would invert a tet
 /// (then the self-contact solve starts where it was: 1/256 of the way gains nothing).
 constexpr int MaxStartHalvings = 8;
+/// From the furthest start, the way back toward `from` is tried at these fractions of it, for
+/// as long as the energy decreases: at the first contact a pair nearly touches, and a start a
+/// little before it is far lower, with fewer Newton iterations from it (the centaur's last
+/// substep: bench/README.md).
+constexpr std::array<double, 5> StartBackoffs = { 0.95, 0.9, 0.8, 0.6, 0.4 };
 }
 
-Points SpringBlender::Internals::TowardTheFreeBlend(
-  const SelfContactBarrier& barrier, const Tetrahedra& tets, const Points& from, const Points& free)
+Points SpringBlender::Internals::TowardTheFreeBlend(const SelfContactBarrier& barrier,
+  const Tetrahedra& tets, const Points& from, const Points& free,
+  const std::function<double(const Points&)>& energy)
 {
   const Eigen::VectorXd before = TetrahedronVolumes(from, tets);
+  const auto keepsTets = [&](const Points& start)
+  {
+    const Eigen::VectorXd after = TetrahedronVolumes(start, tets);
+    return ((before.array() > 0.0) <= (after.array() > 0.0)).all();
+  };
   double t = barrier.WholeStepBound(from, free);
   for (int halving = 0; halving < MaxStartHalvings && t > 0.0; ++halving, t *= 0.5)
   {
     Points start = from + t * (free - from);
-    const Eigen::VectorXd after = TetrahedronVolumes(start, tets);
-    if (((before.array() > 0.0) <= (after.array() > 0.0)).all())
+    if (!keepsTets(start))
     {
-      return start;
+      continue;
     }
+    double lowest = energy(start);
+    for (const double fraction : StartBackoffs)
+    {
+      Points nearer = from + fraction * t * (free - from);
+      const double e = keepsTets(nearer) ? energy(nearer) : std::numeric_limits<double>::infinity();
+      if (!(e < lowest))
+      {
+        break;
+      }
+      lowest = e;
+      start.swap(nearer);
+    }
+    return start;
   }
   return from;
 }
@@ -214,12 +300,11 @@ bool SpringBlender::Internals::ResolveSelfContact(const std::vector<double>& wei
   Points coordinates = result.Coordinates;
   if (result.FreeOwnSelfIntersections > 0 || !(smallest > 0.0))
   {
-    const SolvedBlend& nearest = SelfSolved.Nearest(weights);
+    const SolvedBlend& nearest = FarStart(SelfSolved, weights);
     from = nearest.Weights;
     coordinates = nearest.Coordinates;
   }
-  const int substeps = std::max(
-    1, static_cast<int>(std::ceil(WeightDistance(from, weights) / MaxWarmStartGap - 1e-9)));
+  const int substeps = SubstepsBetween(from, weights);
   // Newton's steps see the barrier's curvature (its Hessian), L-BFGS only what its pairs
   // learnt, and the barrier is stiff near contact: the self-contact solves are Newton's, as the
   // pressing ones are.
@@ -231,38 +316,43 @@ bool SpringBlender::Internals::ResolveSelfContact(const std::vector<double>& wei
   // the same (the ICT face and the finger, cold: bench/README.md).
   barrierOptions.Tuning.KrylovTolerance =
     std::max(options.Tuning.KrylovTolerance, BarrierKrylovTolerance);
-  // Where the free solve at these weights inverted a tet, so does this one without the
-  // inversion barrier: it starts with it (the centaur: half the iterations; bench/README.md).
+  // Where the free solve at these weights inverted a tet, so do these without the inversion
+  // barrier, the substeps' too: they start with it (the centaur: half the iterations, and its
+  // first substep is not solved twice; bench/README.md).
   const bool freeNeededTheBarrier = result.Report.BarrierSolves > 0;
   for (int step = 1; step <= substeps; ++step)
   {
-    std::vector<double> w(weights.size());
-    const double t = static_cast<double>(step) / substeps;
-    for (size_t k = 0; k < w.size(); ++k)
-    {
-      w[k] = step == substeps ? weights[k] : (1.0 - t) * from[k] + t * weights[k];
-    }
+    const std::vector<double> w = SubstepWeights(from, weights, step, substeps);
     barrierOptions.Tuning.InversionBarrierFromStart =
-      options.Tuning.InversionBarrierFromStart || (step == substeps && freeNeededTheBarrier);
+      options.Tuning.InversionBarrierFromStart || freeNeededTheBarrier;
     // Toward the free equilibrium at these weights (the free solve's, or its substep's): most
-    // of the surface is nearer to it than to the last step's (the centaur: bench/README.md).
+    // of the surface is nearer to it than to the last step's (the centaur: bench/README.md),
+    // as far as the energy of the solve there (the barrier's included) decreases.
+    const auto toward = [&](const Points& free)
+    {
+      const Eigen::VectorXd restLengths = RestLengthsAt(w).RestLengths;
+      const ShapeTerms terms = MakeShapeTerms(w);
+      coordinates = TowardTheFreeBlend(*barrier, Network.Tets, coordinates, free,
+        [&](const Points& points) {
+          return StartEnergy(Network, restLengths, terms, points) +
+            barrier->Energy(points, nullptr);
+        });
+    };
     if (step == substeps)
     {
       if (from != weights) // (else the solve starts at it)
       {
-        coordinates = TowardTheFreeBlend(*barrier, Network.Tets, coordinates, result.Coordinates);
+        toward(result.Coordinates);
       }
     }
     else if (const SolvedBlend& free = Solved.Nearest(w); WeightDistance(free.Weights, w) < 1e-12)
     {
-      coordinates = TowardTheFreeBlend(*barrier, Network.Tets, coordinates, free.Coordinates);
+      toward(free.Coordinates);
     }
     result.Report = SolveAt(w, coordinates, rest, barrierOptions,
       progress.Solve(1, step - 1, substeps, "resolving self-contact"), barrier);
     result.Report.Path = "self-contact by " + result.Report.Path;
-    result.TotalIterations += result.Report.Iterations;
-    result.TotalFactorizations += result.Report.Factorizations;
-    result.TotalTimings += result.Report.Timings;
+    AddToTotals(result);
     ++result.SelfContactSolves;
     if (result.Report.Aborted)
     {

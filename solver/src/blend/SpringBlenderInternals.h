@@ -168,9 +168,10 @@ struct SpringBlender::Internals
   /// free equilibrium `free` as far as the surface goes without passing through itself (the
   /// barrier's WholeStepBound: the first contact on the whole way, which a line search's
   /// StepBound does not look for past its broad phase's budget) and without inverting a tet
-  /// valid at `from`.
+  /// valid at `from`; then back toward `from` for as long as `energy` (the solve's, the
+  /// barrier's included) decreases.
   static Points TowardTheFreeBlend(const SelfContactBarrier& barrier, const Tetrahedra& tets,
-    const Points& from, const Points& free);
+    const Points& from, const Points& free, const std::function<double(const Points&)>& energy);
   /// Returns whether it changed the coordinates (else the result's self-contact figures are
   /// filled).
   bool ResolveSelfContact(const std::vector<double>& weights, const EquilibriumOptions& options,
@@ -228,10 +229,16 @@ struct SpringBlender::Internals
   BuildReport BuildNetwork(const std::vector<Points>& shapes, const Triangles& triangles,
     const BuildOptions& options, const ProgressCallback& progress);
   /// The interpolated gradients at `weights` (GradientBlend) in `start`; false where there are
-  /// none (a rig, a surface network) or they invert a tet.
-  bool GradientStart(const std::vector<double>& weights, const Points& linear, Points& start) const;
-  int FirstBlendSubsteps(
-    const std::vector<double>& weights, std::vector<double>& from, Points& coordinates) const;
+  /// none (a rig, a surface network) or they invert a tet (then `inverts`, where given, is set).
+  bool GradientStart(const std::vector<double>& weights, const Points& linear, Points& start,
+    bool* inverts = nullptr) const;
+  /// The warm start of `starts` that a blend at `weights` farther than MaxWarmStartGap from all
+  /// of them is reached from in substeps (SpringBlender.cpp).
+  const SolvedBlend& FarStart(const WarmStarts& starts, const std::vector<double>& weights) const;
+  /// The start of a blend and the substeps to it (SpringBlender.cpp); `rotationsInvert`, where
+  /// given, says whether the interpolated gradients at `weights` were tried and invert a tet.
+  int FirstBlendSubsteps(const std::vector<double>& weights, std::vector<double>& from,
+    Points& coordinates, bool* rotationsInvert = nullptr) const;
   void SolveFreeBlend(const std::vector<double>& weights, const EquilibriumOptions& options,
     const BlendProgress& progress, BlendedRestLengths& rest, BlendResult& result);
 

@@ -102,6 +102,7 @@ EquilibriumReport EquilibriumSolver::Solve(const Eigen::VectorXd& restLengths, P
   points = start;
   EquilibriumReport again = guarded();
   AddEarlierSolve(again, report);
+  again.InversionRedos = 1;
   // (The linear algebra is the first solve's: said once.)
   again.Path = report.Path + "; inverted a tet: redone with the inversion barrier by " +
     again.Path.substr(0, again.Path.find(';'));

@@ -89,6 +89,9 @@ struct BlendResult
   int TotalIterations = 0;     ///< including substeps towards a distant first blend
   int TotalFactorizations = 0; ///< the same for numeric factorizations
   SolveTimings TotalTimings;   ///< the same for where the solves' time went
+  /// Solves (substeps included) that inverted a tet and were solved again from their start
+  /// with the inversion barrier (EquilibriumReport::InversionRedos).
+  int InversionRedos = 0;
   double Seconds = 0.0;
 
   // With obstacles:

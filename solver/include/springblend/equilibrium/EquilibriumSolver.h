@@ -162,7 +162,8 @@ struct EquilibriumReport
   int ProjectedFallbacks = 0; ///< factorizations where the exact Hessian was not used
   int KrylovSteps = 0;        ///< steps solved by preconditioned conjugate gradients
   int KrylovIterations = 0;   ///< their conjugate-gradient iterations
-  int BarrierSolves = 0;      ///< 1 where the solve was redone with the inversion barrier
+  int BarrierSolves = 0; ///< 1 where the solve had the inversion barrier (from the start or redone)
+  int InversionRedos = 0; ///< 1 where it inverted a tet and was redone with the barrier
   /// The linear algebra used (Automatic resolved by the network's size).
   LinearSolver Linear = LinearSolver::Cholesky;
   double InitialEnergy = 0.0;
