@@ -343,3 +343,31 @@ TEST(AreaTerm, ATriangleShrunkBelowHalfItsSourceAreaWeighsByItsShareOfThatHalf)
       << "rest area " << share << " U";
   }
 }
+
+TEST(AreaTerm, ASliverTheBlendGrowsBeyondHalfAgainItsSourceAreaIsHeldUpToTwiceAsFirmly)
+{
+  // A sliver (area 0.05, its equilateral triangle U about 0.2) and an equilateral triangle:
+  // the energy at the source for rest areas of 1.2 and 2 times the source area. Below the knee
+  // (1.2) both weigh k / U; above it (2) the sliver weighs k / max(A, U / 2) = 2 k / U, the
+  // equilateral triangle k / U still (its own area is U).
+  const double k = 3.0;
+  Triangles triangle(1, 3);
+  triangle << 0, 1, 2;
+  for (const double height : { 0.1, std::sqrt(3.0) / 2.0 })
+  {
+    Points source(3, 3);
+    source << 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.5, height, 0.0;
+    const double area = 0.5 * height;
+    const double edge = (1.0 + 2.0 * std::hypot(0.5, height)) / 3.0;
+    const double u = std::sqrt(3.0) / 4.0 * edge * edge;
+    for (const double growth : { 1.2, 2.0 })
+    {
+      const AreaTerm term(triangle, Eigen::VectorXd::Constant(1, growth * area), source, k);
+      const double excess = area - growth * area;
+      const double normalization = growth > 1.5 ? std::max(area, 0.5 * u) : u;
+      EXPECT_NEAR(term.Energy(source, nullptr), 0.5 * k * excess * excess / normalization,
+        1e-12 * excess * excess / u)
+        << "height " << height << ", rest area " << growth << " A";
+    }
+  }
+}

@@ -57,6 +57,12 @@ struct Triangle
 /// extrapolation would otherwise get a weight without bound).
 constexpr double ShrinkKnee = 0.5;
 constexpr double SmallestAreaShare = 0.01;
+/// A triangle the blend grows beyond GrowthKnee times its source area has U_f = max(A_f,s,
+/// SliverShare x the equilateral area): a growing sliver, far smaller than the equilateral
+/// triangle on its mean edge, is then held to its rest area up to 1 / SliverShare times more
+/// firmly, nearer the relative error the others are held to.
+constexpr double GrowthKnee = 1.5;
+constexpr double SliverShare = 0.5;
 
 /// U_f of triangle `f` (corners `triangles`) at the source's `points`, for its rest area
 /// `restArea` (the class's comment).
@@ -70,6 +76,10 @@ double Normalization(
   }
   const double equilateral = std::sqrt(3.0) / 4.0 * edge * edge;
   const double area = Triangle(points, triangles, f).Area();
+  if (restArea > GrowthKnee * area)
+  {
+    return std::max(area, SliverShare * equilateral);
+  }
   const double share =
     area > 0.0 ? std::clamp(restArea / (ShrinkKnee * area), SmallestAreaShare, 1.0) : 1.0;
   return share * equilateral;

@@ -11,7 +11,9 @@
 // A triangle the blend shrinks below half its source area A_f,s (an extrapolation: the ICT
 // face's jaw at weight 1.3 leaves some at 3 % of theirs) has U_f scaled by A*_f / (A_f,s / 2),
 // down to 1 % of it: the term keeps it near the same relative error as the others instead of
-// leaving it to springs that want it larger (docs/method.md, "Area term").
+// leaving it to springs that want it larger; one the blend grows beyond 1.5 times its source
+// area has U_f = max(A_f,s, U_f / 2), so a growing sliver is held up to twice as firmly
+// (docs/method.md, "Area term").
 // Interpolated edge lengths give a triangle that shrinks or grows between the shapes an area
 // below the interpolated area (Heron's area is not linear in the lengths): the springs alone
 // leave the most compressed triangles several percent smaller than A*_f, the volume term pulls
