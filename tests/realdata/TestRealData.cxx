@@ -40,6 +40,24 @@ protected:
     Filter->SetSourceData(ReadPly(Folder + "cactus0.ply"));
   }
 };
+
+/// The centaur of ../shared/data/centaur (skips the test without it): centaur0 and centaur1.
+class RealDataCentaur : public ::testing::Test
+{
+protected:
+  springblend_test::Surface Source, Target;
+
+  void SetUp() override
+  {
+    const std::string folder = SPRINGBLEND_SHARED_DATA "/centaur/";
+    if (!std::ifstream(folder + "centaur0.off").good())
+    {
+      GTEST_SKIP() << "no " << folder;
+    }
+    Source = ToSurface(ReadSurface(folder + "centaur0.off"));
+    Target = ToSurface(ReadSurface(folder + "centaur1.off"));
+  }
+};
 } // namespace
 
 TEST_F(RealData, CactusNineStepsOnOneFilterInstance)
@@ -147,48 +165,35 @@ TEST(RealDataCow, TheEmbeddingConvergesAndAStalledLBfgsHandsOverToNewton)
   }
 }
 
-TEST(RealDataCentaur, TheFallbacksWindingNumbersFillTheInside)
+TEST_F(RealDataCentaur, TheFallbacksWindingNumbersFillTheInside)
 {
   // The centaur of ../shared/data/centaur crosses itself (5 triangles): the global fallback's
   // kept tets fill the volume the surface encloses, with every winding number by the tree.
-  const std::string folder = SPRINGBLEND_SHARED_DATA "/centaur/";
-  if (!std::ifstream(folder + "centaur0.off").good())
-  {
-    GTEST_SKIP() << "no " << folder;
-  }
-  const springblend_test::Surface centaur = ToSurface(ReadSurface(folder + "centaur0.off"));
   springblend::WindingNumberReport report;
   const auto start = std::chrono::steady_clock::now();
   const springblend::TetMesh mesh =
-    springblend::TetrahedralizeByWindingNumber(centaur.Points, centaur.Triangles, &report);
+    springblend::TetrahedralizeByWindingNumber(Source.Points, Source.Triangles, &report);
   const double seconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const double filled = springblend::TetrahedronVolumes(mesh.Coordinates, mesh.Tets).sum();
-  const double enclosed = springblend::SignedVolume(centaur.Points, centaur.Triangles);
+  const double enclosed = springblend::SignedVolume(Source.Points, Source.Triangles);
   std::cout << mesh.Tets.rows() << " tets in " << seconds << " s, of which winding numbers "
             << report.WindingSeconds << " s; filled " << filled << " of " << enclosed << "\n";
-  EXPECT_GT(mesh.Tets.rows(), centaur.Points.rows());
+  EXPECT_GT(mesh.Tets.rows(), Source.Points.rows());
   EXPECT_NEAR(filled / enclosed, 1.0, 0.03);
 }
 
-TEST(RealDataCentaur, TheFirstBlendsRedoWithTheInversionBarrierEnds)
+TEST_F(RealDataCentaur, TheFirstBlendsRedoWithTheInversionBarrierEnds)
 {
   // The centaur's free blend at 0.5 inverts tets that are nearly flat in the target (folds the
   // untangling left at a relative volume of 1e-5); the redo with the inversion barrier crept
   // along walls that thin for minutes. With the barrier's smallest reach it ends, converged,
   // no tet inverted, the triangles less distorted than the linear blend's.
-  const std::string folder = SPRINGBLEND_SHARED_DATA "/centaur/";
-  if (!std::ifstream(folder + "centaur0.off").good())
-  {
-    GTEST_SKIP() << "no " << folder;
-  }
-  const springblend_test::Surface source = ToSurface(ReadSurface(folder + "centaur0.off"));
-  const springblend_test::Surface target = ToSurface(ReadSurface(folder + "centaur1.off"));
-  ASSERT_EQ(source.Points.rows(), 15768);
-  ASSERT_EQ(target.Points.rows(), source.Points.rows());
+  ASSERT_EQ(Source.Points.rows(), 15768);
+  ASSERT_EQ(Target.Points.rows(), Source.Points.rows());
   springblend::SpringBlender blender;
   springblend::BuildOptions options;
-  blender.Build({ source.Points, target.Points }, source.Triangles, options);
+  blender.Build({ Source.Points, Target.Points }, Source.Triangles, options);
   springblend::SelfContactOptions off;
   off.Enabled = false;
   blender.SetSelfContact(off);
@@ -209,32 +214,26 @@ TEST(RealDataCentaur, TheFirstBlendsRedoWithTheInversionBarrierEnds)
               springblend::TetrahedronVolumes(blend.Coordinates, network.Tets),
               blender.ShapeTetVolumes()[0]),
     0);
-  const int n = static_cast<int>(source.Points.rows());
-  const std::vector<const springblend::Points*> shapes = { &source.Points, &target.Points };
+  const int n = static_cast<int>(Source.Points.rows());
+  const std::vector<const springblend::Points*> shapes = { &Source.Points, &Target.Points };
   const springblend::DistortionMetrics spring = springblend::ComputeDistortion(
-    blend.Coordinates.topRows(n), source.Triangles, shapes, { 0.5, 0.5 });
+    blend.Coordinates.topRows(n), Source.Triangles, shapes, { 0.5, 0.5 });
   const springblend::DistortionMetrics linear = springblend::ComputeDistortion(
-    blend.LinearCoordinates.topRows(n), source.Triangles, shapes, { 0.5, 0.5 });
+    blend.LinearCoordinates.topRows(n), Source.Triangles, shapes, { 0.5, 0.5 });
   std::cout << "mean triangle area distortion: spring " << spring.TriangleAreaDistortionMean
             << ", linear " << linear.TriangleAreaDistortionMean << "\n";
   EXPECT_LT(spring.TriangleAreaDistortionMean, linear.TriangleAreaDistortionMean);
 }
 
-TEST(RealDataCentaur, AFirstBlendPastTheMiddleComesFromTheEasierSide)
+TEST_F(RealDataCentaur, AFirstBlendPastTheMiddleComesFromTheEasierSide)
 {
   // At 0.52 the target is the nearest shape, but from it the first free substep falls into a
   // minimum whose crossings the self-contact took over a thousand Newton iterations to undo
   // (285 crossing pairs left). The first substep's energy per squared weight step chooses the
-  // source: 313 iterations, the crossings only where the shapes cross.
-  const std::string folder = SPRINGBLEND_SHARED_DATA "/centaur/";
-  if (!std::ifstream(folder + "centaur0.off").good())
-  {
-    GTEST_SKIP() << "no " << folder;
-  }
-  const springblend_test::Surface source = ToSurface(ReadSurface(folder + "centaur0.off"));
-  const springblend_test::Surface target = ToSurface(ReadSurface(folder + "centaur1.off"));
+  // source: 313 iterations (391 since a growing sliver's area term weighs up to twice), the
+  // crossings only where the shapes cross.
   springblend::SpringBlender blender;
-  blender.Build({ source.Points, target.Points }, source.Triangles, springblend::BuildOptions());
+  blender.Build({ Source.Points, Target.Points }, Source.Triangles, springblend::BuildOptions());
   const springblend::BlendResult blend = blender.Blend({ 0.48, 0.52 });
   std::cout << blend.TotalIterations << " iterations, " << blend.SelfIntersections
             << " crossing pairs, " << blend.OwnSelfIntersections << " outside the shapes' own\n";
