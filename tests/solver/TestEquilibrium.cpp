@@ -406,4 +406,16 @@ TEST(Equilibrium, FactoredQuasiNewtonFactorsNothingAtAnEquilibrium)
   EXPECT_TRUE(report.Converged);
   EXPECT_EQ(report.Factorizations, 0);
   EXPECT_EQ(report.Iterations, 0);
+  // At it to round-off too: rest lengths a few units in the last place off, as the blend's
+  // arithmetic leaves them at a shape's weights (the finger's frame at the source: a gradient
+  // of 5e-15 of the force scale) ...
+  const Eigen::VectorXd roundOff = ball.Network.Lengths(ball.Rest) * (1.0 + 4e-16);
+  const EquilibriumReport atRest = solver.Solve(roundOff, points, options);
+  EXPECT_TRUE(atRest.Converged);
+  EXPECT_GT(atRest.Residual, 0.0) << "not a round-off gradient: the case above again";
+  EXPECT_EQ(atRest.Factorizations, 0);
+  // ... but not one a millionth of the way from its equilibrium: that one takes its steps.
+  const EquilibriumReport near = solver.Solve(roundOff * (1.0 + 1e-6), points, options);
+  EXPECT_TRUE(near.Converged);
+  EXPECT_GE(near.Iterations, 1);
 }

@@ -122,3 +122,39 @@ TEST(WarmStarts, APredictionIsComparedOnlyWhereThereIsOne)
   starts.Predict(Alpha(0.75), kept, distanceFrom(0.9));
   EXPECT_LT((kept - 0.9 * tet).norm(), 1e-15);
 }
+
+TEST(WarmStarts, ACurvedPathWhoseStepsAreNearlyParallelIsPredictedAlongTheCurve)
+{
+  // Three shapes; the first channel moves linearly, the second along a sine, as the 16-frame
+  // finger animation's do: at the fourth frame the combination across the last two steps
+  // needs coefficients beyond MaxAcrossSteps (6.5 in all), and the quadratic along the curve
+  // through the last three blends predicts it.
+  Points tet(4, 3);
+  tet << 1, 1, 1, 1, -1, -1, -1, 1, -1, -1, -1, 1;
+  const auto weightsAt = [](int frame)
+  {
+    const double t = (frame - 1) / 15.0, variation = 0.3 * std::sin(M_PI * t);
+    return std::vector<double>{ 1.0 - t - variation, t, variation };
+  };
+  const auto shapeAt = [&tet](const std::vector<double>& w)
+  {
+    Points scaled = tet;
+    scaled.col(0) *= 1.0 + w[1];
+    scaled.col(1) *= 1.0 + 2.0 * w[2];
+    scaled.col(2) *= 1.0 + w[1] * w[2];
+    return scaled;
+  };
+  WarmStarts starts;
+  starts.Seed({ tet, shapeAt({ 0.0, 1.0, 0.0 }), shapeAt({ 0.0, 0.0, 1.0 }) });
+  for (int frame = 1; frame <= 3; ++frame)
+  {
+    starts.Add(weightsAt(frame), shapeAt(weightsAt(frame)));
+  }
+  const Points exact = shapeAt(weightsAt(4));
+  const auto distance = [&exact](const Points& points) { return (points - exact).squaredNorm(); };
+  Points start = shapeAt(weightsAt(3));
+  const double step = (start - exact).norm();
+  starts.Predict(weightsAt(4), start, distance);
+  EXPECT_LT((start - exact).norm(), 0.05 * step) << "the prediction along the curve misses by "
+                                                 << (start - exact).norm() / step << " of the step";
+}

@@ -263,21 +263,81 @@ std::vector<Points> WarmStarts::AcrossRecentBlends(const std::vector<double>& we
   }
   // The least-squares combination: where the steps do not span the change (the second blend
   // of a curved path has one step behind it), the part of it they reach.
+  std::vector<Points> candidates(1);
+  if (AlongRecentCurve(weights, candidates[0]))
+  {
+    candidates.emplace_back();
+  }
   const Eigen::VectorXd c = steps.completeOrthogonalDecomposition().solve(wanted);
   if (!c.allFinite() ||
     (steps * c - wanted).lpNorm<Eigen::Infinity>() >
       MaxAcrossMiss * wanted.lpNorm<Eigen::Infinity>() ||
     c.lpNorm<1>() > MaxAcrossSteps)
   {
-    return {}; // far off the recent blends' span, or too far beyond them
+    candidates.pop_back(); // far off the recent blends' span, or too far beyond them
+    return candidates;
   }
-  Points predicted = last.Coordinates;
+  Points& predicted = candidates.back();
+  predicted = last.Coordinates;
   for (size_t j = 0; j < used; ++j)
   {
     predicted += c(static_cast<Eigen::Index>(j)) *
       (AlignedTo(Solved[Solved.size() - 2 - j].Coordinates, last.Coordinates) - last.Coordinates);
   }
-  return { predicted };
+  return candidates;
+}
+
+bool WarmStarts::AlongRecentCurve(const std::vector<double>& weights, Points& predicted) const
+{
+  // The last three solved blends as points of a curve in the weights, parametrized by the
+  // lengths of its steps (0 at the last); `weights` at the length of its own step beyond it,
+  // where that step goes on ahead and the curve passes near `weights` there. Steps of a curved
+  // path that are nearly parallel make the combination across them (AcrossRecentBlends)
+  // large, beyond MaxAcrossSteps: the curve's coefficients stay those of a quadratic
+  // extrapolation (-3, 1 for equal steps).
+  if (Solved.size() < ShapeCount + 3)
+  {
+    return false;
+  }
+  const SolvedBlend& last = Solved.back();
+  const SolvedBlend& before = Solved[Solved.size() - 2];
+  const SolvedBlend& first = Solved[Solved.size() - 3];
+  const auto distance = [](const std::vector<double>& a, const std::vector<double>& b)
+  {
+    double dd = 0.0;
+    for (size_t k = 0; k < a.size(); ++k)
+    {
+      dd += (a[k] - b[k]) * (a[k] - b[k]);
+    }
+    return std::sqrt(dd);
+  };
+  const double back = distance(last.Weights, before.Weights);
+  const double earlier = back + distance(before.Weights, first.Weights);
+  const double s = distance(weights, last.Weights);
+  double ahead = 0.0;
+  for (size_t k = 0; k < weights.size(); ++k)
+  {
+    ahead += (weights[k] - last.Weights[k]) * (last.Weights[k] - before.Weights[k]);
+  }
+  if (!(back > 0.0 && earlier > back && s > 0.0 && ahead > 0.0))
+  {
+    return false;
+  }
+  const std::array<double, 3> l = QuadraticWeights(s, -earlier, -back, 0.0);
+  double miss = 0.0, change = 0.0;
+  for (size_t k = 0; k < weights.size(); ++k)
+  {
+    const double on = l[0] * first.Weights[k] + l[1] * before.Weights[k] + l[2] * last.Weights[k];
+    miss = std::max(miss, std::abs(on - weights[k]));
+    change = std::max(change, std::abs(weights[k] - last.Weights[k]));
+  }
+  if (miss > MaxAcrossMiss * change || std::abs(l[0]) + std::abs(l[1]) > MaxAcrossSteps)
+  {
+    return false;
+  }
+  predicted = l[0] * AlignedTo(first.Coordinates, last.Coordinates) +
+    l[1] * AlignedTo(before.Coordinates, last.Coordinates) + l[2] * last.Coordinates;
+  return true;
 }
 
 void WarmStarts::Predict(const std::vector<double>& weights, Points& start,

@@ -68,14 +68,16 @@ public:
   /// blends, extrapolate their equilibria (linearly, and quadratically with a third one on
   /// the line); off that line (an animation whose channels do not move in proportion), the
   /// linear extrapolation across the steps to the last few solved blends that reach
-  /// `weights`. `start` becomes the prediction of least `energy` where that is less than its
-  /// own, whichever warm start `start` is.
+  /// `weights`, and the quadratic one along the curve through the last three (by the lengths
+  /// of their steps). `start` becomes the prediction of least `energy` where that is less than
+  /// its own, whichever warm start `start` is.
   void Predict(const std::vector<double>& weights, Points& start,
     const std::function<double(const Points&)>& energy) const;
 
 private:
   std::vector<Points> Extrapolations(const std::vector<double>& weights) const;
   std::vector<Points> AcrossRecentBlends(const std::vector<double>& weights) const;
+  bool AlongRecentCurve(const std::vector<double>& weights, Points& predicted) const;
 
   size_t ShapeCount = 0;
   std::deque<SolvedBlend> Solved;

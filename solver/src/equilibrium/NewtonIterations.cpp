@@ -291,9 +291,9 @@ EquilibriumReport EquilibriumSolver::Internals::MinimizeTruncatedNewton(
   {
     const Eigen::VectorXd g = impl.Dofs.Restrict(gradient);
     report.Residual = g.lpNorm<Eigen::Infinity>() / forceScale;
-    if (report.Residual == 0.0)
+    if (equilibrium::AtRest(report.Residual, options))
     {
-      report.Converged = true; // exactly at an equilibrium (a network at rest)
+      report.Converged = true; // at an equilibrium to round-off (a network at rest)
       break;
     }
 

@@ -208,7 +208,7 @@ EquilibriumReport EquilibriumSolver::Internals::MinimizeQuasiNewton(
   for (int iteration = 0; iteration < options.MaxIterations && Dofs.FreePoints > 0; ++iteration)
   {
     report.Residual = g.lpNorm<Eigen::Infinity>() / forceScale;
-    if (report.Residual == 0.0)
+    if (equilibrium::AtRest(report.Residual, options))
     {
       report.Converged = true;
       break;
