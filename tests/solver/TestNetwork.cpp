@@ -10,6 +10,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <map>
+#include <random>
 #include <set>
 
 using namespace springblend;
@@ -35,6 +38,85 @@ TEST(SpringNetwork, TwoTetsShareOneFaceAndOneBendingSpring)
   ASSERT_EQ(Count(network, SpringType::Bending), 1);
   const Eigen::Index b = network.NumberOfSprings() - 1;
   EXPECT_EQ(std::set<int>({ network.Ends(b, 0), network.Ends(b, 1) }), std::set<int>({ 0, 4 }));
+}
+
+TEST(SharedTetFaces, EveryInteriorFaceOnceInTheOrderOfItsCornersWithItsOppositeCorners)
+{
+  // A 3 x 3 x 3 grid of cubes, six tets each (the Kuhn split along the main diagonal), the
+  // tets shuffled: every face two tets share, found by comparing every pair of tets.
+  const int n = 3;
+  const auto point = [](int x, int y, int z) { return x + (n + 1) * (y + (n + 1) * z); };
+  std::vector<std::array<int, 4>> list;
+  const std::array<std::array<int, 3>, 6> orders = { { { 0, 1, 2 }, { 0, 2, 1 }, { 1, 0, 2 },
+    { 1, 2, 0 }, { 2, 0, 1 }, { 2, 1, 0 } } };
+  for (int z = 0; z < n; ++z)
+    for (int y = 0; y < n; ++y)
+      for (int x = 0; x < n; ++x)
+        for (const std::array<int, 3>& order : orders)
+        {
+          std::array<int, 3> at = { x, y, z };
+          std::array<int, 4> tet;
+          tet[0] = point(at[0], at[1], at[2]);
+          for (int k = 0; k < 3; ++k)
+          {
+            ++at[order[k]];
+            tet[k + 1] = point(at[0], at[1], at[2]);
+          }
+          list.push_back(tet);
+        }
+  std::mt19937 random(7);
+  std::shuffle(list.begin(), list.end(), random);
+  Tetrahedra tets(static_cast<Eigen::Index>(list.size()), 4);
+  for (size_t t = 0; t < list.size(); ++t)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      tets(static_cast<Eigen::Index>(t), c) = list[t][c];
+    }
+  }
+  using Face = std::array<int, 3>;
+  const auto faceOf = [&](int t, int opposite)
+  {
+    Face face;
+    for (int c = 0, k = 0; c < 4; ++c)
+    {
+      if (c != opposite)
+      {
+        face[k++] = tets(t, c);
+      }
+    }
+    std::sort(face.begin(), face.end());
+    return face;
+  };
+  std::map<Face, std::set<std::pair<int, int>>> expected; // face -> its (tet, opposite) uses
+  for (int a = 0; a < tets.rows(); ++a)
+  {
+    for (int b = a + 1; b < tets.rows(); ++b)
+    {
+      for (int i = 0; i < 4; ++i)
+      {
+        for (int j = 0; j < 4; ++j)
+        {
+          if (faceOf(a, i) == faceOf(b, j))
+          {
+            expected[faceOf(a, i)] = { { a, i }, { b, j } };
+          }
+        }
+      }
+    }
+  }
+  const std::vector<SharedTetFace> shared = SharedTetFaces(tets);
+  ASSERT_EQ(shared.size(), expected.size());
+  auto want = expected.begin();
+  for (const SharedTetFace& face : shared)
+  {
+    ASSERT_EQ(faceOf(face.Tets[0], face.Opposite[0]), want->first) << "not in corner order";
+    EXPECT_EQ(faceOf(face.Tets[1], face.Opposite[1]), want->first);
+    const std::set<std::pair<int, int>> uses = { { face.Tets[0], face.Opposite[0] },
+      { face.Tets[1], face.Opposite[1] } };
+    EXPECT_EQ(uses, want->second);
+    ++want;
+  }
 }
 
 TEST(SpringNetwork, SurfaceNetworkOfAClosedSphere)

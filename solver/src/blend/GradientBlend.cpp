@@ -68,12 +68,13 @@ void MakeContinuous(
 {
   const Eigen::Index count = g.cols();
   std::vector<int> order(count);
+  std::vector<double> angles(count);
   for (Eigen::Index t = 0; t < count; ++t)
   {
     order[t] = static_cast<int>(t);
+    angles[t] = g.col(t).head<3>().norm();
   }
-  std::sort(order.begin(), order.end(),
-    [&](int a, int b) { return g.col(a).head<3>().norm() < g.col(b).head<3>().norm(); });
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return angles[a] < angles[b]; });
   std::vector<bool> placed(count, false);
   std::vector<int> front;
   for (int seed : order)

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <numeric>
 #include <utility>
 
 namespace springblend
@@ -229,40 +230,66 @@ DistortionMetrics ComputeDistortion(const Points& surface, const Triangles& tria
 
 std::vector<SharedTetFace> SharedTetFaces(const Tetrahedra& tets)
 {
+  // The faces by their smallest corner (a counting sort: no comparison sort of all 4 #tets of
+  // them), then each corner's few faces by the other two.
   struct FaceUse
   {
-    std::array<int, 3> Corners; // sorted
+    std::array<int, 2> Others; // the two larger corners, sorted
     int Tet;
     int Opposite;
-    bool operator<(const FaceUse& other) const { return Corners < other.Corners; }
   };
-  std::vector<FaceUse> faces;
-  faces.reserve(4 * static_cast<size_t>(tets.rows()));
+  int points = 0;
+  for (Eigen::Index t = 0; t < tets.rows(); ++t)
+  {
+    points = std::max(points, tets.row(t).maxCoeff() + 1);
+  }
+  std::vector<int> first(static_cast<size_t>(points) + 1, 0);
+  const auto sortedFace = [&](Eigen::Index t, int a)
+  {
+    std::array<int, 3> corners;
+    for (int b = 0, c = 0; b < 4; ++b)
+    {
+      if (b != a)
+      {
+        corners[c++] = tets(t, b);
+      }
+    }
+    std::sort(corners.begin(), corners.end());
+    return corners;
+  };
   for (Eigen::Index t = 0; t < tets.rows(); ++t)
   {
     for (int a = 0; a < 4; ++a)
     {
-      std::array<int, 3> corners;
-      for (int b = 0, c = 0; b < 4; ++b)
-      {
-        if (b != a)
-        {
-          corners[c++] = tets(t, b);
-        }
-      }
-      std::sort(corners.begin(), corners.end());
-      faces.push_back({ corners, static_cast<int>(t), a });
+      ++first[sortedFace(t, a)[0] + 1];
     }
   }
-  std::sort(faces.begin(), faces.end());
-  std::vector<SharedTetFace> shared;
-  for (size_t i = 0; i + 1 < faces.size(); ++i)
+  std::partial_sum(first.begin(), first.end(), first.begin());
+  std::vector<FaceUse> faces(first.back());
+  std::vector<int> filled(first.begin(), first.end() - 1);
+  for (Eigen::Index t = 0; t < tets.rows(); ++t)
   {
-    if (faces[i].Corners == faces[i + 1].Corners)
+    for (int a = 0; a < 4; ++a)
     {
-      shared.push_back(
-        { { faces[i].Tet, faces[i + 1].Tet }, { faces[i].Opposite, faces[i + 1].Opposite } });
-      ++i;
+      const std::array<int, 3> corners = sortedFace(t, a);
+      faces[filled[corners[0]]++] = { { corners[1], corners[2] }, static_cast<int>(t), a };
+    }
+  }
+  std::vector<SharedTetFace> shared;
+  shared.reserve(faces.size() / 2);
+  for (int p = 0; p < points; ++p)
+  {
+    const auto begin = faces.begin() + first[p], end = faces.begin() + first[p + 1];
+    // Stable: of the tets sharing a face, the one listed first comes first.
+    std::stable_sort(
+      begin, end, [](const FaceUse& x, const FaceUse& y) { return x.Others < y.Others; });
+    for (auto i = begin; i != end && i + 1 != end; ++i)
+    {
+      if (i->Others == (i + 1)->Others)
+      {
+        shared.push_back({ { i->Tet, (i + 1)->Tet }, { i->Opposite, (i + 1)->Opposite } });
+        ++i;
+      }
     }
   }
   return shared;
