@@ -224,6 +224,8 @@ def run_animate(args, progress=None):
             return written[-1]
         return None
 
+    if comm:
+        comm.Barrier()  # the clock starts with every rank ready (their start-ups differ)
     start, rows, fault = time.perf_counter(), [], None
     try:
         order = _solving_order(channels, _chunk(len(frames), rank, size))
