@@ -410,10 +410,18 @@ TEST(Equilibrium, FactoredQuasiNewtonFactorsNothingAtAnEquilibrium)
   // arithmetic leaves them at a shape's weights (the finger's frame at the source: a gradient
   // of 5e-15 of the force scale) ...
   const Eigen::VectorXd roundOff = ball.Network.Lengths(ball.Rest) * (1.0 + 4e-16);
-  const EquilibriumReport atRest = solver.Solve(roundOff, points, options);
-  EXPECT_TRUE(atRest.Converged);
-  EXPECT_GT(atRest.Residual, 0.0) << "not a round-off gradient: the case above again";
-  EXPECT_EQ(atRest.Factorizations, 0);
+  for (const EquilibriumMethod method :
+    { EquilibriumMethod::FactoredQuasiNewton, EquilibriumMethod::TruncatedNewton })
+  {
+    EquilibriumOptions byMethod = options;
+    byMethod.Method = method;
+    EquilibriumSolver fresh(ball.Network);
+    const EquilibriumReport atRest = fresh.Solve(roundOff, points, byMethod);
+    EXPECT_TRUE(atRest.Converged);
+    EXPECT_GT(atRest.Residual, 0.0) << "not a round-off gradient: the case above again";
+    EXPECT_EQ(atRest.Factorizations, 0);
+    EXPECT_EQ(atRest.Iterations, 0);
+  }
   // ... but not one a millionth of the way from its equilibrium: that one takes its steps.
   const EquilibriumReport near = solver.Solve(roundOff * (1.0 + 1e-6), points, options);
   EXPECT_TRUE(near.Converged);

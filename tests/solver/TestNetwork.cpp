@@ -43,7 +43,8 @@ TEST(SpringNetwork, TwoTetsShareOneFaceAndOneBendingSpring)
 TEST(SharedTetFaces, EveryInteriorFaceOnceInTheOrderOfItsCornersWithItsOppositeCorners)
 {
   // A 3 x 3 x 3 grid of cubes, six tets each (the Kuhn split along the main diagonal), the
-  // tets shuffled: every face two tets share, found by comparing every pair of tets.
+  // tets and each one's corners shuffled: every face two tets share, found by comparing every
+  // pair of tets.
   const int n = 3;
   const auto point = [](int x, int y, int z) { return x + (n + 1) * (y + (n + 1) * z); };
   std::vector<std::array<int, 4>> list;
@@ -66,6 +67,10 @@ TEST(SharedTetFaces, EveryInteriorFaceOnceInTheOrderOfItsCornersWithItsOppositeC
         }
   std::mt19937 random(7);
   std::shuffle(list.begin(), list.end(), random);
+  for (std::array<int, 4>& tet : list)
+  {
+    std::shuffle(tet.begin(), tet.end(), random); // (the corners' order too)
+  }
   Tetrahedra tets(static_cast<Eigen::Index>(list.size()), 4);
   for (size_t t = 0; t < list.size(); ++t)
   {

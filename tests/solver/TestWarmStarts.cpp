@@ -127,7 +127,7 @@ TEST(WarmStarts, ACurvedPathWhoseStepsAreNearlyParallelIsPredictedAlongTheCurve)
 {
   // Three shapes; the first channel moves linearly, the second along a sine, as the 16-frame
   // finger animation's do: at the fourth frame the combination across the last two steps
-  // needs coefficients beyond MaxAcrossSteps (6.5 in all), and the quadratic along the curve
+  // needs coefficients beyond MaxAcrossSteps (6) in all, and the quadratic along the curve
   // through the last three blends predicts it.
   Points tet(4, 3);
   tet << 1, 1, 1, 1, -1, -1, -1, 1, -1, -1, -1, 1;

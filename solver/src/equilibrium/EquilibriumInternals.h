@@ -38,16 +38,17 @@ constexpr double ExactHessianResidual = 1e-3;
 /// weights by 1e-4 after a sweep changes the cactus's by about 1e-5, one of its 36 sweep steps
 /// by about 1e-2.
 constexpr double KeptFactorRestChange = 1e-3;
-/// A start whose largest gradient entry is within this fraction of GradientTolerance is at its
+/// A solve whose largest gradient entry is within this fraction of GradientTolerance is at its
 /// equilibrium to round-off (a network at rest: a frame at a shape's pose, whose gradient is
-/// 5e-15 of the force scale on the finger), with no step and no factorization to take: a step
-/// from it would be a millionth of one taken at the tolerance.
+/// 5e-15 of the force scale on the finger), with no step and no factorization to take.
 constexpr double RoundOffResidual = 1e-6;
 
-/// Whether a solve is at its equilibrium before taking any step (RoundOffResidual).
-inline bool AtRest(double residual, const EquilibriumOptions& options)
+/// Whether a solve is at its equilibrium to round-off (RoundOffResidual): the free gradient `g`
+/// finite (the largest entry of one with a NaN may read as small) and its `residual` (the
+/// largest entry over the force scale) that small.
+inline bool AtRest(double residual, const Eigen::VectorXd& g, const EquilibriumOptions& options)
 {
-  return residual <= RoundOffResidual * options.GradientTolerance;
+  return residual <= RoundOffResidual * options.GradientTolerance && g.allFinite();
 }
 /// A truncated Newton step's conjugate gradients: at most this many iterations ...
 constexpr int MaxKrylovIterations = 25;

@@ -291,7 +291,7 @@ EquilibriumReport EquilibriumSolver::Internals::MinimizeTruncatedNewton(
   {
     const Eigen::VectorXd g = impl.Dofs.Restrict(gradient);
     report.Residual = g.lpNorm<Eigen::Infinity>() / forceScale;
-    if (equilibrium::AtRest(report.Residual, options))
+    if (equilibrium::AtRest(report.Residual, g, options))
     {
       report.Converged = true; // at an equilibrium to round-off (a network at rest)
       break;

@@ -208,7 +208,7 @@ EquilibriumReport EquilibriumSolver::Internals::MinimizeQuasiNewton(
   for (int iteration = 0; iteration < options.MaxIterations && Dofs.FreePoints > 0; ++iteration)
   {
     report.Residual = g.lpNorm<Eigen::Infinity>() / forceScale;
-    if (equilibrium::AtRest(report.Residual, options))
+    if (equilibrium::AtRest(report.Residual, g, options))
     {
       report.Converged = true;
       break;

@@ -9,6 +9,7 @@
 #include <functional>
 #include <limits>
 #include <numeric>
+#include <string>
 #include <utility>
 
 namespace springblend
@@ -238,11 +239,15 @@ std::vector<SharedTetFace> SharedTetFaces(const Tetrahedra& tets)
     int Tet;
     int Opposite;
   };
-  int points = 0;
-  for (Eigen::Index t = 0; t < tets.rows(); ++t)
+  if (tets.size() == 0)
   {
-    points = std::max(points, tets.row(t).maxCoeff() + 1);
+    return {};
   }
+  if (tets.minCoeff() < 0)
+  {
+    throw Error("a tetrahedron names point " + std::to_string(tets.minCoeff()));
+  }
+  const int points = tets.maxCoeff() + 1; // (a valid index is below the int point count)
   std::vector<int> first(static_cast<size_t>(points) + 1, 0);
   const auto sortedFace = [&](Eigen::Index t, int a)
   {
