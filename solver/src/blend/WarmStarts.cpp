@@ -263,10 +263,11 @@ std::vector<Points> WarmStarts::AcrossRecentBlends(const std::vector<double>& we
   }
   // The least-squares combination: where the steps do not span the change (the second blend
   // of a curved path has one step behind it), the part of it they reach.
-  std::vector<Points> candidates(1);
-  if (AlongRecentCurve(weights, candidates[0]))
+  std::vector<Points> candidates;
+  Points predicted;
+  if (AlongRecentCurve(weights, predicted))
   {
-    candidates.emplace_back();
+    candidates.push_back(std::move(predicted));
   }
   const Eigen::VectorXd c = steps.completeOrthogonalDecomposition().solve(wanted);
   if (!c.allFinite() ||
@@ -274,16 +275,15 @@ std::vector<Points> WarmStarts::AcrossRecentBlends(const std::vector<double>& we
       MaxAcrossMiss * wanted.lpNorm<Eigen::Infinity>() ||
     c.lpNorm<1>() > MaxAcrossSteps)
   {
-    candidates.pop_back(); // far off the recent blends' span, or too far beyond them
-    return candidates;
+    return candidates; // far off the recent blends' span, or too far beyond them
   }
-  Points& predicted = candidates.back();
   predicted = last.Coordinates;
   for (size_t j = 0; j < used; ++j)
   {
     predicted += c(static_cast<Eigen::Index>(j)) *
       (AlignedTo(Solved[Solved.size() - 2 - j].Coordinates, last.Coordinates) - last.Coordinates);
   }
+  candidates.push_back(std::move(predicted));
   return candidates;
 }
 
@@ -302,36 +302,25 @@ bool WarmStarts::AlongRecentCurve(const std::vector<double>& weights, Points& pr
   const SolvedBlend& last = Solved.back();
   const SolvedBlend& before = Solved[Solved.size() - 2];
   const SolvedBlend& first = Solved[Solved.size() - 3];
-  const auto distance = [](const std::vector<double>& a, const std::vector<double>& b)
-  {
-    double dd = 0.0;
-    for (size_t k = 0; k < a.size(); ++k)
-    {
-      dd += (a[k] - b[k]) * (a[k] - b[k]);
-    }
-    return std::sqrt(dd);
-  };
-  const double back = distance(last.Weights, before.Weights);
-  const double earlier = back + distance(before.Weights, first.Weights);
-  const double s = distance(weights, last.Weights);
-  double ahead = 0.0;
-  for (size_t k = 0; k < weights.size(); ++k)
-  {
-    ahead += (weights[k] - last.Weights[k]) * (last.Weights[k] - before.Weights[k]);
-  }
-  if (!(back > 0.0 && earlier > back && s > 0.0 && ahead > 0.0))
+  const WeightLine line{ last.Weights, before.Weights };
+  const double back = std::sqrt(line.SquaredLength());
+  const double earlier =
+    back + std::sqrt(WeightLine{ before.Weights, first.Weights }.SquaredLength());
+  const double s = std::sqrt(WeightLine{ weights, last.Weights }.SquaredLength());
+  double offLine = 0.0;
+  if (!(back > 0.0 && earlier > back && s > 0.0 && line.Along(weights, offLine) > 0.0))
   {
     return false;
   }
   const std::array<double, 3> l = QuadraticWeights(s, -earlier, -back, 0.0);
-  double miss = 0.0, change = 0.0;
+  double miss = 0.0;
   for (size_t k = 0; k < weights.size(); ++k)
   {
     const double on = l[0] * first.Weights[k] + l[1] * before.Weights[k] + l[2] * last.Weights[k];
     miss = std::max(miss, std::abs(on - weights[k]));
-    change = std::max(change, std::abs(weights[k] - last.Weights[k]));
   }
-  if (miss > MaxAcrossMiss * change || std::abs(l[0]) + std::abs(l[1]) > MaxAcrossSteps)
+  if (miss > MaxAcrossMiss * WeightDistance(weights, last.Weights) ||
+    std::abs(l[0]) + std::abs(l[1]) > MaxAcrossSteps)
   {
     return false;
   }
