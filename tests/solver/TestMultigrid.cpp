@@ -229,14 +229,13 @@ TEST(SparseCholesky, FactorsInBothPrecisionsLikeADenseFactorAndFailsOnIndefinite
   }
 }
 
-TEST(SparseCholesky, ALargeFactorSolvedOnAnyNumberOfThreadsGivesTheOneThreadAnswer)
+namespace
 {
-  // A 3D grid's vector Laplacian (20^3 points, 3 unknowns each, as a Hessian has, plus a
-  // shift), ordered by points: its factor holds millions of entries, so the single-precision
-  // factor splits its tree among OpenMP's threads, one part each. On 1 to 4 threads (more
-  // than this machine may have: the answer must not depend on it), against the
-  // double-precision factor, and refined once against the matrix.
-  const int m = 20, points = m * m * m, n = 3 * points;
+/// An m^3 grid's vector Laplacian (3 unknowns per point, as a Hessian has, coupled), its
+/// diagonal 6 + `shift` times the coupling, ordered by points: the lower triangle.
+SparseCholesky::Matrix GridVectorLaplacian(int m, double shift)
+{
+  const int points = m * m * m, n = 3 * points;
   std::vector<Eigen::Triplet<double>> entries;
   auto id = [m](int i, int j, int k) { return (i * m + j) * m + k; };
   const Eigen::Matrix3d coupling =
@@ -261,7 +260,7 @@ TEST(SparseCholesky, ALargeFactorSolvedOnAnyNumberOfThreadsGivesTheOneThreadAnsw
       for (int k = 0; k < m; ++k)
       {
         const int p = id(i, j, k);
-        add(p, p, 6.01 * coupling);
+        add(p, p, (6.0 + shift) * coupling);
         for (const int q : { i + 1 < m ? id(i + 1, j, k) : -1, j + 1 < m ? id(i, j + 1, k) : -1,
                k + 1 < m ? id(i, j, k + 1) : -1 })
         {
@@ -276,6 +275,15 @@ TEST(SparseCholesky, ALargeFactorSolvedOnAnyNumberOfThreadsGivesTheOneThreadAnsw
   SparseCholesky::Matrix lower(n, n);
   lower.setFromTriplets(entries.begin(), entries.end());
   lower.makeCompressed();
+  return lower;
+}
+
+/// The single-precision factor of `lower` on 1 to 4 OpenMP threads (more than this machine
+/// may have: the answer must not depend on it) against the double-precision factor, refined
+/// once against the matrix; `split`: whether its tree is split among the threads.
+void ExpectTheOneThreadAnswerOnAnyNumberOfThreads(const SparseCholesky::Matrix& lower, bool split)
+{
+  const Eigen::Index n = lower.rows();
   const SparseCholesky::Matrix full = SparseCholesky::Matrix(lower.selfadjointView<Eigen::Lower>());
   const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(n, -1.0, 2.0).array().sin();
   SparseCholesky reference(SparseCholesky::Precision::Double);
@@ -293,10 +301,17 @@ TEST(SparseCholesky, ALargeFactorSolvedOnAnyNumberOfThreadsGivesTheOneThreadAnsw
     ASSERT_TRUE(single.Factorize(lower));
     if (std::string(SparseCholesky::BackendName()) == "CHOLMOD supernodal")
     {
-      EXPECT_GE(single.Threads(), std::min(threads, 2)); // a split where there are threads
-      EXPECT_LE(single.Threads(), threads);
+      if (split)
+      {
+        EXPECT_GE(single.Threads(), std::min(threads, 2)); // a split where there are threads
+        EXPECT_LE(single.Threads(), threads);
+      }
+      else
+      {
+        EXPECT_EQ(single.Threads(), 1);
+      }
     }
-    std::cout << threads << " OpenMP threads: the factor on " << single.Threads() << "\n";
+    std::cout << threads << " OpenMP threads: the factor's tree on " << single.Threads() << "\n";
     const Eigen::VectorXd x = single.Solve(b);
     EXPECT_LT((x - exact).norm(), 1e-4 * exact.norm());
     const Eigen::VectorXd refined = x + single.Solve(Eigen::VectorXd(b - full * x));
@@ -307,6 +322,47 @@ TEST(SparseCholesky, ALargeFactorSolvedOnAnyNumberOfThreadsGivesTheOneThreadAnsw
       serial = x;
     }
     EXPECT_LT((x - serial).norm(), 1e-6 * serial.norm()); // rounding only
+  }
+  omp_set_num_threads(machine);
+}
+}
+
+TEST(SparseCholesky, ALargeFactorSolvedOnAnyNumberOfThreadsGivesTheOneThreadAnswer)
+{
+  // 20^3 points: the factor holds millions of entries, so the single-precision factor splits
+  // its tree among OpenMP's threads, one part each, and factors the top's supernodes in tiles.
+  ExpectTheOneThreadAnswerOnAnyNumberOfThreads(GridVectorLaplacian(20, 0.01), true);
+}
+
+TEST(SparseCholesky, ASupernodeFactoredInTilesOnAnyNumberOfThreadsGivesTheOneThreadAnswer)
+{
+  // 12^3 points: too few entries for a split, but the top separator's supernode (about 144
+  // points, 432 columns: 4 panels of tiles) is factored in tiles on the threads.
+  const SparseCholesky::Matrix lower = GridVectorLaplacian(12, 0.01);
+  SparseCholesky single(SparseCholesky::Precision::Single);
+  single.AnalyzePattern(lower, 3);
+  if (std::string(SparseCholesky::BackendName()) == "CHOLMOD supernodal")
+  {
+    EXPECT_LT(single.FactorEntries(), 1 << 20); // not split
+  }
+  ExpectTheOneThreadAnswerOnAnyNumberOfThreads(lower, false);
+}
+
+TEST(SparseCholesky, AnIndefiniteMatrixFactoredInTilesHasNoFactorOnAnyNumberOfThreads)
+{
+  // The 12^3 grid's vector Laplacian shifted by -0.2 (its scalar Laplacian's smallest
+  // eigenvalue is 6 - 6 cos(pi / 13) = 0.175): indefinite by 0.4 % of the diagonal, along a
+  // smooth mode that only the last pivots show (the top separator's, factored in tiles).
+  const SparseCholesky::Matrix lower = GridVectorLaplacian(12, -0.2);
+  const int machine = omp_get_max_threads();
+  for (int threads = 1; threads <= 4; ++threads)
+  {
+    SCOPED_TRACE(std::to_string(threads) + " threads");
+    omp_set_num_threads(threads);
+    SparseCholesky single(SparseCholesky::Precision::Single);
+    single.AnalyzePattern(lower, 3);
+    EXPECT_FALSE(single.Factorize(lower));
+    EXPECT_FALSE(single.HasFactor());
   }
   omp_set_num_threads(machine);
 }

@@ -14,9 +14,9 @@ namespace springblend
 /// bandwidth: a second thread does not make it faster, and OpenBLAS's idle threads wait by
 /// spinning in sched_yield between the calls, so on a busy machine (a parallel test run, a
 /// build beside ParaView) two threads made the solves several times slower (bench/README.md).
-/// The factorizations keep the process's setting (their dense supernode updates do gain from
-/// threads), except where the single-precision factorization runs parts of its tree on
-/// OpenMP's threads.
+/// The single-precision factorization holds one BLAS thread too (its threads are OpenMP's:
+/// SingleSupernodal.h); CHOLMOD's double factorizations keep the process's setting (their
+/// supernode updates gain from OpenBLAS's threads at 10^4 unknowns and more).
 class SingleBlasThread
 {
 public:

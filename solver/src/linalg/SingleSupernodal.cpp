@@ -18,6 +18,9 @@ extern "C"
     const int* ldb);
   void ssyrk_(const char* uplo, const char* trans, const int* n, const int* k, const float* alpha,
     const float* a, const int* lda, const float* beta, float* c, const int* ldc);
+  void sgemm_(const char* transa, const char* transb, const int* m, const int* n, const int* k,
+    const float* alpha, const float* a, const int* lda, const float* b, const int* ldb,
+    const float* beta, float* c, const int* ldc);
 }
 
 namespace springblend
@@ -290,13 +293,17 @@ bool SingleSupernodalFactor::Factorize(const Matrix& lower, double shift)
       }
     }
   }
+  // Every BLAS call on its caller's thread (SingleBlasThread): the threads are OpenMP's, one
+  // part of the tree each where it is split, the tiles of each large supernode otherwise.
+  const SingleBlasThread oneThread;
+  const int threads = omp_get_max_threads();
   if (this->Parts.empty())
   {
     std::vector<float> update(static_cast<size_t>(this->LargestUpdate));
     std::vector<int> relative(static_cast<size_t>(this->LargestRows));
     for (int s = 0; s < static_cast<int>(this->Super.size()) - 1; ++s)
     {
-      if (!this->FactorNode(s, update.data(), relative, nullptr)) // children before parents
+      if (!this->FactorNode(s, update.data(), relative, nullptr, threads)) // children first
       {
         this->Clear();
         return false;
@@ -304,13 +311,11 @@ bool SingleSupernodalFactor::Factorize(const Matrix& lower, double shift)
     }
     return true;
   }
-  // The parts on OpenMP's threads, each BLAS call on its caller's thread; each part but the
-  // first updates a copy of the top's supernodes of its own, added after. Then the top, with
-  // the process's BLAS threads.
+  // The parts on OpenMP's threads; each part but the first updates a copy of the top's
+  // supernodes of its own, added after. Then the top.
   const int parts = static_cast<int>(this->Parts.size());
   std::vector<char> factored(static_cast<size_t>(parts), 1);
   {
-    const SingleBlasThread oneThread;
     std::vector<std::vector<float>> tops(static_cast<size_t>(parts - 1),
       std::vector<float>(static_cast<size_t>(this->TopEntries), 0.0f));
 #pragma omp parallel for num_threads(parts) schedule(static, 1)
@@ -341,7 +346,7 @@ bool SingleSupernodalFactor::Factorize(const Matrix& lower, double shift)
   std::vector<int> relative(static_cast<size_t>(this->LargestRows));
   for (int s : this->Top)
   {
-    if (!this->FactorNode(s, update.data(), relative, nullptr))
+    if (!this->FactorNode(s, update.data(), relative, nullptr, threads))
     {
       this->Clear();
       return false;
@@ -367,7 +372,7 @@ bool SingleSupernodalFactor::FactorPart(int part, float* top)
   {
     for (int s = first; s <= last; ++s)
     {
-      if (!this->FactorNode(s, update.data(), relative, top))
+      if (!this->FactorNode(s, update.data(), relative, top, 1))
       {
         return false;
       }
@@ -376,13 +381,109 @@ bool SingleSupernodalFactor::FactorPart(int part, float* top)
   return true;
 }
 
-bool SingleSupernodalFactor::FactorNode(
-  int s, float* update, std::vector<int>& relative, float* top)
+namespace
 {
-  const float one = 1.0f, zero = 0.0f;
+/// A supernode whose dense work (its diagonal block's factorization, the rows below, its
+/// update) takes at least this many flops is done in tiles on OpenMP's threads; a smaller one
+/// by one call each of spotrf, strsm and ssyrk on the caller's thread.
+constexpr double TiledNodeFlops = 1e6;
+/// The tiles' width in columns (and the row chunks' granularity).
+constexpr int TileColumns = 128;
+
+const float One = 1.0f, MinusOne = -1.0f, Zero = 0.0f;
+
+/// c += sign a a^T over the tile's columns (c := sign a a^T where `overwrite`): the tile's
+/// `columns` x `columns` diagonal block (lower) by ssyrk, its `rows` - `columns` rows below by
+/// sgemm; a holds the tile's `rows` rows, `inner` columns.
+void UpdateTile(int rows, int columns, int inner, const float* a, int lda, float* c, int ldc,
+  bool overwrite, float sign)
+{
+  const float beta = overwrite ? Zero : One;
+  ssyrk_("L", "N", &columns, &inner, &sign, a, &lda, &beta, c, &ldc);
+  const int under = rows - columns;
+  if (under > 0)
+  {
+    sgemm_("N", "T", &under, &columns, &inner, &sign, a + columns, &lda, a, &lda, &beta,
+      c + columns, &ldc);
+  }
+}
+
+/// The first `columns` columns of the `height` x `columns` lower block (column major, leading
+/// dimension `height`) factored in place, right-looking over panels of TileColumns: each
+/// panel's diagonal block by spotrf, every row under it in chunks by strsm, then the columns to
+/// its right tile by tile, the chunks and the tiles on `threads` OpenMP threads. False where a
+/// pivot is not positive.
+bool FactorInTiles(int columns, int height, float* block, int threads)
+{
+  for (int k = 0; k < columns; k += TileColumns)
+  {
+    int width = std::min(TileColumns, columns - k), info = 0;
+    float* panel = block + static_cast<long>(k) * height + k;
+    spotrf_("L", &width, panel, &height, &info);
+    if (info != 0)
+    {
+      return false;
+    }
+    const int rows = height - k - width;
+    const int chunks = (rows + TileColumns - 1) / TileColumns;
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
+    for (int c = 0; c < chunks; ++c)
+    {
+      int chunk = std::min(TileColumns, rows - c * TileColumns);
+      strsm_("R", "L", "T", "N", &chunk, &width, &One, panel, &height,
+        panel + width + c * TileColumns, &height);
+    }
+    const int right = columns - k - width;
+    const int tiles = (right + TileColumns - 1) / TileColumns;
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
+    for (int t = 0; t < tiles; ++t)
+    {
+      const int j = k + width + t * TileColumns; // the tile's first column (and row)
+      UpdateTile(height - j, std::min(TileColumns, columns - j), width,
+        block + static_cast<long>(k) * height + j, height,
+        block + static_cast<long>(j) * height + j, height, false, MinusOne);
+    }
+  }
+  return true;
+}
+
+/// update = L L^T (lower, `below` x `below`, leading dimension `below`) of the `below` x
+/// `columns` block L (leading dimension `height`), tile column by tile column on `threads`
+/// OpenMP threads.
+void UpdateInTiles(int below, int columns, const float* l, int height, float* update, int threads)
+{
+  const int tiles = (below + TileColumns - 1) / TileColumns;
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
+  for (int t = 0; t < tiles; ++t)
+  {
+    const int j = t * TileColumns;
+    UpdateTile(below - j, std::min(TileColumns, below - j), columns, l + j, height,
+      update + static_cast<long>(j) * below + j, below, true, One);
+  }
+}
+}
+
+bool SingleSupernodalFactor::FactorNode(
+  int s, float* update, std::vector<int>& relative, float* top, int threads)
+{
   const Supernode node = this->Node(s);
   int columns = node.Columns, below = node.Below, height = columns + below, info = 0;
   float* block = this->Values.data() + node.Offset;
+  const double c = columns, b = below;
+  const double flops = c * c * c / 3.0 + b * c * c + b * b * c;
+  if (threads > 1 && flops >= TiledNodeFlops)
+  {
+    if (!FactorInTiles(columns, height, block, threads))
+    {
+      return false;
+    }
+    if (below > 0)
+    {
+      UpdateInTiles(below, columns, block + columns, height, update, threads);
+      this->Scatter(node, update, relative, top);
+    }
+    return true;
+  }
   spotrf_("L", &columns, block, &height, &info);
   if (info != 0)
   {
@@ -390,8 +491,8 @@ bool SingleSupernodalFactor::FactorNode(
   }
   if (below > 0)
   {
-    strsm_("R", "L", "T", "N", &below, &columns, &one, block, &height, block + columns, &height);
-    ssyrk_("L", "N", &below, &columns, &one, block + columns, &height, &zero, update, &below);
+    strsm_("R", "L", "T", "N", &below, &columns, &One, block, &height, block + columns, &height);
+    ssyrk_("L", "N", &below, &columns, &One, block + columns, &height, &Zero, update, &below);
     this->Scatter(node, update, relative, top);
   }
   return true;

@@ -13,7 +13,11 @@
 // times faster on the ICT face's shell (67k unknowns, 19 million entries in L). A factor of a
 // million entries or more is factored and solved on OpenMP's threads (the machine's cores, or
 // OMP_NUM_THREADS), one part of its tree (whole subtrees) per thread, then the supernodes
-// above them, which makes both faster again (bench/README.md).
+// above them, which makes both faster again; a large supernode (the top's, or any of a factor
+// too small to split) is factored in tiles of columns on those threads. Every BLAS call runs
+// on its caller's thread: OpenBLAS's own threads, whose start and idle spin cost more than
+// they gain on a supernode (4x on a factor of 0.8 million entries), are never woken
+// (bench/README.md, twenty-sixth round).
 #pragma once
 
 #include <cholmod.h>
@@ -73,9 +77,9 @@ private:
   /// that own its rows.
   /// (Into `top`, where given, for the supernodes of the top: their copy at TopOffset.)
   void Scatter(const Supernode& node, const float* update, std::vector<int>& relative, float* top);
-  /// Supernode s's factorization and the scatter of its update (`update` holds it); false
-  /// where a pivot is not positive.
-  bool FactorNode(int s, float* update, std::vector<int>& relative, float* top);
+  /// Supernode s's factorization and the scatter of its update (`update` holds it), a large
+  /// one in tiles on `threads` OpenMP threads; false where a pivot is not positive.
+  bool FactorNode(int s, float* update, std::vector<int>& relative, float* top, int threads);
   /// The supernodes of part `part`, children before parents; updates of the top into `top`.
   bool FactorPart(int part, float* top);
 
