@@ -5,6 +5,7 @@
 // intersection-free while blends that do not touch themselves are unchanged.
 #include "TestShapes.h"
 
+#include "geometry/BoundingVolumeHierarchy.h"
 #include "linalg/HessianAssembly.h"
 #include "springblend/blend/Blend.h"
 #include "springblend/blend/SpringBlender.h"
@@ -18,6 +19,9 @@
 #include <Eigen/Eigenvalues>
 
 #include <map>
+#include <omp.h>
+#include <string>
+#include <tuple>
 
 using namespace springblend;
 
@@ -329,6 +333,114 @@ TEST(SelfContact, KeptPairsGiveWhatAFreshSearchGives)
   EXPECT_GT(t, 0.0);
   EXPECT_LT(t, 0.3 / 0.45);
   EXPECT_EQ(CountSelfIntersections(close.Near + t * (down - close.Near), close.Faces), 0);
+}
+
+TEST(SelfContact, TheSearchesOnAnyNumberOfThreadsFindWhatOneThreadFinds)
+{
+  // Two 60 x 60 sheets (13,924 triangles: the searches run on the process's threads), the
+  // upper one 0.6 dhat above the lower, moved at random by up to 3 dhat: pairs in reach and
+  // crossing triangles. On 1 to 4 OpenMP threads (more than this machine may have): the same
+  // pairs, the crossings in the same order, and the pairs in the same order on any number
+  // above one.
+  const int n = 60;
+  const double dhat = 0.55 / (n - 1);
+  const TwoSheets sheets(n, 0.6 * dhat);
+  std::srand(11);
+  const Points moved = sheets.Near + 3.0 * dhat * Points::Random(sheets.Rest.rows(), 3);
+  const int machine = omp_get_max_threads();
+  const auto keyed = [](std::vector<SelfContactPair> pairs)
+  {
+    std::vector<std::tuple<bool, int, int>> keys;
+    for (const SelfContactPair& pair : pairs)
+    {
+      keys.emplace_back(pair.EdgeEdge, pair.First, pair.Second);
+    }
+    std::sort(keys.begin(), keys.end());
+    return keys;
+  };
+  std::vector<std::pair<int, int>> crossing;
+  std::vector<std::tuple<bool, int, int>> active;
+  std::vector<SelfContactPair> onSeveral;
+  for (int threads = 1; threads <= 4; ++threads)
+  {
+    SCOPED_TRACE(std::to_string(threads) + " threads");
+    omp_set_num_threads(threads);
+    const SelfContactBarrier barrier(sheets.Faces, { sheets.Rest }, dhat, 1.0);
+    const std::vector<SelfContactPair> pairs = barrier.ActivePairs(moved);
+    const std::vector<std::pair<int, int>> crossings =
+      SelfIntersectingTrianglePairs(moved, sheets.Faces);
+    if (threads == 1)
+    {
+      crossing = crossings;
+      active = keyed(pairs);
+      EXPECT_GT(crossing.size(), 0u);
+      EXPECT_GT(active.size(), 0u);
+      continue;
+    }
+    EXPECT_EQ(crossings, crossing);
+    EXPECT_EQ(keyed(pairs), active);
+    if (threads == 2)
+    {
+      onSeveral = pairs;
+    }
+    ASSERT_EQ(pairs.size(), onSeveral.size());
+    for (size_t k = 0; k < pairs.size(); ++k)
+    {
+      EXPECT_EQ(pairs[k].First, onSeveral[k].First);
+      EXPECT_EQ(pairs[k].Second, onSeveral[k].Second);
+      EXPECT_EQ(pairs[k].EdgeEdge, onSeveral[k].EdgeEdge);
+      EXPECT_EQ(pairs[k].Distance, onSeveral[k].Distance);
+    }
+  }
+  omp_set_num_threads(machine);
+}
+
+TEST(BoundingVolumeHierarchy, OnAnyNumberOfThreadsEveryOverlappingPairIsVisitedOnce)
+{
+  // 3,000 random boxes: the pairs visited on 1 to 6 threads are those of the one-thread walk,
+  // each once, each on a thread of the team.
+  std::srand(5);
+  std::vector<Box> boxes(3000);
+  for (Box& box : boxes)
+  {
+    const Eigen::Vector3d corner = Eigen::Vector3d::Random();
+    box.Grow(corner);
+    box.Grow(Eigen::Vector3d(corner + 0.1 * (Eigen::Vector3d::Random() + Eigen::Vector3d::Ones())));
+  }
+  const BoundingVolumeHierarchy tree(boxes);
+  std::map<std::pair<int, int>, int> serial;
+  tree.ForEachOverlappingPair([&](int i, int j) { ++serial[{ std::min(i, j), std::max(i, j) }]; });
+  ASSERT_GT(serial.size(), 1000u);
+  for (const auto& [pair, count] : serial)
+  {
+    ASSERT_EQ(count, 1);
+  }
+  for (int threads = 1; threads <= 6; ++threads)
+  {
+    SCOPED_TRACE(std::to_string(threads) + " threads");
+    std::vector<std::map<std::pair<int, int>, int>> seen(static_cast<size_t>(threads));
+    bool inTeam = true;
+    tree.ForEachOverlappingPairOnThreads(threads,
+      [&](int thread, int i, int j)
+      {
+        if (thread < 0 || thread >= threads)
+        {
+          inTeam = false; // (read after the walk)
+          return;
+        }
+        ++seen[thread][{ std::min(i, j), std::max(i, j) }];
+      });
+    EXPECT_TRUE(inTeam);
+    std::map<std::pair<int, int>, int> all;
+    for (const auto& part : seen)
+    {
+      for (const auto& [pair, count] : part)
+      {
+        all[pair] += count;
+      }
+    }
+    EXPECT_EQ(all, serial);
+  }
 }
 
 /// A long step that sweeps a whole sheet sideways through the other (the swept boxes of its

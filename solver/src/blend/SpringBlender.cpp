@@ -270,18 +270,29 @@ bool SpringBlender::Internals::ResolveSelfContact(const std::vector<double>& wei
   BlendResult& result)
 {
   const SelfContactBarrier* barrier = SelfContactTerm();
-  // The crossings counted on one OpenMP thread while another finds the pairs in reach: two
-  // searches of their own, each about half of the check (ICT face: bench/README.md); one
-  // after the other where OpenMP has one thread (OMP_NUM_THREADS=1, an MPI rank's share).
+  // On two OpenMP threads the crossings are counted on one while the other finds the pairs
+  // in reach: two searches of their own, each about half of the check (ICT face:
+  // bench/README.md). On more, one after the other, each on all of them (a large surface's;
+  // SelfIntersection.cpp, SelfContact.cpp); on one (an MPI rank's share), one after the other.
   std::vector<std::pair<int, int>> crossing;
   std::vector<SelfContactPair> active;
-  const int threads = std::min(2, omp_get_max_threads());
-#pragma omp parallel sections num_threads(threads)
+  const auto cross = [&]
+  { crossing = SelfIntersectingTrianglePairs(result.Coordinates, Network.SurfaceTriangles); };
+  const auto reach = [&] { active = barrier->ActivePairs(result.Coordinates); };
+  if (omp_get_max_threads() == 2)
   {
+#pragma omp parallel sections num_threads(2)
+    {
 #pragma omp section
-    crossing = SelfIntersectingTrianglePairs(result.Coordinates, Network.SurfaceTriangles);
+      cross();
 #pragma omp section
-    active = barrier->ActivePairs(result.Coordinates);
+      reach();
+    }
+  }
+  else
+  {
+    cross();
+    reach();
   }
   double smallest = barrier->Distance();
   for (const SelfContactPair& pair : active)

@@ -407,7 +407,7 @@ void SelfContactBarrier::Generate(int f, int g, Visit& visit) const
 
 template <class Visit>
 void SelfContactBarrier::ForEachCandidateByTree(
-  const Points& points, double reach, Visit&& visit, bool twoThreads) const
+  const Points& points, double reach, Visit&& visit, int threads) const
 {
   std::vector<Box> boxes(Tris.rows());
   for (Eigen::Index t = 0; t < Tris.rows(); ++t)
@@ -437,15 +437,18 @@ void SelfContactBarrier::ForEachCandidateByTree(
       }
     };
   };
-  auto first = narrow(0);
-  if (!twoThreads)
+  std::vector<decltype(narrow(0))> narrows;
+  for (int thread = 0; thread < std::max(1, threads); ++thread)
   {
-    tree.ForEachOverlappingPair([&](int f, int g) { Generate(f, g, first); });
-    return;
+    narrows.push_back(narrow(thread));
   }
-  auto second = narrow(1);
-  tree.ForEachOverlappingPairOnTwoThreads(
-    [&](int thread, int f, int g) { Generate(f, g, thread == 0 ? first : second); });
+  tree.ForEachOverlappingPairOnThreads(
+    threads, [&](int thread, int f, int g) { Generate(f, g, narrows[thread]); });
+}
+
+int SelfContactBarrier::SearchThreads() const
+{
+  return Tris.rows() >= ParallelSearchTriangles ? omp_get_max_threads() : 1;
 }
 
 bool SelfContactBarrier::NearCache(const Points& points) const
@@ -471,15 +474,21 @@ void SelfContactBarrier::UpdateCache(const Points& points) const
   {
     return;
   }
-  // The search on two threads, each with its own list (the order: by the pairs' keys).
-  std::vector<std::pair<std::uint64_t, std::pair<SelfContactPair, double>>> found, second;
+  // The search on the threads, each with its own list (the order: by the pairs' keys).
+  const int threads = SearchThreads();
+  using Found = std::vector<std::pair<std::uint64_t, std::pair<SelfContactPair, double>>>;
+  std::vector<Found> lists(static_cast<size_t>(threads));
   ForEachCandidateByTree(
     points, Dhat + 2.0 * CacheMargin(),
     [&](int thread, const SelfContactPair& pair, const Quad&, const Case&, double, double reach) {
-      (thread == 0 ? found : second).push_back({ PairKey(pair), { pair, reach } });
+      lists[thread].push_back({ PairKey(pair), { pair, reach } });
     },
-    Tris.rows() >= ParallelSearchTriangles);
-  found.insert(found.end(), second.begin(), second.end());
+    threads);
+  Found& found = lists[0];
+  for (size_t t = 1; t < lists.size(); ++t)
+  {
+    found.insert(found.end(), lists[t].begin(), lists[t].end());
+  }
   std::sort(
     found.begin(), found.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   CandidateCache& cache = *Cache;
@@ -502,10 +511,45 @@ void SelfContactBarrier::ForEachCandidate(const Points& points, Visit&& visit, b
   if (!keep && !NearCache(points))
   {
     // A one-off query (the check of a free blend): a search at dhat costs much less than one at
-    // the kept pairs' 2 dhat (bench/README.md).
-    ForEachCandidateByTree(points, Dhat,
-      [&](int, const SelfContactPair& pair, const Quad& x, const Case& c, double squared,
-        double pairReach) { visit(pair, x, c, squared, pairReach); });
+    // the kept pairs' 2 dhat (bench/README.md). On one thread in the tree's order; on several,
+    // each thread's pairs listed, then visited in the order of their keys.
+    const int threads = SearchThreads();
+    if (threads < 2)
+    {
+      ForEachCandidateByTree(
+        points, Dhat,
+        [&](int, const SelfContactPair& pair, const Quad& x, const Case& c, double squared,
+          double pairReach) { visit(pair, x, c, squared, pairReach); },
+        1);
+      return;
+    }
+    struct Candidate
+    {
+      std::uint64_t Key;
+      SelfContactPair Pair;
+      Quad X;
+      Case C;
+      double Squared, Reach;
+    };
+    std::vector<std::vector<Candidate>> lists(static_cast<size_t>(threads));
+    ForEachCandidateByTree(
+      points, Dhat,
+      [&](int thread, const SelfContactPair& pair, const Quad& x, const Case& c, double squared,
+        double pairReach) {
+        lists[thread].push_back({ PairKey(pair), pair, x, c, squared, pairReach });
+      },
+      threads);
+    std::vector<Candidate>& all = lists[0];
+    for (size_t t = 1; t < lists.size(); ++t)
+    {
+      all.insert(all.end(), lists[t].begin(), lists[t].end());
+    }
+    std::sort(
+      all.begin(), all.end(), [](const Candidate& a, const Candidate& b) { return a.Key < b.Key; });
+    for (const Candidate& k : all)
+    {
+      visit(k.Pair, k.X, k.C, k.Squared, k.Reach);
+    }
     return;
   }
   UpdateCache(points);

@@ -57,4 +57,58 @@ int BoundingVolumeHierarchy::Build(int begin, int end)
   return index;
 }
 
+std::vector<std::pair<int, int>> BoundingVolumeHierarchy::Tasks(size_t count) const
+{
+  // Level by level from the root, as SelfPairs and Pairs descend: a node's pairs become its
+  // children's and those across them, a pair of nodes' the pairs of the larger one's children
+  // with the other; a pair whose boxes do not overlap has none.
+  std::vector<std::pair<int, int>> tasks{ { 0, -1 } };
+  while (tasks.size() < count)
+  {
+    std::vector<std::pair<int, int>> next;
+    bool split = false;
+    for (const auto& [m, n] : tasks)
+    {
+      const Node& a = Tree[m];
+      if (n < 0)
+      {
+        if (a.Left < 0)
+        {
+          next.push_back({ m, -1 });
+          continue;
+        }
+        next.insert(next.end(), { { a.Left, -1 }, { a.Right, -1 }, { a.Left, a.Right } });
+        split = true;
+        continue;
+      }
+      const Node& b = Tree[n];
+      if (!a.Bounds.Overlaps(b.Bounds))
+      {
+        split = true;
+        continue;
+      }
+      if (a.Left < 0 && b.Left < 0)
+      {
+        next.push_back({ m, n });
+      }
+      else if (b.Left < 0 || (a.Left >= 0 && a.End - a.Begin >= b.End - b.Begin))
+      {
+        next.insert(next.end(), { { a.Left, n }, { a.Right, n } });
+        split = true;
+      }
+      else
+      {
+        next.insert(next.end(), { { m, b.Left }, { m, b.Right } });
+        split = true;
+      }
+    }
+    tasks.swap(next);
+    if (!split)
+    {
+      break;
+    }
+  }
+  return tasks;
+}
+
 } // namespace springblend

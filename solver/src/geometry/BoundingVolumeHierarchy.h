@@ -65,40 +65,36 @@ public:
     return Tree.empty() || SelfPairs(0, visit);
   }
 
-  /// The same on up to two OpenMP threads: `visit(thread, i, j)`, thread 0 for the pairs
-  /// within the root's first half, 1 for those within its second half and across (each
-  /// thread's calls one after the other).
+  /// The same on `threads` OpenMP threads: `visit(thread, i, j)`, `thread` the OpenMP
+  /// thread's number (each thread's calls one after the other). The top of the tree is cut
+  /// into tasks, subtrees and pairs of subtrees whose boxes overlap (TasksPerThread per thread
+  /// where the tree has that many), dealt to the threads as they come free.
   template <class Visit>
-  void ForEachOverlappingPairOnTwoThreads(Visit&& visit) const
+  void ForEachOverlappingPairOnThreads(int threads, Visit&& visit) const
   {
     if (Tree.empty())
     {
       return;
     }
-    const auto on = [&](int thread)
+    const std::vector<std::pair<int, int>> tasks = threads > 1
+      ? Tasks(static_cast<size_t>(TasksPerThread * threads))
+      : std::vector<std::pair<int, int>>{ { 0, -1 } };
+#pragma omp parallel for num_threads(std::max(1, threads)) schedule(dynamic, 1)
+    for (int t = 0; t < static_cast<int>(tasks.size()); ++t)
     {
-      return [&visit, thread](int i, int j)
+      const int thread = omp_get_thread_num();
+      auto on = [&visit, thread](int i, int j)
       {
         visit(thread, i, j);
         return true;
       };
-    };
-    auto first = on(0);
-    const Node& root = Tree[0];
-    if (root.Left < 0)
-    {
-      SelfPairs(0, first);
-      return;
-    }
-    auto second = on(1);
-#pragma omp parallel sections num_threads(std::min(2, omp_get_max_threads()))
-    {
-#pragma omp section
-      SelfPairs(root.Left, first);
-#pragma omp section
+      if (tasks[t].second < 0)
       {
-        SelfPairs(root.Right, second);
-        Pairs(root.Left, root.Right, second);
+        SelfPairs(tasks[t].first, on);
+      }
+      else
+      {
+        Pairs(tasks[t].first, tasks[t].second, on);
       }
     }
   }
@@ -122,6 +118,10 @@ public:
 
 private:
   int Build(int begin, int end);
+  /// At least `count` tasks where the tree has them: (n, -1) for the pairs within node n,
+  /// (m, n) for those across nodes m and n; together every overlapping pair, once.
+  std::vector<std::pair<int, int>> Tasks(size_t count) const;
+  static constexpr int TasksPerThread = 8;
 
   template <class Visit>
   bool SelfPairs(int n, Visit& visit) const

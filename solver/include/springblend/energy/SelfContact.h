@@ -153,12 +153,13 @@ private:
   bool ForEachCandidateSwept(const Points& from, const Points& to, Reachable reachable,
     Visit&& visit, std::int64_t budget) const;
   /// Calls `visit(thread, ...)` as ForEachCandidate for the pairs closer than `reach` (passed
-  /// on: the pair's own, at most `reach`), by the box tree, every time; with `twoThreads` on
-  /// up to two OpenMP threads (thread 0 or 1; each thread's calls one after the other), else
-  /// on this one (thread 0).
+  /// on: the pair's own, at most `reach`), by the box tree, every time, on `threads` OpenMP
+  /// threads (`thread` the OpenMP thread's number; each thread's calls one after the other).
   template <class Visit>
-  void ForEachCandidateByTree(
-    const Points& points, double reach, Visit&& visit, bool twoThreads = false) const;
+  void ForEachCandidateByTree(const Points& points, double reach, Visit&& visit, int threads) const;
+  /// The threads a search over the surface's triangles takes: the process's OpenMP threads
+  /// from ParallelSearchTriangles triangles on, else one.
+  int SearchThreads() const;
   template <class Visit>
   void Generate(int f, int g, Visit& visit) const;
   /// The kept pairs (Cache), made anew at `points` unless they were made within
