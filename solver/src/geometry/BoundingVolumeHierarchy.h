@@ -121,6 +121,8 @@ private:
   /// At least `count` tasks where the tree has them: (n, -1) for the pairs within node n,
   /// (m, n) for those across nodes m and n; together every overlapping pair, once.
   std::vector<std::pair<int, int>> Tasks(size_t count) const;
+  /// Tasks per thread: the tasks' sizes differ (a subtree's pairs against a pair of distant
+  /// subtrees'), so several per thread, dealt as threads come free, even out their loads.
   static constexpr int TasksPerThread = 8;
 
   template <class Visit>
