@@ -25,10 +25,6 @@ using distance::Case;
 using distance::Jet;
 using Quad = std::array<Eigen::Vector3d, 4>;
 
-/// The kept pairs are searched on two threads from this many triangles on: below it the
-/// second thread's start costs about what it saves, or more (icospheres: bench/README.md).
-constexpr Eigen::Index ParallelSearchTriangles = 10000;
-
 /// The fraction of a pair's starting distance the step bound lets it come to (IPC's s).
 constexpr double BoundGap = 0.1;
 
@@ -448,7 +444,7 @@ void SelfContactBarrier::ForEachCandidateByTree(
 
 int SelfContactBarrier::SearchThreads() const
 {
-  return Tris.rows() >= ParallelSearchTriangles ? omp_get_max_threads() : 1;
+  return BoundingVolumeHierarchy::ThreadsFor(Tris.rows());
 }
 
 bool SelfContactBarrier::NearCache(const Points& points) const
@@ -484,11 +480,7 @@ void SelfContactBarrier::UpdateCache(const Points& points) const
       lists[thread].push_back({ PairKey(pair), { pair, reach } });
     },
     threads);
-  Found& found = lists[0];
-  for (size_t t = 1; t < lists.size(); ++t)
-  {
-    found.insert(found.end(), lists[t].begin(), lists[t].end());
-  }
+  Found found = BoundingVolumeHierarchy::Joined(lists);
   std::sort(
     found.begin(), found.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   CandidateCache& cache = *Cache;
@@ -539,11 +531,7 @@ void SelfContactBarrier::ForEachCandidate(const Points& points, Visit&& visit, b
         lists[thread].push_back({ PairKey(pair), pair, x, c, squared, pairReach });
       },
       threads);
-    std::vector<Candidate>& all = lists[0];
-    for (size_t t = 1; t < lists.size(); ++t)
-    {
-      all.insert(all.end(), lists[t].begin(), lists[t].end());
-    }
+    std::vector<Candidate> all = BoundingVolumeHierarchy::Joined(lists);
     std::sort(
       all.begin(), all.end(), [](const Candidate& a, const Candidate& b) { return a.Key < b.Key; });
     for (const Candidate& k : all)

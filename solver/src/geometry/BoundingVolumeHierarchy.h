@@ -65,6 +65,13 @@ public:
     return Tree.empty() || SelfPairs(0, visit);
   }
 
+  /// The threads a pair search over `primitives` primitives takes: the process's OpenMP
+  /// threads from ParallelPrimitives on, else one.
+  static int ThreadsFor(Eigen::Index primitives)
+  {
+    return primitives >= ParallelPrimitives ? std::max(1, omp_get_max_threads()) : 1;
+  }
+
   /// The same on `threads` OpenMP threads: `visit(thread, i, j)`, `thread` the OpenMP
   /// thread's number (each thread's calls one after the other). The top of the tree is cut
   /// into tasks, subtrees and pairs of subtrees whose boxes overlap (TasksPerThread per thread
@@ -99,6 +106,18 @@ public:
     }
   }
 
+  /// The lists a search on threads kept, one per thread, joined into the first (moved out).
+  template <class T>
+  static std::vector<T> Joined(std::vector<std::vector<T>>& lists)
+  {
+    std::vector<T> all = std::move(lists.front());
+    for (size_t t = 1; t < lists.size(); ++t)
+    {
+      all.insert(all.end(), lists[t].begin(), lists[t].end());
+    }
+    return all;
+  }
+
   struct Node
   {
     Box Bounds;
@@ -117,6 +136,10 @@ public:
   }
 
 private:
+  /// Pair searches run on the process's threads from this many primitives on: below it a
+  /// thread's start costs about what it saves, or more (icospheres: bench/README.md).
+  static constexpr Eigen::Index ParallelPrimitives = 10000;
+
   int Build(int begin, int end);
   /// At least `count` tasks where the tree has them: (n, -1) for the pairs within node n,
   /// (m, n) for those across nodes m and n; together every overlapping pair, once.

@@ -9,16 +9,11 @@
 
 #include <algorithm>
 
-#include <omp.h>
-
 namespace springblend
 {
 
 namespace
 {
-/// The crossing search runs on the process's threads from this many triangles on (below it a
-/// thread's start costs about what it saves, as for the self-contact search).
-constexpr Eigen::Index ParallelTriangles = 10000;
 
 /// The sign of the volume of (a, b, c, d): > 0, 0 or < 0, with a floating-point filter
 /// (Shewchuk's static bound): a determinant within the rounding error is 0.
@@ -241,9 +236,8 @@ std::vector<std::pair<int, int>> SelfIntersectingTrianglePairs(
   const Points& points, const Triangles& triangles)
 {
   const BoundingVolumeHierarchy tree = TriangleTree(points, triangles, 0.0);
-  // On the process's OpenMP threads from ParallelTriangles on, each with its own list.
-  const int threads =
-    triangles.rows() >= ParallelTriangles ? std::max(1, omp_get_max_threads()) : 1;
+  // On the process's OpenMP threads for a large surface, each with its own list.
+  const int threads = BoundingVolumeHierarchy::ThreadsFor(triangles.rows());
   std::vector<std::vector<std::pair<int, int>>> lists(static_cast<size_t>(threads));
   tree.ForEachOverlappingPairOnThreads(threads,
     [&](int thread, int f, int g)
@@ -253,13 +247,9 @@ std::vector<std::pair<int, int>> SelfIntersectingTrianglePairs(
         lists[thread].emplace_back(std::min(f, g), std::max(f, g));
       }
     });
-  std::vector<std::pair<int, int>>& pairs = lists[0];
-  for (size_t t = 1; t < lists.size(); ++t)
-  {
-    pairs.insert(pairs.end(), lists[t].begin(), lists[t].end());
-  }
+  std::vector<std::pair<int, int>> pairs = BoundingVolumeHierarchy::Joined(lists);
   std::sort(pairs.begin(), pairs.end());
-  return std::move(pairs);
+  return pairs;
 }
 
 int CountSelfIntersections(const Points& points, const Triangles& triangles)

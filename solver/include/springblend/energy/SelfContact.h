@@ -157,8 +157,8 @@ private:
   /// threads (`thread` the OpenMP thread's number; each thread's calls one after the other).
   template <class Visit>
   void ForEachCandidateByTree(const Points& points, double reach, Visit&& visit, int threads) const;
-  /// The threads a search over the surface's triangles takes: the process's OpenMP threads
-  /// from ParallelSearchTriangles triangles on, else one.
+  /// The threads a search over the surface's triangles takes
+  /// (BoundingVolumeHierarchy::ThreadsFor).
   int SearchThreads() const;
   template <class Visit>
   void Generate(int f, int g, Visit& visit) const;
