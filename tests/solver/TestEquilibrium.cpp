@@ -371,6 +371,28 @@ TEST(Equilibrium, FactoredQuasiNewtonRefactorsWhenSlowAndReusesTheFactorOtherwis
   EXPECT_GE(refactored.Factorizations, 1) << "no factorization at the start of a far solve";
 }
 
+TEST(Equilibrium, FactoredQuasiNewtonFinishesWithAFactorWhoseGradientFallsFastEnough)
+{
+  // A sweep's step (from one blend's equilibrium to the next's, refactored at its start): past
+  // RefactorQuasiNewtonIterations its gradient, falling at the rate it has fallen with this
+  // factor, reaches its tolerance within as many more iterations, so it is finished with this
+  // factor (a residual rule alone, within 5 x the tolerance, refactors it); the slow solve of
+  // FactoredQuasiNewtonRefactorsWhenSlow... is refactored.
+  const Fixture ball = MakeBall();
+  EquilibriumSolver solver(ball.Network);
+  EquilibriumOptions options;
+  options.Method = EquilibriumMethod::FactoredQuasiNewton;
+  options.Tuning.RefactorQuasiNewtonIterations = 3;
+  const Eigen::VectorXd rest = ball.Network.Lengths(Perturbed(ball.Rest, 0.05, 41));
+  const Eigen::VectorXd other = ball.Network.Lengths(Perturbed(ball.Rest, 0.05, 44));
+  Points points = ball.Rest;
+  ASSERT_TRUE(solver.Solve(rest, points, options).Converged);
+  const EquilibriumReport step = solver.Solve(0.7 * rest + 0.3 * other, points, options);
+  ASSERT_TRUE(step.Converged);
+  EXPECT_GT(step.Iterations, 4) << "converged before the rule applies";
+  EXPECT_EQ(step.Factorizations, 1);
+}
+
 TEST(Equilibrium, PreparedSolverGivesTheSameEquilibrium)
 {
   // Prepare makes the kept factor's analysis ahead of the first solve: the solve then only

@@ -7,6 +7,7 @@
 #include "equilibrium/LineSearch.h"
 #include "geometry/RigidMotion.h"
 
+#include <cmath>
 #include <vector>
 
 namespace springblend
@@ -18,13 +19,12 @@ namespace
 /// StaleFactorStep or less, after the first step from a factor, refactor at the next iteration.
 constexpr double StaleFactorStep = 0.125;
 constexpr int StaleFactorCuts = 2;
-/// ... and after RefactorQuasiNewtonIterations with one factor, refactor unless the gradient
-/// is within this many times its tolerance: that close, a few more iterations cost less than a
-/// factorization (it saved some on the ICT face's sweep, none on the finger's or the cactus's;
-/// bench/README.md). The same threshold decides RefactorAtStart. It was 100 while the residual
-/// was measured against the springs' force scale alone; the default area term's stiffness (15
-/// times theirs) now sets that scale, and 5 keeps the same starts refactoring (the cactus
-/// sweep's steps kept their old factor at 20 and took three times the iterations).
+/// RefactorAtStart: a solve whose gradient starts within this many times its tolerance goes on
+/// with the factor it has (that close, a few more iterations cost less than a factorization).
+/// It was 100 while the residual was measured against the springs' force scale alone; the
+/// default area term's stiffness (15 times theirs) now sets that scale, and 5 keeps the same
+/// starts refactoring (the cactus sweep's steps kept their old factor at 20 and took three
+/// times the iterations).
 constexpr double FinishWithFactorResidual = 5.0;
 /// A solve whose gradient has not fallen tenfold in StallWindow iterations has stalled (L-BFGS
 /// crawling against a term its pairs do not learn, as a stiff volume term): it stops, and
@@ -40,9 +40,10 @@ constexpr int QuasiNewtonPairs = 10;
 
 /// When FactoredQuasiNewton makes a new factor: where it has none fit for the solve (none kept,
 /// or one made for other rest lengths and points: RefactorAtStart), after
-/// RefactorQuasiNewtonIterations with one factor unless the gradient is nearly at its tolerance,
-/// and after StaleFactorCuts cut steps in a row (a factor that no longer models the energy here:
-/// a jaw that turned).
+/// RefactorQuasiNewtonIterations with one factor unless the gradient, falling at the rate it has
+/// fallen since that factor was made, reaches its tolerance within as many more, and after
+/// StaleFactorCuts cut steps in a row (a factor that no longer models the energy here: a jaw
+/// that turned).
 class FactorSchedule
 {
 public:
@@ -58,22 +59,25 @@ public:
   bool Due(int iteration, double residual)
   {
     ++this->Since;
-    const double close = FinishWithFactorResidual * this->Options.GradientTolerance;
     if (iteration == 0 && this->Options.Tuning.RefactorAtStart && !this->KeptIsNear &&
-      residual >= close)
+      residual >= FinishWithFactorResidual * this->Options.GradientTolerance)
     {
       this->Need = true;
     }
-    const bool nearlyConverged =
-      residual < close && this->Since <= 2 * this->Options.Tuning.RefactorQuasiNewtonIterations;
+    if (iteration == 0)
+    {
+      this->FactorResidual = residual; // a kept factor's rate counts from this solve's start
+    }
     return this->Need ||
-      (this->Since > this->Options.Tuning.RefactorQuasiNewtonIterations && !nearlyConverged);
+      (this->Since > this->Options.Tuning.RefactorQuasiNewtonIterations && !WithinReach(residual));
   }
 
-  void Refactored()
+  /// A factor was made where the gradient's residual is `residual`.
+  void Refactored(double residual)
   {
     this->Need = false;
     this->Since = 1;
+    this->FactorResidual = residual;
   }
 
   /// After a line search that took `step` of the direction.
@@ -84,11 +88,33 @@ public:
   }
 
 private:
+  /// Whether the gradient's residual, falling geometrically at the rate it has fallen over the
+  /// Since - 1 iterations with this factor, reaches GradientTolerance within another
+  /// RefactorQuasiNewtonIterations. A factor that converges linearly but steadily (a large
+  /// network's step against the stiff area term) is worth finishing with: a factorization of a
+  /// large network costs tens of its iterations (bench/README.md).
+  bool WithinReach(double residual) const
+  {
+    const double tolerance = this->Options.GradientTolerance;
+    if (residual < tolerance)
+    {
+      return true;
+    }
+    if (!(residual < this->FactorResidual) || this->Since < 2)
+    {
+      return false; // no progress with this factor
+    }
+    const double perIteration = std::log(residual / this->FactorResidual) / (this->Since - 1);
+    return std::log(tolerance / residual) / perIteration <=
+      this->Options.Tuning.RefactorQuasiNewtonIterations;
+  }
+
   const EquilibriumOptions& Options;
   bool Need;
   bool KeptIsNear;
   int Since = 0;    // iterations with the current factor
   int CutSteps = 0; // line searches in a row that cut the step to StaleFactorStep or less
+  double FactorResidual = 0.0; // the residual where the current factor's iterations began
 };
 
 /// Whether the gradient has not fallen tenfold over the last StallWindow iterations.
@@ -231,7 +257,7 @@ EquilibriumReport EquilibriumSolver::Internals::MinimizeQuasiNewton(
         break; // not converged: Minimize goes on with truncated Newton
       }
       bfgs.Clear();
-      schedule.Refactored();
+      schedule.Refactored(report.Residual);
     }
     Eigen::VectorXd step = bfgs.Direction(g);
     if (rigidlyInvariant)

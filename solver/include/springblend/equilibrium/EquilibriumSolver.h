@@ -81,8 +81,10 @@ struct EquilibriumTuning
   /// (bench/README.md, seventeenth round). 0: the unknowns alone decide.
   double MultigridFactorEntries = 8e8;
   /// FactoredQuasiNewton: a solve that has taken this many iterations since its last
-  /// factorization refactors at its current point and starts its memory again (fewer: more
-  /// factorizations; more: more iterations; both slower on the finger and cactus sweeps).
+  /// factorization refactors at its current point and starts its memory again, unless its
+  /// gradient, falling at the rate it has fallen with this factor, reaches its tolerance
+  /// within as many more (fewer: more factorizations; more: more iterations; both slower on
+  /// the finger and cactus sweeps).
   int RefactorQuasiNewtonIterations = 12;
   /// FactoredQuasiNewton: a solve that starts with its gradient above 5 x GradientTolerance
   /// factors at its start point instead of going on with a factor kept from an earlier solve
