@@ -2,6 +2,7 @@
 // SpringBlend solver: the area term's energy, gradient and Hessian.
 #include "springblend/energy/AreaTerm.h"
 
+#include "energy/SumOnThreads.h"
 #include "energy/TetrahedronDerivatives.h" // Cross
 
 #include <Eigen/Dense>
@@ -104,26 +105,25 @@ AreaTerm::AreaTerm(
 
 double AreaTerm::Energy(const Points& points, Eigen::VectorXd* gradient) const
 {
-  double energy = 0.0;
-  for (Eigen::Index f = 0; f < Tris.rows(); ++f)
-  {
-    if (Weights[f] == 0.0)
+  return SumOnThreads(Tris.rows(), gradient,
+    [&](Eigen::Index f, Eigen::VectorXd* g)
     {
-      continue;
-    }
-    const Triangle triangle(points, Tris, f);
-    const double excess = triangle.Area() - RestAreas[f];
-    energy += 0.5 * Weights[f] * excess * excess;
-    if (gradient)
-    {
-      const std::array<Eigen::Vector3d, 3> g = triangle.Gradient();
-      for (int c = 0; c < 3; ++c)
+      if (Weights[f] == 0.0)
       {
-        gradient->segment<3>(3 * triangle.Ids[c]) += Weights[f] * excess * g[c];
+        return 0.0;
       }
-    }
-  }
-  return energy;
+      const Triangle triangle(points, Tris, f);
+      const double excess = triangle.Area() - RestAreas[f];
+      if (g)
+      {
+        const std::array<Eigen::Vector3d, 3> corners = triangle.Gradient();
+        for (int c = 0; c < 3; ++c)
+        {
+          g->segment<3>(3 * triangle.Ids[c]) += Weights[f] * excess * corners[c];
+        }
+      }
+      return 0.5 * Weights[f] * excess * excess;
+    });
 }
 
 void AreaTerm::AddHessian(const Points& points, bool project, HessianSink& add) const

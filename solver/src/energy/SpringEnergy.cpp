@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "springblend/energy/SpringEnergy.h"
 
+#include "energy/SumOnThreads.h"
+
 #include <algorithm>
 
 namespace springblend
@@ -13,24 +15,23 @@ double SpringEnergy(const SpringNetwork& network, const Eigen::VectorXd& restLen
   {
     gradient->setZero(3 * points.rows());
   }
-  double energy = 0.0;
-  for (Eigen::Index s = 0; s < network.Ends.rows(); ++s)
-  {
-    const int i = network.Ends(s, 0);
-    const int j = network.Ends(s, 1);
-    const Eigen::Vector3d d = points.row(i) - points.row(j);
-    const double length = d.norm();
-    const double stretch = length - restLengths[s];
-    const double k = network.Stiffness[s];
-    energy += 0.5 * k * stretch * stretch;
-    if (gradient && length > 0.0)
+  return SumOnThreads(network.Ends.rows(), gradient,
+    [&](Eigen::Index s, Eigen::VectorXd* g)
     {
-      const Eigen::Vector3d force = (k * stretch / length) * d;
-      gradient->segment<3>(3 * i) += force;
-      gradient->segment<3>(3 * j) -= force;
-    }
-  }
-  return energy;
+      const int i = network.Ends(s, 0);
+      const int j = network.Ends(s, 1);
+      const Eigen::Vector3d d = points.row(i) - points.row(j);
+      const double length = d.norm();
+      const double stretch = length - restLengths[s];
+      const double k = network.Stiffness[s];
+      if (g && length > 0.0)
+      {
+        const Eigen::Vector3d force = (k * stretch / length) * d;
+        g->segment<3>(3 * i) += force;
+        g->segment<3>(3 * j) -= force;
+      }
+      return 0.5 * k * stretch * stretch;
+    });
 }
 
 Eigen::Matrix3d SpringHessianBlock(

@@ -2,6 +2,7 @@
 // SpringBlend solver: the volume term's energy, gradient and Hessian.
 #include "springblend/energy/VolumeTerm.h"
 
+#include "energy/SumOnThreads.h"
 #include "energy/TetrahedronDerivatives.h"
 
 #include <Eigen/Dense>
@@ -30,22 +31,21 @@ VolumeTerm::VolumeTerm(
 
 double VolumeTerm::Energy(const Points& points, Eigen::VectorXd* gradient) const
 {
-  double energy = 0.0;
-  for (Eigen::Index t = 0; t < Tets.rows(); ++t)
-  {
-    const Tet tet(points, Tets, t);
-    const double excess = tet.Volume() - RestVolumes[t];
-    energy += 0.5 * Weights[t] * excess * excess;
-    if (gradient)
+  return SumOnThreads(Tets.rows(), gradient,
+    [&](Eigen::Index t, Eigen::VectorXd* g)
     {
-      const std::array<Eigen::Vector3d, 4> g = tet.Gradient();
-      for (int c = 0; c < 4; ++c)
+      const Tet tet(points, Tets, t);
+      const double excess = tet.Volume() - RestVolumes[t];
+      if (g)
       {
-        gradient->segment<3>(3 * tet.Ids[c]) += Weights[t] * excess * g[c];
+        const std::array<Eigen::Vector3d, 4> corners = tet.Gradient();
+        for (int c = 0; c < 4; ++c)
+        {
+          g->segment<3>(3 * tet.Ids[c]) += Weights[t] * excess * corners[c];
+        }
       }
-    }
-  }
-  return energy;
+      return 0.5 * Weights[t] * excess * excess;
+    });
 }
 
 void VolumeTerm::AddHessian(const Points& points, bool project, HessianSink& add) const
