@@ -98,11 +98,11 @@ Eigen::Matrix<int, Eigen::Dynamic, Columns, Eigen::RowMajor> RandomCells(
 
 TEST(SumOnThreads, OnAnyNumberOfThreadsTheEnergiesAndGradientsAreTheOneThreadOnes)
 {
-  // More springs, tets and triangles than two threads' shares (SumOnThreads.h), between random
-  // points: each term's energy and gradient on 2-4 threads are its one-thread ones to rounding,
-  // and the same on every call with as many threads.
+  // More springs, tets and triangles than four threads' shares (SumOnThreads.h), between
+  // random points: each term's energy and gradient on 2-4 threads are its one-thread ones to
+  // rounding, and the same on every call with as many threads, and inside a parallel region.
   const int points = 20000;
-  const Eigen::Index items = 3 * ItemsPerThread;
+  const Eigen::Index items = 4 * ItemsPerThread;
   std::mt19937 random(11);
   std::uniform_real_distribution<double> coordinate(-1.0, 1.0);
   Points source(points, 3), x(points, 3);
@@ -142,7 +142,20 @@ TEST(SumOnThreads, OnAnyNumberOfThreadsTheEnergiesAndGradientsAreTheOneThreadOne
     EXPECT_LT((g - serialGradient).norm(), 1e-12 * serialGradient.norm());
     EXPECT_EQ(evaluate(again), e);
     EXPECT_EQ(again, g);
-    EXPECT_EQ(SpringEnergy(network, rest, x), e[0]); // without the gradient
+    // Without the gradient.
+    EXPECT_EQ(SpringEnergy(network, rest, x), e[0]);
+    EXPECT_EQ(volume.Energy(x, nullptr), e[1]);
+    EXPECT_EQ(area.Energy(x, nullptr), e[2]);
+    // Inside a parallel region (one thread runs every share): the same sums.
+    Eigen::VectorXd nested;
+    Eigen::Vector3d n;
+#pragma omp parallel num_threads(2)
+    {
+#pragma omp single
+      n = evaluate(nested);
+    }
+    EXPECT_EQ(n, e);
+    EXPECT_EQ(nested, g);
   }
   omp_set_num_threads(machine);
 }

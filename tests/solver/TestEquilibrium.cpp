@@ -346,7 +346,7 @@ TEST(Equilibrium, FactoredQuasiNewtonRefactorsWhenSlowAndReusesTheFactorOtherwis
   ASSERT_TRUE(large.Converged);
   EXPECT_GT(large.Iterations, 3);
   EXPECT_GE(large.Factorizations, 2) << "no refactorization after 3 iterations";
-  // The small change starts near its equilibrium (gradient within 100x its tolerance): the
+  // The small change starts near its equilibrium (gradient within 5x its tolerance): the
   // kept factor is reused, with or without RefactorAtStart.
   const Eigen::VectorXd nearby = rest * (1.0 + 1e-7);
   const EquilibriumReport small = solver.Solve(nearby, points, options);
@@ -361,7 +361,7 @@ TEST(Equilibrium, FactoredQuasiNewtonRefactorsWhenSlowAndReusesTheFactorOtherwis
   ASSERT_TRUE(kept.Converged);
   EXPECT_EQ(kept.Factorizations, 0) << "RefactorAtStart off still factored";
   // With it too, where the kept factor was made for rest lengths within KeptFactorRestChange
-  // (0.1 %) of these (a nudge: here 2e-4, its gradient above 100x its tolerance).
+  // (0.1 %) of these (a nudge: here 2e-4, its gradient above 5x its tolerance).
   Points nudged = points;
   const EquilibriumReport nudge = solver.Solve(rest * (1.0 + 2e-4), nudged, options);
   ASSERT_TRUE(nudge.Converged);

@@ -21,11 +21,14 @@ constexpr double StaleFactorStep = 0.125;
 constexpr int StaleFactorCuts = 2;
 /// RefactorAtStart: a solve whose gradient starts within this many times its tolerance goes on
 /// with the factor it has (that close, a few more iterations cost less than a factorization).
-/// It was 100 while the residual was measured against the springs' force scale alone; the
-/// default area term's stiffness (15 times theirs) now sets that scale, and 5 keeps the same
-/// starts refactoring (the cactus sweep's steps kept their old factor at 20 and took three
-/// times the iterations).
-constexpr double FinishWithFactorResidual = 5.0;
+/// 5 with the area term's force scale keeps the starts refactoring that need it (the cactus
+/// sweep's steps kept their old factor at 20 and took three times the iterations;
+/// bench/README.md).
+constexpr double KeepFactorAtStartResidual = 5.0;
+/// A factor is kept at most this many times RefactorQuasiNewtonIterations however fast its
+/// gradient fell: the rate since the factor was made, its first fast iterations included, can
+/// hide a stall near the tolerance (the 64k bar's steps kept one factor for up to 26).
+constexpr int MaxKeptFactorHorizons = 4;
 /// A solve whose gradient has not fallen tenfold in StallWindow iterations has stalled (L-BFGS
 /// crawling against a term its pairs do not learn, as a stiff volume term): it stops, and
 /// Minimize goes on by truncated Newton from where it got.
@@ -60,7 +63,7 @@ public:
   {
     ++this->Since;
     if (iteration == 0 && this->Options.Tuning.RefactorAtStart && !this->KeptIsNear &&
-      residual >= FinishWithFactorResidual * this->Options.GradientTolerance)
+      residual >= KeepFactorAtStartResidual * this->Options.GradientTolerance)
     {
       this->Need = true;
     }
@@ -68,8 +71,10 @@ public:
     {
       this->FactorResidual = residual; // a kept factor's rate counts from this solve's start
     }
+    const int horizon = this->Options.Tuning.RefactorQuasiNewtonIterations;
     return this->Need ||
-      (this->Since > this->Options.Tuning.RefactorQuasiNewtonIterations && !WithinReach(residual));
+      (this->Since > horizon &&
+        (this->Since > MaxKeptFactorHorizons * horizon || !WithinReach(residual)));
   }
 
   /// A factor was made where the gradient's residual is `residual`.

@@ -84,7 +84,7 @@ struct EquilibriumTuning
   /// factorization refactors at its current point and starts its memory again, unless its
   /// gradient, falling at the rate it has fallen with this factor, reaches its tolerance
   /// within as many more (fewer: more factorizations; more: more iterations; both slower on
-  /// the finger and cactus sweeps).
+  /// the finger and cactus sweeps, measured before the rate's rule, which this also sizes).
   int RefactorQuasiNewtonIterations = 12;
   /// FactoredQuasiNewton: a solve that starts with its gradient above 5 x GradientTolerance
   /// factors at its start point instead of going on with a factor kept from an earlier solve
