@@ -27,6 +27,22 @@ Fixture MakeBall()
   return springblend_test::MakeBall(2, { 1.0, 0.1 });
 }
 
+/// L-BFGS on the kept factor, refactored after 3 iterations with one factor (unless its
+/// gradient reaches its tolerance within 3 more).
+EquilibriumOptions FactoredEveryThree()
+{
+  EquilibriumOptions options;
+  options.Method = EquilibriumMethod::FactoredQuasiNewton;
+  options.Tuning.RefactorQuasiNewtonIterations = 3;
+  return options;
+}
+
+/// The ball's spring lengths with its points moved by up to 5 % (`seed`).
+Eigen::VectorXd PerturbedRestLengths(const Fixture& ball, unsigned seed)
+{
+  return ball.Network.Lengths(Perturbed(ball.Rest, 0.05, seed));
+}
+
 } // namespace
 
 class EquilibriumModes : public ::testing::TestWithParam<HessianMode>
@@ -337,10 +353,8 @@ TEST(Equilibrium, FactoredQuasiNewtonRefactorsWhenSlowAndReusesTheFactorOtherwis
   // RefactorQuasiNewtonIterations; the next, small change reuses the factor (no new one).
   const Fixture ball = MakeBall();
   EquilibriumSolver solver(ball.Network);
-  EquilibriumOptions options;
-  options.Method = EquilibriumMethod::FactoredQuasiNewton;
-  options.Tuning.RefactorQuasiNewtonIterations = 3;
-  const Eigen::VectorXd rest = ball.Network.Lengths(Perturbed(ball.Rest, 0.05, 41));
+  const EquilibriumOptions options = FactoredEveryThree();
+  const Eigen::VectorXd rest = PerturbedRestLengths(ball, 41);
   Points points = Perturbed(ball.Rest, 0.2, 42);
   const EquilibriumReport large = solver.Solve(rest, points, options);
   ASSERT_TRUE(large.Converged);
@@ -380,11 +394,9 @@ TEST(Equilibrium, FactoredQuasiNewtonFinishesWithAFactorWhoseGradientFallsFastEn
   // FactoredQuasiNewtonRefactorsWhenSlow... is refactored.
   const Fixture ball = MakeBall();
   EquilibriumSolver solver(ball.Network);
-  EquilibriumOptions options;
-  options.Method = EquilibriumMethod::FactoredQuasiNewton;
-  options.Tuning.RefactorQuasiNewtonIterations = 3;
-  const Eigen::VectorXd rest = ball.Network.Lengths(Perturbed(ball.Rest, 0.05, 41));
-  const Eigen::VectorXd other = ball.Network.Lengths(Perturbed(ball.Rest, 0.05, 44));
+  const EquilibriumOptions options = FactoredEveryThree();
+  const Eigen::VectorXd rest = PerturbedRestLengths(ball, 41);
+  const Eigen::VectorXd other = PerturbedRestLengths(ball, 44);
   Points points = ball.Rest;
   ASSERT_TRUE(solver.Solve(rest, points, options).Converged);
   const EquilibriumReport step = solver.Solve(0.7 * rest + 0.3 * other, points, options);
