@@ -28,6 +28,7 @@ add_library(springblend_solver STATIC
   src/equilibrium/NewtonIterations.cpp
   src/equilibrium/QuasiNewton.cpp
   src/network/Embedding.cpp
+  src/network/Neighbourhood.cpp
   src/network/ShapeValidation.cpp
   src/network/ShellNetwork.cpp
   src/network/Tetrahedralize.cpp

@@ -4,8 +4,10 @@
 // loses it.
 #include "TestShapes.h"
 
+#include "network/Neighbourhood.h"
 #include "springblend/blend/Blend.h"
 #include "springblend/blend/SpringBlender.h"
+#include "springblend/energy/VolumeTerm.h"
 #include "springblend/geometry/Geometry.h"
 #include "springblend/geometry/SelfIntersection.h"
 #include "springblend/network/Embedding.h"
@@ -424,6 +426,73 @@ TEST(Embedding, TheEquilibriumUndoesTheHarmonicMapsInversions)
   EXPECT_TRUE(embedding.Report.Converged);
   EXPECT_GT(embedding.HarmonicInvertedTets, 0);
   EXPECT_EQ(embedding.InvertedTets, 0);
+}
+
+TEST(Embedding, ASolveOverTheNeighbourhoodOfItsFreePointsIsTheSolveOverTheNetwork)
+{
+  // The untangling's solves: a slab of a bar's interior points free, pulled by springs whose
+  // rest lengths changed and by a volume term; the solve over their neighbourhood (the springs
+  // and tets that touch them) ends where the one over the whole network does, in as many
+  // iterations, and leaves every other point where it was.
+  const springblend_test::Surface bar = springblend_test::MakeBar(12, 48, 8.0, 1.0, 0.0);
+  const TetMesh mesh = Tetrahedralize(bar.Points, bar.Triangles);
+  const SpringNetwork network = BuildVolumetricNetwork(static_cast<int>(mesh.Coordinates.rows()),
+    static_cast<int>(bar.Points.rows()), mesh.Tets, bar.Triangles, {});
+  std::vector<bool> fixed(network.NumberOfPoints, true);
+  int free = 0;
+  for (int p = network.NumberOfSurfacePoints; p < network.NumberOfPoints; ++p)
+  {
+    fixed[p] = std::abs(mesh.Coordinates(p, 2) - 4.0) > 0.6;
+    free += fixed[p] ? 0 : 1;
+  }
+  std::cout << free << " of " << network.NumberOfPoints << " points free\n";
+  ASSERT_GT(free, 3);
+  Eigen::VectorXd restLengths = network.Lengths(mesh.Coordinates);
+  for (Eigen::Index s = 0; s < restLengths.size(); ++s)
+  {
+    restLengths[s] *= 1.0 + 0.1 * std::sin(3.0 * static_cast<double>(s));
+  }
+  Points start = mesh.Coordinates;
+  start.col(0) += 0.02 * start.col(1); // a shear of the interior (the fixed points too)
+  const Eigen::VectorXd volumes = 0.9 * TetrahedronVolumes(mesh.Coordinates, network.Tets);
+  EquilibriumOptions options;
+  options.Method = EquilibriumMethod::TruncatedNewton;
+
+  Points whole = start;
+  const VolumeTerm volume(network.Tets, volumes, mesh.Coordinates, 10.0);
+  const EquilibriumReport all =
+    EquilibriumSolver(network, fixed).Solve(restLengths, whole, options, {}, { &volume });
+
+  const Neighbourhood part(network, fixed);
+  EXPECT_LT(4 * part.Network.NumberOfSprings(), network.NumberOfSprings());
+  const Points partSource = part.PointsOf(mesh.Coordinates);
+  const VolumeTerm partVolume(
+    part.Network.Tets, Neighbourhood::Of(volumes, part.Tets), partSource, 10.0);
+  Points partPoints = part.PointsOf(start);
+  const Eigen::VectorXd partRestLengths = Neighbourhood::Of(restLengths, part.Springs);
+  const EquilibriumOptions partOptions =
+    part.OptionsFor(options, network, start, restLengths, partPoints, partRestLengths, 10.0);
+  const EquilibriumReport some =
+    EquilibriumSolver(part.Network, part.Fixed)
+      .Solve(partRestLengths, partPoints, partOptions, {}, { &partVolume });
+  Points local = start;
+  part.ScatterFree(partPoints, local);
+
+  std::cout << "whole network: " << all.Iterations << " iterations, " << network.NumberOfSprings()
+            << " springs; neighbourhood: " << some.Iterations << " iterations, "
+            << part.Network.NumberOfSprings() << " springs, " << free << " free points\n";
+  ASSERT_TRUE(all.Converged);
+  ASSERT_TRUE(some.Converged);
+  EXPECT_GT((whole - start).cwiseAbs().maxCoeff(), 1e-3) << "the free points did not move";
+  EXPECT_LT((local - whole).cwiseAbs().maxCoeff(), 1e-6 * BoundingBoxDiagonal(start));
+  EXPECT_LE(std::abs(some.Iterations - all.Iterations), 1);
+  for (int p = 0; p < network.NumberOfPoints; ++p)
+  {
+    if (fixed[p])
+    {
+      EXPECT_EQ(local.row(p), start.row(p)) << "fixed point " << p << " moved";
+    }
+  }
 }
 
 TEST(SpringBlender, SeveralClosedComponentsBlendAsOneNetwork)

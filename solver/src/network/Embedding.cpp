@@ -2,6 +2,7 @@
 #include "springblend/network/Embedding.h"
 
 #include "linalg/SparseCholesky.h"
+#include "network/Neighbourhood.h"
 #include "springblend/energy/VolumeTerm.h"
 #include "springblend/geometry/Geometry.h"
 
@@ -158,23 +159,31 @@ bool Untangle(const SpringNetwork& network, const Points& source,
        round < rounds && tangled > 0 && options.VolumeStiffness > 0.0; ++round)
   {
     factor *= 10.0;
-    VolumeTerm volume(network.Tets, scale * sourceVolumes, source, options.VolumeStiffness);
-    volume.Stiffen(untangle, factor);
-    // Only the interior points near the inverted tets move (a few tet rings): the cost of a
-    // round follows the tangles, not the network (the 64k bent bar has 137k points).
-    EquilibriumSolver local(network, NearbyInteriorFixed(network, untangle, 3));
-    local.SetInversionBarrier({ source });
+    // Only the interior points near the inverted tets move (a few tet rings), and the solve
+    // sees only the springs and tets that touch them: the cost of a round follows the
+    // tangles, not the network (the 64k bent bar has 137k points).
+    const Neighbourhood part(network, NearbyInteriorFixed(network, untangle, 3));
+    const Points partSource = part.PointsOf(source);
+    VolumeTerm volume(part.Network.Tets, scale * Neighbourhood::Of(sourceVolumes, part.Tets),
+      partSource, options.VolumeStiffness);
+    volume.Stiffen(Neighbourhood::Of(untangle, part.Tets), factor);
+    EquilibriumSolver local(part.Network, part.Fixed);
+    local.SetInversionBarrier({ partSource });
+    Points partPoints = part.PointsOf(result.Coordinates);
+    const Eigen::VectorXd partRestLengths = Neighbourhood::Of(restLengths, part.Springs);
     // Truncated Newton whatever the blends use, as for the self-contact barrier: the stiffened
     // tets and the barrier make a stiff problem whose Hessian L-BFGS only learns from its pairs
     // (the 64k bent bar's first round, 3 tets: L-BFGS on the kept factor crawled in its line
     // searches where truncated Newton takes a few iterations; bench/README.md).
-    EquilibriumOptions untangling = options.Equilibrium;
+    EquilibriumOptions untangling = part.OptionsFor(options.Equilibrium, network,
+      result.Coordinates, restLengths, partPoints, partRestLengths, options.VolumeStiffness);
     untangling.Method = EquilibriumMethod::TruncatedNewton;
     untangling.MaxIterations = std::min(untangling.MaxIterations, options.UntanglingIterations);
-    result.Report = local.Solve(restLengths, result.Coordinates, untangling,
+    result.Report = local.Solve(partRestLengths, partPoints, untangling,
       stage(0.8 + 0.2 * round / rounds, 0.2 / rounds,
         "untangling " + std::to_string(tangled) + (tangled == 1 ? " tet" : " tets")),
       { &volume });
+    part.ScatterFree(partPoints, result.Coordinates);
     result.TotalIterations += result.Report.Iterations;
     if (result.Report.Aborted)
     {
