@@ -82,59 +82,115 @@ int HessianAssembly::Slot(int row, int col) const
   return static_cast<int>(std::lower_bound(begin, end, row) - Hessian.innerIndexPtr());
 }
 
+namespace
+{
+/// Per free point p, the free points of larger index that a spring couples it to (the blocks
+/// below its diagonal block), in order and once each: Below[Start[p]] .. Below[Start[p + 1] - 1].
+struct BlocksBelow
+{
+  std::vector<int> Start, Below;
+  BlocksBelow(const SpringNetwork& network, const DegreesOfFreedom& dofs)
+    : Start(static_cast<size_t>(dofs.FreePoints) + 1, 0)
+  {
+    const int points = dofs.FreePoints;
+    const auto coupled = [&](Eigen::Index s, int& low, int& high)
+    {
+      const int a = dofs.FreeIndex[network.Ends(s, 0)];
+      const int b = dofs.FreeIndex[network.Ends(s, 1)];
+      low = std::min(a, b);
+      high = std::max(a, b);
+      return low >= 0 && low != high;
+    };
+    int low = 0, high = 0;
+    for (Eigen::Index s = 0; s < network.NumberOfSprings(); ++s)
+    {
+      if (coupled(s, low, high))
+      {
+        ++Start[low + 1];
+      }
+    }
+    for (int p = 0; p < points; ++p)
+    {
+      Start[p + 1] += Start[p];
+    }
+    Below.resize(static_cast<size_t>(Start[points]));
+    std::vector<int> next(Start.begin(), Start.end() - 1);
+    for (Eigen::Index s = 0; s < network.NumberOfSprings(); ++s)
+    {
+      if (coupled(s, low, high))
+      {
+        Below[next[low]++] = high;
+      }
+    }
+    int kept = 0; // sorted, then moved down without repeats (two springs on one pair)
+    for (int p = 0; p < points; ++p)
+    {
+      const int begin = Start[p], end = Start[p + 1];
+      std::sort(Below.begin() + begin, Below.begin() + end);
+      Start[p] = kept;
+      for (int k = begin; k < end; ++k)
+      {
+        if (k == begin || Below[k] != Below[k - 1])
+        {
+          Below[kept++] = Below[k];
+        }
+      }
+    }
+    Start[points] = kept;
+    Below.resize(static_cast<size_t>(kept));
+  }
+};
+} // namespace
+
 void HessianAssembly::BuildPattern()
 {
-  const int n = 3 * Dofs.FreePoints;
-  std::vector<Eigen::Triplet<double, int>> triplets;
-  triplets.reserve(static_cast<size_t>(Network.NumberOfSprings()) * 21 + n);
-  auto addBlockPattern = [&](int a, int b)
+  const BlocksBelow blocks(Network, Dofs);
+  const int points = Dofs.FreePoints;
+  // Column 3p + c: rows 3p + c .. 3p + 2 (the lower triangle of the diagonal block: every
+  // free point has one, contact adds to it), then the three rows of each block below.
+  const int n = 3 * points;
+  std::vector<int> outer(static_cast<size_t>(n) + 1, 0);
+  for (int p = 0; p < points; ++p)
   {
-    if (a == b)
+    for (int c = 0; c < 3; ++c)
     {
-      for (const auto& e : DiagonalEntries)
-      {
-        triplets.emplace_back(3 * a + e[0], 3 * a + e[1], 0.0);
-      }
-      return;
-    }
-    const int row = std::max(a, b);
-    const int col = std::min(a, b);
-    for (int r = 0; r < 3; ++r)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        triplets.emplace_back(3 * row + r, 3 * col + c, 0.0);
-      }
-    }
-  };
-  for (int p = 0; p < Dofs.FreePoints; ++p)
-  {
-    addBlockPattern(p, p); // every free point's block: contact adds to it
-  }
-  for (Eigen::Index s = 0; s < Network.NumberOfSprings(); ++s)
-  {
-    const int a = Dofs.FreeIndex[Network.Ends(s, 0)];
-    const int b = Dofs.FreeIndex[Network.Ends(s, 1)];
-    if (a >= 0 && b >= 0)
-    {
-      addBlockPattern(a, b);
+      outer[3 * p + c + 1] =
+        outer[3 * p + c] + (3 - c) + 3 * (blocks.Start[p + 1] - blocks.Start[p]);
     }
   }
   Hessian.resize(n, n);
-  Hessian.setFromTriplets(triplets.begin(), triplets.end());
-  Hessian.makeCompressed();
-
-  DiagonalSlots.resize(n);
-  for (int d = 0; d < n; ++d)
+  Hessian.resizeNonZeros(outer[n]);
+  std::copy(outer.begin(), outer.end(), Hessian.outerIndexPtr());
+  int* inner = Hessian.innerIndexPtr();
+  for (int p = 0; p < points; ++p)
   {
-    DiagonalSlots[d] = Slot(d, d);
+    for (int c = 0; c < 3; ++c)
+    {
+      int k = outer[3 * p + c];
+      for (int r = c; r < 3; ++r)
+      {
+        inner[k++] = 3 * p + r;
+      }
+      for (int q = blocks.Start[p]; q < blocks.Start[p + 1]; ++q)
+      {
+        for (int r = 0; r < 3; ++r)
+        {
+          inner[k++] = 3 * blocks.Below[q] + r;
+        }
+      }
+    }
   }
+  std::fill(Hessian.valuePtr(), Hessian.valuePtr() + outer[n], 0.0);
+
+  // Column 3p + c begins with its diagonal entry and the rest of point p's diagonal block.
+  DiagonalSlots.assign(outer.begin(), outer.end() - 1);
   PointSlots.resize(Dofs.FreePoints);
   for (int p = 0; p < Dofs.FreePoints; ++p)
   {
     for (int e = 0; e < 6; ++e)
     {
-      PointSlots[p][e] = Slot(3 * p + DiagonalEntries[e][0], 3 * p + DiagonalEntries[e][1]);
+      const int r = DiagonalEntries[e][0], c = DiagonalEntries[e][1];
+      PointSlots[p][e] = outer[3 * p + c] + r - c;
     }
   }
   SpringSlots.resize(Network.NumberOfSprings());
@@ -157,13 +213,14 @@ void HessianAssembly::BuildPattern()
     }
     if (a >= 0 && b >= 0)
     {
-      const int row = std::max(a, b);
-      const int col = std::min(a, b);
+      // The block's three rows follow each other in each of its columns.
+      const std::array<int, 3> columns =
+        BlockSlots(std::max(a, b), std::min(a, b), Network.Ends(s, 0), Network.Ends(s, 1));
       for (int r = 0; r < 3; ++r)
       {
         for (int c = 0; c < 3; ++c)
         {
-          slots[12 + 3 * r + c] = Slot(3 * row + r, 3 * col + c);
+          slots[12 + 3 * r + c] = columns[c] + r;
         }
       }
     }
@@ -238,14 +295,17 @@ void HessianAssembly::AddPointBlock(int freePoint, const Eigen::Matrix3d& block)
 
 bool HessianAssembly::FindBlockSlots(int row, int col, std::array<int, 3>& slots) const
 {
+  // Point col's three columns hold the same blocks below its diagonal block, which has one
+  // entry fewer in each next column: one search finds the block in all three.
+  const int* outer = Hessian.outerIndexPtr();
+  const int first = Slot(3 * row, 3 * col);
+  if (first >= outer[3 * col + 1] || Hessian.innerIndexPtr()[first] != 3 * row)
+  {
+    return false;
+  }
   for (int c = 0; c < 3; ++c)
   {
-    slots[c] = Slot(3 * row, 3 * col + c);
-    if (slots[c] >= Hessian.outerIndexPtr()[3 * col + c + 1] ||
-      Hessian.innerIndexPtr()[slots[c]] != 3 * row)
-    {
-      return false;
-    }
+    slots[c] = outer[3 * col + c] + (first - outer[3 * col]) - c;
   }
   return true;
 }
