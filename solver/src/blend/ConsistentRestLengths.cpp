@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 #include <limits>
 #include <utility>
 
@@ -39,31 +38,68 @@ double VolumeFromLengths(const std::array<double, 6>& lengths)
   return volume144 > 0.0 ? std::sqrt(volume144 / 144.0) : 0.0;
 }
 
+/// The springs of each type by their end points: per point, the springs to points of larger
+/// index, sorted by that point (a lookup searches one point's few springs, not all of them).
+class SpringsByEnds
+{
+public:
+  explicit SpringsByEnds(const SpringNetwork& network)
+  {
+    for (int type = 0; type < 2; ++type)
+    {
+      std::vector<int>& start = this->Start[type];
+      std::vector<std::pair<int, int>>& ends = this->Ends[type];
+      start.assign(static_cast<size_t>(network.NumberOfPoints) + 1, 0);
+      for (Eigen::Index s = 0; s < network.NumberOfSprings(); ++s)
+      {
+        if (TypeIndex(network.Types[s]) == type)
+        {
+          ++start[std::min(network.Ends(s, 0), network.Ends(s, 1)) + 1];
+        }
+      }
+      for (int p = 0; p < network.NumberOfPoints; ++p)
+      {
+        start[p + 1] += start[p];
+      }
+      ends.resize(static_cast<size_t>(start.back()));
+      std::vector<int> next(start.begin(), start.end() - 1);
+      for (Eigen::Index s = 0; s < network.NumberOfSprings(); ++s)
+      {
+        if (TypeIndex(network.Types[s]) == type)
+        {
+          const int a = network.Ends(s, 0), b = network.Ends(s, 1);
+          ends[next[std::min(a, b)]++] = { std::max(a, b), static_cast<int>(s) };
+        }
+      }
+      for (int p = 0; p < network.NumberOfPoints; ++p)
+      {
+        std::sort(ends.begin() + start[p], ends.begin() + start[p + 1]);
+      }
+    }
+  }
+
+  /// The spring of `type` between points a and b (the first by index if several), -1 if none.
+  int Find(SpringType type, int a, int b) const
+  {
+    const int t = TypeIndex(type), low = std::min(a, b), high = std::max(a, b);
+    const auto begin = this->Ends[t].begin() + this->Start[t][low];
+    const auto end = this->Ends[t].begin() + this->Start[t][low + 1];
+    const auto it = std::lower_bound(begin, end, std::make_pair(high, -1));
+    return it != end && it->first == high ? it->second : -1;
+  }
+
+private:
+  static int TypeIndex(SpringType type) { return type == SpringType::Structure ? 0 : 1; }
+  std::vector<int> Start[2];
+  std::vector<std::pair<int, int>> Ends[2]; ///< (the other end, the spring)
+};
+
 } // namespace
 
 ConsistentRestLengths::ConsistentRestLengths(const SpringNetwork& network)
 {
-  // The springs of each type by their end points, sorted for the lookups below.
-  using Keyed = std::vector<std::pair<std::int64_t, int>>;
-  Keyed springs[2];
-  const auto key = [&](int a, int b)
-  { return static_cast<std::int64_t>(std::min(a, b)) * network.NumberOfPoints + std::max(a, b); };
-  for (Eigen::Index s = 0; s < network.NumberOfSprings(); ++s)
-  {
-    springs[network.Types[s] == SpringType::Structure ? 0 : 1].push_back(
-      { key(network.Ends(s, 0), network.Ends(s, 1)), static_cast<int>(s) });
-  }
-  for (Keyed& keyed : springs)
-  {
-    std::sort(keyed.begin(), keyed.end());
-  }
-  const auto find = [&](SpringType type, int a, int b)
-  {
-    const Keyed& keyed = springs[type == SpringType::Structure ? 0 : 1];
-    const std::int64_t wanted = key(a, b);
-    const auto it = std::lower_bound(keyed.begin(), keyed.end(), std::make_pair(wanted, -1));
-    return it != keyed.end() && it->first == wanted ? it->second : -1;
-  };
+  const SpringsByEnds springs(network);
+  const auto find = [&](SpringType type, int a, int b) { return springs.Find(type, a, b); };
   const Tetrahedra& tets = network.Tets;
   TetEdges.resize(tets.rows());
   for (Eigen::Index t = 0; t < tets.rows(); ++t)
